@@ -12,6 +12,20 @@
 use clap::{Parser, Subcommand};
 
 pub mod model;
+pub mod solve;
+pub mod verify;
+pub mod dv;
+pub mod cusps;
+pub mod slice;
+pub mod cad;
+pub mod locate;
+pub mod aspects;
+pub mod workspace_slice;
+pub mod path;
+pub mod demo;
+pub mod batch;
+pub mod merge;
+pub mod bench;
 
 /// Exit codes, one place.
 pub mod exit {
@@ -55,6 +69,34 @@ pub struct Cli {
 pub enum Command {
     /// Print the DKP system, det A and the singularity polynomial of an operation mode.
     Model(model::ModelArgs),
+    /// Certified direct kinematics at a joint position: every pose, the count proven.
+    Solve(solve::SolveArgs),
+    /// Re-check certificates independently (exit 0 valid, 1 invalid, 2 unreadable).
+    Verify(verify::VerifyArgs),
+    /// Discriminant variety of an operation mode (or a slice of it), exact.
+    Dv(dv::DvArgs),
+    /// Cusp points of a joint-space slice, or the cusp curves in joint space.
+    Cusps(cusps::CuspsArgs),
+    /// 2D CAD of a joint-space slice with a certified DKP count per cell.
+    Slice(slice::SliceArgs),
+    /// Decomposition of a box of joint space with a certified count per cell.
+    Cad(cad::CadArgs),
+    /// Locate a joint position in a stored decomposition, without solving.
+    Locate(locate::LocateArgs),
+    /// Aspects of an operation mode (singularity-free components), proven.
+    Aspects(aspects::AspectsArgs),
+    /// Basic regions of a workspace slice (z fixed).
+    WorkspaceSlice(workspace_slice::WorkspaceSliceArgs),
+    /// Certify a trajectory free of det A = 0 (non-singular assembly-mode change).
+    Path(path::PathArgs),
+    /// Reproduce the paper end to end and write a report.
+    Demo(demo::DemoArgs),
+    /// Certified solves for many joint positions, in parallel, resumable.
+    Batch(batch::BatchArgs),
+    /// Join batch shard outputs, check completeness, optionally re-verify.
+    Merge(merge::MergeArgs),
+    /// Time the engine on fixed inputs.
+    Bench(bench::BenchArgs),
 }
 
 /// Parses the process arguments, runs the command, prints a one-line error if any, and returns
@@ -74,6 +116,20 @@ pub fn main() -> i32 {
     };
     let result = match &cli.command {
         Command::Model(a) => model::run(a),
+        Command::Solve(a) => solve::run(a),
+        Command::Verify(a) => verify::run(a),
+        Command::Dv(a) => dv::run(a),
+        Command::Cusps(a) => cusps::run(a),
+        Command::Slice(a) => slice::run(a),
+        Command::Cad(a) => cad::run(a),
+        Command::Locate(a) => locate::run(a),
+        Command::Aspects(a) => aspects::run(a),
+        Command::WorkspaceSlice(a) => workspace_slice::run(a),
+        Command::Path(a) => path::run(a),
+        Command::Demo(a) => demo::run(a),
+        Command::Batch(a) => batch::run(a),
+        Command::Merge(a) => merge::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     match result {
         Ok(code) => code,

@@ -8,6 +8,7 @@
 pub mod mpoly;
 pub mod parse;
 pub mod matrix;
+pub mod upoly;
 
 pub use mpoly::{MPoly, Monomial};
 pub use parse::{parse_poly, ParseError};

@@ -1,0 +1,1 @@
+//! Dense univariate polynomials over Z (being built by the roots owner).

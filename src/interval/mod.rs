@@ -2,9 +2,39 @@
 //!
 //! - `f64iv`: a fast f64 interval; every operation rounds to nearest and then moves one ulp
 //!   outward (`next_down` / `next_up`), which encloses the exact result (see the file's notes).
-//! - further files (MPFR intervals, the common trait, polynomial and gradient evaluation over
-//!   boxes) are added by the interval module's owner.
+//! - `mpfr`: MPFR intervals at a caller-chosen precision; every endpoint is one correctly rounded
+//!   MPFR operation with the direction written at the call site (`Round::Down` for lo,
+//!   `Round::Up` for hi).
+//! - `traits`: the `Interval` trait both implement, so solvers and the verifier are generic.
+//! - `eval`: polynomials over boxes: the natural extension in the canonical monomial form (the
+//!   verifier uses the same form), a compiled form, gradients, the centred form.
+//!
+//! # Guarantees and assumptions
+//! Guarantee: every arithmetic operation returns an interval that contains the exact real result
+//! of the operation on every choice of reals in the operand intervals; conversions from
+//! rationals enclose the rational; rational views of endpoints (`lo_rational`, `mid_rational`)
+//! are exact. Hence every polynomial evaluation here encloses the range of the polynomial over
+//! the box (inclusion isotonicity, applied step by step).
+//! - `F64I` assumes IEEE 754 binary64 arithmetic with round-to-nearest (the Rust default; no code
+//!   here or elsewhere may change the FPU rounding mode, and x87 extended precision is not used
+//!   on the supported 64-bit targets). `+ - * / sqrt` are then correctly rounded, so one ulp
+//!   outward encloses. `powi` uses only such products.
+//! - `MpfrI` assumes MPFR's documented correct rounding (`mpfr_add`, `mpfr_mul`, `mpfr_pow_ui`,
+//!   `mpfr_sqrt`, `mpfr_set_q`, ...) in the requested direction, and the default exponent range
+//!   (overflow rounds to an infinity or the largest finite number on the correct side).
+//! - NaN never escapes: `inf - inf` and `0 * inf` widen to the whole line.
+//! - Results are not guaranteed tight: the natural extension overestimates ranges (dependency),
+//!   which costs only bisections, never correctness.
 
 pub mod f64iv;
+pub mod mpfr;
+pub mod traits;
+pub mod eval;
 
+pub use eval::{
+    derivative_terms, eval_best, eval_centered, eval_centered_at, eval_natural, eval_partial_natural,
+    gradient_natural, CompiledPoly, CompiledWithGradient,
+};
 pub use f64iv::F64I;
+pub use mpfr::MpfrI;
+pub use traits::{Interval, Prec};

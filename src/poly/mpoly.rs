@@ -12,8 +12,8 @@ pub type Monomial = Vec<u32>;
 /// A polynomial in `nvars` variables with rational coefficients; no zero coefficient is stored.
 #[derive(Clone, PartialEq, Eq, Debug, Hash)]
 pub struct MPoly {
-    nvars: usize,
-    terms: BTreeMap<Monomial, Rational>,
+    pub(super) nvars: usize,
+    pub(super) terms: BTreeMap<Monomial, Rational>,
 }
 
 impl MPoly {
@@ -84,43 +84,322 @@ impl MPoly {
 // ---- API to be filled in by the poly owner (signatures are fixed; other modules call them) ----
 impl MPoly {
     /// Coefficient of `x^e` (zero if absent).
-    pub fn coeff(&self, e: &[u32]) -> Rational { let _ = e; todo!() }
+    pub fn coeff(&self, e: &[u32]) -> Rational {
+        self.terms.get(e).cloned().unwrap_or_default()
+    }
     /// Total degree; `None` for the zero polynomial.
-    pub fn degree(&self) -> Option<u32> { todo!() }
+    pub fn degree(&self) -> Option<u32> {
+        self.terms.keys().map(|e| e.iter().sum::<u32>()).max()
+    }
     /// Degree in variable `var`; `None` for the zero polynomial.
-    pub fn degree_in(&self, var: usize) -> Option<u32> { let _ = var; todo!() }
-    pub fn scale(&self, c: &Rational) -> MPoly { let _ = c; todo!() }
-    pub fn pow(&self, n: u32) -> MPoly { let _ = n; todo!() }
+    pub fn degree_in(&self, var: usize) -> Option<u32> {
+        assert!(var < self.nvars, "variable index out of range");
+        self.terms.keys().map(|e| e[var]).max()
+    }
+    pub fn scale(&self, c: &Rational) -> MPoly {
+        if *c == 0 {
+            return MPoly::zero(self.nvars);
+        }
+        let terms = self.terms.iter().map(|(e, a)| (e.clone(), Rational::from(a * c))).collect();
+        MPoly { nvars: self.nvars, terms }
+    }
+    /// `self^n` by repeated squaring (`self^0` is one, also for the zero polynomial).
+    pub fn pow(&self, n: u32) -> MPoly {
+        let mut result = MPoly::one(self.nvars);
+        if n == 0 {
+            return result;
+        }
+        if self.terms.len() == 1 {
+            // A monomial: no squaring needed.
+            let (e, c) = self.terms.iter().next().unwrap();
+            let e: Monomial = e.iter().map(|k| k.checked_mul(n).expect("exponent overflow")).collect();
+            let c = Rational::from(rug::ops::Pow::pow(c, n as i32));
+            return MPoly::from_terms(self.nvars, [(e, c)]);
+        }
+        let mut base = self.clone();
+        let mut k = n;
+        loop {
+            if k & 1 == 1 {
+                result = &result * &base;
+            }
+            k >>= 1;
+            if k == 0 {
+                break;
+            }
+            base = &base * &base;
+        }
+        result
+    }
     /// Partial derivative with respect to `var`.
-    pub fn derivative(&self, var: usize) -> MPoly { let _ = var; todo!() }
+    pub fn derivative(&self, var: usize) -> MPoly {
+        assert!(var < self.nvars, "variable index out of range");
+        let mut terms = BTreeMap::new();
+        for (e, c) in &self.terms {
+            if e[var] > 0 {
+                let mut f = e.clone();
+                f[var] -= 1;
+                terms.insert(f, Rational::from(c * e[var]));
+            }
+        }
+        MPoly { nvars: self.nvars, terms }
+    }
     /// Replaces `var` by the polynomial `p` (same number of variables).
-    pub fn substitute(&self, var: usize, p: &MPoly) -> MPoly { let _ = (var, p); todo!() }
+    pub fn substitute(&self, var: usize, p: &MPoly) -> MPoly {
+        assert_eq!(p.nvars, self.nvars, "substitute: nvars differ");
+        let coeffs = self.coeffs_in(var);
+        horner(&coeffs, p, self.nvars)
+    }
     /// Replaces every variable i by `images[i]` (all images have the same nvars, which the result
     /// gets).
-    pub fn compose(&self, images: &[MPoly]) -> MPoly { let _ = images; todo!() }
+    pub fn compose(&self, images: &[MPoly]) -> MPoly {
+        assert_eq!(images.len(), self.nvars, "compose: one image per variable");
+        let target = match images.first() {
+            Some(q) => q.nvars,
+            // No variables: self is a constant, and so is the result, in zero variables.
+            None => return self.clone(),
+        };
+        assert!(images.iter().all(|q| q.nvars == target), "compose: images differ in nvars");
+        compose_from(self, 0, images, target)
+    }
     /// Exact value at a rational point.
-    pub fn eval(&self, point: &[Rational]) -> Rational { let _ = point; todo!() }
+    pub fn eval(&self, point: &[Rational]) -> Rational {
+        assert_eq!(point.len(), self.nvars, "eval: point length differs from nvars");
+        let mut powers = PowerCache::new(point);
+        let mut sum = Rational::new();
+        for (e, c) in &self.terms {
+            let mut t = c.clone();
+            for (i, &k) in e.iter().enumerate() {
+                if k > 0 {
+                    t *= powers.get(i, k);
+                }
+            }
+            sum += t;
+        }
+        sum
+    }
     /// Fixes `var` to `value`; the variable stays (with degree 0) so nvars is unchanged.
-    pub fn eval_var(&self, var: usize, value: &Rational) -> MPoly { let _ = (var, value); todo!() }
-    /// Positive rational c with self = c * primitive_part(); zero for the zero polynomial.
-    pub fn content(&self) -> Rational { todo!() }
+    pub fn eval_var(&self, var: usize, value: &Rational) -> MPoly {
+        assert!(var < self.nvars, "variable index out of range");
+        let values = vec![value.clone()];
+        let mut powers = PowerCache::new(&values);
+        let mut out = MPoly::zero(self.nvars);
+        for (e, c) in &self.terms {
+            let k = e[var];
+            let mut f = e.clone();
+            f[var] = 0;
+            if k == 0 {
+                out.add_term(f, c.clone());
+            } else {
+                out.add_term(f, Rational::from(c * powers.get(0, k)));
+            }
+        }
+        out
+    }
+    /// Positive rational c with self = ±c * primitive_part() (the sign is that of the leading
+    /// coefficient, see `leading_coeff`): c = gcd(numerators) / lcm(denominators). Zero for the
+    /// zero polynomial.
+    pub fn content(&self) -> Rational {
+        if self.is_zero() {
+            return Rational::new();
+        }
+        let mut g = rug::Integer::new();
+        let mut l = rug::Integer::from(1);
+        for c in self.terms.values() {
+            g.gcd_mut(c.numer());
+            l.lcm_mut(c.denom());
+        }
+        Rational::from((g, l))
+    }
     /// Integer coefficients with gcd 1 and a positive leading coefficient (largest monomial in
     /// lex order).
-    pub fn primitive_part(&self) -> MPoly { todo!() }
+    pub fn primitive_part(&self) -> MPoly {
+        if self.is_zero() {
+            return self.clone();
+        }
+        let mut c = self.content();
+        if *self.terms.values().next_back().unwrap() < 0 {
+            c = -c;
+        }
+        let inv = c.recip();
+        self.scale(&inv)
+    }
     /// `Some(q)` with self = q * d exactly, or `None` when d does not divide self.
-    pub fn div_exact(&self, d: &MPoly) -> Option<MPoly> { let _ = d; todo!() }
+    pub fn div_exact(&self, d: &MPoly) -> Option<MPoly> {
+        super::division::div_exact_lex(self, d)
+    }
     /// Remainder of self modulo `m`, where m is monic in `var` (leading coefficient 1 as a
     /// polynomial in var): the result has degree in var below deg_var(m). Used for N and s^2 - 3.
-    pub fn rem_monic(&self, m: &MPoly, var: usize) -> MPoly { let _ = (m, var); todo!() }
+    /// Panics when m is not monic in var.
+    pub fn rem_monic(&self, m: &MPoly, var: usize) -> MPoly {
+        super::division::rem_monic_in(self, m, var)
+    }
     /// Coefficients of self as a polynomial in `var`: out[k] is the coefficient of var^k
-    /// (polynomials in the same nvars, free of var).
-    pub fn coeffs_in(&self, var: usize) -> Vec<MPoly> { let _ = var; todo!() }
-    /// Moves variable i to position map[i] in a ring of `nvars` variables.
-    pub fn remap(&self, nvars: usize, map: &[usize]) -> MPoly { let _ = (nvars, map); todo!() }
-    /// Resultant with respect to `var` (subresultant PRS, exact).
-    pub fn resultant(&self, other: &MPoly, var: usize) -> MPoly { let _ = (other, var); todo!() }
-    /// Discriminant with respect to `var`.
-    pub fn discriminant(&self, var: usize) -> MPoly { let _ = var; todo!() }
+    /// (polynomials in the same nvars, free of var). The vector has deg_var(self) + 1 entries
+    /// (the last one nonzero), and is empty for the zero polynomial.
+    pub fn coeffs_in(&self, var: usize) -> Vec<MPoly> {
+        assert!(var < self.nvars, "variable index out of range");
+        let deg = match self.degree_in(var) {
+            Some(d) => d as usize,
+            None => return Vec::new(),
+        };
+        let mut out = vec![MPoly::zero(self.nvars); deg + 1];
+        for (e, c) in &self.terms {
+            let mut f = e.clone();
+            let k = std::mem::replace(&mut f[var], 0) as usize;
+            // Distinct monomials with the same exponent of var differ elsewhere: plain insert.
+            out[k].terms.insert(f, c.clone());
+        }
+        out
+    }
+    /// Moves variable i to position map[i] in a ring of `nvars` variables. (Two variables mapped
+    /// to the same position multiply: their exponents add up.)
+    pub fn remap(&self, nvars: usize, map: &[usize]) -> MPoly {
+        assert_eq!(map.len(), self.nvars, "remap: one target per variable");
+        assert!(map.iter().all(|&j| j < nvars), "remap: target out of range");
+        let mut out = MPoly::zero(nvars);
+        for (e, c) in &self.terms {
+            let mut f = vec![0u32; nvars];
+            for (i, &k) in e.iter().enumerate() {
+                f[map[i]] += k;
+            }
+            out.add_term(f, c.clone());
+        }
+        out
+    }
+    /// Resultant with respect to `var` (subresultant PRS, exact). It equals the determinant of
+    /// the Sylvester matrix of (self, other) in var (rows of self first), i.e.
+    /// lc(self)^deg(other) * prod other(alpha) over the roots alpha of self. Zero when either
+    /// polynomial is zero; 1 when both are free of var.
+    pub fn resultant(&self, other: &MPoly, var: usize) -> MPoly {
+        super::resultant::resultant_subresultant_prs(self, other, var)
+    }
+    /// Discriminant with respect to `var`: for p of degree n >= 1 in var with leading
+    /// coefficient a_n, disc(p) = (-1)^(n(n-1)/2) * res(p, dp/dvar) / a_n, so that
+    /// disc(a x^2 + b x + c) = b^2 - 4ac and disc = a_n^(2n-2) prod_{i<j} (alpha_i - alpha_j)^2.
+    /// By convention the discriminant of a polynomial free of var is 1 and of zero is 0.
+    pub fn discriminant(&self, var: usize) -> MPoly {
+        super::resultant::discriminant_via_resultant(self, var)
+    }
     /// Prints with the given variable names in the parser's syntax.
-    pub fn to_string_with(&self, names: &[&str]) -> String { let _ = names; todo!() }
+    pub fn to_string_with(&self, names: &[&str]) -> String {
+        super::parse::format_poly(self, names)
+    }
+}
+
+// ---- further helpers (not part of the fixed API block, but public) ----
+impl MPoly {
+    /// The monomial `c * x^e`.
+    pub fn monomial(e: Monomial, c: Rational) -> MPoly {
+        let n = e.len();
+        MPoly::from_terms(n, [(e, c)])
+    }
+    /// Largest monomial in lex order of the exponent vectors (variable 0 most significant).
+    pub fn leading_monomial(&self) -> Option<&Monomial> {
+        self.terms.keys().next_back()
+    }
+    /// Coefficient of the largest monomial in lex order; zero for the zero polynomial.
+    pub fn leading_coeff(&self) -> Rational {
+        self.terms.values().next_back().cloned().unwrap_or_default()
+    }
+    /// True for the zero polynomial and for nonzero constants.
+    pub fn is_constant(&self) -> bool {
+        self.terms.keys().all(|e| e.iter().all(|&k| k == 0))
+    }
+    /// The value of a constant polynomial (zero included), `None` otherwise.
+    pub fn as_constant(&self) -> Option<Rational> {
+        if self.is_constant() {
+            Some(self.terms.values().next().cloned().unwrap_or_default())
+        } else {
+            None
+        }
+    }
+    /// True when every coefficient is an integer.
+    pub fn has_integer_coeffs(&self) -> bool {
+        self.terms.values().all(|c| *c.denom() == 1)
+    }
+    /// Inverse of `coeffs_in`: sum of coeffs[k] * x_var^k.
+    pub fn from_coeffs_in(nvars: usize, var: usize, coeffs: &[MPoly]) -> MPoly {
+        assert!(var < nvars, "variable index out of range");
+        let mut out = MPoly::zero(nvars);
+        for (k, c) in coeffs.iter().enumerate() {
+            assert_eq!(c.nvars, nvars, "from_coeffs_in: nvars differ");
+            for (e, a) in &c.terms {
+                let mut f = e.clone();
+                f[var] += k as u32;
+                out.add_term(f, a.clone());
+            }
+        }
+        out
+    }
+    /// `self * c * x^e`.
+    pub fn mul_term(&self, e: &[u32], c: &Rational) -> MPoly {
+        assert_eq!(e.len(), self.nvars, "monomial length differs from nvars");
+        if *c == 0 {
+            return MPoly::zero(self.nvars);
+        }
+        let terms = self
+            .terms
+            .iter()
+            .map(|(f, a)| (f.iter().zip(e).map(|(x, y)| x + y).collect(), Rational::from(a * c)))
+            .collect();
+        MPoly { nvars: self.nvars, terms }
+    }
+    /// Indices of the variables that occur in self.
+    pub fn vars_used(&self) -> Vec<usize> {
+        (0..self.nvars).filter(|&i| self.terms.keys().any(|e| e[i] > 0)).collect()
+    }
+    /// Keeps the first `nvars` variables (panics if a dropped variable occurs).
+    pub fn truncate_vars(&self, nvars: usize) -> MPoly {
+        assert!(nvars <= self.nvars);
+        let mut out = MPoly::zero(nvars);
+        for (e, c) in &self.terms {
+            assert!(e[nvars..].iter().all(|&k| k == 0), "truncate_vars: dropped variable occurs");
+            out.terms.insert(e[..nvars].to_vec(), c.clone());
+        }
+        out
+    }
+}
+
+/// Horner evaluation of sum coeffs[k] * p^k.
+fn horner(coeffs: &[MPoly], p: &MPoly, nvars: usize) -> MPoly {
+    let mut acc = MPoly::zero(nvars);
+    for c in coeffs.iter().rev() {
+        acc = &acc * p;
+        acc += c;
+    }
+    acc
+}
+
+/// Composition for a polynomial in which only the variables >= `first` occur: recursive Horner
+/// in variable `first`, so that each power of an image is built once per coefficient level.
+fn compose_from(p: &MPoly, first: usize, images: &[MPoly], target: usize) -> MPoly {
+    if p.is_zero() {
+        return MPoly::zero(target);
+    }
+    if first == p.nvars {
+        return MPoly::constant(target, p.terms.values().next().unwrap().clone());
+    }
+    let coeffs = p.coeffs_in(first);
+    let composed: Vec<MPoly> = coeffs.iter().map(|c| compose_from(c, first + 1, images, target)).collect();
+    horner(&composed, &images[first], target)
+}
+
+/// Powers x_i^k of the coordinates of a point, computed on demand and kept.
+struct PowerCache<'a> {
+    point: &'a [Rational],
+    powers: Vec<Vec<Rational>>,
+}
+
+impl<'a> PowerCache<'a> {
+    fn new(point: &'a [Rational]) -> Self {
+        PowerCache { point, powers: point.iter().map(|_| vec![Rational::from(1)]).collect() }
+    }
+    fn get(&mut self, i: usize, k: u32) -> &Rational {
+        let list = &mut self.powers[i];
+        while list.len() <= k as usize {
+            let next = Rational::from(list.last().unwrap() * &self.point[i]);
+            list.push(next);
+        }
+        &list[k as usize]
+    }
 }

@@ -31,7 +31,7 @@ impl std::fmt::Display for ParseError {
 impl std::error::Error for ParseError {}
 
 /// Nesting depth of parentheses and unary signs accepted (keeps hostile input off the stack).
-const MAX_DEPTH: usize = 500;
+const MAX_DEPTH: usize = 256;
 /// Largest decimal exponent accepted in a number (`1e1000`).
 const MAX_DECIMAL_EXPONENT: u32 = 1000;
 

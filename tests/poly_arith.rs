@@ -114,6 +114,22 @@ fn div_exact_by_hand() {
 }
 
 #[test]
+fn wide_exponents_use_the_unpacked_paths() {
+    // 23 bits per variable for 3 variables do not fit one u64 key.
+    let a = p("x^3000000 + y^3000000 + z^3000000 + 1/2");
+    let b = p("x^3000000*y - 2/3*z");
+    let c = &a * &b;
+    assert_eq!(c.num_terms(), 8);
+    assert_eq!(c.coeff(&[6000000, 1, 0]), q(1, 1));
+    assert_eq!(c.coeff(&[0, 0, 3000001]), q(-2, 3));
+    assert_eq!(c.div_exact(&b), Some(a.clone()));
+    assert_eq!(c.div_exact(&a), Some(b.clone()));
+    assert_eq!((&c + &MPoly::one(3)).div_exact(&a), None);
+    let x = [q(1, 1), q(-1, 1), q(1, 1)];
+    assert_eq!(c.eval(&x), a.eval(&x) * b.eval(&x));
+}
+
+#[test]
 fn det_by_hand() {
     let m = vec![vec![p("x"), p("y")], vec![p("z"), p("x")]];
     assert_eq!(det(&m), p("x^2 - y*z"));

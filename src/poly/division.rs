@@ -1,7 +1,8 @@
 //! Exact division and reduction modulo a polynomial monic in one variable.
 
 use super::mpoly::MPoly;
-use rug::Rational;
+use rug::{Integer, Rational};
+use std::collections::BTreeMap;
 
 /// Exact division by multivariate division with lex leading terms (variable 0 most significant).
 ///
@@ -45,6 +46,28 @@ pub fn div_exact_lex(p: &MPoly, d: &MPoly) -> Option<MPoly> {
         }
         return Some(q);
     }
+    // Every term met (of p, of the remainders, of t * d) has degree <= deg_i(p) in variable i,
+    // so the exponents fit fields sized for p: pack them into one u64 when they fit.
+    let (shifts, masks, total) = pack_layout(p);
+    if total <= 64 {
+        let layout = Layout { shifts: &shifts, masks: &masks, lead: &ld, bound: &bound };
+        // Clear denominators: p = P/cp, d = c*D'/cd with P, D' integral and D' primitive. By
+        // Gauss's lemma, if D' divides P in Q[x] the quotient has integer coefficients, so the
+        // division runs in Z (no gcd per operation): p/d = (P/D') * cd/(cp*c).
+        let cp = denominator_lcm(p);
+        let cd = denominator_lcm(d);
+        let big_p: Vec<(&Vec<u32>, Integer)> = p.terms.iter().map(|(e, a)| (e, scaled_numerator(a, &cp))).collect();
+        let big_d: Vec<(&Vec<u32>, Integer)> = d.terms.iter().map(|(e, a)| (e, scaled_numerator(a, &cd))).collect();
+        let mut c = Integer::new();
+        for (_, a) in &big_d {
+            c.gcd_mut(a);
+        }
+        let prim: Vec<(&Vec<u32>, Integer)> =
+            big_d.into_iter().map(|(e, a)| (e, Integer::from(a.div_exact_ref(&c)))).collect();
+        let q = divide_packed_integer(p.nvars, &big_p, &prim, &layout)?;
+        let factor = Rational::from((cd, cp * c));
+        return Some(if factor == 1 { q } else { q.scale(&factor) });
+    }
     let inv = lc.recip();
     let mut r = p.clone();
     let mut q = MPoly::zero(n);
@@ -65,6 +88,105 @@ pub fn div_exact_lex(p: &MPoly, d: &MPoly) -> Option<MPoly> {
         q.terms.insert(shift.clone(), t);
     }
     Some(q)
+}
+
+/// Bit fields for the exponents of p (variable 0 in the most significant field, so that the
+/// order of the packed keys is the lex order): shifts, masks and the total width.
+fn pack_layout(p: &MPoly) -> (Vec<u32>, Vec<u64>, u32) {
+    let n = p.nvars;
+    let mut shifts = vec![0u32; n];
+    let mut masks = vec![0u64; n];
+    let mut total = 0u32;
+    for i in (0..n).rev() {
+        let deg = p.degree_in(i).unwrap_or(0) as u64;
+        let w = 64 - deg.leading_zeros();
+        shifts[i] = total;
+        masks[i] = if w == 0 { 0 } else { u64::MAX >> (64 - w) };
+        total += w;
+    }
+    (shifts, masks, total)
+}
+
+struct Layout<'a> {
+    shifts: &'a [u32],
+    masks: &'a [u64],
+    lead: &'a [u32],
+    bound: &'a [u32],
+}
+
+impl Layout<'_> {
+    fn pack(&self, e: &[u32]) -> u64 {
+        e.iter().zip(self.shifts).map(|(&k, &s)| (k as u64) << s).sum()
+    }
+    fn unpack(&self, key: u64) -> Vec<u32> {
+        self.shifts.iter().zip(self.masks).map(|(&s, &m)| ((key >> s) & m) as u32).collect()
+    }
+    /// Whether lm(d) divides x^key within the degree bounds of a possible quotient.
+    fn divisible(&self, key: u64) -> bool {
+        (0..self.shifts.len()).all(|i| {
+            let e = ((key >> self.shifts[i]) & self.masks[i]) as u32;
+            e >= self.lead[i] && e - self.lead[i] <= self.bound[i]
+        })
+    }
+}
+
+fn denominator_lcm(p: &MPoly) -> Integer {
+    let mut l = Integer::from(1);
+    for a in p.terms.values() {
+        if *a.denom() != 1 {
+            l.lcm_mut(a.denom());
+        }
+    }
+    l
+}
+
+/// a * l as an integer, for l a multiple of a's denominator.
+fn scaled_numerator(a: &Rational, l: &Integer) -> Integer {
+    if *a.denom() == 1 {
+        Integer::from(a.numer() * l)
+    } else {
+        Integer::from(l.div_exact_ref(a.denom())) * a.numer()
+    }
+}
+
+/// The division loop in Z on packed exponents; p and d are given in increasing lex order (as
+/// stored), d primitive. `None` as soon as a leading monomial or coefficient does not divide.
+fn divide_packed_integer(
+    nvars: usize,
+    p: &[(&Vec<u32>, Integer)],
+    d: &[(&Vec<u32>, Integer)],
+    layout: &Layout,
+) -> Option<MPoly> {
+    use std::collections::btree_map::Entry;
+    let mut r: BTreeMap<u64, Integer> = p.iter().map(|(e, c)| (layout.pack(e), c.clone())).collect();
+    let (lead, tail) = d.split_last().expect("divisor is nonzero");
+    let lead_key = layout.pack(lead.0);
+    let tail: Vec<(u64, &Integer)> = tail.iter().rev().map(|(e, a)| (layout.pack(e), a)).collect();
+    let mut q: Vec<(u64, Integer)> = Vec::new();
+    while let Some((key, c)) = r.pop_last() {
+        if !layout.divisible(key) || !c.is_divisible(&lead.1) {
+            return None;
+        }
+        // Fieldwise >= holds, so the subtraction borrows from no field.
+        let shift = key - lead_key;
+        let t = Integer::from(c.div_exact_ref(&lead.1));
+        for &(f, a) in &tail {
+            match r.entry(f + shift) {
+                Entry::Occupied(mut o) => {
+                    *o.get_mut() -= a * &t;
+                    if *o.get() == 0 {
+                        o.remove();
+                    }
+                }
+                Entry::Vacant(v) => {
+                    v.insert(-Integer::from(a * &t));
+                }
+            }
+        }
+        q.push((shift, t));
+    }
+    let terms = q.into_iter().map(|(k, t)| (layout.unpack(k), Rational::from(t))).collect();
+    Some(MPoly { nvars, terms })
 }
 
 /// Remainder of p modulo m, m monic in `var`: working on the coefficients in var from the top,

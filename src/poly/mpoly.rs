@@ -113,7 +113,7 @@ impl MPoly {
             // A monomial: no squaring needed.
             let (e, c) = self.terms.iter().next().unwrap();
             let e: Monomial = e.iter().map(|k| k.checked_mul(n).expect("exponent overflow")).collect();
-            let c = Rational::from(rug::ops::Pow::pow(c, n as i32));
+            let c = Rational::from(rug::ops::Pow::pow(c, n));
             return MPoly::from_terms(self.nvars, [(e, c)]);
         }
         let mut base = self.clone();
@@ -384,17 +384,33 @@ fn compose_from(p: &MPoly, first: usize, images: &[MPoly], target: usize) -> MPo
     horner(&composed, &images[first], target)
 }
 
-/// Powers x_i^k of the coordinates of a point, computed on demand and kept.
+/// Powers x_i^k of the coordinates of a point, computed on demand and kept: small exponents
+/// by successive products, large ones (sparse, e.g. x^3000000) by GMP's repeated squaring.
 struct PowerCache<'a> {
     point: &'a [Rational],
     powers: Vec<Vec<Rational>>,
+    large: std::collections::HashMap<(usize, u32), Rational>,
 }
+
+/// Exponents below this are kept in a dense table per variable.
+const DENSE_POWERS: u32 = 64;
 
 impl<'a> PowerCache<'a> {
     fn new(point: &'a [Rational]) -> Self {
-        PowerCache { point, powers: point.iter().map(|_| vec![Rational::from(1)]).collect() }
+        PowerCache {
+            point,
+            powers: point.iter().map(|_| vec![Rational::from(1)]).collect(),
+            large: std::collections::HashMap::new(),
+        }
     }
     fn get(&mut self, i: usize, k: u32) -> &Rational {
+        if k >= DENSE_POWERS {
+            let x = &self.point[i];
+            return self
+                .large
+                .entry((i, k))
+                .or_insert_with(|| Rational::from(rug::ops::Pow::pow(x, k)));
+        }
         let list = &mut self.powers[i];
         while list.len() <= k as usize {
             let next = Rational::from(list.last().unwrap() * &self.point[i]);

@@ -9,6 +9,7 @@ use super::mpoly::{MPoly, Monomial};
 use rug::ops::NegAssign;
 use rug::{Integer, Rational};
 use std::collections::{BTreeMap, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
 use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 impl MPoly {
@@ -96,7 +97,8 @@ impl MPoly {
             let pack = |e: &Monomial| -> u64 { e.iter().zip(&shifts).map(|(&k, &s)| (k as u64) << s).sum() };
             let pa: Vec<(u64, &Integer)> = a.iter().map(|(e, c)| (pack(e), c)).collect();
             let pb: Vec<(u64, &Integer)> = b.iter().map(|(e, c)| (pack(e), c)).collect();
-            let mut acc: HashMap<u64, Integer> = HashMap::with_capacity(pa.len().max(pb.len()) * 4);
+            let mut acc: HashMap<u64, Integer, BuildHasherDefault<MixHasher>> =
+                HashMap::with_capacity_and_hasher(pa.len().max(pb.len()) * 4, Default::default());
             for &(ea, ca) in &pa {
                 for &(eb, cb) in &pb {
                     *acc.entry(ea + eb).or_default() += ca * cb;
@@ -125,6 +127,28 @@ impl MPoly {
             }
             finish(acc.into_iter().collect())
         }
+    }
+}
+
+/// A fast hasher for packed exponent keys (the splitmix64 finalizer: every key bit reaches the
+/// low bits that pick the bucket). Not DoS-resistant, which does not matter for exponents.
+#[derive(Default)]
+struct MixHasher(u64);
+
+impl Hasher for MixHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        let mut z = (self.0 ^ x).wrapping_add(0x9e37_79b9_7f4a_7c15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        self.0 = z ^ (z >> 31);
+    }
+    fn finish(&self) -> u64 {
+        self.0
     }
 }
 
@@ -291,5 +315,50 @@ impl Mul<&Rational> for MPoly {
             *c *= rhs;
         }
         self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The schoolbook product term by term through `add_term`: the reference for `mul_poly`.
+    fn mul_naive(a: &MPoly, b: &MPoly) -> MPoly {
+        let mut out = MPoly::zero(a.nvars());
+        for (ea, ca) in a.terms() {
+            for (eb, cb) in b.terms() {
+                let e: Monomial = ea.iter().zip(eb).map(|(x, y)| x + y).collect();
+                out.add_term(e, Rational::from(ca * cb));
+            }
+        }
+        out
+    }
+
+    /// Deterministic pseudo-random polynomials (an LCG), with a given maximal exponent.
+    fn sample(seed: u64, nvars: usize, terms: usize, maxexp: u32) -> MPoly {
+        let mut s = seed;
+        let mut next = move || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s >> 33
+        };
+        let mut p = MPoly::zero(nvars);
+        for _ in 0..terms {
+            let e: Monomial = (0..nvars).map(|_| (next() % (maxexp as u64 + 1)) as u32).collect();
+            let num = (next() % 41) as i64 - 20;
+            let den = (next() % 6) as i64 + 1;
+            p.add_term(e, Rational::from((num, den)));
+        }
+        p
+    }
+
+    #[test]
+    fn mul_poly_matches_schoolbook() {
+        for seed in 0..40u64 {
+            for &(nvars, maxexp) in &[(1usize, 9u32), (3, 4), (6, 2), (3, 5_000_000), (2, u32::MAX / 4)] {
+                let a = sample(seed, nvars, 12, maxexp);
+                let b = sample(seed + 1000, nvars, 9, maxexp);
+                assert_eq!(a.mul_poly(&b), mul_naive(&a, &b), "seed {seed} nvars {nvars} maxexp {maxexp}");
+            }
+        }
     }
 }

@@ -242,7 +242,7 @@ proptest! {
         let xv = MPoly::var(3, v);
         let m = &(&xv.pow(2) + &(&t1 * &xv)) + &t0;
         let r = a.rem_monic(&m, v);
-        prop_assert!(r.degree_in(v).map_or(true, |d| d < 2));
+        prop_assert!(r.degree_in(v).is_none_or(|d| d < 2));
         let diff = &a - &r;
         let qt = diff.div_exact(&m);
         prop_assert!(qt.is_some(), "a - rem is not a multiple of m");

@@ -166,3 +166,27 @@ proptest! {
         let _ = parse_poly(&s, &XYZ);
     }
 }
+
+#[test]
+fn om1_jacobian_determinant_matches_the_model() {
+    // model.md: det of the 4x4 Jacobian of (F1, F2, F3, N) in (z, q2, q3, q4) has integer
+    // coefficients, degree 9 and 34 terms (OM1).
+    let sys = [
+        "9*q2^4 - 6*q2^2*q3^2 + 4*q2^2*q4^2 - 12*q2^2 + 4*q2*q4*z + q3^4 + 4*q3^2 + z^2 + 4",
+        "12*q2^2*q3^2 + q2^2*q4^2 - 2*q2*q4*z + 4*q3^4 + 3*q3^2*q4^2 - 8*q3^2 + z^2 + 4",
+        "-8*q2*q3^3 - 2*q2*q3*q4^2 + 8*q2*q3 + 2*q3*q4*z",
+        "q2^2 + q3^2 + q4^2 - 1",
+    ];
+    let f: Vec<MPoly> = sys.iter().map(|s| parse_poly(s, &OM1).unwrap()).collect();
+    let jac: Vec<Vec<MPoly>> = f.iter().map(|fi| (0..4).map(|v| fi.derivative(v)).collect()).collect();
+    let d = rps3::poly::det(&jac);
+    assert_eq!(d, rps3::poly::matrix::det_cofactor(&jac));
+    assert!(d.has_integer_coeffs());
+    assert_eq!(d.degree(), Some(9));
+    assert_eq!(d.num_terms(), 34);
+    // Every F and N is even in q, so the z column of the Jacobian is even and the three q
+    // columns are odd in q: D(z, -q) = (-1)^3 D(z, q).
+    let pt = [q(3, 2), q(1, 3), q(-2, 5), q(5, 7)];
+    let neg = [q(3, 2), q(-1, 3), q(2, 5), q(-5, 7)];
+    assert_eq!(d.eval(&neg), -d.eval(&pt));
+}

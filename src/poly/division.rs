@@ -25,13 +25,13 @@ pub fn div_exact_lex(p: &MPoly, d: &MPoly) -> Option<MPoly> {
         (e.clone(), c.clone())
     };
     let mut bound = vec![0u32; n];
-    for i in 0..n {
-        let dp = p.degree_in(i).unwrap();
-        let dd = d.degree_in(i).unwrap();
+    for (i, b) in bound.iter_mut().enumerate() {
+        let dp = p.degree_in(i).unwrap_or(0);
+        let dd = d.degree_in(i).unwrap_or(0);
         if dd > dp {
             return None;
         }
-        bound[i] = dp - dd;
+        *b = dp - dd;
     }
     if d.terms.len() == 1 {
         // Division by a monomial: term by term.

@@ -24,7 +24,7 @@ pub(super) fn pseudo_remainder(a: &Dense, b: &Dense) -> Dense {
     let lb = &b[db];
     let mut r = a.clone();
     let mut e = (a.len() - 1 - db + 1) as u32;
-    while !r.is_empty() && r.len() - 1 >= db {
+    while r.len() > db {
         let t = r.pop().unwrap();
         let s = r.len() - db; // = old deg r - db
         for c in r.iter_mut() {

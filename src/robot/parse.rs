@@ -75,6 +75,9 @@ pub fn parse_positive_rational(text: &str) -> Result<Rational, String> {
         parse_unsigned_decimal(body)
     };
     match value {
+        None if body.starts_with('-') && parse_positive_rational(&body[1..]).is_ok() => {
+            Err(format!("'{s}' must be positive"))
+        }
         None => Err(format!(
             "'{s}' is not a positive number (use e.g. 3, 3.24, 81/25 or 1e-2)"
         )),

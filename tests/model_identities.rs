@@ -104,6 +104,11 @@ fn plane_constraints_give_the_papers_x_and_y_and_q1_q4() {
         let q1q4 = &q(1) * &q(4);
         let k = sol.residual.div_exact(&q1q4).expect("residual divisible by q1 q4");
         assert!(!k.is_zero() && k.terms().all(|(e, _)| e.iter().take(VAR_S).all(|&x| x == 0)), "{k:?}");
+        let kq = sol.q1q4_multiple().expect("k q1 q4");
+        assert_eq!(kq.to_poly(FULL_NVARS, VAR_S), k);
+        // By hand: row 2 is -(g/2) (paper's eq. y2); with x, y from rows 1 and 3, eq. y2 equals
+        // eq. y2 - eq. y3 = 3 h (v_x - u_y) = -12 h q1 q4, so the residual is 6 g h q1 q4.
+        assert_eq!(kq.to_poly(FULL_NVARS, VAR_S), MPoly::constant(FULL_NVARS, Rational::from(&d.g * &d.h) * 6u32));
         // Explicitly: x = h (q2^2 - q3^2) - 2 sqrt3 h q1 q4, y = -2 h (q1 q4 + q2 q3).
         let two = MPoly::constant(FULL_NVARS, Rational::from(2));
         let x_expected = &(&h * &(&(&q(2) * &q(2)) - &(&q(3) * &q(3)))) - &(&(&(&two * &h) * &s) * &q1q4);

@@ -10,7 +10,7 @@ use crate::poly::MPoly;
 use rug::Rational;
 
 /// Design of the robot: circumradius `g` of the base triangle, `h` of the platform triangle.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash, serde::Serialize)]
 pub struct Design {
     pub g: Rational,
     pub h: Rational,
@@ -139,6 +139,29 @@ pub struct PlaneSolution {
     pub coeff_x: [Qs; 3],
     pub coeff_y: [Qs; 3],
     pub rest: [MPoly; 3],
+}
+
+impl PlaneSolution {
+    /// The constant k in Q(sqrt3) with residual = k q1 q4, if the residual has that form (it has:
+    /// this is how the code shows that the third constraint is q1 q4 = 0). Exact, no use of N.
+    pub fn q1q4_multiple(&self) -> Option<Qs> {
+        let mut k = Qs::zero();
+        for (e, c) in self.residual.terms() {
+            let mut rest = e.clone();
+            if rest[VAR_Q[0]] != 1 || rest[VAR_Q[3]] != 1 || rest[VAR_S] > 1 {
+                return None;
+            }
+            let sdeg = rest[VAR_S];
+            rest[VAR_Q[0]] = 0;
+            rest[VAR_Q[3]] = 0;
+            rest[VAR_S] = 0;
+            if rest.iter().any(|&x| x != 0) {
+                return None;
+            }
+            if sdeg == 0 { k.a = c.clone() } else { k.b = c.clone() }
+        }
+        if k.is_zero() { None } else { Some(k) }
+    }
 }
 
 /// Solves the plane constraints n_i . B_i = 0, B_i = P + R b_i, for x and y: they are linear in

@@ -124,6 +124,7 @@ pub fn original_names(om: Om) -> [&'static str; 5] {
 
 fn x_y_in_mode(design: &Design, om: Om) -> (MPoly, MPoly) {
     let sol = geometry::solve_plane_constraints(design);
+    assert!(sol.q1q4_multiple().is_some(), "model derivation: the third plane constraint is not k q1 q4");
     let zero = VAR_Q[om.vanishing_coordinate() - 1];
     (algebra::set_zero(&sol.x, zero), algebra::set_zero(&sol.y, zero))
 }

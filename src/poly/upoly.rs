@@ -402,7 +402,38 @@ impl UPoly {
     }
     /// Pseudo-remainder `prem(self, d)`, see `pseudo_div_rem`.
     pub fn pseudo_rem(&self, d: &UPoly) -> UPoly {
-        self.pseudo_div_rem(d).1
+        let n = d.degree().expect("pseudo-division by the zero polynomial");
+        let m = match self.degree() {
+            Some(m) if m >= n => m,
+            _ => return self.clone(),
+        };
+        let b = &d.coeffs[n];
+        let mut r = self.coeffs.clone();
+        let mut e = m - n + 1;
+        for k in (0..=m - n).rev() {
+            let top = k + n;
+            if r[top] == 0 {
+                continue;
+            }
+            let lead = std::mem::take(&mut r[top]);
+            for c in r[..top].iter_mut() {
+                *c *= b;
+            }
+            for (j, dc) in d.coeffs[..n].iter().enumerate() {
+                if *dc != 0 {
+                    r[j + k] -= &lead * dc;
+                }
+            }
+            e -= 1;
+        }
+        r.truncate(n.max(1));
+        if e > 0 {
+            let be = Integer::from(b.pow(e as u32));
+            for c in r.iter_mut() {
+                *c *= &be;
+            }
+        }
+        UPoly::from_coeffs(r)
     }
     /// `Some(q)` with `self = q * d` in Z[x], or `None` when `d` does not divide `self`.
     ///
@@ -1060,6 +1091,9 @@ mod tests {
         let (q, r) = a.pseudo_div_rem(&d);
         let lc = Integer::from(3).pow(4u32);
         assert_eq!(a.scale(&lc), &(&q * &d) + &r);
+        assert_eq!(a.pseudo_rem(&d), r);
+        let (_, r2) = d.pseudo_div_rem(&p(&[1, 1]));
+        assert_eq!(d.pseudo_rem(&p(&[1, 1])), r2);
         assert!(r.degree().unwrap() < 2);
         let prod = &a * &d;
         assert_eq!(prod.div_exact(&d), Some(a.clone()));

@@ -1,1 +1,12 @@
-//! (being built)
+//! Exact real roots of univariate integer polynomials.
+//!
+//! - `descartes`: isolation by Descartes' rule of signs and bisection (`isolate_descartes`),
+//!   the fast method used by the CAD.
+//! - `sturm`: Sturm sequences and root counts, the slow obvious method the isolation is tested
+//!   against.
+
+pub mod descartes;
+pub mod sturm;
+
+pub use descartes::{isolate_descartes, isolate_descartes_in, root_bound_pow2, IsolatedRoot};
+pub use sturm::{count_real_roots_sturm, count_roots_sturm, sturm_sequence};

@@ -9,7 +9,7 @@
 
 use proptest::prelude::*;
 use rps3::interval::{
-    eval_best, eval_centered, eval_natural, gradient_natural, CompiledPoly, CompiledWithGradient, Interval, MpfrI,
+    certified_sign, eval_at_rational_point, eval_best, eval_centered, eval_natural, gradient_natural, CompiledPoly, CompiledWithGradient, Interval, MpfrI,
     Prec, F64I,
 };
 use rps3::poly::MPoly;
@@ -204,9 +204,14 @@ fn check_poly<I: Interval>(
         prop_assert!(same(g1, g2), "compiled gradient differs");
     }
 
+    let sign = certified_sign(p, &bx, ctx);
     for pk in picks {
         let x: Vec<Rational> = bounds.iter().zip(pk).map(|(b, &k)| pick(b, k)).collect();
         let v = exact_eval(p, &x);
+        if let Some(sg) = sign {
+            prop_assert_eq!(v.cmp0(), sg, "certified sign {:?} wrong at {:?}", sg, x);
+        }
+        prop_assert!(eval_at_rational_point::<I>(p, &x, ctx).contains_rational(&v), "point evaluation");
         prop_assert!(nat.contains_rational(&v), "natural {:?} misses p(x) = {} at {:?}", nat, v, x);
         prop_assert!(cen.contains_rational(&v), "centred {:?} misses p(x) = {} at {:?}", cen, v, x);
         prop_assert!(best.contains_rational(&v), "best {:?} misses p(x) = {}", best, v);

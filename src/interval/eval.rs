@@ -106,6 +106,26 @@ pub fn eval_best<I: Interval>(p: &MPoly, bx: &[I], ctx: &I::Ctx) -> I {
     n.intersect(&c).unwrap_or(n)
 }
 
+/// An enclosure of p at a rational point (each coordinate enclosed by `from_rational`, then the
+/// natural extension; exact-width 0 only when everything is representable).
+pub fn eval_at_rational_point<I: Interval>(p: &MPoly, x: &[Rational], ctx: &I::Ctx) -> I {
+    let bx: Vec<I> = x.iter().map(|v| I::from_rational(v, ctx)).collect();
+    eval_natural(p, &bx, ctx)
+}
+
+/// The sign of p on the whole box when `eval_best` proves it: `Some(Greater)` if p > 0 on the
+/// box, `Some(Less)` if p < 0, `None` when the enclosure contains 0 (undecided, or p vanishes).
+pub fn certified_sign<I: Interval>(p: &MPoly, bx: &[I], ctx: &I::Ctx) -> Option<std::cmp::Ordering> {
+    let v = eval_best(p, bx, ctx);
+    if v.is_positive() {
+        Some(std::cmp::Ordering::Greater)
+    } else if v.is_negative() {
+        Some(std::cmp::Ordering::Less)
+    } else {
+        None
+    }
+}
+
 /// A polynomial prepared for repeated evaluation: coefficients converted to intervals once,
 /// exponents as (variable, power) lists, and each distinct power `X_i^k` computed once per
 /// evaluation. Same operations in the same order as `eval_natural`, so the same result.

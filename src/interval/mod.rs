@@ -6,6 +6,7 @@
 //!   MPFR operation with the direction written at the call site (`Round::Down` for lo,
 //!   `Round::Up` for hi).
 //! - `traits`: the `Interval` trait both implement, so solvers and the verifier are generic.
+//! - `boxes`: boxes as slices of intervals: bisection, widths, containment.
 //! - `eval`: polynomials over boxes: the natural extension in the canonical monomial form (the
 //!   verifier uses the same form), a compiled form, gradients, the centred form.
 //!
@@ -30,10 +31,15 @@ pub mod f64iv;
 pub mod mpfr;
 pub mod traits;
 pub mod eval;
+pub mod boxes;
 
 pub use eval::{
-    derivative_terms, eval_best, eval_centered, eval_centered_at, eval_natural, eval_partial_natural,
+    certified_sign, derivative_terms, eval_at_rational_point, eval_best, eval_centered, eval_centered_at, eval_natural, eval_partial_natural,
     gradient_natural, CompiledPoly, CompiledWithGradient,
+};
+pub use boxes::{
+    box_bisect, box_contains_rational, box_from_rational_bounds, box_from_rational_point, box_hull, box_interior_of,
+    box_intersect, box_max_width, box_mid_point, box_mid_rational, box_subset_of, box_widest_dim,
 };
 pub use f64iv::F64I;
 pub use mpfr::MpfrI;

@@ -357,6 +357,23 @@ proptest! {
         }
     }
 
+    /// Operands of different precisions: results are computed at the larger one and enclose.
+    #[test]
+    fn mixed_precision_operations(ab in arb_bounds(), bb in arb_bounds(), pa in arb_pick(), pb in arb_pick()) {
+        let x = MpfrI::from_rational_bounds(&ab.0, &ab.1, 24);
+        let y = MpfrI::from_rational_bounds(&bb.0, &bb.1, 200);
+        let (a, b) = (pick(&ab, pa), pick(&bb, pb));
+        for r in [x.add(&y), y.add(&x), x.sub(&y), x.mul(&y), y.mul(&x), x.hull(&y)] {
+            prop_assert_eq!(r.prec(), 200);
+        }
+        prop_assert!(x.add(&y).contains_rational(&Rational::from(&a + &b)));
+        prop_assert!(y.sub(&x).contains_rational(&Rational::from(&b - &a)));
+        prop_assert!(x.mul(&y).contains_rational(&Rational::from(&a * &b)));
+        if let Some(d) = y.div(&x) {
+            prop_assert!(d.contains_rational(&Rational::from(&b / &a)));
+        }
+    }
+
     /// f64 intervals convert to MPFR exactly at >= 53 bits and outward below.
     #[test]
     fn f64_to_mpfr_conversion(ab in arb_bounds(), pa in arb_pick()) {

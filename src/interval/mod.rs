@@ -8,7 +8,8 @@
 //! - `traits`: the `Interval` trait both implement, so solvers and the verifier are generic.
 //! - `boxes`: boxes as slices of intervals: bisection, widths, containment.
 //! - `eval`: polynomials over boxes: the natural extension in the canonical monomial form (the
-//!   verifier uses the same form), a compiled form, gradients, the centred form.
+//!   verifier uses the same form; the exact recipe is in `eval`'s module docs), a compiled form
+//!   that returns the same intervals faster, gradients, the centred form.
 //!
 //! # Guarantees and assumptions
 //! Guarantee: every arithmetic operation returns an interval that contains the exact real result

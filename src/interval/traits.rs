@@ -12,7 +12,7 @@ use rug::Rational;
 
 /// The context an interval type needs to build intervals from numbers: nothing for f64, the
 /// precision in bits for MPFR.
-pub trait Interval: Clone + std::fmt::Debug + Send + Sync {
+pub trait Interval: Clone + PartialEq + std::fmt::Debug + Send + Sync {
     type Ctx: Clone + std::fmt::Debug + Send + Sync;
 
     /// The context self was built with (for MPFR: its precision).
@@ -70,13 +70,23 @@ pub trait Interval: Clone + std::fmt::Debug + Send + Sync {
     fn subset_of(&self, outer: &Self) -> bool;
     /// self lies in the open interior of `outer` (the Krawczyk / Brouwer test).
     fn interior_of(&self, outer: &Self) -> bool;
-    /// The two halves at the representable midpoint.
+    /// The two halves at the representable midpoint. When no representable number lies strictly
+    /// inside (a degenerate interval, or two adjacent representable endpoints) one half equals
+    /// self: callers stop bisecting on `width()` first.
     fn bisect(&self) -> (Self, Self);
 }
 
-/// Precision in bits of an MPFR interval.
+/// Precision in bits of an MPFR interval; must lie in `[rug::float::prec_min(),
+/// rug::float::prec_max()]` (MPFR panics otherwise), see `Prec::checked` for user input.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Prec(pub u32);
+
+impl Prec {
+    /// `Some(Prec(bits))` when MPFR accepts that precision.
+    pub fn checked(bits: u32) -> Option<Prec> {
+        if bits >= rug::float::prec_min() && bits <= rug::float::prec_max() { Some(Prec(bits)) } else { None }
+    }
+}
 
 #[inline(always)]
 fn f64_down(x: f64) -> f64 {

@@ -9,7 +9,7 @@
 
 use proptest::prelude::*;
 use rps3::interval::{
-    certified_sign, eval_at_rational_point, eval_best, eval_centered, eval_natural, gradient_natural, CompiledPoly, CompiledWithGradient, Interval, MpfrI,
+    box_bisect, box_from_rational_bounds, certified_sign, eval_at_rational_point, eval_best, eval_centered, eval_natural, gradient_natural, CompiledPoly, CompiledWithGradient, Interval, MpfrI,
     Prec, F64I,
 };
 use rps3::poly::MPoly;
@@ -354,6 +354,32 @@ proptest! {
     fn operations_enclose_mpfr(ab in arb_bounds(), bb in arb_bounds(), pa in arb_pick(), pb in arb_pick(), n in 0u32..=7) {
         for prec in [24u32, 53, 113, 256] {
             check_ops::<MpfrI>(&ab, &bb, pa, pb, n, &Prec(prec), 2f64.powi(-(prec as i32 - 5)), 0.0)?;
+        }
+    }
+
+    /// Inclusion isotonicity: each operation rounds monotonically, so the natural extension over a
+    /// half box lies inside the one over the whole box (what makes bisection converge).
+    #[test]
+    fn natural_extension_is_inclusion_isotone((p, bounds, _picks) in arb_case(), dim in 0usize..3) {
+        let dim = dim % p.nvars();
+        let bf: Vec<F64I> = box_from_rational_bounds(&bounds, &());
+        let whole = eval_natural(&p, &bf, &());
+        let (l, r) = box_bisect(&bf, dim);
+        prop_assert!(eval_natural(&p, &l, &()).subset_of(&whole) && eval_natural(&p, &r, &()).subset_of(&whole));
+        let bm: Vec<MpfrI> = box_from_rational_bounds(&bounds, &Prec(113));
+        let whole_m = eval_natural(&p, &bm, &Prec(113));
+        let (l, r) = box_bisect(&bm, dim);
+        prop_assert!(eval_natural(&p, &l, &Prec(113)).subset_of(&whole_m));
+        prop_assert!(eval_natural(&p, &r, &Prec(113)).subset_of(&whole_m));
+        // Higher precision on the same rational box is not wider than f64 (both enclose the
+        // same range; MPFR's rounding errors are smaller) -- checked where f64 has no
+        // overflow, on degenerate boxes where the width is rounding error only.
+        if bounds.iter().all(|(a, b)| a == b) && whole.width() < f64::INFINITY {
+            let x: Vec<Rational> = bounds.iter().map(|b| b.0.clone()).collect();
+            if partial_products_in_range(&p, &x, 1e-280, 1e280) {
+                let w256 = eval_natural(&p, &box_from_rational_bounds::<MpfrI>(&bounds, &Prec(256)), &Prec(256));
+                prop_assert!(exact_width(&w256) <= exact_width(&whole), "256 bits wider than f64");
+            }
         }
     }
 

@@ -208,6 +208,12 @@ fn jacobian_determinant_terms_degree_and_independent_det() {
         assert_eq!(sys.jac_det.num_terms(), terms, "{om}");
         assert_eq!(sys.jac_det.degree(), Some(9));
         assert!(sys.jac_det.has_integer_coeffs());
+        // Content 48; no variable divides D (a necessary condition for model.md's
+        // irreducibility, which is not tested here: no factorization in rps3).
+        assert_eq!(sys.jac_det.content(), Rational::from(48));
+        for v in 0..4 {
+            assert!(sys.jac_det.div_exact(&var4(v)).is_none(), "{om}: x{v} divides D");
+        }
         // Against poly's derivative + Bareiss determinant.
         let jac: Vec<Vec<MPoly>> =
             sys.equations().iter().map(|p| (0..4).map(|v| p.derivative(v)).collect()).collect();

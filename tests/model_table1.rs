@@ -240,3 +240,18 @@ fn chart_orientation_on_the_boundary() {
     assert_eq!(sys.det_a_sign_exact(&pt), Some(0));
     assert_eq!(sys.det_a_sign_chart(&[0.0, 1.0, 0.0, 0.0]), None, "f64 sign at an exact zero of D");
 }
+
+#[test]
+fn table1_solutions_respect_the_z_bound() {
+    let design = Design::unit();
+    for case in table1() {
+        let sys = dkp_system(&design, case.om);
+        let rho = case.rho.map(|r| Rational::from_f64(r).unwrap());
+        let bound = z_abs_bound(&design, &rho).to_f64();
+        assert!((bound - (3.24 + 1.0)).abs() < 1e-12);
+        for (_, printed) in &case.poses {
+            let (u, _) = newton(&sys, rhs(&case.rho), *printed);
+            assert!(u[0].abs() <= bound);
+        }
+    }
+}

@@ -24,4 +24,4 @@ pub use chart::{chart_order, chart_orientation, chart_orientation_exact, chart_r
 pub use geometry::Design;
 pub use kinematics::{inverse_kinematics, normalize_unknowns, pose, Pose};
 pub use parse::parse_positive_rational;
-pub use system::{det_b, dkp_system, original_names, original_system, params, reduce_mod_unit, DkpSystem, Om, OriginalSystem, Params};
+pub use system::{det_b, dkp_system, z_abs_bound, original_names, original_system, params, reduce_mod_unit, DkpSystem, Om, OriginalSystem, Params};

@@ -297,3 +297,11 @@ pub fn params(rho: &[Rational; 3]) -> Params {
 pub fn det_b(rho: &[Rational; 3]) -> Rational {
     rho.iter().fold(Rational::from(1), |acc, r| acc * Rational::from(r * -2i32))
 }
+
+/// A bound on |z| for every real solution of the DKP at joint lengths rho (both modes):
+/// the z coordinate of B_i is z + (R b_i)_z with |(R b_i)_z| <= h, and |B_iz| <= ||A_i - B_i||
+/// = rho_i because A_i lies in the plane z = 0; so |z| <= min_i rho_i + h. Exact.
+pub fn z_abs_bound(design: &Design, rho: &[Rational; 3]) -> Rational {
+    let m = rho.iter().map(|r| Rational::from(r.abs_ref())).min().unwrap_or_default();
+    m + &design.h
+}

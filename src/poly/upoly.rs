@@ -328,7 +328,11 @@ impl UPoly {
     }
     /// Sign of the value at a rational (exact).
     pub fn sign_at(&self, x: &Rational) -> Ordering {
-        self.eval_homogeneous(x.numer(), x.denom()).cmp0()
+        let d = x.denom();
+        if *d != 1 && d.is_power_of_two() {
+            return self.sign_at_dyadic(x.numer(), d.significant_bits() - 1);
+        }
+        self.eval_homogeneous(x.numer(), d).cmp0()
     }
     /// Sign of the value at the dyadic `m / 2^k` (exact, shifts instead of multiplications).
     pub fn sign_at_dyadic(&self, m: &Integer, k: u32) -> Ordering {

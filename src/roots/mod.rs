@@ -2,11 +2,18 @@
 //!
 //! - `descartes`: isolation by Descartes' rule of signs and bisection (`isolate_descartes`),
 //!   the fast method used by the CAD.
+//! - `refine`: bisection of isolating intervals with exact signs.
+//! - `algebraic`: `AlgebraicReal`, exact signs of polynomials at real algebraic numbers and
+//!   exact comparisons.
 //! - `sturm`: Sturm sequences and root counts, the slow obvious method the isolation is tested
 //!   against.
 
 pub mod descartes;
+pub mod refine;
+pub mod algebraic;
 pub mod sturm;
 
 pub use descartes::{isolate_descartes, isolate_descartes_in, root_bound_pow2, IsolatedRoot};
 pub use sturm::{count_real_roots_sturm, count_roots_sturm, sturm_sequence};
+pub use algebraic::{real_roots, real_roots_in, AlgebraicReal, RealRoot};
+pub use refine::refine_to_width;

@@ -169,7 +169,7 @@ fn exact_width<I: Interval>(x: &I) -> Option<Rational> {
 /// exact_width(x) <= rel * scale + abs, computed exactly (an unbounded x never is).
 fn width_at_most<I: Interval>(x: &I, rel: f64, scale: &Rational, abs: f64) -> bool {
     let bound = Rational::from_f64(rel).unwrap() * scale + Rational::from_f64(abs).unwrap();
-    exact_width(x).map_or(false, |w| w <= bound)
+    exact_width(x).is_some_and(|w| w <= bound)
 }
 
 fn same<I: Interval>(a: &I, b: &I) -> bool {
@@ -223,7 +223,7 @@ fn check_poly<I: Interval>(
 
     if bounds.iter().all(|(l, h)| l == h) {
         let x: Vec<Rational> = bounds.iter().map(|b| b.0.clone()).collect();
-        let in_range = range.map_or(true, |(lo, hi)| partial_products_in_range(p, &x, lo, hi));
+        let in_range = range.is_none_or(|(lo, hi)| partial_products_in_range(p, &x, lo, hi));
         if in_range {
             let s = abs_scale(p, &x);
             prop_assert!(width_at_most(&nat, rel, &s, abs), "degenerate box: {:?} wider than {} * {} + {}", nat, rel, s.to_f64(), abs);
@@ -234,6 +234,7 @@ fn check_poly<I: Interval>(
 
 /// Each operation encloses the exact result at sampled points of its operands, and the
 /// set operations and rational views are consistent with exact comparisons.
+#[allow(clippy::too_many_arguments)]
 fn check_ops<I: Interval>(
     ab: &(Rational, Rational),
     bb: &(Rational, Rational),

@@ -24,7 +24,7 @@ pub fn box_widest_dim<I: Interval>(bx: &[I]) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     for (i, x) in bx.iter().enumerate() {
         let w = x.width();
-        if best.map_or(true, |(_, bw)| w > bw) {
+        if best.is_none_or(|(_, bw)| w > bw) {
             best = Some((i, w));
         }
     }

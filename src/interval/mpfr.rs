@@ -55,7 +55,7 @@ enum SignClass {
 impl MpfrI {
     /// [lo, hi] from endpoints the caller already trusts (no rounding happens here).
     pub fn new(lo: Float, hi: Float) -> MpfrI {
-        debug_assert!(!(lo > hi), "empty interval [{lo}, {hi}]");
+        debug_assert!(lo.partial_cmp(&hi) != Some(Ordering::Greater), "empty interval [{lo}, {hi}]");
         MpfrI { lo, hi }
     }
     /// The degenerate interval [x, x] of an exactly known Float.

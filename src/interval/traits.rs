@@ -106,7 +106,7 @@ fn f64_mid(x: F64I) -> f64 {
             if m.is_nan() { x.lo } else { m.clamp(x.lo, x.hi) }
         }
         (false, false) => {
-            if x.lo < 0.0 && x.hi > 0.0 { 0.0 } else { x.lo.max(f64::MIN).min(f64::MAX) }
+            if x.lo < 0.0 && x.hi > 0.0 { 0.0 } else { x.lo.clamp(f64::MIN, f64::MAX) }
         }
         (true, false) => {
             if x.lo < 0.0 { 0.0 } else if x.lo < 1.0 { 1.0 } else { x.lo.max(x.lo * 2.0).min(f64::MAX) }

@@ -1,0 +1,650 @@
+//! Arithmetic over a word-size prime field Z/pZ (p < 2^62), specialised for modular
+//! implicitization.
+//!
+//! Why our own and not `MPoly`: the discriminant variety is found by sampling thousands of points
+//! of the critical variety over F_p and solving a linear system for the coefficients of the
+//! implicit equation, once per prime. With `rug` rationals this would be ~100x slower; with u64
+//! residues and u128 products it is a few milliseconds per prime. Nothing computed here is trusted
+//! on its own: the exact result is rebuilt over Q (CRT + rational reconstruction) and then checked
+//! exactly (see `proof`).
+
+use crate::poly::MPoly;
+use rug::{Integer, Rational};
+
+/// The prime field F_p.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Zp {
+    pub p: u64,
+}
+
+impl Zp {
+    pub fn new(p: u64) -> Zp {
+        assert!(p > 2 && p < (1u64 << 62), "prime out of range");
+        Zp { p }
+    }
+    #[inline]
+    pub fn add(&self, a: u64, b: u64) -> u64 {
+        let s = a + b;
+        if s >= self.p {
+            s - self.p
+        } else {
+            s
+        }
+    }
+    #[inline]
+    pub fn sub(&self, a: u64, b: u64) -> u64 {
+        if a >= b {
+            a - b
+        } else {
+            a + self.p - b
+        }
+    }
+    #[inline]
+    pub fn neg(&self, a: u64) -> u64 {
+        if a == 0 {
+            0
+        } else {
+            self.p - a
+        }
+    }
+    #[inline]
+    pub fn mul(&self, a: u64, b: u64) -> u64 {
+        ((a as u128 * b as u128) % self.p as u128) as u64
+    }
+    pub fn pow(&self, mut a: u64, mut e: u64) -> u64 {
+        let mut r = 1u64;
+        while e > 0 {
+            if e & 1 == 1 {
+                r = self.mul(r, a);
+            }
+            a = self.mul(a, a);
+            e >>= 1;
+        }
+        r
+    }
+    /// Inverse of a nonzero element (Fermat).
+    pub fn inv(&self, a: u64) -> u64 {
+        assert!(a != 0, "inverse of zero mod p");
+        self.pow(a, self.p - 2)
+    }
+    /// Reduces an integer mod p.
+    pub fn from_integer(&self, n: &Integer) -> u64 {
+        let r = Integer::from(n % self.p);
+        let r = if r < 0 { r + self.p } else { r };
+        r.to_u64().unwrap_or(0)
+    }
+    /// Reduces a rational mod p; `None` when p divides the denominator.
+    pub fn from_rational(&self, q: &Rational) -> Option<u64> {
+        let d = self.from_integer(q.denom());
+        if d == 0 {
+            return None;
+        }
+        Some(self.mul(self.from_integer(q.numer()), self.inv(d)))
+    }
+    pub fn from_i64(&self, v: i64) -> u64 {
+        let r = v.rem_euclid(self.p as i64);
+        r as u64
+    }
+    /// A square root of `a` if it is a square (Tonelli-Shanks).
+    pub fn sqrt(&self, a: u64) -> Option<u64> {
+        if a == 0 {
+            return Some(0);
+        }
+        let p = self.p;
+        if self.pow(a, (p - 1) / 2) != 1 {
+            return None;
+        }
+        if p % 4 == 3 {
+            return Some(self.pow(a, (p + 1) / 4));
+        }
+        let mut q = p - 1;
+        let mut s = 0u32;
+        while q % 2 == 0 {
+            q /= 2;
+            s += 1;
+        }
+        let mut zn = 2u64;
+        while self.pow(zn, (p - 1) / 2) != p - 1 {
+            zn += 1;
+        }
+        let mut m = s;
+        let mut c = self.pow(zn, q);
+        let mut t = self.pow(a, q);
+        let mut r = self.pow(a, (q + 1) / 2);
+        while t != 1 {
+            let mut i = 0u32;
+            let mut t2 = t;
+            while t2 != 1 {
+                t2 = self.mul(t2, t2);
+                i += 1;
+            }
+            let b = self.pow(c, 1u64 << (m - i - 1));
+            m = i;
+            c = self.mul(b, b);
+            t = self.mul(t, c);
+            r = self.mul(r, b);
+        }
+        Some(r)
+    }
+}
+
+/// Deterministic Miller-Rabin for 64-bit integers.
+pub fn is_prime_u64(n: u64) -> bool {
+    if n < 2 {
+        return false;
+    }
+    for sp in [2u64, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37] {
+        if n % sp == 0 {
+            return n == sp;
+        }
+    }
+    let mut d = n - 1;
+    let mut s = 0;
+    while d % 2 == 0 {
+        d /= 2;
+        s += 1;
+    }
+    let f = Zp { p: n };
+    'witness: for a in [2u64, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37] {
+        let mut x = f.pow(a, d);
+        if x == 1 || x == n - 1 {
+            continue;
+        }
+        for _ in 1..s {
+            x = f.mul(x, x);
+            if x == n - 1 {
+                continue 'witness;
+            }
+        }
+        return false;
+    }
+    true
+}
+
+/// The primes below 2^62, in decreasing order (an endless supply for CRT).
+pub struct PrimeStream {
+    next: u64,
+}
+
+impl PrimeStream {
+    pub fn new() -> Self {
+        PrimeStream { next: (1u64 << 62) - 1 }
+    }
+}
+
+impl Default for PrimeStream {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Iterator for PrimeStream {
+    type Item = u64;
+    fn next(&mut self) -> Option<u64> {
+        while self.next > 3 {
+            let c = self.next;
+            self.next -= 2;
+            if is_prime_u64(c) {
+                return Some(c);
+            }
+        }
+        None
+    }
+}
+
+/// SplitMix64: a tiny deterministic generator (the crate has no `rand` dependency; sampling
+/// needs reproducibility, not cryptographic quality).
+#[derive(Clone, Debug)]
+pub struct SplitMix(pub u64);
+
+impl SplitMix {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform-ish in [0, n).
+    pub fn below(&mut self, n: u64) -> u64 {
+        ((self.next_u64() as u128 * n as u128) >> 64) as u64
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sparse multivariate polynomials mod p: only evaluation is needed.
+
+/// A multivariate polynomial reduced mod p, for fast evaluation at points of F_p^n.
+#[derive(Clone, Debug)]
+pub struct ModPoly {
+    pub nvars: usize,
+    pub terms: Vec<(Vec<u32>, u64)>,
+}
+
+impl ModPoly {
+    /// `None` when p divides a denominator.
+    pub fn from_mpoly(f: &Zp, p: &MPoly) -> Option<ModPoly> {
+        let mut terms = Vec::with_capacity(p.num_terms());
+        for (e, c) in p.terms() {
+            let r = f.from_rational(c)?;
+            if r != 0 {
+                terms.push((e.clone(), r));
+            }
+        }
+        Some(ModPoly { nvars: p.nvars(), terms })
+    }
+    /// Value at a point, with per-variable power tables computed on the fly.
+    pub fn eval(&self, f: &Zp, x: &[u64]) -> u64 {
+        let maxdeg = self.terms.iter().flat_map(|(e, _)| e.iter().copied()).max().unwrap_or(0) as usize;
+        let pw: Vec<Vec<u64>> = x
+            .iter()
+            .map(|&v| {
+                let mut t = Vec::with_capacity(maxdeg + 1);
+                let mut acc = 1u64;
+                for _ in 0..=maxdeg {
+                    t.push(acc);
+                    acc = f.mul(acc, v);
+                }
+                t
+            })
+            .collect();
+        let mut s = 0u64;
+        for (e, c) in &self.terms {
+            let mut t = *c;
+            for (i, &k) in e.iter().enumerate() {
+                if k > 0 {
+                    t = f.mul(t, pw[i][k as usize]);
+                }
+            }
+            s = f.add(s, t);
+        }
+        s
+    }
+    /// Coefficients as a univariate polynomial in `var` after fixing all other variables to
+    /// `x` (the entry `x[var]` is ignored).
+    pub fn univariate_in(&self, f: &Zp, var: usize, x: &[u64]) -> Vec<u64> {
+        let deg = self.terms.iter().map(|(e, _)| e[var]).max().unwrap_or(0) as usize;
+        let mut out = vec![0u64; deg + 1];
+        for (e, c) in &self.terms {
+            let mut t = *c;
+            for (i, &k) in e.iter().enumerate() {
+                if i != var && k > 0 {
+                    t = f.mul(t, f.pow(x[i], k as u64));
+                }
+            }
+            let k = e[var] as usize;
+            out[k] = f.add(out[k], t);
+        }
+        upoly_trim(&mut out);
+        out
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dense univariate polynomials mod p (coefficients low to high, no trailing zeros).
+
+pub fn upoly_trim(a: &mut Vec<u64>) {
+    while a.last() == Some(&0) {
+        a.pop();
+    }
+}
+
+/// Remainder of a modulo b (b nonzero).
+pub fn upoly_rem(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    let mut r = a.to_vec();
+    upoly_trim(&mut r);
+    let db = b.len() - 1;
+    let inv = f.inv(b[db]);
+    while r.len() > db {
+        let k = r.len() - 1;
+        let q = f.mul(r[k], inv);
+        let shift = k - db;
+        for i in 0..=db {
+            r[shift + i] = f.sub(r[shift + i], f.mul(q, b[i]));
+        }
+        upoly_trim(&mut r);
+    }
+    r
+}
+
+pub fn upoly_mul(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    if a.is_empty() || b.is_empty() {
+        return vec![];
+    }
+    let mut out = vec![0u64; a.len() + b.len() - 1];
+    for (i, &x) in a.iter().enumerate() {
+        if x == 0 {
+            continue;
+        }
+        for (j, &y) in b.iter().enumerate() {
+            out[i + j] = f.add(out[i + j], f.mul(x, y));
+        }
+    }
+    upoly_trim(&mut out);
+    out
+}
+
+pub fn upoly_gcd(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    let mut x = a.to_vec();
+    let mut y = b.to_vec();
+    upoly_trim(&mut x);
+    upoly_trim(&mut y);
+    while !y.is_empty() {
+        let r = upoly_rem(f, &x, &y);
+        x = y;
+        y = r;
+    }
+    if let Some(&l) = x.last() {
+        let inv = f.inv(l);
+        for c in x.iter_mut() {
+            *c = f.mul(*c, inv);
+        }
+    }
+    x
+}
+
+/// base^e modulo m.
+pub fn upoly_powmod(f: &Zp, base: &[u64], mut e: u64, m: &[u64]) -> Vec<u64> {
+    let mut r = vec![1u64];
+    let mut b = upoly_rem(f, base, m);
+    while e > 0 {
+        if e & 1 == 1 {
+            r = upoly_rem(f, &upoly_mul(f, &r, &b), m);
+        }
+        b = upoly_rem(f, &upoly_mul(f, &b, &b), m);
+        e >>= 1;
+    }
+    r
+}
+
+/// The distinct roots in F_p of a nonzero polynomial (Cantor-Zassenhaus equal-degree splitting
+/// of gcd(a, x^p - x)).
+pub fn upoly_roots(f: &Zp, a: &[u64], rng: &mut SplitMix) -> Vec<u64> {
+    let mut a = a.to_vec();
+    upoly_trim(&mut a);
+    if a.len() <= 1 {
+        return vec![];
+    }
+    let xp = upoly_powmod(f, &[0, 1], f.p, &a);
+    let mut xp_minus_x = xp.clone();
+    if xp_minus_x.len() < 2 {
+        xp_minus_x.resize(2, 0);
+    }
+    xp_minus_x[1] = f.sub(xp_minus_x[1], 1);
+    upoly_trim(&mut xp_minus_x);
+    let g = upoly_gcd(f, &a, &xp_minus_x);
+    let mut out = Vec::new();
+    split_linear_factors(f, &g, rng, &mut out);
+    out
+}
+
+fn split_linear_factors(f: &Zp, g: &[u64], rng: &mut SplitMix, out: &mut Vec<u64>) {
+    let d = g.len().saturating_sub(1);
+    if d == 0 {
+        return;
+    }
+    if d == 1 {
+        // g monic: x + g0
+        out.push(f.neg(g[0]));
+        return;
+    }
+    loop {
+        let shift = rng.below(f.p);
+        let h = upoly_powmod(f, &[shift, 1], (f.p - 1) / 2, g);
+        let mut h1 = h.clone();
+        if h1.is_empty() {
+            h1.push(0);
+        }
+        h1[0] = f.sub(h1[0], 1);
+        upoly_trim(&mut h1);
+        let k = upoly_gcd(f, g, &h1);
+        let dk = k.len().saturating_sub(1);
+        if dk > 0 && dk < d {
+            let other = upoly_div_exact(f, g, &k);
+            split_linear_factors(f, &k, rng, out);
+            split_linear_factors(f, &other, rng, out);
+            return;
+        }
+    }
+}
+
+/// Exact quotient a / b (b divides a).
+pub fn upoly_div_exact(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    let mut r = a.to_vec();
+    upoly_trim(&mut r);
+    let db = b.len() - 1;
+    let inv = f.inv(b[db]);
+    if r.len() <= db {
+        return vec![];
+    }
+    let mut q = vec![0u64; r.len() - db];
+    while r.len() > db {
+        let k = r.len() - 1;
+        let c = f.mul(r[k], inv);
+        let shift = k - db;
+        q[shift] = c;
+        for i in 0..=db {
+            r[shift + i] = f.sub(r[shift + i], f.mul(c, b[i]));
+        }
+        upoly_trim(&mut r);
+    }
+    q
+}
+
+// ---------------------------------------------------------------------------------------------
+// Linear algebra mod p.
+
+/// A basis of the right null space {v : M v = 0} of a matrix given by rows of length `ncols`.
+pub fn nullspace(f: &Zp, mut rows: Vec<Vec<u64>>, ncols: usize) -> Vec<Vec<u64>> {
+    let mut pivots: Vec<usize> = Vec::new();
+    let mut r = 0usize;
+    for col in 0..ncols {
+        let Some(pr) = (r..rows.len()).find(|&i| rows[i][col] != 0) else { continue };
+        rows.swap(r, pr);
+        let inv = f.inv(rows[r][col]);
+        for x in rows[r][col..].iter_mut() {
+            *x = f.mul(*x, inv);
+        }
+        let pivot_row = rows[r].clone();
+        for (i, row) in rows.iter_mut().enumerate() {
+            if i == r {
+                continue;
+            }
+            let c = row[col];
+            if c == 0 {
+                continue;
+            }
+            for j in col..ncols {
+                if pivot_row[j] != 0 {
+                    row[j] = f.sub(row[j], f.mul(c, pivot_row[j]));
+                }
+            }
+        }
+        pivots.push(col);
+        r += 1;
+        if r == rows.len() {
+            break;
+        }
+    }
+    let is_pivot: Vec<bool> = {
+        let mut v = vec![false; ncols];
+        for &c in &pivots {
+            v[c] = true;
+        }
+        v
+    };
+    let mut basis = Vec::new();
+    for free in 0..ncols {
+        if is_pivot[free] {
+            continue;
+        }
+        let mut v = vec![0u64; ncols];
+        v[free] = 1;
+        for (i, &pc) in pivots.iter().enumerate() {
+            v[pc] = f.neg(rows[i][free]);
+        }
+        basis.push(v);
+    }
+    basis
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chinese remaindering and rational reconstruction.
+
+/// Combines x = r1 mod m1 and x = r2 mod p into x mod m1*p (symmetric range not applied).
+pub fn crt_step(r1: &Integer, m1: &Integer, r2: u64, p: u64) -> Integer {
+    // x = r1 + m1 * t, t = (r2 - r1) * m1^-1 mod p
+    let f = Zp::new(p);
+    let r1p = f.from_integer(r1);
+    let m1p = f.from_integer(m1);
+    let t = f.mul(f.sub(r2, r1p), f.inv(m1p));
+    Integer::from(r1 + Integer::from(m1 * t))
+}
+
+/// The rational n/d with |n|, d <= sqrt(m/2) and n = d r mod m, if one exists (Wang).
+pub fn rational_reconstruct(r: &Integer, m: &Integer) -> Option<Rational> {
+    let bound = Integer::from(m >> 1).sqrt();
+    let (mut r0, mut r1) = (m.clone(), Integer::from(r % m));
+    if r1 < 0 {
+        r1 += m;
+    }
+    let (mut t0, mut t1) = (Integer::from(0), Integer::from(1));
+    while r1 > bound {
+        let (q, rem) = r0.clone().div_rem_floor(r1.clone());
+        r0 = std::mem::replace(&mut r1, rem);
+        let t2 = Integer::from(&t0 - Integer::from(&q * &t1));
+        t0 = std::mem::replace(&mut t1, t2);
+    }
+    if t1 == 0 || Integer::from(t1.abs_ref()) > bound {
+        return None;
+    }
+    let q = Rational::from((r1, t1));
+    Some(q)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sqrt_and_roots_agree_with_brute_force() {
+        let f = Zp::new(1_000_003);
+        for a in [2u64, 3, 5, 10, 12345, 999_999] {
+            match f.sqrt(a) {
+                Some(r) => assert_eq!(f.mul(r, r), a),
+                None => assert_ne!(f.pow(a, (f.p - 1) / 2), 1),
+            }
+        }
+        // (x-3)(x-7)(x^2+1) over F_13: roots 3, 7, 5, 8 (5^2 = 25 = -1 mod 13)
+        let g = Zp::new(13);
+        let mut rng = SplitMix(1);
+        let poly = upoly_mul(&g, &upoly_mul(&g, &[g.neg(3), 1], &[g.neg(7), 1]), &[1, 0, 1]);
+        let mut roots = upoly_roots(&g, &poly, &mut rng);
+        roots.sort();
+        let brute: Vec<u64> = (0..13).filter(|&x| {
+            poly.iter().rev().fold(0, |acc, &c| g.add(g.mul(acc, x), c)) == 0
+        }).collect();
+        assert_eq!(roots, brute);
+    }
+
+    #[test]
+    fn nullspace_of_a_rank_deficient_matrix() {
+        let f = Zp::new(101);
+        let rows = vec![vec![1, 2, 3], vec![2, 4, 6], vec![1, 0, 1]];
+        let ns = nullspace(&f, rows.clone(), 3);
+        assert_eq!(ns.len(), 1);
+        for r in &rows {
+            let s = r.iter().zip(&ns[0]).fold(0, |acc, (&a, &b)| f.add(acc, f.mul(a, b)));
+            assert_eq!(s, 0);
+        }
+    }
+
+    #[test]
+    fn rational_reconstruction_round_trip() {
+        let q = Rational::from((-1234567, 890123));
+        let mut m = Integer::from(1);
+        let mut r = Integer::from(0);
+        for p in PrimeStream::new().take(2) {
+            let f = Zp::new(p);
+            let rp = f.from_rational(&q).unwrap();
+            r = crt_step(&r, &m, rp, p);
+            m *= p;
+        }
+        assert_eq!(rational_reconstruct(&r, &m), Some(q));
+    }
+
+    #[test]
+    fn miller_rabin_matches_trial_division() {
+        for n in 0u64..2000 {
+            let slow = n >= 2 && (2..n).take_while(|d| d * d <= n).all(|d| n % d != 0);
+            assert_eq!(is_prime_u64(n), slow, "n = {n}");
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Resultants and interpolation of univariates mod p.
+
+/// Resultant of two univariate polynomials over F_p (Euclid, with the usual sign and
+/// leading-coefficient bookkeeping). Zero iff they have a common root in the closure.
+pub fn upoly_resultant(f: &Zp, a: &[u64], b: &[u64]) -> u64 {
+    let mut a = a.to_vec();
+    let mut b = b.to_vec();
+    upoly_trim(&mut a);
+    upoly_trim(&mut b);
+    if a.is_empty() || b.is_empty() {
+        return 0;
+    }
+    let mut res = 1u64;
+    loop {
+        let da = a.len() - 1;
+        let db = b.len() - 1;
+        if db == 0 {
+            return f.mul(res, f.pow(b[0], da as u64));
+        }
+        let r = upoly_rem(f, &a, &b);
+        if r.is_empty() {
+            return 0;
+        }
+        let dr = r.len() - 1;
+        // res(a, b) = (-1)^(da db) lc(b)^(da - dr) res(b, r)
+        if (da * db) % 2 == 1 {
+            res = f.neg(res);
+        }
+        res = f.mul(res, f.pow(b[db], (da - dr) as u64));
+        a = b;
+        b = r;
+    }
+}
+
+/// The polynomial of degree < xs.len() taking the values ys at the distinct points xs (Newton).
+pub fn upoly_interpolate(f: &Zp, xs: &[u64], ys: &[u64]) -> Vec<u64> {
+    let n = xs.len();
+    let mut c = ys.to_vec();
+    for j in 1..n {
+        for i in (j..n).rev() {
+            let num = f.sub(c[i], c[i - 1]);
+            let den = f.sub(xs[i], xs[i - j]);
+            c[i] = f.mul(num, f.inv(den));
+        }
+    }
+    // Horner back to monomial basis
+    let mut out = vec![0u64; 1];
+    for i in (0..n).rev() {
+        // out = out * (x - xs[i]) + c[i]
+        let mut nxt = vec![0u64; out.len() + 1];
+        for (k, &o) in out.iter().enumerate() {
+            nxt[k + 1] = f.add(nxt[k + 1], o);
+            nxt[k] = f.sub(nxt[k], f.mul(o, xs[i]));
+        }
+        nxt[0] = f.add(nxt[0], c[i]);
+        out = nxt;
+    }
+    upoly_trim(&mut out);
+    out
+}
+
+/// Evaluates a dense univariate polynomial.
+pub fn upoly_eval(f: &Zp, a: &[u64], x: u64) -> u64 {
+    a.iter().rev().fold(0u64, |acc, &c| f.add(f.mul(acc, x), c))
+}

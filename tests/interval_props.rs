@@ -63,6 +63,9 @@ fn exact_partial(p: &MPoly, j: usize, x: &[Rational]) -> Rational {
 /// True when every partial product |c|, |c x_0^e_0|, ... of every term and every power |x_i|^k
 /// used is 0 or lies in [lo, hi]: then f64 evaluation neither overflows nor loses relative
 /// accuracy to underflow (outside that range only the enclosure, not the tightness, holds).
+/// Also false when a term has a factor 0 (F64I encloses 0^k in [0, 1 subnormal]) and the
+/// other factors multiply to more than 1e20, which would scale that subnormal beyond the
+/// absolute slack.
 fn partial_products_in_range(p: &MPoly, x: &[Rational], lo: f64, hi: f64) -> bool {
     let ok = |v: &Rational| *v == 0 || (v.clone().abs() >= lo && v.clone().abs() <= hi);
     for (e, c) in p.terms() {
@@ -70,6 +73,8 @@ fn partial_products_in_range(p: &MPoly, x: &[Rational], lo: f64, hi: f64) -> boo
         if !ok(&t) {
             return false;
         }
+        let mut others = Rational::from(c.abs_ref());
+        let mut has_zero_factor = false;
         for (i, &k) in e.iter().enumerate() {
             if k == 0 {
                 continue;
@@ -78,10 +83,18 @@ fn partial_products_in_range(p: &MPoly, x: &[Rational], lo: f64, hi: f64) -> boo
             if !ok(&x[i]) || !ok(&pw) {
                 return false;
             }
+            if pw == 0 {
+                has_zero_factor = true;
+            } else {
+                others *= pw.clone().abs();
+            }
             t *= pw;
             if !ok(&t) {
                 return false;
             }
+        }
+        if has_zero_factor && others > 1e20 {
+            return false;
         }
     }
     true

@@ -26,8 +26,8 @@ use crate::poly::MPoly;
 use rug::Rational;
 
 /// One term's enclosure `C * prod_i X_i^{e_i}` in the canonical order.
-fn term_natural<I: Interval>(c: &I, e: &[u32], bx: &[I]) -> I {
-    let mut t = c.clone();
+fn term_natural<I: Interval>(c: I, e: &[u32], bx: &[I]) -> I {
+    let mut t = c;
     for (i, &k) in e.iter().enumerate() {
         if k > 0 {
             t = t.mul(&bx[i].powi(k));
@@ -48,7 +48,7 @@ fn sum_left_to_right<I: Interval>(mut terms: impl Iterator<Item = I>, ctx: &I::C
 /// `bx.len()` must equal `p.nvars()`.
 pub fn eval_natural<I: Interval>(p: &MPoly, bx: &[I], ctx: &I::Ctx) -> I {
     assert_eq!(bx.len(), p.nvars(), "box dimension differs from the number of variables");
-    sum_left_to_right(p.terms().map(|(e, c)| term_natural(&I::from_rational(c, ctx), e, bx)), ctx)
+    sum_left_to_right(p.terms().map(|(e, c)| term_natural(I::from_rational(c, ctx), e, bx)), ctx)
 }
 
 /// The terms of `dp/dx_j`, computed from `p`'s terms (in `terms()` order).
@@ -67,7 +67,7 @@ pub fn derivative_terms(p: &MPoly, j: usize) -> Vec<(Vec<u32>, Rational)> {
 pub fn eval_partial_natural<I: Interval>(p: &MPoly, j: usize, bx: &[I], ctx: &I::Ctx) -> I {
     assert_eq!(bx.len(), p.nvars(), "box dimension differs from the number of variables");
     let d = derivative_terms(p, j);
-    sum_left_to_right(d.iter().map(|(e, c)| term_natural(&I::from_rational(c, ctx), e, bx)), ctx)
+    sum_left_to_right(d.iter().map(|(e, c)| term_natural(I::from_rational(c, ctx), e, bx)), ctx)
 }
 
 /// The interval gradient `(G_1(X), ..., G_n(X))`, each in the canonical form.
@@ -190,12 +190,16 @@ impl<I: Interval> CompiledPoly<I> {
         assert_eq!(bx.len(), self.nvars, "box dimension differs from the number of variables");
         let pw: Vec<I> = self.powers.iter().map(|&(i, k)| bx[i].powi(k)).collect();
         sum_left_to_right(
-            self.terms.iter().map(|(c, idx)| {
-                let mut t = c.clone();
-                for &j in idx {
-                    t = t.mul(&pw[j]);
+            self.terms.iter().map(|(c, idx)| match idx.split_first() {
+                // c * P1 * P2 * ... left to right; the first product reads c in place.
+                None => c.clone(),
+                Some((&first, rest)) => {
+                    let mut t = c.mul(&pw[first]);
+                    for &j in rest {
+                        t = t.mul(&pw[j]);
+                    }
+                    t
                 }
-                t
             }),
             &self.ctx,
         )

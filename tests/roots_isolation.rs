@@ -131,6 +131,9 @@ fn check_known(f: &UPoly, known: &mut Vec<KnownRoot>) {
     assert_eq!(iso.len(), known.len(), "{f}: {:?}", iso.iter().map(|r| r.to_string()).collect::<Vec<_>>());
     for (k, r) in known.iter().zip(iso.iter()) {
         assert!(k.is_in(r), "root {k:?} not in {r}");
+        if k.sigma == 0 {
+            assert!(r.is_exact(), "rational root {} reported as {r}", k.s);
+        }
     }
 }
 
@@ -217,7 +220,7 @@ fn chebyshev(n: usize) -> UPoly {
 
 #[test]
 fn chebyshev_polynomials_have_n_roots_in_unit_interval() {
-    for n in [1usize, 2, 5, 16, 40, 100] {
+    for n in [1usize, 2, 5, 16, 40, 100, 200] {
         let f = chebyshev(n);
         let t = Instant::now();
         let iso = isolate_descartes(&f);

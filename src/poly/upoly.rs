@@ -640,7 +640,7 @@ fn gcd_modular_primitive(a: &UPoly, b: &UPoly) -> UPoly {
 }
 
 /// Arithmetic in F_p[x] for 32-bit primes p (products fit in u64).
-mod modp {
+pub(crate) mod modp {
     use super::UPoly;
 
     /// Primes below 2^32, descending, by deterministic Miller-Rabin (bases 2, 7, 61).

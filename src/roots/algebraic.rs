@@ -53,16 +53,31 @@ impl RealRoot {
 /// If `f` is zero.
 pub fn real_roots(f: &UPoly) -> Vec<AlgebraicReal> {
     let g = f.square_free_part();
-    isolate_descartes(&g).into_iter().map(|r| AlgebraicReal::from_isolated(&g, r)).collect()
+    let iso = isolate_descartes(&g);
+    let h = without_rational_roots(&g, &iso);
+    iso.into_iter().map(|r| AlgebraicReal::from_isolated(&h, r)).collect()
+}
+
+/// `g` divided by the linear factors of the exact (rational) roots in `iso`: a smaller
+/// defining polynomial for the irrational roots, with the same isolating intervals.
+fn without_rational_roots(g: &UPoly, iso: &[IsolatedRoot]) -> UPoly {
+    let mut h = g.clone();
+    for r in iso {
+        if let IsolatedRoot::Exact(x) = r {
+            if let Some(q) = h.div_exact(&UPoly::linear_vanishing_at(x)) {
+                h = q;
+            }
+        }
+    }
+    h
 }
 
 /// The real roots of a nonzero `f` in the closed interval `[lo, hi]`, sorted.
 pub fn real_roots_in(f: &UPoly, lo: &Rational, hi: &Rational) -> Vec<AlgebraicReal> {
     let g = f.square_free_part();
-    isolate_descartes_in(&g, lo, hi)
-        .into_iter()
-        .map(|r| AlgebraicReal::from_isolated(&g, r))
-        .collect()
+    let iso = isolate_descartes_in(&g, lo, hi);
+    let h = without_rational_roots(&g, &iso);
+    iso.into_iter().map(|r| AlgebraicReal::from_isolated(&h, r)).collect()
 }
 
 impl From<Rational> for AlgebraicReal {

@@ -9,6 +9,7 @@
 //! only. A midpoint that is a root shows up as a zero constant term and is reported exactly.
 
 use crate::poly::upoly::{sign_variations, UPoly};
+use crate::roots::rational::rational_roots_of_square_free;
 use rug::{Integer, Rational};
 use std::cmp::Ordering;
 use std::fmt;
@@ -235,8 +236,8 @@ fn isolate_unit_ordered(p: UPoly) -> Vec<UnitRoot> {
 }
 
 /// Isolates all real roots of a nonzero polynomial `f` (multiple roots are reported once).
-/// Sorted, disjoint; dyadic roots hit by bisection are reported exactly, every other root in
-/// an open interval with dyadic endpoints (see `IsolatedRoot`). The intervals isolate the
+/// Sorted, disjoint; every rational root is reported exactly (see `rational_roots`), every
+/// irrational one in an open interval with dyadic endpoints (see `IsolatedRoot`). The intervals isolate the
 /// roots of `f.square_free_part()`, which has the same real roots as `f`.
 ///
 /// # Panics
@@ -250,11 +251,29 @@ pub fn isolate_descartes(f: &UPoly) -> Vec<IsolatedRoot> {
     let k = root_bound_pow2(&g);
     let b = pow2_rational(k);
     let lo = Rational::from(-&b);
-    isolate_open(&g, &lo, &b)
+    let mut out = isolate_open(&g, &lo, &b);
+    mark_rational_roots(&g, &mut out);
+    out
+}
+
+/// Replaces each isolating interval that contains a rational root of `g` by that root (the
+/// interval holds exactly one root of `g`, so it is that one).
+fn mark_rational_roots(g: &UPoly, roots: &mut [IsolatedRoot]) {
+    if roots.iter().all(|r| r.is_exact()) {
+        return;
+    }
+    for x in rational_roots_of_square_free(g) {
+        for r in roots.iter_mut() {
+            if !r.is_exact() && r.contains(&x) {
+                *r = IsolatedRoot::Exact(x);
+                break;
+            }
+        }
+    }
 }
 
 /// Isolates the real roots of a nonzero `f` in the closed interval `[lo, hi]` (`lo <= hi`);
-/// roots at `lo` or `hi` are reported exactly. Interval endpoints are rational (dyadic
+/// rational roots (those at `lo` or `hi` included) are reported exactly. Interval endpoints are rational (dyadic
 /// combinations of `lo` and `hi`), sorted, disjoint, inside `[lo, hi]`.
 ///
 /// # Panics
@@ -285,6 +304,7 @@ pub fn isolate_descartes_in(f: &UPoly, lo: &Rational, hi: &Rational) -> Vec<Isol
     if g.sign_at(hi) == Ordering::Equal {
         out.push(IsolatedRoot::Exact(hi.clone()));
     }
+    mark_rational_roots(&g, &mut out);
     out
 }
 

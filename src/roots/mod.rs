@@ -2,6 +2,7 @@
 //!
 //! - `descartes`: isolation by Descartes' rule of signs and bisection (`isolate_descartes`),
 //!   the fast method used by the CAD.
+//! - `rational`: all rational roots, exactly (modular roots, Hensel lifting, exact check).
 //! - `refine`: bisection of isolating intervals with exact signs.
 //! - `algebraic`: `AlgebraicReal`, exact signs of polynomials at real algebraic numbers and
 //!   exact comparisons.
@@ -10,6 +11,7 @@
 
 pub mod descartes;
 pub mod refine;
+pub mod rational;
 pub mod algebraic;
 pub mod sturm;
 
@@ -17,3 +19,4 @@ pub use descartes::{isolate_descartes, isolate_descartes_in, root_bound_pow2, Is
 pub use sturm::{count_real_roots_sturm, count_roots_sturm, sturm_sequence};
 pub use algebraic::{real_roots, real_roots_in, AlgebraicReal, RealRoot};
 pub use refine::refine_to_width;
+pub use rational::rational_roots;

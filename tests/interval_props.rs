@@ -312,6 +312,11 @@ fn check_ops<I: Interval>(
         prop_assert!(l <= a && a <= hh, "rational endpoints inconsistent with contains");
         let w = Rational::from(&hh - &l);
         prop_assert!(w <= Rational::from_f64(a_int.width()).unwrap_or(w.clone()), "width is not an upper bound");
+        let mi = Rational::from_f64(a_int.mig()).unwrap();
+        prop_assert!(mi <= Rational::from(a.abs_ref()), "mig {} above |{}|", a_int.mig(), a);
+        if !a_int.contains_zero() {
+            prop_assert!(a_int.mig() > 0.0 || a.clone().abs() < 1e-300, "mig vacuous");
+        }
         if a_int.mag().is_finite() {
             let mg = Rational::from_f64(a_int.mag()).unwrap();
             prop_assert!(Rational::from(l.abs_ref()) <= mg && Rational::from(hh.abs_ref()) <= mg, "mag");

@@ -182,6 +182,16 @@ impl MpfrI {
         let b = self.hi.to_f64_round(Round::Up).abs();
         a.max(b)
     }
+    /// Lower bound of min |x| as an f64 (0 when the interval contains 0).
+    pub fn mig(&self) -> f64 {
+        if self.contains_zero() {
+            0.0
+        } else if self.is_positive() {
+            self.lo.to_f64_round(Round::Down)
+        } else {
+            -self.hi.to_f64_round(Round::Up)
+        }
+    }
     pub fn hull(&self, o: &MpfrI) -> MpfrI {
         let p = self.prec().max(o.prec());
         let lo = if self.lo <= o.lo { &self.lo } else { &o.lo };

@@ -63,6 +63,8 @@ pub trait Interval: Clone + PartialEq + std::fmt::Debug + Send + Sync {
     fn width(&self) -> f64;
     /// Upper bound of max |x| over the interval.
     fn mag(&self) -> f64;
+    /// Lower bound of min |x| over the interval (0 when it contains 0).
+    fn mig(&self) -> f64;
     fn hull(&self, o: &Self) -> Self;
     /// Intersection, or None when empty.
     fn intersect(&self, o: &Self) -> Option<Self>;
@@ -223,6 +225,9 @@ impl Interval for F64I {
     fn mag(&self) -> f64 {
         F64I::mag(*self)
     }
+    fn mig(&self) -> f64 {
+        if self.contains_zero() { 0.0 } else { self.lo.abs().min(self.hi.abs()) }
+    }
     fn hull(&self, o: &F64I) -> F64I {
         F64I::hull(*self, *o)
     }
@@ -321,6 +326,9 @@ impl Interval for MpfrI {
     }
     fn mag(&self) -> f64 {
         MpfrI::mag(self)
+    }
+    fn mig(&self) -> f64 {
+        MpfrI::mig(self)
     }
     fn hull(&self, o: &MpfrI) -> MpfrI {
         MpfrI::hull(self, o)

@@ -1,1 +1,32 @@
-//! (being built)
+//! Certificates: the serde types, their JSON form and the reading and writing of files.
+//! Producers fill them in, `crate::verify` re-checks them without trusting the producer.
+//! The format is documented in docs/certificates.md and docs/schema/dkp-1.schema.json.
+
+pub mod dkp;
+
+pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
+
+use serde::{de::DeserializeOwned, Serialize};
+use std::path::Path;
+
+/// Reads a JSON file into `T`, with a one-line error that names the file.
+pub fn read_json<T: DeserializeOwned>(path: &Path) -> Result<T, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    serde_json::from_str(&text).map_err(|e| format!("{} is not a valid certificate: {e}", path.display()))
+}
+
+/// Writes `v` as pretty JSON, atomically (temporary file in the same folder, then rename), so a
+/// reader never sees a half-written certificate.
+pub fn write_json_atomic<T: Serialize>(path: &Path, v: &T) -> Result<(), String> {
+    let text = serde_json::to_string_pretty(v).map_err(|e| format!("cannot encode JSON: {e}"))?;
+    write_text_atomic(path, &(text + "\n"))
+}
+
+/// Atomic text write: temporary file + rename.
+pub fn write_text_atomic(path: &Path, text: &str) -> Result<(), String> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().ok_or_else(|| format!("not a file path: {}", path.display()))?;
+    let tmp = dir.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
+    std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, path).map_err(|e| format!("cannot rename to {}: {e}", path.display()))
+}

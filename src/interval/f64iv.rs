@@ -129,6 +129,12 @@ impl F64I {
         }
         F64I { lo: down(a.min(b)), hi: up(a.max(b)) }
     }
+    /// Quotient by an exactly known positive f64 (division is correctly rounded in IEEE 754).
+    #[inline(always)]
+    pub fn div_pos(self, k: f64) -> F64I {
+        debug_assert!(k > 0.0);
+        F64I { lo: down(self.lo / k), hi: up(self.hi / k) }
+    }
     /// x^2 with the dependency taken into account (never negative).
     #[inline(always)]
     pub fn sqr(self) -> F64I {

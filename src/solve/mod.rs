@@ -1,1 +1,192 @@
-//! (being built)
+//! The certified direct kinematic problem: a complete interval search over a domain that holds
+//! every real solution, with exclusion boxes and Krawczyk boxes that a certificate records.
+//!
+//! Entry point: [`solve_om`] for one operation mode at one joint position.
+
+pub mod bnb;
+pub mod compiled;
+pub mod krawczyk;
+pub mod linalg;
+pub mod system;
+
+use crate::cert::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
+use crate::interval::F64I;
+use crate::robot::{chart_orientation, dkp_system, z_abs_bound, Design, DkpSystem, Om};
+use bnb::{search, Node, SearchLimits, SearchResult, SearchStats};
+use compiled::{Box4, CompiledPoly, PowerTable};
+use rug::Rational;
+use system::{ParamEnclosure, SearchSystem, SystemSpec};
+
+/// Whether the answer is proven.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Status {
+    Certified,
+    /// The search could not decide some boxes (near a singular solution, on or very near the
+    /// discriminant variety, or a limit); `reason` says which, `unresolved` are the witnesses.
+    Undecided { reason: String },
+}
+
+/// One pose (a pair q, -q of real solutions), reported in the chart representative.
+#[derive(Clone, Debug)]
+pub struct PoseSolution {
+    /// The unknowns (z, three quaternion coordinates) at the Krawczyk center, chart representative.
+    pub unknowns: [f64; 4],
+    /// The full unit quaternion (q1, q2, q3, q4).
+    pub quaternion: [f64; 4],
+    pub x: f64,
+    pub y: f64,
+    /// Sign of det A (see `robot::chart`), certified by interval evaluation of D over the box
+    /// and of the chart coordinate; `None` when the box does not decide it.
+    pub det_a_sign: Option<i8>,
+    /// The isolating box (chart representative), f64 endpoints (exact dyadic rationals).
+    pub bx: Box4,
+}
+
+/// The answer for one operation mode.
+pub struct OmOutcome {
+    pub om: Om,
+    pub status: Status,
+    /// Number of real solutions (2 per pose) when certified.
+    pub real_solutions: usize,
+    pub poses: Vec<PoseSolution>,
+    pub certificate: Option<DkpCertificate>,
+    pub unresolved: Vec<Box4>,
+    pub stats: SearchStats,
+}
+
+/// Options of a solve.
+#[derive(Clone, Debug, Default)]
+pub struct SolveOptions {
+    pub limits: SearchLimits,
+}
+
+/// The search system of `sys` at joint lengths `rho`.
+pub fn search_system(sys: &DkpSystem, rho: &[Rational; 3]) -> SearchSystem {
+    let spec = SystemSpec { f: [&sys.f[0], &sys.f[1], &sys.f[2]], n: &sys.n, sum_q: &sys.sum_q };
+    let p = ParamEnclosure::from_rho(rho);
+    SearchSystem::new(&spec, &p, &z_abs_bound(&sys.design, rho))
+}
+
+/// Certified DKP of one operation mode; `sys` is `dkp_system(design, om)` (pass it in to reuse it
+/// across many joint positions).
+pub fn solve_with_system(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> OmOutcome {
+    let ss = search_system(sys, rho);
+    let res = search(&ss, &opts.limits);
+    outcome(sys, rho, &res)
+}
+
+/// Certified DKP of one operation mode.
+pub fn solve_om(design: &Design, om: Om, rho: &[Rational; 3], opts: &SolveOptions) -> OmOutcome {
+    solve_with_system(&dkp_system(design, om), rho, opts)
+}
+
+fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> OmOutcome {
+    if !res.unresolved.is_empty() {
+        let reason = format!(
+            "{} box(es) neither excluded nor isolated down to width {:e}: a singular or nearly singular solution (joint position on or very near the discriminant variety) or a search limit",
+            res.unresolved.len(),
+            SearchLimits::default().min_width
+        );
+        return OmOutcome {
+            om: sys.om,
+            status: Status::Undecided { reason },
+            real_solutions: 0,
+            poses: Vec::new(),
+            certificate: None,
+            unresolved: res.unresolved.clone(),
+            stats: res.stats.clone(),
+        };
+    }
+    let poses = report_poses(sys, res);
+    let cert = certificate(sys, rho, res);
+    OmOutcome {
+        om: sys.om,
+        status: Status::Certified,
+        real_solutions: res.solutions.len(),
+        poses,
+        certificate: Some(cert),
+        unresolved: Vec::new(),
+        stats: res.stats.clone(),
+    }
+}
+
+/// One pose per mirror pair, in the chart representative, with x, y and a certified det A sign.
+fn report_poses(sys: &DkpSystem, res: &SearchResult) -> Vec<PoseSolution> {
+    let d = CompiledPoly::new(&sys.jac_det, F64I::ZERO);
+    let ord = crate::robot::chart_order(sys.om);
+    let mut out = Vec::new();
+    for (j, s) in res.solutions.iter().enumerate() {
+        let c = s.data.center;
+        // Keep the member of the pair that is the chart representative (orientation +1).
+        let Some(orient) = chart_orientation(sys.om, &c) else { continue };
+        if orient < 0 || (orient == 0 && j > s.mirror) {
+            continue;
+        }
+        // Certified sign: D over the box, times the chart coordinate's sign over the box.
+        let pt = PowerTable::new(&s.bx, &d.maxdeg());
+        let dv = d.eval(&pt);
+        let dsign = if dv.lo > 0.0 { Some(1i8) } else if dv.hi < 0.0 { Some(-1) } else { None };
+        let first = ord[0];
+        let csign = if s.bx[first].lo > 0.0 { Some(1i8) } else if s.bx[first].hi < 0.0 { Some(-1) } else { None };
+        let det_a_sign = match (dsign, csign) {
+            (Some(a), Some(b)) => Some(a * b),
+            _ => None,
+        };
+        let x = crate::robot::algebra::eval_f64(&sys.x, &c);
+        let y = crate::robot::algebra::eval_f64(&sys.y, &c);
+        out.push(PoseSolution { unknowns: c, quaternion: sys.om.quaternion(&c), x, y, det_a_sign, bx: s.bx });
+    }
+    out.sort_by(|a, b| b.unknowns[0].total_cmp(&a.unknowns[0]).then(a.unknowns[1].total_cmp(&b.unknowns[1])));
+    out
+}
+
+/// The exact rational value of an f64, as a string.
+pub fn exact(x: f64) -> String {
+    Rational::from_f64(x).map(|r| r.to_string()).unwrap_or_else(|| "nan".into())
+}
+
+fn exact_pair(i: F64I) -> [String; 2] {
+    [exact(i.lo), exact(i.hi)]
+}
+
+fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpCertificate {
+    let mut tree = Vec::new();
+    encode_tree(&res.tree, &mut tree);
+    let solutions = res
+        .solutions
+        .iter()
+        .map(|s| DkpSolutionBox {
+            bx: std::array::from_fn(|i| exact_pair(s.bx[i])),
+            center: std::array::from_fn(|i| exact(s.data.center[i])),
+            precond: std::array::from_fn(|i| std::array::from_fn(|j| exact(s.data.precond[i][j]))),
+            mirror: s.mirror,
+        })
+        .collect();
+    DkpCertificate {
+        schema: DKP_SCHEMA.to_string(),
+        g: sys.design.g.to_string(),
+        h: sys.design.h.to_string(),
+        rho: std::array::from_fn(|i| rho[i].to_string()),
+        om: sys.om.number(),
+        unknowns: std::array::from_fn(|i| sys.om.unknowns()[i].to_string()),
+        domain: std::array::from_fn(|i| exact_pair(res.domain[i])),
+        equations: crate::cert::dkp::DKP_EQUATIONS.iter().map(|s| s.to_string()).collect(),
+        solutions,
+        tree,
+        claim: DkpClaim { real_solutions: res.solutions.len(), poses: res.solutions.len() / 2 },
+    }
+}
+
+fn encode_tree(n: &Node, out: &mut Vec<String>) {
+    match n {
+        Node::Split { dim, at, lo, hi } => {
+            out.push(TreeToken::Split(*dim as usize, exact(*at)).encode());
+            encode_tree(lo, out);
+            encode_tree(hi, out);
+        }
+        Node::Excluded(e) => out.push(TreeToken::Excluded(*e as usize).encode()),
+        Node::ExcludedCentred(e) => out.push(TreeToken::ExcludedCentred(*e as usize).encode()),
+        Node::Covered(j) => out.push(TreeToken::Covered(*j as usize).encode()),
+        Node::Unresolved => out.push("u".into()),
+    }
+}

@@ -1,1 +1,53 @@
-//! (being built)
+//! The independent checker of certificates. It may use `poly`, `interval`, `robot` and `cert`,
+//! never `solve`, `elim` or `cad`: a bug in a producer must not be able to vouch for itself.
+//! Each certificate kind has its own file; [`verify_value`] dispatches on the `schema` field.
+
+pub mod cad;
+pub mod dkp;
+pub mod dv;
+pub mod exact;
+pub mod path;
+
+use std::path::Path;
+
+/// Why a certificate was not accepted.
+#[derive(Clone, Debug, PartialEq)]
+pub enum VerifyError {
+    /// Not readable or not of the expected form (exit code 2).
+    Malformed(String),
+    /// Well-formed, but a check failed: the claim is not proven (exit code 1).
+    Invalid(String),
+}
+
+impl std::fmt::Display for VerifyError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            VerifyError::Malformed(m) => write!(f, "malformed: {m}"),
+            VerifyError::Invalid(m) => write!(f, "invalid: {m}"),
+        }
+    }
+}
+
+/// Verifies a parsed certificate of any known schema; Ok carries a one-line summary of what was
+/// proven.
+pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
+    let schema = v
+        .get("schema")
+        .and_then(|s| s.as_str())
+        .ok_or_else(|| VerifyError::Malformed("no \"schema\" field".into()))?;
+    match schema.split('/').nth(1) {
+        Some("dkp") => dkp::verify(v),
+        Some("path") => path::verify(v),
+        Some("dv") => dv::verify(v),
+        Some("cad") | Some("slice") => cad::verify(v),
+        _ => Err(VerifyError::Malformed(format!("unknown certificate schema {schema:?}"))),
+    }
+}
+
+/// Reads and verifies a certificate file.
+pub fn verify_file(path: &Path) -> Result<String, VerifyError> {
+    let text = std::fs::read_to_string(path).map_err(|e| VerifyError::Malformed(format!("cannot read {}: {e}", path.display())))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| VerifyError::Malformed(format!("{} is not JSON: {e}", path.display())))?;
+    verify_value(&v)
+}

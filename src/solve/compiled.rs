@@ -1,0 +1,171 @@
+//! Polynomials in four unknowns compiled for fast evaluation over f64 boxes (the solver's hot
+//! path). The evaluation form is the canonical monomial sum
+//! `sum_t c_t * prod_i X_i^{e_ti}` with tight powers, the same form the verifier uses, so
+//! whatever the solver proves with it the verifier's (tighter, exact) evaluation proves too.
+
+use crate::interval::F64I;
+use crate::poly::MPoly;
+
+/// Number of unknowns of a DKP search (z and three quaternion coordinates).
+pub const NV: usize = 4;
+/// A box in the four unknowns.
+pub type Box4 = [F64I; NV];
+
+/// Highest exponent per variable supported by the power tables.
+const MAXDEG: usize = 12;
+
+/// One term: an enclosure of the coefficient and the exponents.
+#[derive(Clone, Debug)]
+struct Term {
+    coef: F64I,
+    exps: [u8; NV],
+}
+
+/// A compiled polynomial: terms plus the constant subtracted from it as an interval
+/// (the parameter, e.g. [c] for F3 - c).
+#[derive(Clone, Debug)]
+pub struct CompiledPoly {
+    terms: Vec<Term>,
+    maxdeg: [usize; NV],
+}
+
+/// Powers X_i^k for k = 0..=maxdeg, computed once per box and shared by all polynomials.
+pub struct PowerTable {
+    pw: [[F64I; MAXDEG + 1]; NV],
+}
+
+impl PowerTable {
+    pub fn new(bx: &Box4, maxdeg: &[usize; NV]) -> PowerTable {
+        let mut pw = [[F64I::ONE; MAXDEG + 1]; NV];
+        for i in 0..NV {
+            pw[i][1] = bx[i];
+            for k in 2..=maxdeg[i] {
+                pw[i][k] = bx[i].powi(k as u32);
+            }
+        }
+        PowerTable { pw }
+    }
+}
+
+impl CompiledPoly {
+    /// Compiles `p` (4 variables) minus the interval constant `minus` (rational enclosure already
+    /// converted outward).
+    pub fn new(p: &MPoly, minus: F64I) -> CompiledPoly {
+        assert_eq!(p.nvars(), NV);
+        let mut terms = Vec::new();
+        let mut constant = F64I::ZERO;
+        let mut maxdeg = [0usize; NV];
+        for (e, c) in p.terms() {
+            let coef = F64I::from_rational(c);
+            if e.iter().all(|&k| k == 0) {
+                constant = constant.add(coef);
+                continue;
+            }
+            let mut exps = [0u8; NV];
+            for i in 0..NV {
+                assert!((e[i] as usize) <= MAXDEG, "degree too high for the compiled form");
+                exps[i] = e[i] as u8;
+                maxdeg[i] = maxdeg[i].max(e[i] as usize);
+            }
+            terms.push(Term { coef, exps });
+        }
+        let constant = constant.sub(minus);
+        terms.push(Term { coef: constant, exps: [0; NV] });
+        CompiledPoly { terms, maxdeg }
+    }
+    pub fn maxdeg(&self) -> [usize; NV] {
+        self.maxdeg
+    }
+    /// Natural interval extension over the box whose powers are in `pt`.
+    #[inline]
+    pub fn eval(&self, pt: &PowerTable) -> F64I {
+        let mut acc = F64I::ZERO;
+        for t in &self.terms {
+            let mut v = t.coef;
+            for i in 0..NV {
+                let k = t.exps[i] as usize;
+                if k > 0 {
+                    v = v.mul(pt.pw[i][k]);
+                }
+            }
+            acc = acc.add(v);
+        }
+        acc
+    }
+    /// Plain f64 value at a point (no rounding control: only guides Newton, never decides).
+    pub fn eval_f64(&self, x: &[f64; NV]) -> f64 {
+        let mut acc = 0.0;
+        for t in &self.terms {
+            let mut v = t.coef.mid();
+            for i in 0..NV {
+                v *= x[i].powi(t.exps[i] as i32);
+            }
+            acc += v;
+        }
+        acc
+    }
+}
+
+/// The maximum of the per-variable degrees of several polynomials.
+pub fn max_degrees<'a, I: IntoIterator<Item = &'a CompiledPoly>>(ps: I) -> [usize; NV] {
+    let mut m = [0usize; NV];
+    for p in ps {
+        for i in 0..NV {
+            m[i] = m[i].max(p.maxdeg[i]);
+        }
+    }
+    m
+}
+
+impl CompiledPoly {
+    /// The partial derivative with respect to `var`, computed on the compiled terms (the
+    /// constant subtracted by `new` drops out).
+    pub fn derivative(&self, var: usize) -> CompiledPoly {
+        let mut terms = Vec::new();
+        let mut maxdeg = [0usize; NV];
+        for t in &self.terms {
+            let k = t.exps[var];
+            if k == 0 {
+                continue;
+            }
+            let mut exps = t.exps;
+            exps[var] = k - 1;
+            for i in 0..NV {
+                maxdeg[i] = maxdeg[i].max(exps[i] as usize);
+            }
+            terms.push(Term { coef: t.coef.scale(k as f64), exps });
+        }
+        if terms.is_empty() {
+            terms.push(Term { coef: F64I::ZERO, exps: [0; NV] });
+        }
+        CompiledPoly { terms, maxdeg }
+    }
+}
+
+/// The centred (mean-value) form of `f` over a box: f(m) + sum_i df/dx_i(X) (X_i - m_i), with m
+/// the exact midpoint of the box (callers check exactness). `grads` are the compiled partial
+/// derivatives of `f`.
+pub fn eval_centred(f: &CompiledPoly, grads: &[CompiledPoly], bx: &Box4, m: &[f64; NV], maxdeg: &[usize; NV], pt: &PowerTable) -> F64I {
+    let mbox: Box4 = [F64I::point(m[0]), F64I::point(m[1]), F64I::point(m[2]), F64I::point(m[3])];
+    let ptm = PowerTable::new(&mbox, maxdeg);
+    let mut acc = f.eval(&ptm);
+    for i in 0..NV {
+        let g = grads[i].eval(pt);
+        acc = acc.add(g.mul(bx[i].sub(F64I::point(m[i]))));
+    }
+    acc
+}
+
+/// The midpoint of each coordinate, or None when some midpoint is not exactly (lo + hi) / 2.
+pub fn exact_midpoint(bx: &Box4) -> Option<[f64; NV]> {
+    let mut m = [0.0; NV];
+    for i in 0..NV {
+        let c = bx[i].mid();
+        // exact iff both halves have the same width when computed exactly
+        if (c - bx[i].lo) != (bx[i].hi - c) || !c.is_finite() {
+            return None;
+        }
+        m[i] = c;
+    }
+    Some(m)
+}

@@ -1,0 +1,107 @@
+//! The Krawczyk existence and uniqueness test on f64 interval boxes.
+//!
+//! K(X) = y - Y f(y) + (I - Y J(X)) (X - y), with y in X and Y any real matrix (here the f64
+//! inverse of J(y)). If K(X) lies in the interior of X, X holds exactly one zero of f (Krawczyk
+//! 1969, Moore 1977; uniqueness needs the interior inclusion, which also makes every J in J(X)
+//! nonsingular). Y and y are plain floats: only the interval evaluation decides.
+
+use super::compiled::{Box4, PowerTable, NV};
+use super::linalg::{inverse, Mat4};
+use super::system::SearchSystem;
+use crate::interval::F64I;
+
+/// What a successful test used, written into certificates so that a checker can redo it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KrawczykData {
+    pub center: [f64; NV],
+    pub precond: Mat4,
+}
+
+/// The f64 Jacobian of the square system at a point.
+pub fn jacobian_at(sys: &SearchSystem, x: &[f64; NV]) -> Mat4 {
+    let mut m = [[0.0; NV]; NV];
+    for i in 0..NV {
+        for j in 0..NV {
+            m[i][j] = sys.jac[i][j].eval_f64(x);
+        }
+    }
+    m
+}
+
+/// The f64 residual of the square system at a point.
+pub fn residual_at(sys: &SearchSystem, x: &[f64; NV]) -> [f64; NV] {
+    let mut r = [0.0; NV];
+    for i in 0..NV {
+        r[i] = sys.eqs[i].eval_f64(x);
+    }
+    r
+}
+
+/// The Krawczyk operator K(X) for the given center and preconditioner.
+pub fn krawczyk_image(sys: &SearchSystem, bx: &Box4, data: &KrawczykData) -> Box4 {
+    let y = data.center;
+    let ybox: Box4 = [F64I::point(y[0]), F64I::point(y[1]), F64I::point(y[2]), F64I::point(y[3])];
+    let pt_y = PowerTable::new(&ybox, &sys.maxdeg);
+    let pt_x = PowerTable::new(bx, &sys.maxdeg);
+    let mut fy = [F64I::ZERO; NV];
+    for i in 0..NV {
+        fy[i] = sys.eqs[i].eval(&pt_y);
+    }
+    let mut jx = [[F64I::ZERO; NV]; NV];
+    for i in 0..NV {
+        for j in 0..NV {
+            jx[i][j] = sys.jac[i][j].eval(&pt_x);
+        }
+    }
+    let yy = &data.precond;
+    let mut k = [F64I::ZERO; NV];
+    for i in 0..NV {
+        // y_i - sum_k Y_ik f_k(y)
+        let mut acc = F64I::point(y[i]);
+        for kk in 0..NV {
+            acc = acc.sub(fy[kk].scale(yy[i][kk]));
+        }
+        // + sum_j (delta_ij - sum_k Y_ik J_kj(X)) (X_j - y_j)
+        for j in 0..NV {
+            let mut m = if i == j { F64I::ONE } else { F64I::ZERO };
+            for kk in 0..NV {
+                m = m.sub(jx[kk][j].scale(yy[i][kk]));
+            }
+            acc = acc.add(m.mul(bx[j].sub(F64I::point(y[j]))));
+        }
+        k[i] = acc;
+    }
+    k
+}
+
+/// Runs the test with y = mid(X) and Y = J(y)^-1; `Some` when X provably holds exactly one zero.
+pub fn krawczyk_test(sys: &SearchSystem, bx: &Box4) -> Option<KrawczykData> {
+    let center = [bx[0].mid(), bx[1].mid(), bx[2].mid(), bx[3].mid()];
+    let precond = inverse(&jacobian_at(sys, &center))?;
+    let data = KrawczykData { center, precond };
+    let k = krawczyk_image(sys, bx, &data);
+    if (0..NV).all(|i| k[i].interior_of(bx[i])) { Some(data) } else { None }
+}
+
+/// A few Newton steps in plain f64 from `x0`; the end point if the steps converged.
+pub fn newton(sys: &SearchSystem, x0: [f64; NV], steps: usize) -> Option<[f64; NV]> {
+    let mut x = x0;
+    for _ in 0..steps {
+        let inv = inverse(&jacobian_at(sys, &x))?;
+        let r = residual_at(sys, &x);
+        let dx = super::linalg::mat_vec(&inv, &r);
+        let mut n = 0.0f64;
+        for i in 0..NV {
+            x[i] -= dx[i];
+            n = n.max(dx[i].abs());
+        }
+        if !x.iter().all(|v| v.is_finite()) || x.iter().any(|v| v.abs() > 1e6) {
+            return None;
+        }
+        if n < 1e-13 {
+            return Some(x);
+        }
+    }
+    let r = residual_at(sys, &x);
+    if r.iter().all(|v| v.abs() < 1e-9) { Some(x) } else { None }
+}

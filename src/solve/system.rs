@@ -1,0 +1,103 @@
+//! The search system of one DKP instance: the square system (F1 - a, F2 - b, F3 - c, N) in the
+//! unknowns (z, three quaternion coordinates), its Jacobian, and one derived exclusion equation
+//! E = 3 z^2 + Q(q) - (a + 2b), which equals F1 + 2 F2 - (a + 2b) modulo N (the sum of the squared
+//! leg lengths). The verifier rebuilds the same list from the geometry by itself.
+
+use super::compiled::{max_degrees, Box4, CompiledPoly, NV};
+use crate::interval::F64I;
+use crate::poly::MPoly;
+use rug::{Integer, Rational};
+
+/// Index of each equation in certificates (exclusion leaves name one of these).
+pub const EQ_F1: usize = 0;
+pub const EQ_F2: usize = 1;
+pub const EQ_F3: usize = 2;
+pub const EQ_N: usize = 3;
+pub const EQ_SUM: usize = 4;
+pub const NUM_EQS: usize = 5;
+
+/// The polynomials a DKP instance is made of (rational form, unknowns z first).
+pub struct SystemSpec<'a> {
+    pub f: [&'a MPoly; 3],
+    pub n: &'a MPoly,
+    /// Q(q) with F1 + 2 F2 == 3 z^2 + Q(q) modulo N.
+    pub sum_q: &'a MPoly,
+}
+
+/// Rational enclosures of the parameters: a, b exact, c in [c_lo, c_hi].
+#[derive(Clone, Debug)]
+pub struct ParamEnclosure {
+    pub a: Rational,
+    pub b: Rational,
+    pub c_lo: Rational,
+    pub c_hi: Rational,
+}
+
+impl ParamEnclosure {
+    /// a = rho1^2, b = (rho2^2 + rho3^2)/2, c = d sqrt3 / 6 with d = rho2^2 - rho3^2,
+    /// c enclosed using sqrt3 to about 2^-200.
+    pub fn from_rho(rho: &[Rational; 3]) -> ParamEnclosure {
+        let sq = |r: &Rational| Rational::from(r * r);
+        let a = sq(&rho[0]);
+        let b = Rational::from(sq(&rho[1]) + sq(&rho[2])) / 2u32;
+        let d = Rational::from(sq(&rho[1]) - sq(&rho[2]));
+        let (s_lo, s_hi) = sqrt3_enclosure(200);
+        let (c_lo, c_hi) = if d >= 0 {
+            (Rational::from(&d * &s_lo) / 6u32, Rational::from(&d * &s_hi) / 6u32)
+        } else {
+            (Rational::from(&d * &s_hi) / 6u32, Rational::from(&d * &s_lo) / 6u32)
+        };
+        ParamEnclosure { a, b, c_lo, c_hi }
+    }
+}
+
+/// [isqrt(3 * 4^k) / 2^k, (isqrt(3 * 4^k) + 1) / 2^k], which holds sqrt3.
+pub fn sqrt3_enclosure(bits: u32) -> (Rational, Rational) {
+    let n = Integer::from(3) << (2 * bits);
+    let r = n.sqrt();
+    let den = Integer::from(1) << bits;
+    (Rational::from((r.clone(), den.clone())), Rational::from((r + 1u32, den)))
+}
+
+/// Compiled equations and Jacobian of one instance, plus the search domain.
+pub struct SearchSystem {
+    /// EQ_F1..EQ_SUM.
+    pub eqs: Vec<CompiledPoly>,
+    /// jac[i][j] = d eqs[i] / d x_j for every equation (the first four rows are the Jacobian of
+    /// the square system; the fifth serves the centred form of E).
+    pub jac: Vec<Vec<CompiledPoly>>,
+    pub maxdeg: [usize; NV],
+    pub domain: Box4,
+    /// Q(q) - (a + 2b), so that E = 3 z^2 + sum_rest; narrows z.
+    pub sum_rest: CompiledPoly,
+}
+
+fn enclose(r: &Rational) -> F64I {
+    F64I::from_rational(r)
+}
+
+impl SearchSystem {
+    /// `z_bound` is a rational upper bound of |z| on every real solution (min rho_i + h).
+    pub fn new(spec: &SystemSpec, p: &ParamEnclosure, z_bound: &Rational) -> SearchSystem {
+        let c = enclose(&p.c_lo).hull(enclose(&p.c_hi));
+        let sum_rest = CompiledPoly::new(spec.sum_q, enclose(&Rational::from(&p.a + Rational::from(&p.b * 2u32))));
+        let mut e = spec.sum_q.clone();
+        let mut z2 = vec![0u32; NV];
+        z2[0] = 2;
+        e.add_term(z2, Rational::from(3));
+        let ab2 = Rational::from(&p.a + Rational::from(&p.b * 2u32));
+        let eqs = vec![
+            CompiledPoly::new(spec.f[0], enclose(&p.a)),
+            CompiledPoly::new(spec.f[1], enclose(&p.b)),
+            CompiledPoly::new(spec.f[2], c),
+            CompiledPoly::new(spec.n, F64I::ZERO),
+            CompiledPoly::new(&e, enclose(&ab2)),
+        ];
+        let jac = (0..NUM_EQS).map(|i| (0..NV).map(|j| eqs[i].derivative(j)).collect()).collect();
+        let maxdeg = max_degrees(eqs.iter());
+        // A short dyadic bound (a multiple of 1/16) keeps every split point short in certificates.
+        let zb = (enclose(z_bound).hi * 16.0).ceil() / 16.0;
+        let domain = [F64I::new(-zb, zb), F64I::new(-1.0, 1.0), F64I::new(-1.0, 1.0), F64I::new(-1.0, 1.0)];
+        SearchSystem { eqs, jac, maxdeg, domain, sum_rest }
+    }
+}

@@ -1,0 +1,1 @@
+//! (lead: exact rational intervals, being built)

@@ -47,3 +47,27 @@ fn dv_degrees_and_factor_structure() {
     // OM2's second factor is the image of the poses shared with OM1 (q1 = q4 = 0).
     assert!(d2.vertical_lift.is_some() && d1.vertical_lift.is_none());
 }
+
+#[test]
+fn dv_vanishes_exactly_on_algebraic_points_of_the_critical_variety() {
+    for om in Om::ALL {
+        let dv = discriminant_variety(om).unwrap();
+        let t = std::time::Instant::now();
+        let rep = rps3::elim::proof::check_dv(&dv);
+        eprintln!("{om}: proof checks {:?}: {:?}", t.elapsed(), rep);
+        assert!(rep.ok, "{:?}", rep.failures);
+        assert!(rep.exact_points >= 24);
+        if om == Om::Two {
+            assert!(rep.modular_points_vertical > 0);
+        }
+    }
+}
+
+#[test]
+fn exact_check_rejects_a_wrong_polynomial() {
+    // A perturbed DV must fail the exact check: the test can fail.
+    let mut dv = discriminant_variety(Om::One).unwrap();
+    dv.lift.poly = &dv.lift.poly + &MPoly::one(3);
+    let rep = rps3::elim::proof::check_dv(&dv);
+    assert!(!rep.ok);
+}

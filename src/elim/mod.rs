@@ -5,6 +5,7 @@
 //! - [`implicit`]: modular implicitization of the image of a sampled variety;
 //! - [`dv`]: the DV of an operation mode as an exact polynomial in u_i = rho_i^2;
 //! - [`factor`]: certified irreducibility over Q by specialisation;
+//! - [`slice`]: the DV with one leg length fixed;
 //! - [`proof`]: exact checks that the DV vanishes on the critical variety.
 //! See `docs/dv.md` for what is proven and how.
 
@@ -12,5 +13,7 @@ pub mod modp;
 pub mod implicit;
 pub mod factor;
 pub mod dv;
+pub mod slice;
+pub mod proof;
 
 pub use dv::{discriminant_variety, discriminant_variety_for, Dv};

@@ -172,6 +172,11 @@ impl PrimeStream {
     pub fn new() -> Self {
         PrimeStream { next: (1u64 << 62) - 1 }
     }
+    /// The primes below `start` (odd start), decreasing: a supply disjoint from `new()`'s first
+    /// primes, for independent checks.
+    pub fn below(start: u64) -> Self {
+        PrimeStream { next: start | 1 }
+    }
 }
 
 impl Default for PrimeStream {

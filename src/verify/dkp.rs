@@ -1,6 +1,376 @@
-//! Verification of DKP certificates (lead; being built).
-use super::VerifyError;
+//! Independent verification of DKP certificates (schema `rps3/dkp/1`, see `crate::cert::dkp`).
+//!
+//! The checker rebuilds the equations from (g, h, rho) with `crate::robot`, proves the leg-sum
+//! identity it relies on by exact reduction modulo N, encloses c = d sqrt3 / 6 with its own
+//! integer square root, and re-runs every test with its own evaluation code: first in f64
+//! outward-rounded intervals (fast), and where that does not decide, in exact rational interval
+//! arithmetic (`super::exact`, a second big-number library). Nothing from `crate::solve` is used.
 
-pub fn verify(_v: &serde_json::Value) -> Result<String, VerifyError> {
-    Err(VerifyError::Malformed("DKP checker being built".into()))
+use super::exact::{from_rug, parse_q, sqrt3_enclosure, to_rug, QI};
+use super::VerifyError;
+use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA};
+use crate::interval::F64I;
+use crate::poly::MPoly;
+use crate::robot::{dkp_system, parse_positive_rational, Design, Om};
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+
+const NV: usize = 4;
+
+fn malformed(m: impl Into<String>) -> VerifyError {
+    VerifyError::Malformed(m.into())
+}
+fn invalid(m: impl Into<String>) -> VerifyError {
+    VerifyError::Invalid(m.into())
+}
+
+/// One equation: polynomial terms (exact) minus an interval constant.
+struct Equation {
+    terms: Vec<([u32; NV], BigRational)>,
+    minus: QI,
+    // f64 copies for the fast path
+    fterms: Vec<([u32; NV], F64I)>,
+    fminus: F64I,
+}
+
+fn f64_of(q: &BigRational) -> F64I {
+    F64I::from_rational(&to_rug(q))
+}
+
+fn fi_of(q: &QI) -> F64I {
+    f64_of(&q.lo).hull(f64_of(&q.hi))
+}
+
+impl Equation {
+    fn new(p: &MPoly, minus: QI) -> Equation {
+        let terms: Vec<([u32; NV], BigRational)> =
+            p.terms().map(|(e, c)| ([e[0], e[1], e[2], e[3]], from_rug(c))).collect();
+        Equation::from_terms(terms, minus)
+    }
+    fn from_terms(terms: Vec<([u32; NV], BigRational)>, minus: QI) -> Equation {
+        let fterms = terms.iter().map(|(e, c)| (*e, f64_of(c))).collect();
+        let fminus = fi_of(&minus);
+        Equation { terms, minus, fterms, fminus }
+    }
+    fn derivative(&self, var: usize) -> Equation {
+        let mut terms = Vec::new();
+        for (e, c) in &self.terms {
+            if e[var] > 0 {
+                let mut e2 = *e;
+                e2[var] -= 1;
+                terms.push((e2, c * BigRational::from_integer(e[var].into())));
+            }
+        }
+        Equation::from_terms(terms, QI::point(BigRational::zero()))
+    }
+    fn eval_f64(&self, bx: &[F64I; NV]) -> F64I {
+        let mut acc = F64I::ZERO;
+        for (e, c) in &self.fterms {
+            let mut v = *c;
+            for i in 0..NV {
+                if e[i] > 0 {
+                    v = v.mul(bx[i].powi(e[i]));
+                }
+            }
+            acc = acc.add(v);
+        }
+        acc.sub(self.fminus)
+    }
+    fn eval_exact(&self, bx: &[QI; NV]) -> QI {
+        let mut acc = QI::point(BigRational::zero());
+        for (e, c) in &self.terms {
+            let mut v = QI::point(c.clone());
+            for i in 0..NV {
+                if e[i] > 0 {
+                    v = v.mul(&bx[i].powi(e[i]));
+                }
+            }
+            acc = acc.add(&v);
+        }
+        acc.sub(&self.minus)
+    }
+}
+
+/// The rebuilt instance: five equations and the Jacobian rows of the first four.
+struct Instance {
+    eqs: Vec<Equation>,
+    grads: Vec<Vec<Equation>>,
+}
+
+fn parse_pos(s: &str, what: &str) -> Result<rug::Rational, VerifyError> {
+    parse_positive_rational(s).map_err(|e| malformed(format!("{what}: {e}")))
+}
+
+fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3]) -> Result<Instance, VerifyError> {
+    let sys = dkp_system(design, om);
+    // The leg-sum identity: F1 + 2 F2 - 3 z^2 - Q(q) is 0 modulo N (exact reduction).
+    let mut z2 = MPoly::zero(NV);
+    z2.add_term(vec![2, 0, 0, 0], rug::Rational::from(3));
+    let lhs = &(&(&sys.f[0] + &sys.f[1].scale(&rug::Rational::from(2))) - &z2) - &sys.sum_q;
+    if !sys.reduce_mod_n(&lhs).is_zero() {
+        return Err(invalid("the leg-sum identity F1 + 2 F2 = 3 z^2 + Q(q) mod N does not hold for this design"));
+    }
+    let sq = |r: &rug::Rational| from_rug(r) * from_rug(r);
+    let a = sq(&rho[0]);
+    let two = BigRational::from_integer(2.into());
+    let six = BigRational::from_integer(6.into());
+    let b = (sq(&rho[1]) + sq(&rho[2])) / &two;
+    let d = sq(&rho[1]) - sq(&rho[2]);
+    let s3 = sqrt3_enclosure(192);
+    let c = s3.scale(&(d / six));
+    let e = &z2 + &sys.sum_q;
+    let ab2 = &a + &b * &two;
+    let eqs = vec![
+        Equation::new(&sys.f[0], QI::point(a)),
+        Equation::new(&sys.f[1], QI::point(b)),
+        Equation::new(&sys.f[2], c),
+        Equation::new(&sys.n, QI::point(BigRational::zero())),
+        Equation::new(&e, QI::point(ab2)),
+    ];
+    let grads = eqs.iter().map(|q| (0..NV).map(|j| q.derivative(j)).collect()).collect();
+    Ok(Instance { eqs, grads })
+}
+
+/// A box with both exact and f64 (outward) forms.
+#[derive(Clone)]
+struct VBox {
+    q: [QI; NV],
+    f: [F64I; NV],
+}
+
+impl VBox {
+    fn new(q: [QI; NV]) -> VBox {
+        let f = std::array::from_fn(|i| F64I::new(f64_of(&q[i].lo).lo, f64_of(&q[i].hi).hi));
+        VBox { q, f }
+    }
+    fn inside(&self, o: &VBox) -> bool {
+        (0..NV).all(|i| self.q[i].subset_of(&o.q[i]))
+    }
+    fn interiors_meet(&self, o: &VBox) -> bool {
+        (0..NV).all(|i| self.q[i].lo < o.q[i].hi && o.q[i].lo < self.q[i].hi)
+    }
+}
+
+fn parse_pair(p: &[String; 2], what: &str) -> Result<QI, VerifyError> {
+    let lo = parse_q(&p[0]).map_err(|e| malformed(format!("{what}: {e}")))?;
+    let hi = parse_q(&p[1]).map_err(|e| malformed(format!("{what}: {e}")))?;
+    if lo >= hi {
+        return Err(malformed(format!("{what}: empty or degenerate interval [{}, {}]", p[0], p[1])));
+    }
+    Ok(QI::new(lo, hi))
+}
+
+/// Natural extension misses 0 (fast path, then exact).
+fn excludes(eq: &Equation, b: &VBox) -> bool {
+    !eq.eval_f64(&b.f).contains_zero() || !eq.eval_exact(&b.q).contains_zero()
+}
+
+/// Centred form at the exact midpoint misses 0 (fast path, then exact).
+fn excludes_centred(eq: &Equation, grads: &[Equation], b: &VBox) -> bool {
+    let m: [BigRational; NV] = std::array::from_fn(|i| b.q[i].mid());
+    // f64 path: the midpoint enclosed in a tiny interval is still a valid centre.
+    let mf: [F64I; NV] = std::array::from_fn(|i| f64_of(&m[i]));
+    let mut acc = eq.eval_f64(&mf);
+    for i in 0..NV {
+        acc = acc.add(grads[i].eval_f64(&b.f).mul(b.f[i].sub(mf[i])));
+    }
+    if !acc.contains_zero() {
+        return true;
+    }
+    let mq: [QI; NV] = std::array::from_fn(|i| QI::point(m[i].clone()));
+    let mut acc = eq.eval_exact(&mq);
+    for i in 0..NV {
+        acc = acc.add(&grads[i].eval_exact(&b.q).mul(&b.q[i].sub(&mq[i])));
+    }
+    !acc.contains_zero()
+}
+
+/// The Krawczyk test K(X) in int(X) with the recorded center y and preconditioner Y.
+fn krawczyk(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> bool {
+    // fast path
+    let yf: [F64I; NV] = std::array::from_fn(|i| f64_of(&y[i]));
+    let yyf: [[F64I; NV]; NV] = std::array::from_fn(|i| std::array::from_fn(|j| f64_of(&yy[i][j])));
+    let fy: Vec<F64I> = (0..NV).map(|k| inst.eqs[k].eval_f64(&yf)).collect();
+    let jx: Vec<Vec<F64I>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[k][j].eval_f64(&b.f)).collect()).collect();
+    let ok_f = (0..NV).all(|i| {
+        let mut acc = yf[i];
+        for k in 0..NV {
+            acc = acc.sub(yyf[i][k].mul(fy[k]));
+        }
+        for j in 0..NV {
+            let mut m = if i == j { F64I::ONE } else { F64I::ZERO };
+            for k in 0..NV {
+                m = m.sub(yyf[i][k].mul(jx[k][j]));
+            }
+            acc = acc.add(m.mul(b.f[j].sub(yf[j])));
+        }
+        acc.interior_of(b.f[i])
+    });
+    if ok_f {
+        return true;
+    }
+    // exact path
+    let yq: [QI; NV] = std::array::from_fn(|i| QI::point(y[i].clone()));
+    let fy: Vec<QI> = (0..NV).map(|k| inst.eqs[k].eval_exact(&yq)).collect();
+    let jx: Vec<Vec<QI>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[k][j].eval_exact(&b.q)).collect()).collect();
+    (0..NV).all(|i| {
+        let mut acc = yq[i].clone();
+        for k in 0..NV {
+            acc = acc.sub(&fy[k].scale(&yy[i][k]));
+        }
+        for j in 0..NV {
+            let mut m = QI::point(if i == j { BigRational::one() } else { BigRational::zero() });
+            for k in 0..NV {
+                m = m.sub(&jx[k][j].scale(&yy[i][k]));
+            }
+            acc = acc.add(&m.mul(&b.q[j].sub(&yq[j])));
+        }
+        acc.interior_of(&b.q[i])
+    })
+}
+
+fn mirror(b: &[QI; NV]) -> [QI; NV] {
+    std::array::from_fn(|i| if i == 0 { b[0].clone() } else { QI::new(-b[i].hi.clone(), -b[i].lo.clone()) })
+}
+
+/// Checks a DKP certificate; Ok carries a one-line summary of what it proves.
+pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
+    let cert: DkpCertificate =
+        serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a DKP certificate: {e}")))?;
+    verify_certificate(&cert)
+}
+
+/// Checks a parsed DKP certificate.
+pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> {
+    if cert.schema != DKP_SCHEMA {
+        return Err(malformed(format!("schema {:?} is not {DKP_SCHEMA:?}", cert.schema)));
+    }
+    let g = parse_pos(&cert.g, "g")?;
+    let h = parse_pos(&cert.h, "h")?;
+    let design = Design::new(g, h.clone()).map_err(malformed)?;
+    let rho: [rug::Rational; 3] = [parse_pos(&cert.rho[0], "rho1")?, parse_pos(&cert.rho[1], "rho2")?, parse_pos(&cert.rho[2], "rho3")?];
+    let om = Om::from_number(cert.om).ok_or_else(|| malformed(format!("unknown operation mode {}", cert.om)))?;
+    if cert.unknowns.iter().map(String::as_str).ne(om.unknowns().iter().copied()) {
+        return Err(invalid(format!("unknowns {:?} are not those of OM{}", cert.unknowns, cert.om)));
+    }
+    let inst = build_instance(&design, om, &rho)?;
+
+    // 1. The domain holds every real solution: |z| <= min rho_i + h, |q_i| <= 1.
+    let domain: Vec<QI> = (0..NV).map(|i| parse_pair(&cert.domain[i], "domain")).collect::<Result<_, _>>()?;
+    let zb = from_rug(rho.iter().min().expect("three")) + from_rug(&h);
+    if domain[0].lo > -zb.clone() || domain[0].hi < zb {
+        return Err(invalid("the domain does not contain |z| <= min rho_i + h"));
+    }
+    let one = BigRational::one();
+    for d in &domain[1..] {
+        if d.lo > -one.clone() || d.hi < one {
+            return Err(invalid("the domain does not contain [-1, 1] for a quaternion coordinate"));
+        }
+    }
+
+    // 2. Solution boxes: Krawczyk, disjoint interiors, mirror pairs.
+    let n = cert.solutions.len();
+    let mut sols: Vec<VBox> = Vec::with_capacity(n);
+    for (j, s) in cert.solutions.iter().enumerate() {
+        let q: [QI; NV] = {
+            let v: Vec<QI> = (0..NV).map(|i| parse_pair(&s.bx[i], "solution box")).collect::<Result<_, _>>()?;
+            std::array::from_fn(|i| v[i].clone())
+        };
+        let b = VBox::new(q);
+        let y: [BigRational; NV] = {
+            let v: Vec<BigRational> = s.center.iter().map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
+            std::array::from_fn(|i| v[i].clone())
+        };
+        if !(0..NV).all(|i| b.q[i].lo <= y[i] && y[i] <= b.q[i].hi) {
+            return Err(invalid(format!("solution {j}: the Krawczyk center is not in the box")));
+        }
+        let mut yy: [[BigRational; NV]; NV] = std::array::from_fn(|_| std::array::from_fn(|_| BigRational::zero()));
+        for r in 0..NV {
+            for c in 0..NV {
+                yy[r][c] = parse_q(&s.precond[r][c]).map_err(malformed)?;
+            }
+        }
+        if !krawczyk(&inst, &b, &y, &yy) {
+            return Err(invalid(format!("solution {j}: the Krawczyk test fails")));
+        }
+        sols.push(b);
+    }
+    for j in 0..n {
+        for k in j + 1..n {
+            if sols[j].interiors_meet(&sols[k]) {
+                return Err(invalid(format!("solution boxes {j} and {k} overlap")));
+            }
+        }
+        let m = cert.solutions[j].mirror;
+        if m >= n || m == j || cert.solutions[m].mirror != j || mirror(&sols[j].q) != sols[m].q {
+            return Err(invalid(format!("solution {j}: its mirror (q -> -q) is not solution {m}")));
+        }
+    }
+
+    // 3. The tree tiles the domain; every leaf is excluded or inside a solution box.
+    let tokens: Vec<TreeToken> = cert.tree.iter().map(|t| TreeToken::decode(t).map_err(malformed)).collect::<Result<_, _>>()?;
+    let root = VBox::new(std::array::from_fn(|i| domain[i].clone()));
+    let mut pos = 0usize;
+    let mut leaves = 0usize;
+    // explicit stack of boxes still to be covered, in preorder
+    let mut stack: Vec<VBox> = vec![root];
+    while let Some(b) = stack.pop() {
+        let tok = tokens.get(pos).ok_or_else(|| invalid("the tree ends before the domain is covered"))?;
+        pos += 1;
+        match tok {
+            TreeToken::Split(d, v) => {
+                if *d >= NV {
+                    return Err(malformed(format!("split on unknown {d}")));
+                }
+                let at = parse_q(v).map_err(malformed)?;
+                if !(b.q[*d].lo < at && at < b.q[*d].hi) {
+                    return Err(invalid(format!("split point {v} outside the box")));
+                }
+                let mut lo = b.q.clone();
+                let mut hi = b.q.clone();
+                lo[*d] = QI::new(b.q[*d].lo.clone(), at.clone());
+                hi[*d] = QI::new(at, b.q[*d].hi.clone());
+                stack.push(VBox::new(hi));
+                stack.push(VBox::new(lo));
+            }
+            TreeToken::Excluded(e) => {
+                let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
+                if !excludes(eq, &b) {
+                    return Err(invalid(format!("leaf {pos}: equation {e} does not exclude its box")));
+                }
+                leaves += 1;
+            }
+            TreeToken::ExcludedCentred(e) => {
+                let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
+                if !excludes_centred(eq, &inst.grads[*e], &b) {
+                    return Err(invalid(format!("leaf {pos}: the centred form of equation {e} does not exclude its box")));
+                }
+                leaves += 1;
+            }
+            TreeToken::Covered(j) => {
+                let s = sols.get(*j).ok_or_else(|| malformed(format!("no solution box {j}")))?;
+                if !b.inside(s) {
+                    return Err(invalid(format!("leaf {pos}: not inside solution box {j}")));
+                }
+                leaves += 1;
+            }
+        }
+    }
+    if pos != tokens.len() {
+        return Err(invalid("the tree has tokens left after the domain is covered"));
+    }
+
+    // 4. The claim.
+    if cert.claim.real_solutions != n || cert.claim.poses * 2 != n {
+        return Err(invalid(format!(
+            "the claim ({} real solutions, {} poses) is not what the boxes prove ({n} real solutions, {} poses)",
+            cert.claim.real_solutions,
+            cert.claim.poses,
+            n / 2
+        )));
+    }
+    Ok(format!(
+        "DKP OM{} at rho = ({}, {}, {}): exactly {} real solutions = {} poses ({} leaves checked)",
+        cert.om, cert.rho[0], cert.rho[1], cert.rho[2], n, n / 2, leaves
+    ))
 }

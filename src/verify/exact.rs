@@ -1,1 +1,138 @@
-//! (lead: exact rational intervals, being built)
+//! Exact rational interval arithmetic for the verifier, on `num-rational` big rationals: a
+//! second big-number library, independent of the GMP that the producers use, so that a misuse of
+//! one library cannot confirm itself. No rounding anywhere: every enclosure is exact.
+
+use num_bigint::{BigInt, BigUint};
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+use std::str::FromStr;
+
+/// A closed interval [lo, hi] with exact rational endpoints.
+#[derive(Clone, Debug, PartialEq)]
+pub struct QI {
+    pub lo: BigRational,
+    pub hi: BigRational,
+}
+
+/// Parses an exact rational written as "p", "-p" or "p/q".
+pub fn parse_q(s: &str) -> Result<BigRational, String> {
+    let t = s.trim();
+    if t.is_empty() || t.len() > 4000 {
+        return Err(format!("not a rational number: {s:?}"));
+    }
+    let r = BigRational::from_str(t).map_err(|_| format!("not a rational number: {s:?}"))?;
+    Ok(r)
+}
+
+impl QI {
+    pub fn point(x: BigRational) -> QI {
+        QI { lo: x.clone(), hi: x }
+    }
+    pub fn new(lo: BigRational, hi: BigRational) -> QI {
+        QI { lo, hi }
+    }
+    pub fn contains_zero(&self) -> bool {
+        !self.lo.is_positive() && !self.hi.is_negative()
+    }
+    pub fn add(&self, o: &QI) -> QI {
+        QI { lo: &self.lo + &o.lo, hi: &self.hi + &o.hi }
+    }
+    pub fn sub(&self, o: &QI) -> QI {
+        QI { lo: &self.lo - &o.hi, hi: &self.hi - &o.lo }
+    }
+    pub fn mul(&self, o: &QI) -> QI {
+        let c = [&self.lo * &o.lo, &self.lo * &o.hi, &self.hi * &o.lo, &self.hi * &o.hi];
+        let mut lo = c[0].clone();
+        let mut hi = c[0].clone();
+        for v in &c[1..] {
+            if *v < lo {
+                lo = v.clone();
+            }
+            if *v > hi {
+                hi = v.clone();
+            }
+        }
+        QI { lo, hi }
+    }
+    pub fn scale(&self, k: &BigRational) -> QI {
+        let a = &self.lo * k;
+        let b = &self.hi * k;
+        if a <= b { QI { lo: a, hi: b } } else { QI { lo: b, hi: a } }
+    }
+    /// x^n, tight: even powers of an interval around 0 start at 0.
+    pub fn powi(&self, n: u32) -> QI {
+        if n == 0 {
+            return QI::point(BigRational::one());
+        }
+        let pl = num_traits::pow(self.lo.clone(), n as usize);
+        let ph = num_traits::pow(self.hi.clone(), n as usize);
+        if n % 2 == 1 {
+            QI { lo: pl, hi: ph }
+        } else if !self.lo.is_negative() {
+            QI { lo: pl, hi: ph }
+        } else if !self.hi.is_positive() {
+            QI { lo: ph, hi: pl }
+        } else {
+            QI { lo: BigRational::zero(), hi: if pl > ph { pl } else { ph } }
+        }
+    }
+    /// True when self lies in the open interior of `o`.
+    pub fn interior_of(&self, o: &QI) -> bool {
+        o.lo < self.lo && self.hi < o.hi
+    }
+    pub fn subset_of(&self, o: &QI) -> bool {
+        o.lo <= self.lo && self.hi <= o.hi
+    }
+    pub fn mid(&self) -> BigRational {
+        (&self.lo + &self.hi) / BigRational::from_integer(BigInt::from(2))
+    }
+}
+
+/// [floor(sqrt(3) 2^k) / 2^k, (floor(sqrt(3) 2^k) + 1) / 2^k], an exact enclosure of sqrt 3,
+/// by an integer square root of 3 * 4^k.
+pub fn sqrt3_enclosure(bits: u32) -> QI {
+    let n: BigUint = BigUint::from(3u32) << (2 * bits as usize);
+    let r = n.sqrt();
+    let den = BigInt::one() << bits as usize;
+    let lo = BigRational::new(BigInt::from(r.clone()), den.clone());
+    let hi = BigRational::new(BigInt::from(r + 1u32), den);
+    QI { lo, hi }
+}
+
+/// Converts a rug rational (the robot model's coefficients) exactly.
+pub fn from_rug(r: &rug::Rational) -> BigRational {
+    let n = BigInt::from_str(&r.numer().to_string()).expect("integer text");
+    let d = BigInt::from_str(&r.denom().to_string()).expect("integer text");
+    BigRational::new(n, d)
+}
+
+/// Converts to a rug rational exactly (for the f64 fast path).
+pub fn to_rug(r: &BigRational) -> rug::Rational {
+    let n = rug::Integer::from_str_radix(&r.numer().to_string(), 10).expect("integer text");
+    let d = rug::Integer::from_str_radix(&r.denom().to_string(), 10).expect("integer text");
+    rug::Rational::from((n, d))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[test]
+    fn sqrt3_enclosure_brackets_sqrt3() {
+        let s = sqrt3_enclosure(64);
+        let three = BigRational::from_integer(BigInt::from(3));
+        assert!(&s.lo * &s.lo < three && three < &s.hi * &s.hi);
+    }
+    #[test]
+    fn even_power_of_straddling_interval() {
+        let x = QI::new(parse_q("-2").unwrap(), parse_q("1").unwrap());
+        let p = x.powi(2);
+        assert_eq!(p.lo, BigRational::zero());
+        assert_eq!(p.hi, parse_q("4").unwrap());
+    }
+    #[test]
+    fn parse_rejects_junk() {
+        assert!(parse_q("1/0").is_err() || parse_q("1/0").is_ok_and(|_| false));
+        assert!(parse_q("abc").is_err());
+        assert!(parse_q("").is_err());
+    }
+}

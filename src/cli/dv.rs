@@ -1,9 +1,119 @@
-//! `rps3 dv`: not built yet (the owner of this subcommand replaces this file).
+//! `rps3 dv`: the discriminant variety of an operation mode as an exact polynomial in
+//! u_i = rho_i^2 (or its slice with one leg length fixed), with its irreducible factors.
+//! `--cert PATH` also writes the JSON certificate (polynomial, factors, what was checked).
 use super::{CliError, CliResult};
+use crate::elim::dv::{discriminant_variety, U_NAMES};
+use crate::elim::proof::check_dv;
+use crate::elim::slice::slice;
+use crate::robot::{parse_positive_rational, Om};
 
 #[derive(clap::Args, Debug)]
-pub struct DvArgs {}
+pub struct DvArgs {
+    /// Operation mode: 1 (q1 = 0) or 2 (q4 = 0).
+    #[arg(long)]
+    pub om: u8,
+    /// Slice rho1 = R (exact positive rational: 3, 2.5, 7/2).
+    #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["rho2", "rho3"])]
+    pub rho1: Option<String>,
+    /// Slice rho2 = R.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "rho3")]
+    pub rho2: Option<String>,
+    /// Slice rho3 = R.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rho3: Option<String>,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+    /// Also run the checks and write the certificate JSON to this path (full DV only).
+    #[arg(long)]
+    pub cert: Option<String>,
+}
 
-pub fn run(_a: &DvArgs) -> CliResult {
-    Err(CliError::usage("rps3 dv is not built yet"))
+#[derive(serde::Serialize)]
+struct DvJson {
+    om: u8,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rho1: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rho2: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rho3: Option<String>,
+    vars: Vec<String>,
+    poly: String,
+    factors: Vec<String>,
+}
+
+#[derive(serde::Serialize)]
+struct FixedJson {
+    var: String,
+    value: String,
+}
+
+pub fn parse_om(n: u8) -> Result<Om, CliError> {
+    Om::from_number(n).ok_or_else(|| CliError::usage(format!("--om must be 1 or 2, not {n}")))
+}
+
+pub fn parse_rho(name: &str, text: &str) -> Result<rug::Rational, CliError> {
+    let r = parse_positive_rational(text).map_err(|e| CliError::usage(format!("--{name} {text}: {e}")))?;
+    if r <= 0 {
+        return Err(CliError::usage(format!("--{name} must be > 0, not {text}")));
+    }
+    Ok(r)
+}
+
+pub fn run(a: &DvArgs) -> CliResult {
+    let om = parse_om(a.om)?;
+    let fixed = match (&a.rho1, &a.rho2, &a.rho3) {
+        (Some(r), None, None) => Some((0usize, parse_rho("rho1", r)?)),
+        (None, Some(r), None) => Some((1, parse_rho("rho2", r)?)),
+        (None, None, Some(r)) => Some((2, parse_rho("rho3", r)?)),
+        (None, None, None) => None,
+        _ => return Err(CliError::usage("give at most one of --rho1, --rho2, --rho3")),
+    };
+    if fixed.is_some() && a.cert.is_some() {
+        return Err(CliError::usage("--cert is for the full DV (no --rho*)"));
+    }
+    let dv = discriminant_variety(om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
+    let (vars, poly, factors, fixed_json): (Vec<String>, String, Vec<String>, Option<FixedJson>) = match &fixed {
+        None => (
+            U_NAMES.iter().map(|s| s.to_string()).collect(),
+            dv.poly.to_string_with(&U_NAMES),
+            dv.factors.iter().map(|f| f.to_string_with(&U_NAMES)).collect(),
+            None,
+        ),
+        Some((i, r)) => {
+            let s = slice(&dv, *i, r);
+            (
+                s.vars.iter().map(|v| v.to_string()).collect(),
+                s.poly.to_string_with(&s.vars),
+                s.factors.iter().map(|f| f.to_string_with(&s.vars)).collect(),
+                Some(FixedJson { var: format!("rho{}", i + 1), value: r.to_string() }),
+            )
+        }
+    };
+    if let Some(path) = &a.cert {
+        let rep = check_dv(&dv);
+        let cert = crate::elim::cert::dv_certificate(&dv, &rep);
+        let text = serde_json::to_string_pretty(&cert).map_err(|e| CliError::invalid(e.to_string()))?;
+        std::fs::write(path, text + "\n").map_err(|e| CliError::usage(format!("cannot write {path}: {e}")))?;
+        if !rep.ok {
+            return Err(CliError::invalid(format!("DV checks failed: {:?}", rep.failures)));
+        }
+    }
+    if a.json {
+        let val = |k: usize| fixed.as_ref().filter(|(i, _)| *i == k).map(|(_, r)| r.to_string());
+        let j = DvJson { om: om.number(), rho1: val(0), rho2: val(1), rho3: val(2), vars, poly, factors };
+        println!("{}", serde_json::to_string(&j).map_err(|e| CliError::invalid(e.to_string()))?);
+    } else {
+        match &fixed_json {
+            None => println!("DV of {om} in (u1, u2, u3) = (rho1^2, rho2^2, rho3^2):"),
+            Some(f) => println!("DV of {om}, slice {} = {}, in ({}):", f.var, f.value, vars.join(", ")),
+        }
+        println!("{poly}");
+        println!("{} irreducible factor(s) over Q{}:", factors.len(), if fixed.is_some() { " of the full DV, sliced" } else { "" });
+        for f in &factors {
+            println!("  {f}");
+        }
+    }
+    Ok(super::exit::OK)
 }

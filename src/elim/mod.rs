@@ -15,5 +15,6 @@ pub mod factor;
 pub mod dv;
 pub mod slice;
 pub mod proof;
+pub mod cert;
 
 pub use dv::{discriminant_variety, discriminant_variety_for, Dv};

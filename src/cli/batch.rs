@@ -1,9 +1,87 @@
-//! `rps3 batch`: not built yet (the owner of this subcommand replaces this file).
-use super::{CliError, CliResult};
+//! `rps3 batch`: certified solves for many joint positions (see `docs/batch.md`).
+//!
+//! Exit code: 0 every row certified; 3 some row undecided (none malformed); 2 bad input (the
+//! file as a whole, or some malformed rows: the others are still solved and summarised).
+use super::{exit, CliError, CliResult};
+use crate::batch::{parse_shard, run_batch, BatchConfig};
+use crate::robot::Om;
+use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
-pub struct BatchArgs {}
+pub struct BatchArgs {
+    /// Joint positions: FILE.csv (header rho1,rho2,rho3, optional id) or FILE.jsonl
+    /// ({"rho": [r1, r2, r3]} or {"rho1": .., "rho2": .., "rho3": ..}, optional "id").
+    #[arg(long)]
+    pub input: PathBuf,
+    /// Output folder (certs/, rows/, summary.csv, summary.jsonl, timing.csv, manifest.json).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Continue a killed or partial run in --out: rows with a result file are kept, others solved.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run only the K-th of N slices: rows (0-based) with row % N == K - 1.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// Operation modes to solve: 1, 2 or both.
+    #[arg(long, default_value = "both")]
+    pub om: String,
+    /// Do not write certificates (counts only).
+    #[arg(long)]
+    pub no_certs: bool,
+    /// No progress bar (it is never drawn when stderr is not a terminal).
+    #[arg(long)]
+    pub quiet: bool,
+}
 
-pub fn run(_a: &BatchArgs) -> CliResult {
-    Err(CliError::usage("rps3 batch is not built yet"))
+/// Parses `--om 1|2|both`.
+pub fn parse_oms(s: &str) -> Result<Vec<Om>, CliError> {
+    match s.trim() {
+        "1" => Ok(vec![Om::One]),
+        "2" => Ok(vec![Om::Two]),
+        "both" => Ok(vec![Om::One, Om::Two]),
+        o => Err(CliError::usage(format!("--om {o:?}: expected 1, 2 or both"))),
+    }
+}
+
+pub fn run(a: &BatchArgs) -> CliResult {
+    let shard = match &a.shard {
+        Some(s) => parse_shard(s).map_err(CliError::usage)?,
+        None => (1, 1),
+    };
+    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let cfg = BatchConfig {
+        input: a.input.clone(),
+        out: a.out.clone(),
+        jobs,
+        resume: a.resume,
+        shard,
+        oms: parse_oms(&a.om)?,
+        certs: !a.no_certs,
+        progress: !a.quiet,
+    };
+    let r = run_batch(&cfg).map_err(CliError::usage)?;
+    let rate = if r.seconds > 0.0 { r.solved_now as f64 / r.seconds } else { 0.0 };
+    eprintln!(
+        "rps3 batch: {} rows in shard {}/{} ({} resumed, {} solved now in {:.2} s, {:.1} rows/s, {} jobs): {} certified, {} undecided, {} malformed; summary in {}",
+        r.rows_in_shard,
+        shard.0,
+        shard.1,
+        r.resumed,
+        r.solved_now,
+        r.seconds,
+        rate,
+        jobs,
+        r.certified,
+        r.undecided,
+        r.errors,
+        a.out.join("summary.csv").display()
+    );
+    if r.errors > 0 {
+        eprintln!("rps3 batch: {} malformed row(s): see the message column of summary.csv", r.errors);
+        return Ok(exit::USAGE);
+    }
+    Ok(if r.undecided > 0 { exit::UNDECIDED } else { exit::OK })
 }

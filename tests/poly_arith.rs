@@ -162,12 +162,35 @@ fn resultant_and_discriminant_by_hand() {
     assert_eq!(p("y").resultant(&p("z"), 0), MPoly::one(3));
 }
 
+#[test]
+fn gcd_and_squarefree_by_hand() {
+    assert_eq!(p("x + y").gcd(&p("x - y")), MPoly::one(3));
+    let a = p("(x + y)^2*(x - z)*3");
+    let b = p("(x + y)*(x - z)^3*y/2");
+    assert_eq!(a.gcd(&b), p("(x + y)*(x - z)"));
+    assert_eq!(p("2*x*y").gcd(&p("4*x*z")), p("x"));
+    assert_eq!(p("y^2 - 1").gcd(&p("y*z - z")), p("y - 1"));
+    assert_eq!(MPoly::zero(3).gcd(&p("-2*x - 4")), p("x + 2"));
+    assert!(MPoly::zero(3).gcd(&MPoly::zero(3)).is_zero());
+    assert_eq!(p("7").gcd(&p("x")), MPoly::one(3));
+    // Variables only in the content: gcd(x*y + y, x*z + z) = x + 1.
+    assert_eq!(p("x*y + y").gcd(&p("x*z + z")), p("x + 1"));
+    assert_eq!(p("(x - y)^3*(z + 1)^2*(x + 2)").squarefree_part(), p("(x - y)*(z + 1)*(x + 2)"));
+    assert_eq!(p("-4*y^2*(x^2 + 1)").squarefree_part(), p("y*(x^2 + 1)"));
+}
+
 // ---- proptest ring laws ----
 
 /// Random polynomials in 3 variables: up to 5 terms, degree up to 3 per variable, coefficients
 /// n/d with |n| <= 5, 1 <= d <= 4.
 fn arb_poly() -> impl Strategy<Value = MPoly> {
     prop::collection::vec(((0u32..4, 0u32..4, 0u32..4), -5i64..=5, 1i64..=4), 0..6).prop_map(|ts| {
+        MPoly::from_terms(3, ts.into_iter().map(|((a, b, c), n, d)| (vec![a, b, c], Rational::from((n, d)))))
+    })
+}
+/// Smaller ones for the gcd tests (the recursive subresultant gcd swells quickly with degree).
+fn arb_small_poly() -> impl Strategy<Value = MPoly> {
+    prop::collection::vec(((0u32..3, 0u32..3, 0u32..3), -5i64..=5, 1i64..=4), 0..4).prop_map(|ts| {
         MPoly::from_terms(3, ts.into_iter().map(|((a, b, c), n, d)| (vec![a, b, c], Rational::from((n, d)))))
     })
 }
@@ -249,6 +272,39 @@ proptest! {
         // Reducing a multiple of m gives zero; reducing twice changes nothing.
         prop_assert!((&a * &m).rem_monic(&m, v).is_zero());
         prop_assert_eq!(r.rem_monic(&m, v), r.clone());
+    }
+
+    #[test]
+    fn gcd_of_multiples(a in arb_small_poly(), b in arb_small_poly(), c in arb_small_poly()) {
+        prop_assume!(!c.is_zero());
+        let ac = &a * &c;
+        let bc = &b * &c;
+        let g = ac.gcd(&bc);
+        // c divides the gcd, which divides both; and gcd(ac, bc) = c * gcd(a, b) up to a unit.
+        prop_assert!(g.div_exact(&c).is_some());
+        if !ac.is_zero() {
+            prop_assert!(ac.div_exact(&g).is_some());
+        }
+        if !bc.is_zero() {
+            prop_assert!(bc.div_exact(&g).is_some());
+        }
+        prop_assert_eq!(&g, &(&c * &a.gcd(&b)).primitive_part());
+        // The cofactors are coprime.
+        if !ac.is_zero() && !bc.is_zero() {
+            let u = ac.div_exact(&g).unwrap();
+            let v = bc.div_exact(&g).unwrap();
+            prop_assert_eq!(u.gcd(&v), MPoly::one(3));
+        }
+    }
+
+    #[test]
+    fn squarefree_part_of_products(a in arb_small_poly(), b in arb_small_poly()) {
+        prop_assume!(!a.is_zero() && !b.is_zero());
+        let f = &(&a * &a) * &b;
+        let s = f.squarefree_part();
+        // The square-free part divides f, and sqf(a^2 b) = sqf(a b).
+        prop_assert!(f.div_exact(&s).is_some());
+        prop_assert_eq!(s, (&a * &b).squarefree_part());
     }
 
     #[test]

@@ -5,6 +5,7 @@
 //! - `ops`: ring operations and the `std::ops` traits (`+ - *` on owned and borrowed values).
 //! - `division`: exact division (lex leading terms) and reduction modulo a monic polynomial.
 //! - `resultant`: resultants and discriminants by the subresultant PRS.
+//! - `gcd`: multivariate gcd (recursive subresultant) and square-free parts.
 //! - `parse`: the text syntax `3*q2^2*z - 1/2` (`**` accepted too), printer and parser
 //!   round-trip, and `NamedPoly` for serde.
 //! - `matrix`: determinants of small polynomial matrices (Bareiss), Sylvester matrices.
@@ -13,6 +14,7 @@ pub mod mpoly;
 pub mod ops;
 pub mod division;
 pub mod resultant;
+pub mod gcd;
 pub mod parse;
 pub mod matrix;
 pub mod upoly;

@@ -78,9 +78,11 @@ impl MPoly {
         let mut shifts = vec![0u32; n];
         let mut widths = vec![0u32; n];
         let mut total = 0u32;
+        let mut result_deg = vec![0u64; n];
         for i in (0..n).rev() {
             let da = self.terms.keys().map(|e| e[i]).max().unwrap() as u64;
             let db = other.terms.keys().map(|e| e[i]).max().unwrap() as u64;
+            result_deg[i] = da + db;
             widths[i] = 64 - (da + db).leading_zeros();
             shifts[i] = total;
             total += widths[i];
@@ -97,13 +99,39 @@ impl MPoly {
             let pack = |e: &Monomial| -> u64 { e.iter().zip(&shifts).map(|(&k, &s)| (k as u64) << s).sum() };
             let pa: Vec<(u64, &Integer)> = a.iter().map(|(e, c)| (pack(e), c)).collect();
             let pb: Vec<(u64, &Integer)> = b.iter().map(|(e, c)| (pack(e), c)).collect();
-            let mut acc: HashMap<u64, Integer, BuildHasherDefault<MixHasher>> =
-                HashMap::with_capacity_and_hasher(pa.len().max(pb.len()) * 4, Default::default());
-            for &(ea, ca) in &pa {
-                for &(eb, cb) in &pb {
-                    *acc.entry(ea + eb).or_default() += ca * cb;
+            let capacity = pa.len().max(pb.len()) * 4;
+            // |sum of products| <= min(len) * max|a| * max|b|: if that fits in 126 bits the
+            // accumulation runs in i128 without touching GMP.
+            let max_bits = |v: &[(u64, &Integer)]| v.iter().map(|(_, c)| c.significant_bits()).max().unwrap_or(0);
+            let count_bits = 64 - (pa.len().min(pb.len()) as u64).leading_zeros();
+            let small = max_bits(&pa) <= 62 && max_bits(&pb) <= 62;
+            let fits_i128 = small && max_bits(&pa) + max_bits(&pb) + count_bits <= 126;
+            if fits_i128 {
+                if let Some(out) = mul_dense_i128(&a, &b, &result_deg) {
+                    return finish(out);
                 }
             }
+            let acc: Vec<(u64, Integer)> = if fits_i128 {
+                let sa: Vec<(u64, i128)> = pa.iter().map(|&(e, c)| (e, c.to_i128().unwrap_or(0))).collect();
+                let sb: Vec<(u64, i128)> = pb.iter().map(|&(e, c)| (e, c.to_i128().unwrap_or(0))).collect();
+                let mut acc: HashMap<u64, i128, BuildHasherDefault<MixHasher>> =
+                    HashMap::with_capacity_and_hasher(capacity, Default::default());
+                for &(ea, ca) in &sa {
+                    for &(eb, cb) in &sb {
+                        *acc.entry(ea + eb).or_default() += ca * cb;
+                    }
+                }
+                acc.into_iter().filter(|&(_, c)| c != 0).map(|(k, c)| (k, Integer::from(c))).collect()
+            } else {
+                let mut acc: HashMap<u64, Integer, BuildHasherDefault<MixHasher>> =
+                    HashMap::with_capacity_and_hasher(capacity, Default::default());
+                for &(ea, ca) in &pa {
+                    for &(eb, cb) in &pb {
+                        *acc.entry(ea + eb).or_default() += ca * cb;
+                    }
+                }
+                acc.into_iter().collect()
+            };
             let unpack = |key: u64| -> Monomial {
                 (0..n)
                     .map(|i| {
@@ -150,6 +178,56 @@ impl Hasher for MixHasher {
     fn finish(&self) -> u64 {
         self.0
     }
+}
+
+/// Largest dense accumulator (i128 slots) used by `mul_dense_i128`.
+const DENSE_SLOTS_MAX: u64 = 1 << 22;
+
+/// The product accumulated in a dense i128 array indexed by mixed-radix exponents, when the
+/// box of result exponents is small compared with the number of term products (no hashing).
+/// `None` when that box is too large. The caller has checked that every sum fits in i128.
+fn mul_dense_i128(a: &[(&Monomial, Integer)], b: &[(&Monomial, Integer)], result_deg: &[u64]) -> Option<Vec<(Monomial, Integer)>> {
+    let n = result_deg.len();
+    let mut strides = vec![1u64; n];
+    let mut slots = 1u64;
+    for i in (0..n).rev() {
+        strides[i] = slots;
+        slots = slots.checked_mul(result_deg[i] + 1)?;
+        if slots > DENSE_SLOTS_MAX {
+            return None;
+        }
+    }
+    let products = (a.len() as u64) * (b.len() as u64);
+    if slots > 4 * products {
+        return None;
+    }
+    let index = |e: &Monomial| -> usize { e.iter().zip(&strides).map(|(&k, &s)| k as u64 * s).sum::<u64>() as usize };
+    let sa: Vec<(usize, i128)> = a.iter().map(|(e, c)| (index(e), c.to_i128().unwrap_or(0))).collect();
+    let sb: Vec<(usize, i128)> = b.iter().map(|(e, c)| (index(e), c.to_i128().unwrap_or(0))).collect();
+    let mut dense = vec![0i128; slots as usize];
+    for &(ia, ca) in &sa {
+        for &(ib, cb) in &sb {
+            dense[ia + ib] += ca * cb;
+        }
+    }
+    let out = dense
+        .iter()
+        .enumerate()
+        .filter(|&(_, &c)| c != 0)
+        .map(|(k, &c)| {
+            let mut rest = k as u64;
+            let e: Monomial = strides
+                .iter()
+                .map(|&s| {
+                    let d = rest / s;
+                    rest %= s;
+                    d as u32
+                })
+                .collect();
+            (e, Integer::from(c))
+        })
+        .collect();
+    Some(out)
 }
 
 // ---- std::ops ----
@@ -358,6 +436,12 @@ mod tests {
                 let a = sample(seed, nvars, 12, maxexp);
                 let b = sample(seed + 1000, nvars, 9, maxexp);
                 assert_eq!(a.mul_poly(&b), mul_naive(&a, &b), "seed {seed} nvars {nvars} maxexp {maxexp}");
+                // Coefficients near and above the i128 accumulator's limit.
+                for bits in [50u32, 58, 61, 62, 63, 64, 100] {
+                    let big = Rational::from(Integer::from(1) << bits) - 1;
+                    let (a, b) = (a.scale(&big), b.scale(&-Rational::from(&big + 2)));
+                    assert_eq!(a.mul_poly(&b), mul_naive(&a, &b), "seed {seed} bits {bits}");
+                }
             }
         }
     }

@@ -240,6 +240,10 @@ proptest! {
         let sub = a.substitute(1, &images[1]);
         let fixed = [MPoly::var(3, 0), images[1].clone(), MPoly::var(3, 2)];
         prop_assert_eq!(sub, a.compose(&fixed));
+        // Substituting a constant (the eval_var shortcut) agrees with composing with it.
+        let c = MPoly::constant(3, x[1].clone());
+        let fixed = [MPoly::var(3, 0), c.clone(), MPoly::var(3, 2)];
+        prop_assert_eq!(a.substitute(1, &c), a.compose(&fixed));
     }
 
     #[test]

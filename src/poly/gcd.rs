@@ -87,7 +87,7 @@ fn primitive_prs_gcd(p: &MPoly, q: &MPoly, var: usize) -> MPoly {
         if r.len() == 1 {
             return MPoly::one(n);
         }
-        a = std::mem::replace(&mut b, Vec::new());
+        a = std::mem::take(&mut b);
         let divisor = &g * &h.pow(delta);
         b = r.iter().map(|c| c.div_exact(&divisor).expect("subresultant PRS (bug)")).collect();
         g = a.last().unwrap().clone();

@@ -146,6 +146,9 @@ impl MPoly {
     /// Replaces `var` by the polynomial `p` (same number of variables).
     pub fn substitute(&self, var: usize, p: &MPoly) -> MPoly {
         assert_eq!(p.nvars, self.nvars, "substitute: nvars differ");
+        if let Some(c) = p.as_constant() {
+            return self.eval_var(var, &c);
+        }
         let coeffs = self.coeffs_in(var);
         horner(&coeffs, p, self.nvars)
     }

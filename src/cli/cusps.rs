@@ -1,9 +1,104 @@
-//! `rps3 cusps`: not built yet (the owner of this subcommand replaces this file).
+//! `rps3 cusps`: singular points of the DV slice rho1 = R (cusps, nodes, isolated points) with
+//! rational isolating boxes in (rho2, rho3); `--curve` prints the defining system of the cusp
+//! curves in joint space (sample polylines are not built yet).
+use super::dv::{parse_om, parse_rho};
 use super::{CliError, CliResult};
+use crate::elim::cusps::{singular_points, sqrt_box, SingularKind};
+use crate::elim::dv::discriminant_variety;
+use crate::elim::slice::slice_rho1;
 
 #[derive(clap::Args, Debug)]
-pub struct CuspsArgs {}
+pub struct CuspsArgs {
+    /// Operation mode: 1 or 2.
+    #[arg(long)]
+    pub om: u8,
+    /// The slice rho1 = R (exact positive rational).
+    #[arg(long, allow_hyphen_values = true)]
+    pub rho1: Option<String>,
+    /// Print the cusp curves' defining system instead of a slice.
+    #[arg(long)]
+    pub curve: bool,
+    /// Also list nodes and isolated points.
+    #[arg(long)]
+    pub all: bool,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
 
-pub fn run(_a: &CuspsArgs) -> CliResult {
-    Err(CliError::usage("rps3 cusps is not built yet"))
+#[derive(serde::Serialize)]
+struct PointJson {
+    rho2: [String; 2],
+    rho3: [String; 2],
+    u2: [String; 2],
+    u3: [String; 2],
+    kind: SingularKind,
+}
+
+#[derive(serde::Serialize)]
+struct CuspsJson {
+    om: u8,
+    rho1: String,
+    cusps: Vec<PointJson>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    others: Vec<PointJson>,
+}
+
+const CURVE_SYSTEM: &str = "cusp curves of the DKP (joint space u = rho^2): the image under (F1, F2, F3) of \
+{N = 0, D = 0, grad(D) . k = 0} where k spans the kernel of the Jacobian J of (F1, F2, F3, N) \
+(k = any nonzero column of adj(J) on D = 0); equivalently the points of the DV where the slice \
+curves have a cusp (S = S_x = S_y = 0 and Hessian determinant 0)";
+
+pub fn run(a: &CuspsArgs) -> CliResult {
+    let om = parse_om(a.om)?;
+    if a.curve {
+        if a.json {
+            println!("{}", serde_json::json!({"om": om.number(), "system": CURVE_SYSTEM, "polylines": []}));
+        } else {
+            println!("{om}: {CURVE_SYSTEM}");
+            println!("(sample polylines: not built yet)");
+        }
+        return Ok(super::exit::OK);
+    }
+    let Some(r) = &a.rho1 else {
+        return Err(CliError::usage("give --rho1 R (or --curve)"));
+    };
+    let r = parse_rho("rho1", r)?;
+    let dv = discriminant_variety(om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
+    let s = slice_rho1(&dv, &r);
+    let bits = 40;
+    let pts = singular_points(&s.poly, bits);
+    let mut cusps = Vec::new();
+    let mut others = Vec::new();
+    let mut undecided = false;
+    for p in &pts {
+        let rho2 = sqrt_box(&p.x, bits / 2);
+        let rho3 = sqrt_box(&p.y, bits / 2);
+        let j = PointJson {
+            rho2: [rho2.0.to_string(), rho2.1.to_string()],
+            rho3: [rho3.0.to_string(), rho3.1.to_string()],
+            u2: [p.x.0.to_string(), p.x.1.to_string()],
+            u3: [p.y.0.to_string(), p.y.1.to_string()],
+            kind: p.kind,
+        };
+        match p.kind {
+            SingularKind::Cusp => cusps.push(j),
+            SingularKind::Undecided => {
+                undecided = true;
+                others.push(j)
+            }
+            _ if a.all => others.push(j),
+            _ => {}
+        }
+    }
+    if a.json {
+        let j = CuspsJson { om: om.number(), rho1: r.to_string(), cusps, others };
+        println!("{}", serde_json::to_string(&j).map_err(|e| CliError::invalid(e.to_string()))?);
+    } else {
+        println!("{om}, slice rho1 = {r}: {} cusp(s)", cusps.len());
+        for c in cusps.iter().chain(others.iter()) {
+            println!("  {:?}: rho2 in [{}, {}], rho3 in [{}, {}]", c.kind, c.rho2[0], c.rho2[1], c.rho3[0], c.rho3[1]);
+        }
+    }
+    Ok(if undecided { super::exit::UNDECIDED } else { super::exit::OK })
 }

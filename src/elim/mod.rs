@@ -16,5 +16,6 @@ pub mod dv;
 pub mod slice;
 pub mod proof;
 pub mod cert;
+pub mod cusps;
 
 pub use dv::{discriminant_variety, discriminant_variety_for, Dv};

@@ -83,6 +83,10 @@ pub enum TreeToken {
     ExcludedCentred(usize),
     /// `k<j>`: the box lies inside solution box j.
     Covered(usize),
+    /// `n:<Y11>,...,<Y44>`: the Krawczyk operator with center the box midpoint and the given
+    /// preconditioner (16 rationals, row by row) misses the box in some coordinate, so the box
+    /// holds no solution of the square system.
+    ExcludedKrawczyk(Vec<String>),
 }
 
 impl TreeToken {
@@ -92,6 +96,7 @@ impl TreeToken {
             TreeToken::Excluded(e) => format!("x{e}"),
             TreeToken::ExcludedCentred(e) => format!("c{e}"),
             TreeToken::Covered(j) => format!("k{j}"),
+            TreeToken::ExcludedKrawczyk(y) => format!("n:{}", y.join(",")),
         }
     }
     pub fn decode(s: &str) -> Result<TreeToken, String> {
@@ -106,6 +111,14 @@ impl TreeToken {
             "x" => Ok(TreeToken::Excluded(num(rest)?)),
             "c" => Ok(TreeToken::ExcludedCentred(num(rest)?)),
             "k" => Ok(TreeToken::Covered(num(rest)?)),
+            "n" => {
+                let body = rest.strip_prefix(':').ok_or_else(bad)?;
+                let y: Vec<String> = body.split(',').map(str::to_string).collect();
+                if y.len() != 16 {
+                    return Err(bad());
+                }
+                Ok(TreeToken::ExcludedKrawczyk(y))
+            }
             _ => Err(bad()),
         }
     }

@@ -7,7 +7,7 @@
 //! mirror image, leaf for leaf.
 
 use super::compiled::{eval_centred, exact_midpoint, Box4, PowerTable, NV};
-use super::krawczyk::{krawczyk_test, newton, KrawczykData};
+use super::krawczyk::{krawczyk_classify, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
 use super::system::{SearchSystem, EQ_F1, EQ_F2, EQ_F3, EQ_N, EQ_SUM};
 use crate::interval::F64I;
 
@@ -20,6 +20,8 @@ pub enum Node {
     Excluded(u8),
     /// The centred form of equation `eq` at the box's exact midpoint misses 0.
     ExcludedCentred(u8),
+    /// The Krawczyk operator at the box midpoint with this preconditioner misses the box.
+    ExcludedKrawczyk(Box<super::linalg::Mat4>),
     /// The box lies inside solution box number `sol`.
     Covered(u32),
     /// Neither could be shown before the width or budget limit.
@@ -45,13 +47,15 @@ pub struct SearchLimits {
     pub newton_width: f64,
     /// The centred form is tried on boxes at most this wide.
     pub centred_width: f64,
+    /// The Krawczyk classification is tried on boxes at most this wide.
+    pub krawczyk_width: f64,
     /// First radius tried for a new Krawczyk box around a Newton point.
     pub krawczyk_radius: f64,
 }
 
 impl Default for SearchLimits {
     fn default() -> Self {
-        SearchLimits { min_width: 1e-11, max_boxes: 400_000, newton_width: 0.03, centred_width: 1.0, krawczyk_radius: 0.3 }
+        SearchLimits { min_width: 1e-11, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.5, krawczyk_radius: 0.1 }
     }
 }
 
@@ -130,6 +134,21 @@ impl<'a> Search<'a> {
         }
         let widths = [bx[0].width(), bx[1].width(), bx[2].width(), bx[3].width()];
         let wmax = widths.iter().cloned().fold(0.0, f64::max);
+        // 2b'. The Krawczyk operator: excludes boxes near, but not at, solutions of the whole
+        //      system, and proves a unique solution where it contracts.
+        if wmax <= self.lim.krawczyk_width {
+            if let Some((data, verdict)) = krawczyk_classify(self.sys, &bx) {
+                match verdict {
+                    KrawczykVerdict::Empty => return Node::ExcludedKrawczyk(Box::new(data.precond)),
+                    KrawczykVerdict::Unique => {
+                        if self.register(bx, data) {
+                            return self.process_again(bx);
+                        }
+                    }
+                    KrawczykVerdict::Unknown => {}
+                }
+            }
+        }
         // 2c. The centred form, much tighter on small boxes near solutions.
         if wmax <= self.lim.centred_width {
             if let Some(m) = exact_midpoint(&bx) {
@@ -157,6 +176,20 @@ impl<'a> Search<'a> {
             return Node::Unresolved;
         }
         self.split(bx, dim, at)
+    }
+
+    /// Registers `bx` (proven to hold one solution) and its mirror, if the mirror also passes and
+    /// neither meets a known solution box.
+    fn register(&mut self, bx: Box4, data: KrawczykData) -> bool {
+        let mir = mirror_box(&bx);
+        if interiors_meet(&bx, &mir) || self.sols.iter().any(|s| interiors_meet(&bx, &s.bx) || interiors_meet(&mir, &s.bx)) {
+            return false;
+        }
+        let Some(mdata) = krawczyk_test(self.sys, &mir) else { return false };
+        let j = self.sols.len();
+        self.sols.push(SolutionBox { bx, data, mirror: j + 1 });
+        self.sols.push(SolutionBox { bx: mir, data: mdata, mirror: j });
+        true
     }
 
     /// A cut of `bx` at x_dim = at whose low (removed_low) or high side provably misses equation
@@ -303,6 +336,16 @@ fn mirror_tree(n: &Node, sols: &[SolutionBox]) -> Node {
             }
         }
         Node::Covered(j) => Node::Covered(sols[*j as usize].mirror as u32),
+        // J(z, -q) = J(z, q) S with S = diag(1, -1, -1, -1), so S Y serves the mirror box.
+        Node::ExcludedKrawczyk(y) => {
+            let mut m = **y;
+            for row in m.iter_mut().skip(1) {
+                for v in row.iter_mut() {
+                    *v = -*v;
+                }
+            }
+            Node::ExcludedKrawczyk(Box::new(m))
+        }
         other => other.clone(),
     }
 }

@@ -74,6 +74,38 @@ pub fn krawczyk_image(sys: &SearchSystem, bx: &Box4, data: &KrawczykData) -> Box
     k
 }
 
+/// What the Krawczyk operator says about a box.
+#[derive(Clone, Debug, PartialEq)]
+pub enum KrawczykVerdict {
+    /// K(X) lies in the interior of X: exactly one solution in X.
+    Unique,
+    /// K(X) misses X in some coordinate: no solution in X.
+    Empty,
+    Unknown,
+}
+
+/// The preconditioner rounded to f32 values: short exact dyadic rationals in certificates, and
+/// still any matrix is a valid preconditioner.
+pub fn short_preconditioner(y: &Mat4) -> Mat4 {
+    std::array::from_fn(|i| std::array::from_fn(|j| (y[i][j] as f32) as f64))
+}
+
+/// Classifies `bx` with y = its midpoint and Y = J(y)^-1 rounded to f32.
+pub fn krawczyk_classify(sys: &SearchSystem, bx: &Box4) -> Option<(KrawczykData, KrawczykVerdict)> {
+    let center = [bx[0].mid(), bx[1].mid(), bx[2].mid(), bx[3].mid()];
+    let precond = short_preconditioner(&inverse(&jacobian_at(sys, &center))?);
+    let data = KrawczykData { center, precond };
+    let k = krawczyk_image(sys, bx, &data);
+    let verdict = if (0..NV).all(|i| k[i].interior_of(bx[i])) {
+        KrawczykVerdict::Unique
+    } else if (0..NV).any(|i| k[i].hi < bx[i].lo || k[i].lo > bx[i].hi) {
+        KrawczykVerdict::Empty
+    } else {
+        KrawczykVerdict::Unknown
+    };
+    Some((data, verdict))
+}
+
 /// Runs the test with y = mid(X) and Y = J(y)^-1; `Some` when X provably holds exactly one zero.
 pub fn krawczyk_test(sys: &SearchSystem, bx: &Box4) -> Option<KrawczykData> {
     let center = [bx[0].mid(), bx[1].mid(), bx[2].mid(), bx[3].mid()];

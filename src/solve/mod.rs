@@ -187,6 +187,10 @@ fn encode_tree(n: &Node, out: &mut Vec<String>) {
         Node::Excluded(e) => out.push(TreeToken::Excluded(*e as usize).encode()),
         Node::ExcludedCentred(e) => out.push(TreeToken::ExcludedCentred(*e as usize).encode()),
         Node::Covered(j) => out.push(TreeToken::Covered(*j as usize).encode()),
+        Node::ExcludedKrawczyk(y) => {
+            let entries: Vec<String> = y.iter().flatten().map(|v| exact(*v)).collect();
+            out.push(TreeToken::ExcludedKrawczyk(entries).encode())
+        }
         Node::Unresolved => out.push("u".into()),
     }
 }

@@ -1,9 +1,34 @@
-//! `rps3 demo`: not built yet (the owner of this subcommand replaces this file).
-use super::{CliError, CliResult};
+//! `rps3 demo`: reproduces the paper end to end on g = h = 1 and writes a report folder
+//! (report.md, SVG figures, certificates). Exit 0 when every built part succeeded and every
+//! certificate verified; 1 when a certificate was rejected; 3 when a built part failed.
+use super::{exit, CliError, CliResult};
+use crate::report::{run_demo, SectionState};
+use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
-pub struct DemoArgs {}
+pub struct DemoArgs {
+    /// Output folder for report.md, the figures and certs/.
+    #[arg(long, default_value = "rps3-report")]
+    pub out: PathBuf,
+}
 
-pub fn run(_a: &DemoArgs) -> CliResult {
-    Err(CliError::usage("rps3 demo is not built yet"))
+pub fn run(a: &DemoArgs) -> CliResult {
+    let r = run_demo(&a.out).map_err(CliError::usage)?;
+    println!("rps3 demo: the 3-RPS paper on g = h = 1, {:.1} s", r.seconds);
+    for (i, s) in r.sections.iter().enumerate() {
+        let tag = match &s.state {
+            SectionState::Built => "ok",
+            SectionState::NotBuilt(_) => "NOT BUILT YET",
+            SectionState::Failed(_) => "FAILED",
+        };
+        println!("{:>2}. [{tag}] {} ({:.1} s): {}", i + 1, s.title, s.seconds, s.summary);
+    }
+    let bad = r.certs.iter().filter(|c| c.result.is_err()).count();
+    println!("certificates: {} written, {} verified valid, {} rejected", r.certs.len(), r.certs.len() - bad, bad);
+    println!("report: {}", a.out.join("report.md").display());
+    if bad > 0 {
+        return Err(CliError::invalid(format!("{bad} certificate(s) rejected by the verifier; see the report")));
+    }
+    let failed = r.sections.iter().any(|s| matches!(s.state, SectionState::Failed(_)));
+    Ok(if failed { exit::UNDECIDED } else { exit::OK })
 }

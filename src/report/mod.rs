@@ -1,1 +1,13 @@
-//! (being built)
+//! Reports: the demo that reproduces the paper end to end (`rps3 demo`), its figures (SVG via
+//! plotters) and its Markdown.
+//!
+//! - [`table1`]: Table 1 with certificates, against the printed values (embedded);
+//! - [`singularity`]: the z = 3 singularity curves (a plot: marching squares on D);
+//! - [`demo`]: the sections, the report folder, `report.md`.
+
+pub mod demo;
+pub mod singularity;
+pub mod table1;
+
+pub use demo::{markdown, numbers_block, run_demo, DemoReport, Section, SectionState, NUMBERS_BEGIN, NUMBERS_END};
+pub use table1::{numbers_markdown, printed_table1, reproduce_table1, Table1Om, TABLE1_JSON};

@@ -1,0 +1,446 @@
+//! `rps3 demo`: the paper end to end on g = h = 1, with whatever the engine has, into a folder
+//! with `report.md`, SVG figures and every certificate (re-verified by `crate::verify`).
+//!
+//! Each part is a [`Section`]: built (with its Markdown), not built yet (said plainly), or failed
+//! (the error). The certified-numbers table sits between the markers [`NUMBERS_BEGIN`] and
+//! [`NUMBERS_END`] so a test can check that the committed report is current cheaply.
+
+use super::singularity::{plot_singularity_svg, singularity_curves};
+use super::table1::{numbers_markdown, reproduce_table1, Table1Om};
+use crate::robot::{dkp_system, Design, Om};
+use rug::Rational;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+pub const NUMBERS_BEGIN: &str = "<!-- certified-numbers:begin -->";
+pub const NUMBERS_END: &str = "<!-- certified-numbers:end -->";
+
+/// The state of one part of the demo.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SectionState {
+    Built,
+    NotBuilt(String),
+    Failed(String),
+}
+
+#[derive(Clone, Debug)]
+pub struct Section {
+    pub title: String,
+    pub state: SectionState,
+    pub markdown: String,
+    /// One line for the terminal summary.
+    pub summary: String,
+    pub seconds: f64,
+}
+
+/// A certificate written by the demo and the verifier's answer.
+#[derive(Clone, Debug)]
+pub struct CertCheck {
+    pub rel: String,
+    pub result: Result<String, String>,
+}
+
+/// Everything the demo did.
+#[derive(Clone, Debug)]
+pub struct DemoReport {
+    pub out: PathBuf,
+    pub sections: Vec<Section>,
+    pub certs: Vec<CertCheck>,
+    pub seconds: f64,
+}
+
+impl DemoReport {
+    pub fn all_certificates_valid(&self) -> bool {
+        self.certs.iter().all(|c| c.result.is_ok())
+    }
+}
+
+fn section(title: &str, t0: Instant, r: Result<(String, String), String>) -> Section {
+    let seconds = t0.elapsed().as_secs_f64();
+    match r {
+        Ok((md, summary)) => Section { title: title.into(), state: SectionState::Built, markdown: md, summary, seconds },
+        Err(e) => Section {
+            title: title.into(),
+            state: SectionState::Failed(e.clone()),
+            markdown: format!("**Failed:** {e}\n"),
+            summary: format!("FAILED: {e}"),
+            seconds,
+        },
+    }
+}
+
+fn not_built(title: &str, what: &str) -> Section {
+    Section {
+        title: title.into(),
+        state: SectionState::NotBuilt(what.into()),
+        markdown: format!("**Not built yet:** {what}\n"),
+        summary: format!("not built yet ({what})"),
+        seconds: 0.0,
+    }
+}
+
+fn verify_rel(out: &Path, rel: &str, certs: &mut Vec<CertCheck>) -> String {
+    let r = crate::verify::verify_file(&out.join(rel)).map_err(|e| e.to_string());
+    let line = match &r {
+        Ok(m) => format!("[`{rel}`]({rel}): **valid** ({m})"),
+        Err(e) => format!("[`{rel}`]({rel}): **NOT VALID** ({e})"),
+    };
+    certs.push(CertCheck { rel: rel.into(), result: r });
+    line
+}
+
+fn model_section() -> Result<(String, String), String> {
+    let mut md = String::new();
+    let mut summary = Vec::new();
+    for om in Om::ALL {
+        let sys = dkp_system(&Design::unit(), om);
+        let names = sys.names();
+        md += &format!("**{om}** ({} = 0), unknowns ({}):\n\n```text\n", if om == Om::One { "q1" } else { "q4" }, names.join(", "));
+        for (i, (p, r)) in sys.equations().iter().zip(["a", "b", "c", "0"]).enumerate() {
+            let lhs = if i < 3 { format!("F{}", i + 1) } else { "N".into() };
+            md += &format!("{lhs} = {r}:  {}\n", p.to_string_with(&names));
+        }
+        md += "```\n\n";
+        let s = sys.singularity_chart();
+        md += &format!(
+            "det A: D = det Jacobian(F1, F2, F3, N), {} terms, degree {}; S_{om} (chart form, {} terms): `{}`\n\n",
+            sys.jac_det.num_terms(),
+            sys.jac_det.degree().unwrap_or(0),
+            s.num_terms(),
+            s.to_string_with(&names)
+        );
+        summary.push(format!("{om}: D has {} terms, degree {}", sys.jac_det.num_terms(), sys.jac_det.degree().unwrap_or(0)));
+    }
+    md += "Parameters: a = rho1^2, b = (rho2^2 + rho3^2)/2, c = (rho2^2 - rho3^2)/(2 sqrt3). Sign convention: det A of a pose is the sign of D at the chart representative (q4 > 0 in OM1, q1 > 0 in OM2); see `docs/math.md`.\n";
+    Ok((md, summary.join("; ")))
+}
+
+fn table1_section(out: &Path, certs: &mut Vec<CertCheck>) -> Result<(String, String, Vec<Table1Om>), String> {
+    let t = reproduce_table1(Some(out))?;
+    let mut md = format!("{NUMBERS_BEGIN}\n{}{NUMBERS_END}\n\n", numbers_markdown(&t));
+    md += "Certificates (re-checked by the independent verifier `rps3 verify`):\n\n";
+    for o in &t {
+        if let Some(rel) = &o.cert {
+            md += &format!("- {}\n", verify_rel(out, rel, certs));
+        } else {
+            md += &format!("- {}: no certificate ({})\n", o.om, o.reason.clone().unwrap_or_default());
+        }
+    }
+    let summary = t
+        .iter()
+        .map(|o| {
+            format!(
+                "{} at ({}, {}, {}): {} poses ({} with det A > 0), printed poses matched within {:.4}",
+                o.om,
+                o.rho_text[0],
+                o.rho_text[1],
+                o.rho_text[2],
+                o.poses,
+                o.det_pos,
+                o.matched.iter().map(|m| m.max_diff).fold(0.0, f64::max)
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    Ok((md, summary, t))
+}
+
+fn singularity_section(out: &Path, t1: &[Table1Om]) -> Result<(String, String), String> {
+    let mut md = String::from("Curves D = 0 at z = 3 in the plane (q2, q3), chart coordinate from N. **Plots**: D sampled on a 240 x 240 grid, curve by marching squares (the node signs carry a rigorous f64 error bound; the curve between nodes is not certified). Dots: the Table 1 poses with z close to 3, at their certified (q2, q3).\n\n");
+    let mut summary = Vec::new();
+    for om in Om::ALL {
+        let sys = dkp_system(&Design::unit(), om);
+        let c = singularity_curves(&sys, 3.0, 240);
+        let marks: Vec<(String, f64, f64)> = t1
+            .iter()
+            .filter(|o| o.om == om)
+            .flat_map(|o| o.matched.iter())
+            .filter(|m| (m.solved[0] - 3.0).abs() < 0.2)
+            .map(|m| match om {
+                Om::One => (m.name.clone(), m.solved[1], m.solved[2]),
+                Om::Two => (m.name.clone(), m.solved[2], m.solved[3]),
+            })
+            .collect();
+        let file = format!("singularity_z3_om{}.svg", om.number());
+        plot_singularity_svg(&out.join(&file), &c, &marks)?;
+        md += &format!(
+            "![{om} singularity curves at z = 3]({file})\n\n{om}: {} contour segments; grid nodes in the disk with det A > 0: {}, < 0: {}, sign not decided in f64: {}.\n\n",
+            c.segments.len(),
+            c.signs.0,
+            c.signs.1,
+            c.signs.2
+        );
+        summary.push(format!("{om}: figure {file}"));
+    }
+    Ok((md, summary.join(", ")))
+}
+
+/// f64 value of an integer polynomial at a point (for plots only).
+fn eval_plot(p: &crate::poly::MPoly, x: &[f64]) -> f64 {
+    crate::robot::algebra::eval_f64(p, x)
+}
+
+fn slice_figure(path: &Path, om: Om, poly: &crate::poly::MPoly, cusps: &[(f64, f64)], cells: &[(f64, f64, Option<usize>)]) -> Result<(), String> {
+    use plotters::prelude::*;
+    let e = |x: &dyn std::fmt::Display| format!("plot {}: {x}", path.display());
+    let (lo, hi, n) = (0.5f64, 6.0f64, 300usize);
+    let h = (hi - lo) / n as f64;
+    let val: Vec<f64> = (0..=n)
+        .flat_map(|i| (0..=n).map(move |j| (i, j)))
+        .map(|(i, j)| {
+            let (x, y) = (lo + h * i as f64, lo + h * j as f64);
+            eval_plot(poly, &[x * x, y * y])
+        })
+        .collect();
+    let at = |i: usize, j: usize| val[i * (n + 1) + j];
+    let mut segs = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            let c = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
+            let mut pts = Vec::new();
+            for k in 0..4 {
+                let (a, b) = (c[k], c[(k + 1) % 4]);
+                let (va, vb) = (at(a.0, a.1), at(b.0, b.1));
+                if va.is_finite() && vb.is_finite() && (va > 0.0) != (vb > 0.0) {
+                    let t = va / (va - vb);
+                    let pa = (lo + h * a.0 as f64, lo + h * a.1 as f64);
+                    let pb = (lo + h * b.0 as f64, lo + h * b.1 as f64);
+                    pts.push((pa.0 + t * (pb.0 - pa.0), pa.1 + t * (pb.1 - pa.1)));
+                }
+            }
+            for p in pts.chunks(2).filter(|p| p.len() == 2) {
+                segs.push(vec![p[0], p[1]]);
+            }
+        }
+    }
+    let root = SVGBackend::new(path, (620, 620)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("{om}: DV slice rho1 = 3 (plot), cusps (certified boxes), CAD cell samples by pose count"), ("sans-serif", 13))
+        .margin(12)
+        .x_label_area_size(35)
+        .y_label_area_size(45)
+        .build_cartesian_2d(lo..hi, lo..hi)
+        .map_err(|x| e(&x))?;
+    chart.configure_mesh().x_desc("rho2").y_desc("rho3").draw().map_err(|x| e(&x))?;
+    chart.draw_series(segs.into_iter().map(|s| PathElement::new(s, BLACK.stroke_width(1)))).map_err(|x| e(&x))?;
+    let colour = |c: Option<usize>| match c {
+        Some(0) => RGBColor(150, 150, 150),
+        Some(4) => RGBColor(220, 60, 60),
+        Some(8) => RGBColor(40, 160, 60),
+        Some(_) => RGBColor(60, 60, 220),
+        None => RGBColor(250, 170, 0),
+    };
+    for (cnt, label) in [(Some(0), "0 poses"), (Some(4), "4 poses"), (Some(8), "8 poses"), (None, "undecided")] {
+        let pts: Vec<(f64, f64)> = cells.iter().filter(|c| c.2 == cnt && c.0 <= hi && c.1 <= hi).map(|c| (c.0, c.1)).collect();
+        let col = colour(cnt);
+        chart
+            .draw_series(pts.into_iter().map(move |p| Circle::new(p, 3, col.filled())))
+            .map_err(|x| e(&x))?
+            .label(label)
+            .legend(move |(x, y)| Circle::new((x + 5, y), 4, col.filled()));
+    }
+    chart
+        .draw_series(cusps.iter().map(|&p| Cross::new(p, 7, BLUE.stroke_width(3))))
+        .map_err(|x| e(&x))?
+        .label("cusp")
+        .legend(|(x, y)| Cross::new((x + 5, y), 5, BLUE.stroke_width(2)));
+    chart.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).draw().map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    Ok(())
+}
+
+/// DV, its slice rho1 = 3, the cusps (elim) and the slice CAD with certified counts (cad).
+fn slice_section(out: &Path) -> Result<(String, String), String> {
+    use crate::elim::cusps::{singular_points, sqrt_box, SingularKind};
+    use crate::elim::slice::slice_rho1;
+    let three = Rational::from(3);
+    let mut md = String::new();
+    let mut summary = Vec::new();
+    for om in Om::ALL {
+        let dv = crate::elim::discriminant_variety(om)?;
+        let s = slice_rho1(&dv, &three);
+        let pts = singular_points(&s.poly, 40);
+        let mut cusps = Vec::new();
+        let mut undecided = 0;
+        md += &format!(
+            "**{om}**: DV in (u1, u2, u3) = rho^2: {} terms, total degree {}, {} irreducible factor(s); slice rho1 = 3: {} terms.\n\nCusps of the slice (certified isolating boxes in (rho2, rho3)):\n\n",
+            dv.poly.num_terms(),
+            dv.poly.degree().unwrap_or(0),
+            dv.factors.len(),
+            s.poly.num_terms()
+        );
+        for p in &pts {
+            match p.kind {
+                SingularKind::Cusp => {
+                    let r2 = sqrt_box(&p.x, 20);
+                    let r3 = sqrt_box(&p.y, 20);
+                    md += &format!("- rho2 in [{:.6}, {:.6}], rho3 in [{:.6}, {:.6}]\n", r2.0.to_f64(), r2.1.to_f64(), r3.0.to_f64(), r3.1.to_f64());
+                    cusps.push(((r2.0.to_f64() + r2.1.to_f64()) / 2.0, (r3.0.to_f64() + r3.1.to_f64()) / 2.0));
+                }
+                SingularKind::Undecided => undecided += 1,
+                _ => {}
+            }
+        }
+        if undecided > 0 {
+            md += &format!("- {undecided} singular point(s) whose kind was not decided\n");
+        }
+        // The CAD of the slice with a certified count per cell.
+        let sys = dkp_system(&Design::unit(), om);
+        let spec = crate::cad::SliceSpec::rho1(om, three.clone());
+        let (cells, cad_line) = match crate::cad::decompose(&spec, &s.poly) {
+            Ok(mut cad) => {
+                cad.count(&sys, &crate::solve::SolveOptions::default(), 3);
+                let und = cad.undecided().len();
+                let mut by_count = std::collections::BTreeMap::new();
+                for r in &cad.regions {
+                    *by_count.entry(r.count).or_insert(0usize) += 1;
+                }
+                let regions = by_count.iter().map(|(k, v)| format!("{v} region(s) with {k} poses")).collect::<Vec<_>>().join(", ");
+                let cells: Vec<(f64, f64, Option<usize>)> =
+                    cad.cells.iter().map(|c| (c.sample[0].to_f64(), c.sample[1].to_f64(), c.count)).collect();
+                let line = format!(
+                    "CAD of the slice in [0.01, 6]^2: {} critical values, {} cells ({} with an undecided count), {} adjacencies; {regions}; inconsistencies: {}.",
+                    cad.critical.len(),
+                    cad.cells.len(),
+                    und,
+                    cad.adjacencies.len(),
+                    cad.inconsistencies.len()
+                );
+                (cells, line)
+            }
+            Err(e) => (Vec::new(), format!("CAD of the slice failed: {e}")),
+        };
+        md += &format!("\n{cad_line}\n\n");
+        let file = format!("slice_rho1_3_om{}.svg", om.number());
+        slice_figure(&out.join(&file), om, &s.poly, &cusps, &cells)?;
+        md += &format!("![{om} joint-space slice rho1 = 3]({file})\n\n");
+        summary.push(format!("{om}: {} cusps, {}", cusps.len(), cad_line.split(';').next().unwrap_or("")));
+    }
+    Ok((md, summary.join("; ")))
+}
+
+fn aspects_section() -> Result<(String, String), String> {
+    use crate::workspace::aspects::{aspect_cover, AspectGrid};
+    let mut md = String::new();
+    let mut summary = Vec::new();
+    for om in Om::ALL {
+        let sys = dkp_system(&Design::unit(), om);
+        let grid = AspectGrid { z_max: 7.0, nz: 56, nq: 24 };
+        let c = aspect_cover(&sys, &grid);
+        md += &format!(
+            "**{om}**: certified cover of (z, q2, q3), |z| <= 7, grid {} x {} x {}: {} cells in the chart, {} certified, {} undecided ({:.1}%); classes of certified cells with det A < 0: {}, > 0: {}.\n\n",
+            grid.nz, grid.nq, grid.nq, c.cells_total, c.cells_certified, c.cells_undecided, 100.0 * c.undecided_fraction, c.components[0], c.components[1]
+        );
+        summary.push(format!("{om}: {} / {} classes (det A < 0 / > 0)", c.components[0], c.components[1]));
+    }
+    md += "The paper finds two aspects per operation mode (one per sign of det A). The counts above are connected classes of *certified* cells at this grid resolution (an upper bound on the number of aspects that meet them only when no undecided cell separates them); `rps3 aspects` states what is proven.\n";
+    Ok((md, summary.join("; ")))
+}
+
+fn paths_section(out: &Path, certs: &mut Vec<CertCheck>) -> Result<(String, String), String> {
+    use crate::workspace::path::{parse_waypoint, plan_path, PathOptions};
+    let mut md = String::new();
+    let mut summary = Vec::new();
+    for (om, via) in [(Om::One, "P1,P2,P3,P1"), (Om::Two, "P5,P6,P7,P5")] {
+        let specs = via.split(',').map(|s| parse_waypoint(om, s)).collect::<Result<Vec<_>, _>>()?;
+        let plan = plan_path(&Design::unit(), om, &specs, &PathOptions::default()).map_err(|e| format!("{om} path {via}: {e:?}"))?;
+        let cert = plan.certificate();
+        let rel = format!("certs/path_om{}.json", om.number());
+        crate::cert::write_json_atomic(&out.join(&rel), &cert)?;
+        let samples = plan.samples(200);
+        let prefix = out.join(format!("path_om{}", om.number()));
+        crate::workspace::plot::plot_path(&plan, &samples, &prefix)?;
+        let inserted = plan.waypoints.iter().filter(|w| w.inserted).count();
+        md += &format!(
+            "**{om}**, cycle {via}: det A {} on every segment, {} waypoints ({} detour point(s) inserted), {} segments.\n\n- certificate {}\n\n![det A along the {om} path](path_om{n}_det.svg)\n![joint-space image of the {om} path](path_om{n}_joints.svg)\n\n",
+            if plan.sign > 0 { "> 0" } else { "< 0" },
+            plan.waypoints.len(),
+            inserted,
+            plan.segments.len(),
+            verify_rel(out, &rel, certs),
+            n = om.number()
+        );
+        summary.push(format!("{om} {via}: certified, {inserted} detour(s)"));
+    }
+    Ok((md, summary.join("; ")))
+}
+
+/// Runs the demo into `out` (created if needed).
+pub fn run_demo(out: &Path) -> Result<DemoReport, String> {
+    let t_all = Instant::now();
+    std::fs::create_dir_all(out.join("certs")).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let mut certs = Vec::new();
+    let mut sections = Vec::new();
+
+    let t = Instant::now();
+    sections.push(section("The model and S_OM (crate::robot)", t, model_section()));
+
+    let t = Instant::now();
+    let (t1_section, t1) = match table1_section(out, &mut certs) {
+        Ok((md, s, t1)) => (section("Table 1 with certificates (crate::solve, crate::verify)", t, Ok((md, s))), t1),
+        Err(e) => (section("Table 1 with certificates (crate::solve, crate::verify)", t, Err(e)), Vec::new()),
+    };
+    sections.push(t1_section);
+
+    let t = Instant::now();
+    sections.push(section("Singularity curves at z = 3", t, singularity_section(out, &t1)));
+
+    let t = Instant::now();
+    sections.push(section("Joint-space slice rho1 = 3: DV, cusps, CAD (crate::elim, crate::cad)", t, slice_section(out)));
+
+    let t = Instant::now();
+    sections.push(section("Aspects (crate::workspace::aspects)", t, aspects_section()));
+
+    sections.push(not_built(
+        "Basic regions of the workspace slice z = 3",
+        "`rps3 workspace-slice` and its library API are not finished; the z = 3 singularity figures above show the curves that bound them",
+    ));
+
+    let t = Instant::now();
+    sections.push(section("Non-singular assembly-mode changing trajectories (crate::workspace::path)", t, paths_section(out, &mut certs)));
+
+    let report = DemoReport { out: out.to_path_buf(), sections, certs, seconds: t_all.elapsed().as_secs_f64() };
+    crate::cert::write_text_atomic(&out.join("report.md"), &markdown(&report))?;
+    Ok(report)
+}
+
+/// The whole report.md.
+pub fn markdown(r: &DemoReport) -> String {
+    let mut s = String::from("# rps3 demo: the 3-RPS paper reproduced (g = h = 1)\n\n");
+    s += "Generated by `cargo run --release -- demo` (`rps3 demo --out DIR`). Every count below is certified by interval branch and bound with Krawczyk boxes, and every certificate is re-checked by the independent verifier (`rps3 verify FILE`). Figures are plots unless their caption says otherwise.\n\n";
+    s += "## Contents\n\n";
+    for (i, sec) in r.sections.iter().enumerate() {
+        let state = match &sec.state {
+            SectionState::Built => "built".to_string(),
+            SectionState::NotBuilt(_) => "**not built yet**".to_string(),
+            SectionState::Failed(_) => "**failed**".to_string(),
+        };
+        s += &format!("{}. {} ({state})\n", i + 1, sec.title);
+    }
+    s += "\n";
+    for (i, sec) in r.sections.iter().enumerate() {
+        s += &format!("## {}. {}\n\n{}\n", i + 1, sec.title, sec.markdown);
+    }
+    s += "## Certificates\n\n| certificate | verifier |\n|---|---|\n";
+    for c in &r.certs {
+        s += &format!(
+            "| [`{}`]({}) | {} |\n",
+            c.rel,
+            c.rel,
+            match &c.result {
+                Ok(m) => format!("valid: {m}"),
+                Err(e) => format!("**NOT VALID**: {e}"),
+            }
+        );
+    }
+    s += "\nRe-check them yourself: `rps3 verify certs/*.json` in this folder.\n";
+    s
+}
+
+/// The certified-numbers block of a report.md (between the markers), if present.
+pub fn numbers_block(report_md: &str) -> Option<&str> {
+    let a = report_md.find(NUMBERS_BEGIN)? + NUMBERS_BEGIN.len();
+    let b = report_md[a..].find(NUMBERS_END)? + a;
+    Some(report_md[a..b].trim_start_matches('\n'))
+}

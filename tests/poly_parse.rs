@@ -56,7 +56,10 @@ fn syntax_variants() {
 
 #[test]
 fn errors_carry_positions() {
-    let cases: [(&str, usize, &str); 16] = [
+    let cases: [(&str, usize, &str); 19] = [
+        ("(x + 1)^1001", 8, "exponent above 1000"),
+        ("x^2000000000", 2, "degree above"),
+        ("x^1000000000 * (x^1000000000)", 15, "degree above"),
         ("x + w", 4, "unknown variable 'w'"),
         ("3*", 2, "end of input"),
         ("x^-1", 2, "non-negative integer"),
@@ -80,6 +83,9 @@ fn errors_carry_positions() {
         assert!(e.msg.contains(needle), "message for {text:?}: {e}");
     }
     assert_eq!(err("   ").msg, "empty input");
+    // Within the limits:
+    assert_eq!(p("(x + 1)^1000").num_terms(), 1001);
+    assert_eq!(p("x^1000000000 * x^70000000").degree(), Some(1_070_000_000));
     // Deep nesting is an error, not a stack overflow.
     let deep = "(".repeat(100_000) + "x" + &")".repeat(100_000);
     assert!(err(&deep).msg.contains("nested too deeply"));

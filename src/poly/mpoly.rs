@@ -343,7 +343,10 @@ impl MPoly {
         let terms = self
             .terms
             .iter()
-            .map(|(f, a)| (f.iter().zip(e).map(|(x, y)| x + y).collect(), Rational::from(a * c)))
+            .map(|(f, a)| {
+                let g = f.iter().zip(e).map(|(x, y)| x.checked_add(*y).expect("exponent overflow in a product")).collect();
+                (g, Rational::from(a * c))
+            })
             .collect();
         MPoly { nvars: self.nvars, terms }
     }

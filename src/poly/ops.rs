@@ -83,6 +83,7 @@ impl MPoly {
             let da = self.terms.keys().map(|e| e[i]).max().unwrap() as u64;
             let db = other.terms.keys().map(|e| e[i]).max().unwrap() as u64;
             result_deg[i] = da + db;
+            assert!(da + db <= u32::MAX as u64, "exponent overflow in a product (degree above u32::MAX)");
             widths[i] = 64 - (da + db).leading_zeros();
             shifts[i] = total;
             total += widths[i];
@@ -427,6 +428,20 @@ mod tests {
             p.add_term(e, Rational::from((num, den)));
         }
         p
+    }
+
+    #[test]
+    #[should_panic(expected = "exponent overflow")]
+    fn exponent_overflow_panics_instead_of_wrapping() {
+        let big = MPoly::monomial(vec![u32::MAX - 1, 0], Rational::from(1)) + MPoly::var(2, 1);
+        let _ = big.mul_poly(&(MPoly::var(2, 0) + MPoly::var(2, 1)).pow(2));
+    }
+
+    #[test]
+    #[should_panic(expected = "exponent overflow")]
+    fn exponent_overflow_panics_in_mul_term() {
+        let big = MPoly::monomial(vec![u32::MAX, 0], Rational::from(1));
+        let _ = big.mul_poly(&(MPoly::var(2, 0) + MPoly::var(2, 1)));
     }
 
     #[test]

@@ -8,6 +8,7 @@
 //! term    := unary (('*' | '/') unary)*          division only by a nonzero constant
 //! unary   := ('+' | '-') unary | power
 //! power   := atom (('^' | '**') uint)?           -x^2 is -(x^2); x^2^3 is rejected
+//!                                                (uint <= 1000 for a sum; degrees <= 2^30)
 //! atom    := number | name | '(' expr ')'
 //! number  := digits ('.' digits)? (('e' | 'E') ('+' | '-')? digits)?    read exactly
 //! ```
@@ -32,6 +33,11 @@ impl std::error::Error for ParseError {}
 
 /// Nesting depth of parentheses and unary signs accepted (keeps hostile input off the stack).
 const MAX_DEPTH: usize = 256;
+/// Largest degree in one variable accepted (exponents are u32; this leaves room for products).
+const MAX_DEGREE: u32 = 1 << 30;
+/// Largest power of a polynomial with several terms accepted (`(x + 1)^1000`): keeps a short
+/// text from asking for an enormous expansion.
+const MAX_POWER_OF_SUM: u32 = 1000;
 /// Largest decimal exponent accepted in a number (`1e1000`).
 const MAX_DECIMAL_EXPONENT: u32 = 1000;
 
@@ -117,7 +123,15 @@ impl Parser<'_> {
             match self.peek() {
                 Some(b'*') if !self.at_double_star() => {
                     self.pos += 1;
+                    self.skip_ws();
+                    let start = self.pos;
                     let rhs = self.unary()?;
+                    for i in 0..self.nvars() {
+                        let d = acc.degree_in(i).unwrap_or(0) as u64 + rhs.degree_in(i).unwrap_or(0) as u64;
+                        if d > MAX_DEGREE as u64 {
+                            return Err(self.err(start, &format!("degree above {MAX_DEGREE}")));
+                        }
+                    }
                     acc = &acc * &rhs;
                 }
                 Some(b'/') => {
@@ -193,6 +207,14 @@ impl Parser<'_> {
         let save = self.pos;
         if self.power_operator() {
             return Err(self.err(save, "chained exponents are ambiguous: use parentheses"));
+        }
+        if base.num_terms() > 1 && k > MAX_POWER_OF_SUM {
+            return Err(self.err(start, &format!("exponent above {MAX_POWER_OF_SUM} for a sum")));
+        }
+        for i in 0..self.nvars() {
+            if base.degree_in(i).unwrap_or(0) as u64 * k as u64 > MAX_DEGREE as u64 {
+                return Err(self.err(start, &format!("degree above {MAX_DEGREE}")));
+            }
         }
         Ok(base.pow(k))
     }

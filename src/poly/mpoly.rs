@@ -263,7 +263,7 @@ impl MPoly {
         for (e, c) in &self.terms {
             let mut f = vec![0u32; nvars];
             for (i, &k) in e.iter().enumerate() {
-                f[map[i]] += k;
+                f[map[i]] = f[map[i]].checked_add(k).expect("exponent overflow in remap");
             }
             out.add_term(f, c.clone());
         }
@@ -328,7 +328,7 @@ impl MPoly {
             assert_eq!(c.nvars, nvars, "from_coeffs_in: nvars differ");
             for (e, a) in &c.terms {
                 let mut f = e.clone();
-                f[var] += k as u32;
+                f[var] = u32::try_from(k).ok().and_then(|k| f[var].checked_add(k)).expect("exponent overflow");
                 out.add_term(f, a.clone());
             }
         }

@@ -326,15 +326,16 @@ fn aspects_section() -> Result<(String, String), String> {
     let mut summary = Vec::new();
     for om in Om::ALL {
         let sys = dkp_system(&Design::unit(), om);
-        let grid = AspectGrid { z_max: 7.0, nz: 56, nq: 24 };
+        // The grid of `rps3 aspects` by default: rho_i <= 6, so |z| <= 7.
+        let grid = AspectGrid { z_max: 7.0, nz: 112, nq: 32 };
         let c = aspect_cover(&sys, &grid);
+        let signs = c.classes.iter().any(|k| k.det_a_sign > 0) as usize + c.classes.iter().any(|k| k.det_a_sign < 0) as usize;
         md += &format!(
-            "**{om}**: certified cover of (z, q2, q3), |z| <= 7, grid {} x {} x {}: {} cells in the chart, {} certified, {} undecided ({:.1}%); classes of certified cells with det A < 0: {}, > 0: {}.\n\n",
+            "**{om}**: certified cover of (z, q2, q3), |z| <= 7, grid {} x {} x {}: {} cells in the chart, {} certified (det A enclosed away from 0), {} undecided ({:.1}%). **Proven: at least {signs} aspects** (certified cells of both signs; opposite signs cannot be joined inside the chart without crossing det A = 0). Connected sets of certified cells: {} with det A < 0, {} with det A > 0 (they may join through undecided cells: the paper's 'exactly two aspects per OM' is not proven here).\n\n",
             grid.nz, grid.nq, grid.nq, c.cells_total, c.cells_certified, c.cells_undecided, 100.0 * c.undecided_fraction, c.components[0], c.components[1]
         );
-        summary.push(format!("{om}: {} / {} classes (det A < 0 / > 0)", c.components[0], c.components[1]));
+        summary.push(format!("{om}: at least {signs} aspects proven"));
     }
-    md += "The paper finds two aspects per operation mode (one per sign of det A). The counts above are connected classes of *certified* cells at this grid resolution (an upper bound on the number of aspects that meet them only when no undecided cell separates them); `rps3 aspects` states what is proven.\n";
     Ok((md, summary.join("; ")))
 }
 

@@ -1,9 +1,82 @@
-//! `rps3 workspace-slice`: not built yet (the owner of this subcommand replaces this file).
+//! `rps3 workspace-slice`: basic regions of the workspace slice z = const in the chart disk:
+//! singularity curve D = 0, characteristic curves DV(rho^2(pose)) = 0, and the certified DKP count
+//! of each region (grid plus certified counts; see `workspace::slice` for what is certified).
 use super::{CliError, CliResult};
+use crate::robot::{dkp_system, Design, Om};
+use crate::workspace::slice::workspace_slice;
+use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
-pub struct WorkspaceSliceArgs {}
+pub struct WorkspaceSliceArgs {
+    /// Operation mode: 1 (q1 = 0) or 2 (q4 = 0).
+    #[arg(long)]
+    pub om: u8,
+    /// The fixed height z of the slice.
+    #[arg(long, default_value = "3", allow_hyphen_values = true)]
+    pub z: String,
+    /// Grid points per axis.
+    #[arg(long, default_value_t = 160)]
+    pub n: usize,
+    /// Print one JSON object instead of text (regions and curve points; no grid).
+    #[arg(long)]
+    pub json: bool,
+    /// Write an SVG figure.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+}
 
-pub fn run(_a: &WorkspaceSliceArgs) -> CliResult {
-    Err(CliError::usage("rps3 workspace-slice is not built yet"))
+#[derive(serde::Serialize)]
+struct SliceJson<'a> {
+    om: u8,
+    z: f64,
+    grid: usize,
+    regions: &'a [crate::workspace::slice::BasicRegion],
+    singular_curve_points: usize,
+    characteristic_curve_points: usize,
+    certified: &'static str,
+}
+
+pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
+    let om = Om::from_number(a.om).ok_or_else(|| CliError::usage("--om must be 1 or 2"))?;
+    let z: f64 = a.z.trim().parse().ok().filter(|v: &f64| v.is_finite() && v.abs() <= 100.0).ok_or_else(|| CliError::usage("--z must be a number with |z| <= 100"))?;
+    if !(8..=1000).contains(&a.n) {
+        return Err(CliError::usage("--n must be in [8, 1000]"));
+    }
+    let sys = dkp_system(&Design::unit(), om);
+    let s = workspace_slice(&sys, z, a.n, (a.n * a.n) / 2000 + 3);
+    if let Some(p) = &a.plot {
+        crate::workspace::plot::plot_slice(&s, p).map_err(CliError::usage)?;
+    }
+    let certified = "the DKP count of each region's sample (certified solver) and the signs at grid points; region boundaries are grid approximations";
+    if a.json {
+        let j = SliceJson {
+            om: s.om,
+            z: s.z,
+            grid: s.n,
+            regions: &s.regions,
+            singular_curve_points: s.singular_edges.len(),
+            characteristic_curve_points: s.characteristic_edges.len(),
+            certified,
+        };
+        println!("{}", serde_json::to_string_pretty(&j).unwrap_or_default());
+    } else {
+        println!("OM{} slice z = {}: {} regions on a {}x{} grid", s.om, s.z, s.regions.len(), s.n, s.n);
+        for r in &s.regions {
+            println!(
+                "  region {:>3}: det A {}, DV {}, {:>6} points, sample (q2, q3) = ({:.3}, {:.3}), rho = ({:.4}, {:.4}, {:.4}), DKP poses: {}",
+                r.id,
+                if r.det_a_sign > 0 { "> 0" } else { "< 0" },
+                if r.dv_sign > 0 { "> 0" } else { "< 0" },
+                r.grid_points,
+                r.sample[1],
+                r.sample[2],
+                r.rho[0],
+                r.rho[1],
+                r.rho[2],
+                r.dkp_poses.map_or("-".to_string(), |k| k.to_string())
+            );
+        }
+        println!("certified: {certified}");
+    }
+    Ok(super::exit::OK)
 }

@@ -16,3 +16,5 @@ pub mod path;
 pub mod roadmap;
 pub mod segment;
 pub mod plot;
+pub mod aspects;
+pub mod slice;

@@ -79,3 +79,46 @@ pub fn plot_path(plan: &PathPlan, samples: &[(f64, f64, [f64; 3])], prefix: &Pat
     }
     Ok(())
 }
+
+/// The workspace slice: grid points coloured by the DKP count of their region (8: red, 4: blue,
+/// other: grey), the singularity curve (black) and the characteristic curves (green).
+pub fn plot_slice(s: &super::slice::WorkspaceSlice, file: &Path) -> Result<(), String> {
+    let e = |x: Box<dyn std::fmt::Display>| format!("plot: {x}");
+    let root = SVGBackend::new(file, (720, 760)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(Box::new(x)))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!("OM{} slice z = {}: basic regions (red 8 poses, blue 4), D = 0 black, characteristic green", s.om, s.z),
+            ("sans-serif", 15),
+        )
+        .margin(15)
+        .x_label_area_size(35)
+        .y_label_area_size(45)
+        .build_cartesian_2d(-1.0..1.0, -1.0..1.0)
+        .map_err(|x| e(Box::new(x)))?;
+    chart.configure_mesh().x_desc("q2").y_desc("q3").draw().map_err(|x| e(Box::new(x)))?;
+    let count_of = |r: usize| s.regions.get(r).and_then(|g| g.dkp_poses);
+    let half = 1.0 / s.n as f64;
+    chart
+        .draw_series(s.points.iter().filter(|p| p.det_a != 2).map(|p| {
+            let c = match (p.det_a, count_of(p.region)) {
+                (_, Some(8)) if p.det_a > 0 => RGBColor(230, 80, 80),
+                (_, Some(8)) => RGBColor(250, 180, 180),
+                (_, Some(4)) if p.det_a > 0 => RGBColor(80, 110, 230),
+                (_, Some(4)) => RGBColor(180, 195, 250),
+                _ => RGBColor(220, 220, 220),
+            };
+            Rectangle::new([(p.q2 - half, p.q3 - half), (p.q2 + half, p.q3 + half)], c.filled())
+        }))
+        .map_err(|x| e(Box::new(x)))?;
+    chart
+        .draw_series(s.characteristic_edges.iter().map(|m| Circle::new((m[0], m[1]), 1, GREEN.filled())))
+        .map_err(|x| e(Box::new(x)))?;
+    chart
+        .draw_series(s.singular_edges.iter().map(|m| Circle::new((m[0], m[1]), 1, BLACK.filled())))
+        .map_err(|x| e(Box::new(x)))?;
+    let circle: Vec<(f64, f64)> = (0..=360).map(|k| ((k as f64).to_radians().cos(), (k as f64).to_radians().sin())).collect();
+    chart.draw_series(LineSeries::new(circle, &BLACK)).map_err(|x| e(Box::new(x)))?;
+    root.present().map_err(|x| e(Box::new(x)))?;
+    Ok(())
+}

@@ -1,0 +1,177 @@
+//! Aspects: the connected components of the non-singular part (det A != 0) of an operation mode,
+//! in the paper's projection (z, q2, q3) with the chart fixed (q4 > 0 in OM1, q1 > 0 in OM2).
+//!
+//! Domain: the open chart cylinder C = [-Z, Z] x {q2^2 + q3^2 < 1}. Z = rho_max + h covers every
+//! pose whose legs are at most rho_max long (|z| <= min rho_i + h, see `robot::z_abs_bound`); the
+//! joint limits are otherwise *not* imposed: the components are those of C minus {D = 0}.
+//!
+//! The chart boundary q2^2 + q3^2 = 1 (chart coordinate 0) is excluded, as in the paper. It is not
+//! a singularity: there the representative flips (q -> -q) and, D being odd in q, so does the
+//! sign of D. On the pose manifold itself the det A sign is therefore not globally defined, and
+//! regions of opposite chart sign may meet across the chart boundary.
+//!
+//! Method (a certified cover, roadmap style):
+//! - the box [-Z, Z] x [-1, 1]^2 is cut into a uniform grid of cells; cells that miss the closed
+//!   disk are dropped; on each remaining cell D is enclosed over the lifted cell (natural form
+//!   intersected with the centred form, outward-rounded f64 intervals, w = sqrt(1 - q2^2 - q3^2)
+//!   enclosed outward) and the cell is *certified* when the enclosure excludes 0;
+//! - certified cells of one sign that share a face whose (q2, q3) rectangle meets the open disk
+//!   are joined (union-find): each cell's part in the disk is convex, and the common face part in
+//!   the open disk lies in both, so every class is a connected subset of one sign region.
+//! Proven: (a) both signs occur (a certified cell of each sign), so there are at least two
+//! aspects (a path in the chart between opposite signs meets D = 0 by continuity); (b) the
+//! certified cells of each sign form `components[sign]` connected sets. Not proven: that no
+//! further (small) component hides in the undecided cells, and that two classes of one sign are
+//! not joined through undecided cells; the undecided volume is reported.
+
+use super::segment::DetA;
+use crate::interval::F64I;
+use crate::robot::DkpSystem;
+
+/// Grid of the cover.
+#[derive(Clone, Copy, Debug)]
+pub struct AspectGrid {
+    pub z_max: f64,
+    pub nz: usize,
+    pub nq: usize,
+}
+
+impl Default for AspectGrid {
+    fn default() -> Self {
+        AspectGrid { z_max: 7.0, nz: 112, nq: 32 }
+    }
+}
+
+/// One certified connected class of cells.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct AspectClass {
+    pub id: usize,
+    pub det_a_sign: i8,
+    pub cells: usize,
+    /// Centre of one of its cells (projection coordinates), a sample pose of the aspect.
+    pub sample: [f64; 3],
+    pub z_range: [f64; 2],
+}
+
+/// The result of the cover.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct AspectCover {
+    pub classes: Vec<AspectClass>,
+    pub cells_total: usize,
+    pub cells_certified: usize,
+    pub cells_undecided: usize,
+    /// Fraction of the chart cells left undecided.
+    pub undecided_fraction: f64,
+    /// Classes per sign: [sign -1, sign +1].
+    pub components: [usize; 2],
+}
+
+fn find(p: &mut [usize], mut x: usize) -> usize {
+    while p[x] != x {
+        p[x] = p[p[x]];
+        x = p[x];
+    }
+    x
+}
+
+/// Certified cover of the chart cylinder and the connected classes of its certified cells.
+pub fn aspect_cover(sys: &DkpSystem, g: &AspectGrid) -> AspectCover {
+    let det = DetA::new(sys);
+    let (nz, nq) = (g.nz.max(1), g.nq.max(2));
+    let zc = |i: usize| -g.z_max + 2.0 * g.z_max * i as f64 / nz as f64;
+    let qc = |j: usize| -1.0 + 2.0 * j as f64 / nq as f64;
+    let idx = |i: usize, j: usize, k: usize| (i * nq + j) * nq + k;
+    // min of q2^2 + q3^2 over a rectangle (exact enough in f64 for a drop decision: we drop only
+    // when the minimum is clearly >= 1, keeping a margin).
+    let min_norm2 = |j0: f64, j1: f64, k0: f64, k1: f64| {
+        let m = |a: f64, b: f64| if a <= 0.0 && b >= 0.0 { 0.0 } else { a.abs().min(b.abs()) };
+        m(j0, j1).powi(2) + m(k0, k1).powi(2)
+    };
+    // sign per cell: 0 = outside the chart, 2 = undecided, +-1 certified.
+    let mut sign = vec![0i8; nz * nq * nq];
+    let (mut total, mut cert) = (0usize, 0usize);
+    for i in 0..nz {
+        for j in 0..nq {
+            for k in 0..nq {
+                if min_norm2(qc(j), qc(j + 1), qc(k), qc(k + 1)) >= 1.0 - 1e-12 {
+                    continue;
+                }
+                total += 1;
+                let bx = [F64I::new(zc(i), zc(i + 1)), F64I::new(qc(j), qc(j + 1)), F64I::new(qc(k), qc(k + 1))];
+                sign[idx(i, j, k)] = match det.sign_on_proj_box(&bx) {
+                    Some(s) => {
+                        cert += 1;
+                        s
+                    }
+                    None => 2,
+                };
+            }
+        }
+    }
+    let mut parent: Vec<usize> = (0..sign.len()).collect();
+    for i in 0..nz {
+        for j in 0..nq {
+            for k in 0..nq {
+                let s = sign[idx(i, j, k)];
+                if s != 1 && s != -1 {
+                    continue;
+                }
+                // Face neighbours in +z, +q2, +q3; the common face's (q2, q3) rectangle must meet
+                // the open disk.
+                let nbrs = [
+                    (i + 1 < nz).then(|| (idx(i + 1, j, k), min_norm2(qc(j), qc(j + 1), qc(k), qc(k + 1)))),
+                    (j + 1 < nq).then(|| (idx(i, j + 1, k), min_norm2(qc(j + 1), qc(j + 1), qc(k), qc(k + 1)))),
+                    (k + 1 < nq).then(|| (idx(i, j, k + 1), min_norm2(qc(j), qc(j + 1), qc(k + 1), qc(k + 1)))),
+                ];
+                for (n, m2) in nbrs.into_iter().flatten() {
+                    if sign[n] == s && m2 < 1.0 - 1e-12 {
+                        let (a, b) = (find(&mut parent, idx(i, j, k)), find(&mut parent, n));
+                        if a != b {
+                            parent[a] = b;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let mut classes: Vec<AspectClass> = Vec::new();
+    let mut root_of: std::collections::HashMap<usize, usize> = Default::default();
+    for i in 0..nz {
+        for j in 0..nq {
+            for k in 0..nq {
+                let c = idx(i, j, k);
+                let s = sign[c];
+                if s != 1 && s != -1 {
+                    continue;
+                }
+                let r = find(&mut parent, c);
+                let centre = [0.5 * (zc(i) + zc(i + 1)), 0.5 * (qc(j) + qc(j + 1)), 0.5 * (qc(k) + qc(k + 1))];
+                let id = *root_of.entry(r).or_insert_with(|| {
+                    classes.push(AspectClass { id: classes.len(), det_a_sign: s, cells: 0, sample: centre, z_range: [zc(i), zc(i + 1)] });
+                    classes.len() - 1
+                });
+                let cl = &mut classes[id];
+                cl.cells += 1;
+                cl.z_range[0] = cl.z_range[0].min(zc(i));
+                cl.z_range[1] = cl.z_range[1].max(zc(i + 1));
+                // Prefer a sample well inside the disk.
+                if centre[1].powi(2) + centre[2].powi(2) < cl.sample[1].powi(2) + cl.sample[2].powi(2) && (centre[0] - 3.0f64.copysign(centre[0])).abs() < (cl.sample[0] - 3.0f64.copysign(cl.sample[0])).abs() {
+                    cl.sample = centre;
+                }
+            }
+        }
+    }
+    classes.sort_by(|a, b| b.cells.cmp(&a.cells));
+    for (n, c) in classes.iter_mut().enumerate() {
+        c.id = n;
+    }
+    let components = [classes.iter().filter(|c| c.det_a_sign < 0).count(), classes.iter().filter(|c| c.det_a_sign > 0).count()];
+    AspectCover {
+        cells_total: total,
+        cells_certified: cert,
+        cells_undecided: total - cert,
+        undecided_fraction: (total - cert) as f64 / total.max(1) as f64,
+        classes,
+        components,
+    }
+}

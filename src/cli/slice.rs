@@ -1,9 +1,103 @@
-//! `rps3 slice`: not built yet (the owner of this subcommand replaces this file).
+//! `rps3 slice`: the 2D CAD of a joint-space slice with a certified DKP count per open cell.
 use super::{CliError, CliResult};
+use crate::cad::doc::{slice_document, summary};
+use crate::cad::slice::{default_box, SliceSpec};
+use crate::robot::{parse_positive_rational, Om};
+use rug::Rational;
 
 #[derive(clap::Args, Debug)]
-pub struct SliceArgs {}
+pub struct SliceArgs {
+    /// Operation mode, 1 or 2.
+    #[arg(long)]
+    pub om: u8,
+    /// Fix rho1 at this value (exactly one of --rho1, --rho2, --rho3).
+    #[arg(long)]
+    pub rho1: Option<String>,
+    #[arg(long)]
+    pub rho2: Option<String>,
+    #[arg(long)]
+    pub rho3: Option<String>,
+    /// Box of the two free lengths: lo,hi,lo,hi (positive rationals; default 1/100,6,1/100,6).
+    #[arg(long = "box")]
+    pub bbox: Option<String>,
+    /// Print the decomposition as JSON (without the embedded DKP certificates).
+    #[arg(long)]
+    pub json: bool,
+    /// Write an SVG figure of the regions.
+    #[arg(long)]
+    pub plot: Option<std::path::PathBuf>,
+    /// Write the decomposition with every cell's DKP certificate (schema rps3/slice/1).
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// Samples tried per cell before it is reported undecided.
+    #[arg(long, default_value_t = 3)]
+    pub tries: usize,
+}
 
-pub fn run(_a: &SliceArgs) -> CliResult {
-    Err(CliError::usage("rps3 slice is not built yet"))
+/// Parses "lo,hi,lo,hi" into four positive rationals.
+pub fn parse_box(s: &str) -> Result<[Rational; 4], CliError> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 4 {
+        return Err(CliError::usage(format!("--box needs four numbers lo,hi,lo,hi, got {s:?}")));
+    }
+    let v: Vec<Rational> = parts
+        .iter()
+        .map(|p| parse_positive_rational(p).map_err(|e| CliError::usage(format!("--box: {e}"))))
+        .collect::<Result<_, _>>()?;
+    if v[0] >= v[1] || v[2] >= v[3] {
+        return Err(CliError::usage("--box: need lo < hi on both axes"));
+    }
+    Ok([v[0].clone(), v[1].clone(), v[2].clone(), v[3].clone()])
+}
+
+pub fn parse_om(n: u8) -> Result<Om, CliError> {
+    Om::from_number(n).ok_or_else(|| CliError::usage(format!("--om must be 1 or 2, got {n}")))
+}
+
+pub fn run(a: &SliceArgs) -> CliResult {
+    let om = parse_om(a.om)?;
+    let given: Vec<(usize, &String)> =
+        [&a.rho1, &a.rho2, &a.rho3].iter().enumerate().filter_map(|(i, r)| r.as_ref().map(|s| (i, s))).collect();
+    if given.len() != 1 {
+        return Err(CliError::usage("give exactly one of --rho1, --rho2, --rho3"));
+    }
+    let (fixed, text) = given[0];
+    let rho = parse_positive_rational(text).map_err(|e| CliError::usage(format!("--rho{}: {e}", fixed + 1)))?;
+    let bbox = match &a.bbox {
+        Some(s) => parse_box(s)?,
+        None => default_box(),
+    };
+    if a.tries == 0 {
+        return Err(CliError::usage("--tries must be at least 1"));
+    }
+    let spec = SliceSpec { om, fixed, rho, bbox };
+    let t = std::time::Instant::now();
+    let (cad, dv) = crate::cad::slice_with_counts(&spec, a.tries).map_err(CliError::invalid)?;
+    let secs = t.elapsed().as_secs_f64();
+    let cusps = crate::cad::cusps::cusps_json(&cad);
+    if let Some(p) = &a.out {
+        let doc = slice_document(&cad, &dv, &cusps, true);
+        crate::cert::write_json_atomic(p, &doc).map_err(CliError::usage)?;
+    }
+    if let Some(p) = &a.plot {
+        crate::cad::plot::plot_slice(&cad, p).map_err(CliError::usage)?;
+    }
+    if a.json {
+        let doc = slice_document(&cad, &dv, &cusps, false);
+        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+    } else {
+        let s = summary(&cad);
+        println!("slice {} = {} of OM{} in the box {:?}", crate::cad::doc::RHO_NAMES[fixed], spec.rho, om.number(), spec.bbox.iter().map(|b| b.to_string()).collect::<Vec<_>>());
+        println!("critical values: {}, open cells: {}, adjacencies: {}", cad.critical.len(), cad.cells.len(), cad.adjacencies.len());
+        for r in &cad.regions {
+            println!("region {}: {} poses, {} cell(s)", r.id, r.count, r.cells.len());
+        }
+        println!("regions by count: {}", s["regions_by_count"]);
+        println!("undecided cells: {:?}", cad.undecided());
+        println!("time: {secs:.2} s");
+    }
+    if !cad.inconsistencies.is_empty() {
+        return Err(CliError::invalid(format!("inconsistent counts across a DV-free path: {}", cad.inconsistencies[0])));
+    }
+    Ok(if cad.undecided().is_empty() { super::exit::OK } else { super::exit::UNDECIDED })
 }

@@ -1,0 +1,84 @@
+//! Rational sample points: a rational strictly between two rationals, and a rational length
+//! rho whose square lies strictly between two rationals (cells are computed in u = rho^2, the
+//! DKP is solved at rational rho).
+
+use rug::Rational;
+
+/// A simple rational strictly inside `(a, b)` (`a < b`): the one with the smallest denominator
+/// among a few tries near the midpoint, else the midpoint.
+pub fn rational_between(a: &Rational, b: &Rational) -> Rational {
+    assert!(a < b, "rational_between: empty interval");
+    let mid = Rational::from(a + b) / 2u32;
+    for den in [1u32, 2, 4, 5, 8, 10, 16, 20, 25, 32, 50, 64, 100, 128, 200, 256, 500, 1000] {
+        // the multiple of 1/den nearest to mid
+        let scaled = Rational::from(&mid * den);
+        let c = scaled.round() / den;
+        if a < &c && &c < b {
+            return c;
+        }
+    }
+    mid
+}
+
+/// A rational rho > 0 with `a < rho^2 < b` (`0 <= a < b`), preferring short numbers near
+/// sqrt((a + b) / 2).
+pub fn rational_sqrt_between(a: &Rational, b: &Rational) -> Rational {
+    assert!(a < b && *a >= 0, "rational_sqrt_between: need 0 <= a < b");
+    let inside = |r: &Rational| {
+        let s = Rational::from(r * r);
+        a < &s && &s < b
+    };
+    let mid = Rational::from(a + b) / 2u32;
+    let approx = mid.to_f64().sqrt();
+    for den in [1u32, 2, 4, 5, 8, 10, 16, 20, 25, 32, 50, 64, 100, 128, 200, 256, 500, 1000, 1024, 4096, 10000] {
+        let n = (approx * den as f64).round();
+        if n.is_finite() && n > 0.0 {
+            if let Some(c) = Rational::from_f64(n) {
+                let c = c / den;
+                if inside(&c) {
+                    return c;
+                }
+            }
+        }
+    }
+    // bisection on rho in [sqrt(a), sqrt(b)] (always ends: the target interval has interior)
+    let mut lo = Rational::new();
+    let mut hi = if *b > 1 { b.clone() } else { Rational::from(1) };
+    loop {
+        let m = Rational::from(&lo + &hi) / 2u32;
+        let s = Rational::from(&m * &m);
+        if s <= *a {
+            lo = m;
+        } else if s >= *b {
+            hi = m;
+        } else {
+            return m;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64, d: i64) -> Rational {
+        Rational::from((n, d))
+    }
+
+    #[test]
+    fn between_is_strict_and_short() {
+        assert_eq!(rational_between(&q(0, 1), &q(2, 1)), q(1, 1));
+        let r = rational_between(&q(1, 3), &q(1, 3) + q(1, 1_000_000_000));
+        assert!(r > q(1, 3) && r < q(1, 3) + q(1, 1_000_000_000));
+    }
+
+    #[test]
+    fn sqrt_between_squares_inside() {
+        for (a, b) in [(q(0, 1), q(1, 1)), (q(8, 1), q(10, 1)), (q(2, 1), q(2, 1) + q(1, 1 << 40)), (q(35, 1), q(36, 1))] {
+            let r = rational_sqrt_between(&a, &b);
+            let s = Rational::from(&r * &r);
+            assert!(a < s && s < b, "{r} for ({a}, {b})");
+        }
+        assert_eq!(rational_sqrt_between(&q(8, 1), &q(10, 1)), q(3, 1));
+    }
+}

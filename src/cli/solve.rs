@@ -9,16 +9,16 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug)]
 pub struct SolveArgs {
     /// Joint lengths rho1,rho2,rho3 (exact decimals or fractions, e.g. 3.90,3.24,81/25).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub rho: String,
     /// Operation mode: 1, 2 or both.
     #[arg(long, default_value = "both")]
     pub om: String,
     /// Base circumradius g (exact, > 0).
-    #[arg(long, default_value = "1")]
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
     pub g: String,
     /// Platform circumradius h (exact, > 0).
-    #[arg(long, default_value = "1")]
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
     pub h: String,
     /// Print JSON instead of text.
     #[arg(long)]

@@ -82,11 +82,20 @@ pub fn solve_om(design: &Design, om: Om, rho: &[Rational; 3], opts: &SolveOption
 
 fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> OmOutcome {
     if !res.unresolved.is_empty() {
-        let reason = format!(
-            "{} box(es) neither excluded nor isolated down to width {:e}: a singular or nearly singular solution (joint position on or very near the discriminant variety) or a search limit",
-            res.unresolved.len(),
-            SearchLimits::default().min_width
-        );
+        let budget = res.stats.boxes > SearchLimits::default().max_boxes;
+        let reason = if budget {
+            format!(
+                "box budget of {} exhausted with {} box(es) unresolved: typically a singular solution (joint position on or very near the discriminant variety)",
+                SearchLimits::default().max_boxes,
+                res.unresolved.len()
+            )
+        } else {
+            format!(
+                "{} box(es) neither excluded nor isolated down to width {:e}: a singular or nearly singular solution (joint position on or very near the discriminant variety)",
+                res.unresolved.len(),
+                SearchLimits::default().min_width
+            )
+        };
         return OmOutcome {
             om: sys.om,
             status: Status::Undecided { reason },

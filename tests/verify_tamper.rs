@@ -1,0 +1,140 @@
+//! The checker rejects tampered certificates, and `rps3 verify` maps the outcome to exit codes
+//! (0 valid, 1 invalid, 2 unreadable or malformed).
+use rps3::verify::{verify_value, VerifyError};
+use serde_json::Value;
+use std::process::Command;
+
+fn table1_om1() -> Value {
+    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/dkp_table1_om1.json");
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+}
+
+fn assert_invalid(v: &Value, what: &str) {
+    match verify_value(v) {
+        Err(VerifyError::Invalid(_)) | Err(VerifyError::Malformed(_)) => {}
+        Ok(s) => panic!("{what}: tampered certificate accepted: {s}"),
+    }
+}
+
+#[test]
+fn untouched_certificate_is_valid() {
+    assert!(verify_value(&table1_om1()).is_ok());
+}
+
+#[test]
+fn changed_solution_box_endpoint_is_rejected() {
+    let mut v = table1_om1();
+    // shrink a solution box so that it no longer holds its Krawczyk image / covered leaves
+    let c = v["solutions"][0]["center"][1].as_str().unwrap().to_string();
+    v["solutions"][0]["box"][1][0] = Value::String(c);
+    assert_invalid(&v, "solution box endpoint");
+}
+
+#[test]
+fn dropped_leaf_is_rejected() {
+    let mut v = table1_om1();
+    let t = v["tree"].as_array_mut().unwrap();
+    t.pop();
+    assert_invalid(&v, "dropped leaf");
+}
+
+#[test]
+fn changed_rho_is_rejected() {
+    let mut v = table1_om1();
+    v["rho"][0] = Value::String("391/100".into());
+    assert_invalid(&v, "rho");
+}
+
+#[test]
+fn changed_count_is_rejected() {
+    let mut v = table1_om1();
+    v["claim"]["poses"] = Value::from(7);
+    assert_invalid(&v, "poses");
+    let mut v = table1_om1();
+    v["claim"]["real_solutions"] = Value::from(14);
+    assert_invalid(&v, "real_solutions");
+}
+
+#[test]
+fn swapped_operation_mode_is_rejected() {
+    let mut v = table1_om1();
+    v["om"] = Value::from(2);
+    assert_invalid(&v, "om only");
+    let mut v = table1_om1();
+    v["om"] = Value::from(2);
+    v["unknowns"] = serde_json::json!(["z", "q1", "q2", "q3"]);
+    assert_invalid(&v, "om and unknowns");
+}
+
+#[test]
+fn dropped_solution_pair_is_rejected() {
+    let mut v = table1_om1();
+    let sols = v["solutions"].as_array_mut().unwrap();
+    sols.truncate(sols.len() - 2);
+    v["claim"]["real_solutions"] = Value::from(14);
+    v["claim"]["poses"] = Value::from(7);
+    assert_invalid(&v, "dropped solution pair");
+}
+
+#[test]
+fn changed_exclusion_equation_is_rejected() {
+    let v = table1_om1();
+    let t = v["tree"].as_array().unwrap();
+    // a leaf excluded by the leg-sum equation (x4) is in general not excluded by F3 - c:
+    // try x4 leaves until one such change is caught
+    let idx: Vec<usize> = t.iter().enumerate().filter(|(_, s)| s.as_str() == Some("x4")).map(|(i, _)| i).collect();
+    assert!(!idx.is_empty());
+    let mut rejected = false;
+    for &i in idx.iter().take(50) {
+        let mut w = v.clone();
+        w["tree"][i] = Value::String("x2".into());
+        if verify_value(&w).is_err() {
+            rejected = true;
+            break;
+        }
+    }
+    assert!(rejected, "no x4 -> x2 change was caught");
+}
+
+#[test]
+fn shrunk_domain_is_rejected() {
+    let mut v = table1_om1();
+    v["domain"][0][1] = Value::String("3".into());
+    assert_invalid(&v, "domain z bound below min rho + h");
+}
+
+fn rps3(args: &[&str]) -> (i32, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_rps3")).args(args).output().unwrap();
+    (o.status.code().unwrap_or(-1), String::from_utf8_lossy(&o.stdout).into(), String::from_utf8_lossy(&o.stderr).into())
+}
+
+#[test]
+fn verify_exit_codes() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/dkp_table1_om1.json");
+    let (code, out, _) = rps3(&["verify", good]);
+    assert_eq!(code, 0, "{out}");
+    assert!(out.contains("valid"));
+
+    let mut v = table1_om1();
+    v["claim"]["poses"] = Value::from(9);
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, serde_json::to_string(&v).unwrap()).unwrap();
+    let (code, _, err) = rps3(&["verify", bad.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert_eq!(err.lines().count(), 1, "one-line error: {err}");
+
+    let junk = dir.path().join("junk.json");
+    std::fs::write(&junk, "{ not json").unwrap();
+    assert_eq!(rps3(&["verify", junk.to_str().unwrap()]).0, 2);
+    let truncated = dir.path().join("trunc.json");
+    let text = std::fs::read_to_string(good).unwrap();
+    std::fs::write(&truncated, &text[..text.len() / 2]).unwrap();
+    assert_eq!(rps3(&["verify", truncated.to_str().unwrap()]).0, 2);
+    let mut w = table1_om1();
+    w["schema"] = Value::String("rps3/dkp/99".into());
+    let wrong = dir.path().join("wrong.json");
+    std::fs::write(&wrong, serde_json::to_string(&w).unwrap()).unwrap();
+    assert_eq!(rps3(&["verify", wrong.to_str().unwrap()]).0, 2);
+    assert_eq!(rps3(&["verify", "/nonexistent/cert.json"]).0, 2);
+}

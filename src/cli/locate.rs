@@ -1,9 +1,68 @@
-//! `rps3 locate`: not built yet (the owner of this subcommand replaces this file).
+//! `rps3 locate`: the cell of a joint position in a stored slice decomposition and its count,
+//! without solving, with the exact facts that place the point in the cell.
 use super::{CliError, CliResult};
+use crate::cad::locate::{locate, parse_rho3, Location};
+use crate::cad::slice::SliceSpec;
+use serde_json::json;
 
 #[derive(clap::Args, Debug)]
-pub struct LocateArgs {}
+pub struct LocateArgs {
+    /// Operation mode, 1 or 2.
+    #[arg(long)]
+    pub om: u8,
+    /// The joint position R1,R2,R3.
+    #[arg(long)]
+    pub rho: String,
+    /// A decomposition written by `rps3 slice --out` (default: compute the slice rho1 = R1 in the
+    /// default box; that solves at the cell samples, never at the point).
+    #[arg(long)]
+    pub decomposition: Option<std::path::PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
 
-pub fn run(_a: &LocateArgs) -> CliResult {
-    Err(CliError::usage("rps3 locate is not built yet"))
+pub fn run(a: &LocateArgs) -> CliResult {
+    let om = super::slice::parse_om(a.om)?;
+    let rho = parse_rho3(&a.rho).map_err(|e| CliError::usage(format!("--rho: {e}")))?;
+    let doc = match &a.decomposition {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).map_err(|e| CliError::usage(format!("cannot read {}: {e}", p.display())))?;
+            serde_json::from_str::<serde_json::Value>(&text).map_err(|e| CliError::usage(format!("{} is not JSON: {e}", p.display())))?
+        }
+        None => {
+            let spec = SliceSpec::rho1(om, rho[0].clone());
+            let (cad, dv) = crate::cad::slice_with_counts(&spec, 3).map_err(CliError::invalid)?;
+            crate::cad::doc::slice_document(&cad, &dv, &json!([]), false)
+        }
+    };
+    if doc.get("om").and_then(|o| o.as_u64()) != Some(u64::from(a.om)) {
+        return Err(CliError::usage(format!("the decomposition is not for OM{}", a.om)));
+    }
+    let located = locate(&doc, &rho).map_err(CliError::usage)?;
+    let (what, code) = match &located.location {
+        Location::Cell { cell, column, index, count, region } => (
+            json!({"cell": cell, "column": column, "index": index, "count": count, "region": region}),
+            if count.is_some() { super::exit::OK } else { super::exit::UNDECIDED },
+        ),
+        Location::CriticalLine { critical } => (json!({"critical_line": critical}), super::exit::UNDECIDED),
+        Location::OnCurve { column } => (json!({"on_curve": true, "column": column}), super::exit::UNDECIDED),
+        Location::OutsideBox => (json!({"outside_box": true}), super::exit::UNDECIDED),
+    };
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&json!({"location": what, "proof": located.proof})).unwrap_or_default());
+    } else {
+        match &located.location {
+            Location::Cell { cell, count, region, .. } => {
+                let c = count.map_or("undecided".to_string(), |n| format!("{n} poses"));
+                println!("cell {cell} (region {}): {c}", region.map_or("-".into(), |r| r.to_string()));
+            }
+            Location::CriticalLine { critical } => println!("on critical line {critical}: not an open cell, no count"),
+            Location::OnCurve { .. } => println!("on the DV slice curve: no count (a singular DKP)"),
+            Location::OutsideBox => println!("outside the decomposed box"),
+        }
+        for p in &located.proof {
+            println!("  {p}");
+        }
+    }
+    Ok(code)
 }

@@ -1,7 +1,480 @@
-//! Verification of `cad` certificates (not built yet: its owner replaces this file).
-use super::VerifyError;
+//! Verification of slice decompositions (schema `rps3/slice/1`, written by `rps3 slice --out`).
+//!
+//! Independent of the producer: only `crate::poly` (exact polynomials, resultants), `crate::robot`
+//! (number parsing) and `super::dkp` (the DKP checker) are used. Root counts are by this file's
+//! own Sturm sequences. The checks, in u = rho^2 of the two free legs (x, y):
+//! 1. the slice polynomial f is the square-free, primitive restriction of the given DV
+//!    polynomial P(u1, u2, u3) to u_fixed = rho^2 (recomputed exactly; P itself is the claim of
+//!    its own DV certificate);
+//! 2. the projection Q = sqfree(lc_y f * disc_y f * f(x, ylo) * f(x, yhi)) is recomputed; the
+//!    listed critical values are all its roots in the open x-range, each isolated (Sturm);
+//! 3. every column's sample is strictly inside its sector (Sturm count of Q) and its sections
+//!    are all the roots of f(sample, y) in the open y-range, each isolated;
+//! 4. every cell's sample is in its cell (root count of the fibre below it, f != 0 there) and
+//!    its count is the claim of an embedded DKP certificate at exactly that joint position,
+//!    re-verified by `verify::dkp`;
+//! 5. adjacencies: section ones join consecutive cells of one column; path ones are checked as
+//!    segments y = y0, x in [x_lo, x_hi], with x_lo and x_hi in the two sectors (Sturm counts of
+//!    Q), no root of f(x, y0) on [x_lo, x_hi], and the end cells found by root counts;
+//! 6. regions: one count each, all cells certified with it, connected by checked adjacencies,
+//!    every certified cell in exactly one region.
+//! What this proves: the cells are the connected pieces of the open box minus the critical
+//! lines and the curve (cylindrical, delineable over each sector since Q has no root there), the
+//! count is constant on each cell (a connected set avoiding the DV) and equal to the certified
+//! one, and each region is connected. Maximality of the regions is not claimed.
 
-/// Checks a certificate of this kind; Ok carries a one-line summary.
-pub fn verify(_v: &serde_json::Value) -> Result<String, VerifyError> {
-    Err(VerifyError::Malformed("this certificate kind has no checker yet".into()))
+use super::VerifyError;
+use crate::poly::upoly::UPoly;
+use crate::poly::{parse_poly, MPoly};
+use rug::{Integer, Rational};
+use serde_json::Value;
+use std::cmp::Ordering;
+
+fn malformed(m: impl Into<String>) -> VerifyError {
+    VerifyError::Malformed(m.into())
+}
+fn invalid(m: impl Into<String>) -> VerifyError {
+    VerifyError::Invalid(m.into())
+}
+
+const RHO: [&str; 3] = ["rho1", "rho2", "rho3"];
+const U: [&str; 3] = ["u1", "u2", "u3"];
+
+fn get<'a>(v: &'a Value, k: &str) -> Result<&'a Value, VerifyError> {
+    v.get(k).ok_or_else(|| malformed(format!("no field {k:?}")))
+}
+fn arr<'a>(v: &'a Value, k: &str) -> Result<&'a Vec<Value>, VerifyError> {
+    get(v, k)?.as_array().ok_or_else(|| malformed(format!("{k:?} is not an array")))
+}
+fn rat(v: &Value) -> Result<Rational, VerifyError> {
+    let s = v.as_str().ok_or_else(|| malformed("expected a rational written as a string"))?;
+    s.parse::<Rational>().map_err(|e| malformed(format!("bad rational {s:?}: {e}")))
+}
+fn idx(v: &Value) -> Result<usize, VerifyError> {
+    v.as_u64().map(|x| x as usize).ok_or_else(|| malformed("expected an index"))
+}
+
+/// A Sturm sequence of a square-free polynomial (signed pseudo-remainders, divided by their
+/// positive contents: same signs as the classical sequence up to positive factors).
+struct Sturm {
+    seq: Vec<UPoly>,
+}
+
+fn div_content(p: &UPoly) -> UPoly {
+    let g = p.content();
+    if g <= 1 {
+        return p.clone();
+    }
+    UPoly::from_coeffs(p.coeffs().iter().map(|c| Integer::from(c.div_exact_ref(&g))).collect())
+}
+
+impl Sturm {
+    fn new(p: &UPoly) -> Sturm {
+        let mut seq = vec![div_content(p)];
+        let d = div_content(&p.derivative());
+        if d.is_zero() {
+            return Sturm { seq };
+        }
+        seq.push(d);
+        loop {
+            let n = seq.len();
+            let (a, b) = (&seq[n - 2], &seq[n - 1]);
+            if b.degree().unwrap_or(0) == 0 {
+                break;
+            }
+            let delta = a.degree().unwrap_or(0) - b.degree().unwrap_or(0);
+            let mut r = a.pseudo_rem(b);
+            // prem = lc(b)^(delta+1) * rem: undo a negative factor
+            if b.leading_coeff().map_or(false, |c| *c < 0) && (delta + 1) % 2 == 1 {
+                r = -r;
+            }
+            if r.is_zero() {
+                break;
+            }
+            seq.push(-div_content(&r));
+        }
+        Sturm { seq }
+    }
+    fn variations(&self, x: &Rational) -> usize {
+        let mut last = Ordering::Equal;
+        let mut v = 0;
+        for p in &self.seq {
+            let s = p.sign_at(x);
+            if s == Ordering::Equal {
+                continue;
+            }
+            if last != Ordering::Equal && s != last {
+                v += 1;
+            }
+            last = s;
+        }
+        v
+    }
+    /// Roots in (a, b] (a < b).
+    fn count_half_open(&self, a: &Rational, b: &Rational) -> usize {
+        self.variations(a).saturating_sub(self.variations(b))
+    }
+    /// Roots in the open interval (a, b).
+    fn count_open(&self, a: &Rational, b: &Rational) -> usize {
+        let z = usize::from(self.seq[0].sign_at(b) == Ordering::Equal);
+        self.count_half_open(a, b) - z
+    }
+}
+
+fn sqfree_upoly(p: &UPoly) -> UPoly {
+    if p.is_zero() || p.is_constant() {
+        return p.clone();
+    }
+    p.square_free_part()
+}
+
+/// One root, exact or in an open interval holding exactly one root of p.
+enum Root {
+    Exact(Rational),
+    Interval(Rational, Rational),
+}
+
+impl Root {
+    fn lower(&self) -> &Rational {
+        match self {
+            Root::Exact(r) => r,
+            Root::Interval(a, _) => a,
+        }
+    }
+    fn upper(&self) -> &Rational {
+        match self {
+            Root::Exact(r) => r,
+            Root::Interval(_, b) => b,
+        }
+    }
+}
+
+/// Checks that `roots` are exactly the roots of square-free `p` in the open (lo, hi), sorted
+/// and separated.
+fn check_roots(p: &UPoly, st: &Sturm, list: &[Value], lo: &Rational, hi: &Rational, what: &str) -> Result<Vec<Root>, VerifyError> {
+    let mut out = Vec::new();
+    for (k, v) in list.iter().enumerate() {
+        let r = if let Some(e) = v.get("exact") {
+            let e = rat(e)?;
+            if p.sign_at(&e) != Ordering::Equal {
+                return Err(invalid(format!("{what} {k}: {e} is not a root")));
+            }
+            Root::Exact(e)
+        } else {
+            let (a, b) = (rat(get(v, "lo")?)?, rat(get(v, "hi")?)?);
+            if a >= b || p.sign_at(&a) == Ordering::Equal || p.sign_at(&b) == Ordering::Equal || st.count_half_open(&a, &b) != 1 {
+                return Err(invalid(format!("{what} {k}: ({a}, {b}) does not isolate one root")));
+            }
+            Root::Interval(a, b)
+        };
+        if r.lower() <= lo || r.upper() >= hi {
+            return Err(invalid(format!("{what} {k} is not inside the open range")));
+        }
+        if let Some(prev) = out.last() {
+            let prev: &Root = prev;
+            let ok = match (prev, &r) {
+                (Root::Exact(a), Root::Exact(b)) => a < b,
+                _ => prev.upper() <= r.lower(),
+            };
+            if !ok {
+                return Err(invalid(format!("{what} {k} is not separated from the previous one")));
+            }
+        }
+        out.push(r);
+    }
+    let n = st.count_open(lo, hi);
+    if n != out.len() {
+        return Err(invalid(format!("{what}s: {} listed, but there are {n} in the open range", out.len())));
+    }
+    Ok(out)
+}
+
+fn restrict(p: &MPoly, fixed: usize, value: &Rational) -> MPoly {
+    let q = p.eval_var(fixed, value);
+    let keep: Vec<usize> = (0..3).filter(|&i| i != fixed).collect();
+    MPoly::from_terms(2, q.terms().map(|(e, c)| (vec![e[keep[0]], e[keep[1]]], c.clone())))
+}
+
+fn at_x(f: &MPoly, x: &Rational) -> UPoly {
+    UPoly::from_mpoly(&f.eval_var(0, x), 1).unwrap_or_else(|_| UPoly::zero())
+}
+fn at_y(f: &MPoly, y: &Rational) -> UPoly {
+    UPoly::from_mpoly(&f.eval_var(1, y), 0).unwrap_or_else(|_| UPoly::zero())
+}
+
+/// Number of roots of `g` in (lo, y) with g(y) != 0 required; None when g(y) = 0.
+fn cell_index(g: &UPoly, lo: &Rational, y: &Rational) -> Option<usize> {
+    let g = sqfree_upoly(g);
+    if g.sign_at(y) == Ordering::Equal || g.is_zero() {
+        return None;
+    }
+    if g.is_constant() {
+        return Some(0);
+    }
+    Some(Sturm::new(&g).count_open(lo, y))
+}
+
+/// Checks a slice certificate; Ok carries a one-line summary.
+pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
+    let schema = get(v, "schema")?.as_str().unwrap_or("");
+    if schema != "rps3/slice/1" {
+        return Err(malformed(format!("schema {schema:?}: only rps3/slice/1 has a checker (rps3/cad/1 documents are not certificates yet)")));
+    }
+    let om = get(v, "om")?.as_u64().ok_or_else(|| malformed("bad om"))?;
+    if om != 1 && om != 2 {
+        return Err(malformed("om must be 1 or 2"));
+    }
+    let fixed_name = get(v, "fixed")?.as_str().ok_or_else(|| malformed("bad fixed"))?;
+    let fixed = RHO.iter().position(|n| *n == fixed_name).ok_or_else(|| malformed("bad fixed"))?;
+    let rho = rat(get(v, fixed_name)?)?;
+    if rho <= 0 {
+        return Err(invalid("the fixed length is not positive"));
+    }
+    for k in ["g", "h"] {
+        if get(v, k)?.as_str() != Some("1") {
+            return Err(malformed("only the unit design g = h = 1 is supported"));
+        }
+    }
+    let free: Vec<usize> = (0..3).filter(|&i| i != fixed).collect();
+    let vars = [U[free[0]], U[free[1]]];
+    let bx: Vec<Rational> = arr(v, "box")?.iter().map(rat).collect::<Result<_, _>>()?;
+    if bx.len() != 4 || bx.iter().any(|b| *b <= 0) || bx[0] >= bx[1] || bx[2] >= bx[3] {
+        return Err(invalid("the box must be four positive bounds lo < hi, lo < hi"));
+    }
+    let sq = |r: &Rational| Rational::from(r * r);
+    let (xl, xh, yl, yh) = (sq(&bx[0]), sq(&bx[1]), sq(&bx[2]), sq(&bx[3]));
+
+    // 1. the slice polynomial
+    let dv = parse_poly(get(v, "dv")?.as_str().ok_or_else(|| malformed("bad dv"))?, &U).map_err(|e| malformed(format!("dv: {e}")))?;
+    let f = parse_poly(get(v, "slice_poly")?.as_str().ok_or_else(|| malformed("bad slice_poly"))?, &vars)
+        .map_err(|e| malformed(format!("slice_poly: {e}")))?;
+    let r = restrict(&dv, fixed, &sq(&rho));
+    if r.is_zero() {
+        return Err(invalid("the DV vanishes identically on the slice"));
+    }
+    let expect = r.primitive_part().squarefree_part();
+    if expect != f {
+        return Err(invalid("slice_poly is not the square-free part of the DV restricted to the slice"));
+    }
+
+    // 2. projection and critical values
+    let coeffs = f.coeffs_in(1);
+    let lc = UPoly::from_mpoly(coeffs.last().ok_or_else(|| invalid("zero slice"))?, 0).map_err(|e| invalid(e.to_string()))?;
+    let disc = UPoly::from_mpoly(&f.discriminant(1), 0).map_err(|e| invalid(e.to_string()))?;
+    if disc.is_zero() {
+        return Err(invalid("the slice polynomial is not square-free in y"));
+    }
+    let mut q = UPoly::one();
+    for p in [lc, disc, at_y(&f, &yl), at_y(&f, &yh)] {
+        if !p.is_zero() && !p.is_constant() {
+            q = &q * &p.square_free_part();
+        }
+    }
+    let q = sqfree_upoly(&q);
+    let qst = Sturm::new(&q);
+    let crit = check_roots(&q, &qst, arr(v, "critical")?, &xl, &xh, "critical value")?;
+    // sector index of a rational x (None on a critical value or outside)
+    let sector_of = |x: &Rational| -> Option<usize> {
+        if *x <= xl || *x >= xh || q.sign_at(x) == Ordering::Equal {
+            return None;
+        }
+        Some(qst.count_half_open(&xl, x))
+    };
+
+    // 3. columns
+    let cols = arr(v, "columns")?;
+    if cols.len() != crit.len() + 1 {
+        return Err(invalid("there must be one column per sector"));
+    }
+    let cells = arr(v, "cells")?;
+    let mut cell_seen = vec![false; cells.len()];
+    let mut col_cells: Vec<Vec<usize>> = Vec::new();
+    for (c, col) in cols.iter().enumerate() {
+        let rx = rat(get(col, "sample_rho")?)?;
+        let ux = sq(&rx);
+        if sector_of(&ux) != Some(c) {
+            return Err(invalid(format!("column {c}: the sample is not in sector {c}")));
+        }
+        let g = sqfree_upoly(&at_x(&f, &ux));
+        if g.is_zero() {
+            return Err(invalid(format!("column {c}: the fibre polynomial is zero")));
+        }
+        let secs = arr(col, "sections")?;
+        if !g.is_constant() {
+            check_roots(&g, &Sturm::new(&g), secs, &yl, &yh, &format!("column {c} section"))?;
+        } else if !secs.is_empty() {
+            return Err(invalid(format!("column {c}: sections listed for a root-free fibre")));
+        }
+        let ids: Vec<usize> = arr(col, "cells")?.iter().map(idx).collect::<Result<_, _>>()?;
+        if ids.len() != secs.len() + 1 {
+            return Err(invalid(format!("column {c}: needs sections + 1 cells")));
+        }
+        for &id in &ids {
+            if id >= cells.len() || cell_seen[id] {
+                return Err(invalid(format!("column {c}: cell {id} missing or listed twice")));
+            }
+            cell_seen[id] = true;
+        }
+        col_cells.push(ids);
+    }
+    if cell_seen.iter().any(|s| !s) {
+        return Err(invalid("a cell belongs to no column"));
+    }
+
+    // 4. cells and their DKP certificates
+    let mut counts: Vec<Option<usize>> = vec![None; cells.len()];
+    let mut certified = 0usize;
+    for (c, ids) in col_cells.iter().enumerate() {
+        let rx = rat(get(&cols[c], "sample_rho")?)?;
+        let g = at_x(&f, &sq(&rx));
+        for (k, &id) in ids.iter().enumerate() {
+            let cell = &cells[id];
+            if idx(get(cell, "id")?)? != id {
+                return Err(malformed(format!("cell {id}: wrong id")));
+            }
+            let s = arr(cell, "sample")?;
+            if s.len() != 2 || rat(&s[0])? != rx {
+                return Err(invalid(format!("cell {id}: sample x is not the column's")));
+            }
+            let ry = rat(&s[1])?;
+            let uy = sq(&ry);
+            if !(yl < uy && uy < yh) || cell_index(&g, &yl, &uy) != Some(k) {
+                return Err(invalid(format!("cell {id}: the sample is not in the cell")));
+            }
+            let count = get(cell, "count")?;
+            if count.is_null() {
+                continue;
+            }
+            let n = idx(count)?;
+            let cert = get(cell, "certificate").map_err(|_| invalid(format!("cell {id}: a count without a DKP certificate")))?;
+            let cr: Vec<Rational> = cert
+                .get("rho")
+                .and_then(|r| r.as_array())
+                .ok_or_else(|| malformed(format!("cell {id}: certificate without rho")))?
+                .iter()
+                .map(rat)
+                .collect::<Result<_, _>>()?;
+            let mut joint: [Rational; 3] = std::array::from_fn(|_| rho.clone());
+            joint[free[0]] = rx.clone();
+            joint[free[1]] = ry.clone();
+            if cr.len() != 3 || cr[..] != joint[..] {
+                return Err(invalid(format!("cell {id}: the DKP certificate is not at the cell's sample")));
+            }
+            if cert.get("om").and_then(|o| o.as_u64()) != Some(om) {
+                return Err(invalid(format!("cell {id}: the DKP certificate is for another OM")));
+            }
+            if cert.get("g").and_then(|o| o.as_str()) != Some("1") || cert.get("h").and_then(|o| o.as_str()) != Some("1") {
+                return Err(invalid(format!("cell {id}: the DKP certificate is for another design")));
+            }
+            super::dkp::verify(cert).map_err(|e| invalid(format!("cell {id}: {e}")))?;
+            let poses = cert.get("claim").and_then(|c| c.get("poses")).and_then(|p| p.as_u64());
+            if poses != Some(n as u64) {
+                return Err(invalid(format!("cell {id}: the count {n} is not the DKP certificate's")));
+            }
+            counts[id] = Some(n);
+            certified += 1;
+        }
+    }
+
+    // 5. adjacencies
+    let adjs = arr(v, "adjacencies")?;
+    let mut edges: Vec<(usize, usize)> = Vec::new();
+    for (k, a) in adjs.iter().enumerate() {
+        let cs = arr(a, "cells")?;
+        if cs.len() != 2 {
+            return Err(malformed(format!("adjacency {k}: two cells")));
+        }
+        let (ca, cb) = (idx(&cs[0])?, idx(&cs[1])?);
+        match get(a, "kind")?.as_str() {
+            Some("section") => {
+                let c = idx(get(a, "column")?)?;
+                let s = idx(get(a, "section")?)?;
+                let ids = col_cells.get(c).ok_or_else(|| invalid(format!("adjacency {k}: no column {c}")))?;
+                if ids.get(s) != Some(&ca) || ids.get(s + 1) != Some(&cb) {
+                    return Err(invalid(format!("adjacency {k}: not consecutive cells of column {c}")));
+                }
+            }
+            Some("path") => {
+                let i = idx(get(a, "critical")?)?;
+                let xs = arr(a, "x")?;
+                if xs.len() != 2 {
+                    return Err(malformed(format!("adjacency {k}: x range")));
+                }
+                let (x0, x1) = (rat(&xs[0])?, rat(&xs[1])?);
+                let y0 = rat(get(a, "y")?)?;
+                if sector_of(&x0) != Some(i) || sector_of(&x1) != Some(i + 1) || !(yl < y0 && y0 < yh) {
+                    return Err(invalid(format!("adjacency {k}: the segment ends are not in sectors {i} and {}", i + 1)));
+                }
+                let h = sqfree_upoly(&at_y(&f, &y0));
+                let free_of_roots = !h.is_zero()
+                    && (h.is_constant()
+                        || (h.sign_at(&x0) != Ordering::Equal && Sturm::new(&h).count_half_open(&x0, &x1) == 0));
+                if !free_of_roots {
+                    return Err(invalid(format!("adjacency {k}: the segment meets the curve")));
+                }
+                let ka = cell_index(&at_x(&f, &x0), &yl, &y0);
+                let kb = cell_index(&at_x(&f, &x1), &yl, &y0);
+                let (Some(ka), Some(kb)) = (ka, kb) else {
+                    return Err(invalid(format!("adjacency {k}: segment end on the curve")));
+                };
+                if col_cells[i].get(ka) != Some(&ca) || col_cells[i + 1].get(kb) != Some(&cb) {
+                    return Err(invalid(format!("adjacency {k}: the segment does not join cells {ca} and {cb}")));
+                }
+            }
+            _ => return Err(malformed(format!("adjacency {k}: unknown kind"))),
+        }
+        edges.push((ca, cb));
+    }
+
+    // 6. regions
+    let regions = arr(v, "regions")?;
+    let mut region_of = vec![usize::MAX; cells.len()];
+    let mut summary = std::collections::BTreeMap::new();
+    for (r, reg) in regions.iter().enumerate() {
+        let n = idx(get(reg, "count")?)?;
+        let ids: Vec<usize> = arr(reg, "cells")?.iter().map(idx).collect::<Result<_, _>>()?;
+        if ids.is_empty() {
+            return Err(invalid(format!("region {r} is empty")));
+        }
+        for &id in &ids {
+            if id >= cells.len() || region_of[id] != usize::MAX {
+                return Err(invalid(format!("region {r}: cell {id} missing or in two regions")));
+            }
+            if counts[id] != Some(n) {
+                return Err(invalid(format!("region {r}: cell {id} has no certified count {n}")));
+            }
+            region_of[id] = r;
+        }
+        // connected through checked adjacencies inside the region
+        let mut reached = vec![ids[0]];
+        let mut changed = true;
+        while changed {
+            changed = false;
+            for &(a, b) in &edges {
+                if region_of[a] == r && region_of[b] == r {
+                    let (ha, hb) = (reached.contains(&a), reached.contains(&b));
+                    if ha != hb {
+                        reached.push(if ha { b } else { a });
+                        changed = true;
+                    }
+                }
+            }
+        }
+        if reached.len() != ids.len() {
+            return Err(invalid(format!("region {r} is not connected by the listed adjacencies")));
+        }
+        *summary.entry(n).or_insert(0usize) += 1;
+    }
+    if counts.iter().zip(&region_of).any(|(c, r)| c.is_some() && *r == usize::MAX) {
+        return Err(invalid("a certified cell is in no region"));
+    }
+    let by: Vec<String> = summary.iter().map(|(n, k)| format!("{k} with {n} poses")).collect();
+    Ok(format!(
+        "slice {fixed_name} = {rho} of OM{om}: {} critical values, {} cells ({certified} certified), {} adjacencies, {} regions ({})",
+        crit.len(),
+        cells.len(),
+        adjs.len(),
+        regions.len(),
+        by.join(", ")
+    ))
 }

@@ -54,3 +54,21 @@ fn slice_rho1_3_degrees() {
     assert_eq!((s2.poly.degree(), s2.poly.degree_in(0), s2.poly.degree_in(1)), (Some(8), Some(6), Some(6)));
     assert_eq!(s2.factors.len(), 2);
 }
+
+#[test]
+fn slice_rho1_3_cusps_have_a_real_pose_above() {
+    for om in Om::ALL {
+        let dv = discriminant_variety(om).unwrap();
+        let t = std::time::Instant::now();
+        let (cusps, all) = rps3::elim::cusps::slice_cusps(&dv, &Rational::from(3), 40);
+        eprintln!("{om}: {} cusps with a real pose ({} singular points) in {:?}", cusps.len(), all.len(), t.elapsed());
+        for c in &cusps {
+            eprintln!("  u = (9, {:.6}, {:.6}) pose {:?} residual {:.2e}", c.point.x_exact.to_f64(), c.point.y_exact.to_f64(), c.pose.x, c.pose.residual);
+            // the pose is on the sphere and singular: N ~ 0 by construction, D ~ 0
+            let q = &c.pose.x;
+            assert!((q[1] * q[1] + q[2] * q[2] + q[3] * q[3] - 1.0).abs() < 1e-9);
+        }
+        let expected = if om == Om::One { 3 } else { 2 };
+        assert_eq!(cusps.len(), expected);
+    }
+}

@@ -3,9 +3,8 @@
 //! curves in joint space (sample polylines are not built yet).
 use super::dv::{parse_om, parse_rho};
 use super::{CliError, CliResult};
-use crate::elim::cusps::{singular_points, sqrt_box, SingularKind};
+use crate::elim::cusps::{slice_cusps, sqrt_box, SingularKind};
 use crate::elim::dv::discriminant_variety;
-use crate::elim::slice::slice_rho1;
 
 #[derive(clap::Args, Debug)]
 pub struct CuspsArgs {
@@ -33,6 +32,9 @@ struct PointJson {
     u2: [String; 2],
     u3: [String; 2],
     kind: SingularKind,
+    /// For cusps: whether a real pose above was found (f64 search).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    real_pose_found: Option<bool>,
 }
 
 #[derive(serde::Serialize)]
@@ -65,13 +67,14 @@ pub fn run(a: &CuspsArgs) -> CliResult {
     };
     let r = parse_rho("rho1", r)?;
     let dv = discriminant_variety(om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
-    let s = slice_rho1(&dv, &r);
     let bits = 40;
-    let pts = singular_points(&s.poly, bits);
+    let (with_pose, pts) = slice_cusps(&dv, &r, bits);
     let mut cusps = Vec::new();
     let mut others = Vec::new();
     let mut undecided = false;
     for p in &pts {
+        // a cusp without a real pose above is not a cusp of the real DKP: listed with --all
+        let has_pose = with_pose.iter().any(|c| c.point.x == p.x && c.point.y == p.y);
         let rho2 = sqrt_box(&p.x, bits / 2);
         let rho3 = sqrt_box(&p.y, bits / 2);
         let j = PointJson {
@@ -80,9 +83,15 @@ pub fn run(a: &CuspsArgs) -> CliResult {
             u2: [p.x.0.to_string(), p.x.1.to_string()],
             u3: [p.y.0.to_string(), p.y.1.to_string()],
             kind: p.kind,
+            real_pose_found: if p.kind == SingularKind::Cusp { Some(has_pose) } else { None },
         };
         match p.kind {
-            SingularKind::Cusp => cusps.push(j),
+            SingularKind::Cusp if has_pose => cusps.push(j),
+            SingularKind::Cusp => {
+                // not proven absent: the search may have missed it
+                undecided = true;
+                others.push(j)
+            }
             SingularKind::Undecided => {
                 undecided = true;
                 others.push(j)

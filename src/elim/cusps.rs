@@ -206,3 +206,40 @@ mod tests {
         assert!(Rational::from(&hi - &lo) < Rational::from((1, 1000)));
     }
 }
+
+/// A cusp of the slice rho_1 = r of an operation mode's DV, with the real pose found above it.
+#[derive(Clone, Debug)]
+pub struct SliceCusp {
+    pub point: SingularPoint,
+    /// A real point (z, q) of V with F(z, q) at the cusp (f64 search, residual reported).
+    pub pose: crate::elim::preimage::Preimage,
+}
+
+/// Relative residual below which the f64 search counts as having found a real pose.
+pub const POSE_RESIDUAL: f64 = 1e-7;
+
+/// Cusps of the DV slice rho1 = r with u2, u3 > 0 and a real pose above (see the module doc;
+/// the pose is found numerically). Also returns all singular points for reporting.
+pub fn slice_cusps(dv: &crate::elim::dv::Dv, r: &Rational, bits: u32) -> (Vec<SliceCusp>, Vec<SingularPoint>) {
+    let s = crate::elim::slice::slice_rho1(dv, r);
+    let pts = singular_points(&s.poly, bits);
+    let sys = crate::robot::dkp_system(&crate::robot::Design::unit(), dv.om);
+    let a = Rational::from(r * r).to_f64();
+    let mut cusps = Vec::new();
+    for p in &pts {
+        if p.kind != SingularKind::Cusp {
+            continue;
+        }
+        let (u2, u3) = (p.x_exact.to_f64(), p.y_exact.to_f64());
+        let target = [a, (u2 + u3) / 2.0, (u2 - u3) / (2.0 * 3f64.sqrt())];
+        if let Some(pose) = crate::elim::preimage::real_preimage_any(&sys, target) {
+            if std::env::var("RPS3_DEBUG_CUSPS").is_ok() {
+                eprintln!("cusp candidate u = ({a}, {u2}, {u3}): best real point of V residual {:.3e}", pose.residual);
+            }
+            if pose.residual < POSE_RESIDUAL {
+                cusps.push(SliceCusp { point: p.clone(), pose });
+            }
+        }
+    }
+    (cusps, pts)
+}

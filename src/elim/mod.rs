@@ -17,5 +17,6 @@ pub mod slice;
 pub mod proof;
 pub mod cert;
 pub mod cusps;
+pub mod preimage;
 
 pub use dv::{discriminant_variety, discriminant_variety_for, Dv};

@@ -326,16 +326,47 @@ fn aspects_section() -> Result<(String, String), String> {
     let mut summary = Vec::new();
     for om in Om::ALL {
         let sys = dkp_system(&Design::unit(), om);
-        // The grid of `rps3 aspects` by default: rho_i <= 6, so |z| <= 7.
-        let grid = AspectGrid { z_max: 7.0, nz: 112, nq: 32 };
+        // The default grid of the aspects module (rho_i <= 6, so |z| <= 7).
+        // depth 1 keeps the demo within a minute; `rps3 aspects` refines further.
+        let grid = AspectGrid { depth: 1, ..AspectGrid::default() };
         let c = aspect_cover(&sys, &grid);
         let signs = c.classes.iter().any(|k| k.det_a_sign > 0) as usize + c.classes.iter().any(|k| k.det_a_sign < 0) as usize;
         md += &format!(
-            "**{om}**: certified cover of (z, q2, q3), |z| <= 7, grid {} x {} x {}: {} cells in the chart, {} certified (det A enclosed away from 0), {} undecided ({:.1}%). **Proven: at least {signs} aspects** (certified cells of both signs; opposite signs cannot be joined inside the chart without crossing det A = 0). Connected sets of certified cells: {} with det A < 0, {} with det A > 0 (they may join through undecided cells: the paper's 'exactly two aspects per OM' is not proven here).\n\n",
-            grid.nz, grid.nq, grid.nq, c.cells_total, c.cells_certified, c.cells_undecided, 100.0 * c.undecided_fraction, c.components[0], c.components[1]
+            "**{om}**: certified cover of (z, q2, q3), |z| <= {}, grid {} x {} x {} (adaptive): {} cells in the chart, {} certified (det A enclosed away from 0), {} undecided ({:.1}%). **Proven: at least {signs} aspects** (certified cells of both signs; opposite signs cannot be joined inside the chart without crossing det A = 0). Connected sets of certified cells: {} with det A < 0, {} with det A > 0 (they may join through undecided cells: the paper's 'exactly two aspects per OM' is not proven here).\n\n",
+            grid.z_max, grid.nz, grid.nq, grid.nq, c.cells_total, c.cells_certified, c.cells_undecided, 100.0 * c.undecided_fraction, c.components[0], c.components[1]
         );
         summary.push(format!("{om}: at least {signs} aspects proven"));
     }
+    Ok((md, summary.join("; ")))
+}
+
+fn basic_regions_section(out: &Path) -> Result<(String, String), String> {
+    use crate::workspace::slice::workspace_slice;
+    let mut md = String::from("The slice z = 3 of the workspace (chart coordinate from N) cut by det A = 0 and by the characteristic surfaces (preimages of the DV), as computed by `rps3 workspace-slice` (grid signs of D and of the DV; a certified DKP count at one sample per region).\n\n");
+    let mut summary = Vec::new();
+    for om in Om::ALL {
+        let sys = dkp_system(&Design::unit(), om);
+        let n = 160;
+        let s = workspace_slice(&sys, 3.0, n, n * n / 2000 + 3);
+        let file = format!("workspace_z3_om{}.svg", om.number());
+        crate::workspace::plot::plot_slice(&s, &out.join(&file))?;
+        let mut by = std::collections::BTreeMap::new();
+        for r in &s.regions {
+            *by.entry((r.det_a_sign, r.dkp_poses)).or_insert(0usize) += 1;
+        }
+        let list = by
+            .iter()
+            .map(|((sg, p), k)| {
+                format!("{k} with det A {} and {}", if *sg > 0 { "> 0" } else { "< 0" }, p.map(|p| format!("{p} DKP poses")).unwrap_or("an undecided count".into()))
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        md += &format!("**{om}**: {} basic regions on a {n} x {n} grid: {list}.\n\n![{om} workspace slice z = 3]({file})\n\n", s.regions.len());
+        let eight = by.iter().filter(|((sg, p), _)| *sg > 0 && *p == Some(8)).map(|(_, k)| k).sum::<usize>();
+        let four = by.iter().filter(|((sg, p), _)| *sg > 0 && *p == Some(4)).map(|(_, k)| k).sum::<usize>();
+        summary.push(format!("{om}: det A > 0 regions with 8 poses: {eight}, with 4: {four}"));
+    }
+    md += "The paper (Fig. 'Slice of an aspect for z = 3 and det A > 0'): three basic regions from basic components with 8 DKP solutions, joined by one from a component with 4. The regions here come from a grid (a plot-level decomposition, not a certified CAD); each region's count is a certified solve at its sample.\n";
     Ok((md, summary.join("; ")))
 }
 
@@ -393,13 +424,16 @@ pub fn run_demo(out: &Path) -> Result<DemoReport, String> {
     let t = Instant::now();
     sections.push(section("Aspects (crate::workspace::aspects)", t, aspects_section()));
 
-    sections.push(not_built(
-        "Basic regions of the workspace slice z = 3",
-        "`rps3 workspace-slice` and its library API are not finished; the z = 3 singularity figures above show the curves that bound them",
-    ));
+    let t = Instant::now();
+    sections.push(section("Basic regions of the workspace slice z = 3 (crate::workspace::slice)", t, basic_regions_section(out)));
 
     let t = Instant::now();
     sections.push(section("Non-singular assembly-mode changing trajectories (crate::workspace::path)", t, paths_section(out, &mut certs)));
+
+    sections.push(not_built(
+        "Cusp curves in joint space with the trajectories' images (the paper's last figure)",
+        "`crate::elim` gives the cusp curves' defining system (`rps3 cusps --curve`) and the cusps of slices, but no sample polylines of the curves yet; the trajectories' joint-space images are in section 7",
+    ));
 
     let report = DemoReport { out: out.to_path_buf(), sections, certs, seconds: t_all.elapsed().as_secs_f64() };
     crate::cert::write_text_atomic(&out.join("report.md"), &markdown(&report))?;

@@ -9,11 +9,13 @@
 
 use crate::poly::upoly::UPoly;
 use crate::roots::descartes::{descartes_proves_no_root, isolate_descartes, isolate_descartes_in, IsolatedRoot};
-use crate::roots::refine::{bisect_step, midpoint};
+use crate::roots::fastsign::{ensure_prec, prec_for, IntervalPoly};
+use crate::roots::refine::midpoint;
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
 use std::cmp::Ordering;
 use std::fmt;
+use std::sync::Arc;
 
 /// A real algebraic number, see the module doc.
 #[derive(Clone, Debug)]
@@ -44,6 +46,25 @@ impl RealRoot {
     }
     pub fn hi(&self) -> &Rational {
         &self.hi
+    }
+    /// Exact sign of the defining polynomial at `x` (integer Horner; shifts for dyadics,
+    /// measured faster than an MPFR interval filter at degree 300).
+    fn poly_sign_at(&mut self, x: &Rational) -> Ordering {
+        self.poly.sign_at(x)
+    }
+    /// One bisection step; `Some(mid)` when the midpoint is the root.
+    fn bisect(&mut self) -> Option<Rational> {
+        let mid = midpoint(&self.lo, &self.hi);
+        let s = self.poly_sign_at(&mid);
+        if s == Ordering::Equal {
+            return Some(mid);
+        }
+        if s == self.sign_lo {
+            self.lo = mid;
+        } else {
+            self.hi = mid;
+        }
+        None
     }
 }
 
@@ -112,7 +133,8 @@ impl AlgebraicReal {
             IsolatedRoot::Exact(x) => AlgebraicReal::Rational(x),
             IsolatedRoot::Interval { lo, hi } => {
                 let sign_lo = g.sign_at(&lo);
-                let mut a = AlgebraicReal::Root(RealRoot { poly: g.clone(), lo, hi, sign_lo });
+                let mut a =
+                    AlgebraicReal::Root(RealRoot { poly: g.clone(), lo, hi, sign_lo });
                 a.normalize();
                 a
             }
@@ -165,7 +187,7 @@ impl AlgebraicReal {
     /// One bisection step (no-op for rationals).
     pub fn refine(&mut self) {
         if let AlgebraicReal::Root(r) = self {
-            if let Some(x) = bisect_step(&r.poly, &mut r.lo, &mut r.hi, r.sign_lo) {
+            if let Some(x) = r.bisect() {
                 *self = AlgebraicReal::Rational(x);
             }
         }
@@ -247,19 +269,33 @@ impl AlgebraicReal {
                 self.normalize();
             }
         }
+        // now q does not vanish here: refine until q provably has no root on the closed
+        // enclosure (interval centred form first, Descartes' rule as the exact backstop)
+        let mut qa: Option<Arc<IntervalPoly>> = None;
+        let mut iter = 0u32;
         loop {
             let r = match self {
                 AlgebraicReal::Rational(x) => return q.sign_at(x),
                 AlgebraicReal::Root(r) => r,
             };
-            let sl = q.sign_at(&r.lo);
-            if sl != Ordering::Equal
-                && q.sign_at(&r.hi) == sl
-                && descartes_proves_no_root(q, &r.lo, &r.hi)
-            {
-                return sl;
+            let bits = r.lo.denom().significant_bits().max(r.hi.denom().significant_bits());
+            ensure_prec(q, &mut qa, prec_for(bits) + 8 * iter.min(64));
+            if let Some(s) = qa.as_ref().and_then(|a| a.sign_on(&r.lo, &r.hi)) {
+                return s;
+            }
+            // the exact test costs about as much as ~200 bisections at degree 300: run it at
+            // iterations 16, 32, 64, ... so it never more than doubles the work
+            if iter >= 16 && iter.is_power_of_two() {
+                let sl = q.sign_at(&r.lo);
+                if sl != Ordering::Equal
+                    && q.sign_at(&r.hi) == sl
+                    && descartes_proves_no_root(q, &r.lo, &r.hi)
+                {
+                    return sl;
+                }
             }
             self.refine();
+            iter += 1;
         }
     }
     /// Exact sign of `q` at this number, without keeping the refinement.
@@ -283,7 +319,7 @@ impl AlgebraicReal {
         if *x >= r.hi {
             return Ordering::Less;
         }
-        let s = r.poly.sign_at(x);
+        let s = r.poly_sign_at(x);
         if s == Ordering::Equal {
             *self = AlgebraicReal::Rational(x.clone());
             return Ordering::Equal;

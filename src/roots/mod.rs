@@ -3,6 +3,7 @@
 //! - `descartes`: isolation by Descartes' rule of signs and bisection (`isolate_descartes`),
 //!   the fast method used by the CAD.
 //! - `rational`: all rational roots, exactly (modular roots, Hensel lifting, exact check).
+//! - `fastsign`: certified signs by MPFR interval arithmetic, a filter before exact evaluation.
 //! - `refine`: bisection of isolating intervals with exact signs.
 //! - `algebraic`: `AlgebraicReal`, exact signs of polynomials at real algebraic numbers and
 //!   exact comparisons.
@@ -12,6 +13,7 @@
 pub mod descartes;
 pub mod refine;
 pub mod rational;
+pub mod fastsign;
 pub mod algebraic;
 pub mod sturm;
 

@@ -17,12 +17,15 @@ pub struct AspectsArgs {
     /// Largest joint length rho_max: the domain is |z| <= rho_max + h.
     #[arg(long, default_value_t = 6.0)]
     pub rho_max: f64,
-    /// Grid cells along z.
-    #[arg(long, default_value_t = 112)]
+    /// Coarse grid cells along z.
+    #[arg(long, default_value_t = 56)]
     pub nz: usize,
-    /// Grid cells along q2 and along q3.
-    #[arg(long, default_value_t = 32)]
+    /// Coarse grid cells along q2 and along q3.
+    #[arg(long, default_value_t = 16)]
     pub nq: usize,
+    /// Adaptive bisections per coarse cell (connectivity on the finest grid).
+    #[arg(long, default_value_t = 3)]
+    pub depth: u32,
 }
 
 #[derive(serde::Serialize)]
@@ -59,9 +62,19 @@ struct Proof {
 }
 
 #[derive(serde::Serialize)]
+struct NamedJson {
+    name: &'static str,
+    /// The printed Table 1 values (z, q2, q3) in the projection.
+    proj: [f64; 3],
+    /// Certified class holding it (None: undecided cell).
+    aspect: Option<usize>,
+}
+
+#[derive(serde::Serialize)]
 struct AspectsJson {
     om: u8,
     aspects: Vec<AspectJson>,
+    named_poses: Vec<NamedJson>,
     proof: Proof,
 }
 
@@ -70,12 +83,13 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     if !(a.rho_max.is_finite() && a.rho_max > 0.0 && a.rho_max <= 100.0) {
         return Err(CliError::usage("--rho-max must be in (0, 100]"));
     }
-    if a.nz == 0 || a.nq < 2 || a.nz * a.nq * a.nq > 4_000_000 {
-        return Err(CliError::usage("--nz >= 1, --nq >= 2 and nz * nq^2 <= 4e6"));
+    let fine = (a.nz as u128) * (a.nq as u128).pow(2) * 8u128.pow(a.depth.min(10));
+    if a.nz == 0 || a.nq < 2 || a.depth > 6 || fine > 40_000_000 {
+        return Err(CliError::usage("--nz >= 1, --nq >= 2, --depth <= 6 and nz * nq^2 * 8^depth <= 4e7"));
     }
     let design = Design::unit();
     let sys = dkp_system(&design, om);
-    let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq };
+    let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq, depth: a.depth };
     let cover = aspect_cover(&sys, &grid);
     let has = |s: i8| cover.classes.iter().any(|c| c.det_a_sign == s);
     let at_least = has(1) as usize + has(-1) as usize;
@@ -91,7 +105,7 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     let [neg, pos] = cover.components;
     let proof = Proof {
         domain: format!("|z| <= {} (rho_i <= {} gives |z| <= rho + h), q2^2 + q3^2 < 1 ({chart} > 0; the chart boundary {chart} = 0 is excluded)", grid.z_max, a.rho_max),
-        method: format!("uniform grid {}x{}x{} of the box; det A enclosed on each lifted cell (f64 intervals, natural and centred forms); certified cells of one sign sharing a face that meets the open disk are joined", a.nz, a.nq, a.nq),
+        method: format!("grid {}x{}x{} of the box, each cell bisected adaptively up to {} times per axis ({} interval evaluations); det A enclosed on each lifted cell (f64 intervals, natural and centred forms); certified cells of one sign sharing a face that meets the open disk are joined", a.nz, a.nq, a.nq, a.depth, cover.evaluations),
         cells_in_chart: cover.cells_total,
         cells_certified: cover.cells_certified,
         cells_undecided: cover.cells_undecided,
@@ -105,12 +119,22 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         ),
         not_proven: "that no other component lies entirely in the undecided cells (near det A = 0 or the chart boundary), and whether classes of one sign join through undecided cells; so 'at most' is not proven".into(),
     };
-    let out = AspectsJson { om: om.number(), aspects, proof };
+    let named_poses = crate::workspace::named::TABLE1
+        .iter()
+        .filter(|p| p.om == om)
+        .map(|p| {
+            let proj = crate::workspace::lift::project(om, &p.unknowns);
+            NamedJson { name: p.name, proj, aspect: cover.locate(&proj) }
+        })
+        .collect();
+    let out = AspectsJson { om: om.number(), aspects, named_poses, proof };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&out).unwrap_or_default());
     } else {
         println!("OM{}: {} certified class(es) of det A != 0 ({neg} with det A < 0, {pos} with det A > 0)", out.om, out.aspects.len());
-        for s in &out.aspects {
+        let big = out.aspects.first().map_or(0, |a| a.certified_cells) / 50;
+        let small = out.aspects.iter().filter(|s| s.certified_cells < big).count();
+        for s in out.aspects.iter().filter(|s| s.certified_cells >= big) {
             println!(
                 "  aspect {}: det A {} , {} certified cells, z in [{:.2}, {:.2}], sample z = {:.3}, q = ({:.3}, {:.3}, {:.3})",
                 s.id,
@@ -123,6 +147,12 @@ pub fn run(a: &AspectsArgs) -> CliResult {
                 s.sample.q[1],
                 s.sample.q[2]
             );
+        }
+        if small > 0 {
+            println!("  ... and {small} smaller certified classes (under 2% of the largest; --json lists all)");
+        }
+        for n in &out.named_poses {
+            println!("  {} (printed Table 1 values) lies in {}", n.name, n.aspect.map_or("an undecided cell".to_string(), |k| format!("certified class {k}")));
         }
         println!("domain: {}", out.proof.domain);
         println!("undecided: {} of {} chart cells ({:.2}%)", out.proof.cells_undecided, out.proof.cells_in_chart, 100.0 * out.proof.undecided_fraction);

@@ -28,17 +28,19 @@ use super::segment::DetA;
 use crate::interval::F64I;
 use crate::robot::DkpSystem;
 
-/// Grid of the cover.
+/// Grid of the cover: `nz x nq x nq` coarse cells, each refined adaptively up to `depth`
+/// bisections per axis; connectivity is computed on the finest grid.
 #[derive(Clone, Copy, Debug)]
 pub struct AspectGrid {
     pub z_max: f64,
     pub nz: usize,
     pub nq: usize,
+    pub depth: u32,
 }
 
 impl Default for AspectGrid {
     fn default() -> Self {
-        AspectGrid { z_max: 7.0, nz: 112, nq: 32 }
+        AspectGrid { z_max: 7.0, nz: 56, nq: 16, depth: 3 }
     }
 }
 
@@ -47,13 +49,14 @@ impl Default for AspectGrid {
 pub struct AspectClass {
     pub id: usize,
     pub det_a_sign: i8,
+    /// Number of finest-grid cells.
     pub cells: usize,
-    /// Centre of one of its cells (projection coordinates), a sample pose of the aspect.
+    /// Centre of one of its cells inside the disk (projection coordinates), a sample pose.
     pub sample: [f64; 3],
     pub z_range: [f64; 2],
 }
 
-/// The result of the cover.
+/// The result of the cover (counts in finest-grid cells).
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct AspectCover {
     pub classes: Vec<AspectClass>,
@@ -64,6 +67,31 @@ pub struct AspectCover {
     pub undecided_fraction: f64,
     /// Classes per sign: [sign -1, sign +1].
     pub components: [usize; 2],
+    /// Interval evaluations of D made.
+    pub evaluations: usize,
+    /// Class id per finest cell (u32::MAX: not certified or outside the chart), and the grid.
+    #[serde(skip)]
+    pub cell_class: Vec<u32>,
+    #[serde(skip)]
+    pub grid: AspectGrid,
+}
+
+impl AspectCover {
+    /// The certified class whose cells hold the projection point `p` (None when the point lies
+    /// in an undecided cell, on a cell face, or outside the domain).
+    pub fn locate(&self, p: &[f64; 3]) -> Option<usize> {
+        let f = 1usize << self.grid.depth;
+        let (nz, nq) = (self.grid.nz.max(1) * f, self.grid.nq.max(2) * f);
+        let fz = (p[0] + self.grid.z_max) / (2.0 * self.grid.z_max) * nz as f64;
+        let f2 = (p[1] + 1.0) / 2.0 * nq as f64;
+        let f3 = (p[2] + 1.0) / 2.0 * nq as f64;
+        let inside = |x: f64, n: usize| x > 0.0 && x < n as f64 && x.fract() != 0.0;
+        if !(inside(fz, nz) && inside(f2, nq) && inside(f3, nq)) {
+            return None;
+        }
+        let c = self.cell_class[((fz as usize) * nq + f2 as usize) * nq + f3 as usize];
+        (c != u32::MAX).then_some(c as usize)
+    }
 }
 
 fn find(p: &mut [usize], mut x: usize) -> usize {
@@ -74,40 +102,64 @@ fn find(p: &mut [usize], mut x: usize) -> usize {
     x
 }
 
+/// min of q2^2 + q3^2 over a rectangle.
+fn min_norm2(j0: f64, j1: f64, k0: f64, k1: f64) -> f64 {
+    let m = |a: f64, b: f64| if a <= 0.0 && b >= 0.0 { 0.0 } else { a.abs().min(b.abs()) };
+    m(j0, j1).powi(2) + m(k0, k1).powi(2)
+}
+
 /// Certified cover of the chart cylinder and the connected classes of its certified cells.
 pub fn aspect_cover(sys: &DkpSystem, g: &AspectGrid) -> AspectCover {
     let det = DetA::new(sys);
-    let (nz, nq) = (g.nz.max(1), g.nq.max(2));
+    let f = 1usize << g.depth;
+    let (nz, nq) = (g.nz.max(1) * f, g.nq.max(2) * f);
+    // Fine-grid coordinates: exact dyadic steps when z_max is, else f64 (the cover is over the
+    // cells as computed, which is what is certified).
     let zc = |i: usize| -g.z_max + 2.0 * g.z_max * i as f64 / nz as f64;
     let qc = |j: usize| -1.0 + 2.0 * j as f64 / nq as f64;
     let idx = |i: usize, j: usize, k: usize| (i * nq + j) * nq + k;
-    // min of q2^2 + q3^2 over a rectangle (exact enough in f64 for a drop decision: we drop only
-    // when the minimum is clearly >= 1, keeping a margin).
-    let min_norm2 = |j0: f64, j1: f64, k0: f64, k1: f64| {
-        let m = |a: f64, b: f64| if a <= 0.0 && b >= 0.0 { 0.0 } else { a.abs().min(b.abs()) };
-        m(j0, j1).powi(2) + m(k0, k1).powi(2)
-    };
-    // sign per cell: 0 = outside the chart, 2 = undecided, +-1 certified.
+    // sign per fine cell: 0 = outside the chart, 2 = undecided, +-1 certified.
     let mut sign = vec![0i8; nz * nq * nq];
-    let (mut total, mut cert) = (0usize, 0usize);
-    for i in 0..nz {
-        for j in 0..nq {
-            for k in 0..nq {
-                if min_norm2(qc(j), qc(j + 1), qc(k), qc(k + 1)) >= 1.0 - 1e-12 {
-                    continue;
-                }
-                total += 1;
-                let bx = [F64I::new(zc(i), zc(i + 1)), F64I::new(qc(j), qc(j + 1)), F64I::new(qc(k), qc(k + 1))];
-                sign[idx(i, j, k)] = match det.sign_on_proj_box(&bx) {
-                    Some(s) => {
-                        cert += 1;
-                        s
-                    }
-                    None => 2,
-                };
+    let mut evaluations = 0usize;
+    // Adaptive refinement of each coarse cell: a stack of fine-index ranges.
+    let mut stack: Vec<(usize, usize, usize, usize)> = Vec::new(); // (i0, j0, k0, size)
+    for i in 0..g.nz.max(1) {
+        for j in 0..g.nq.max(2) {
+            for k in 0..g.nq.max(2) {
+                stack.push((i * f, j * f, k * f, f));
             }
         }
     }
+    while let Some((i0, j0, k0, sz)) = stack.pop() {
+        let (j1, k1) = (j0 + sz, k0 + sz);
+        if min_norm2(qc(j0), qc(j1), qc(k0), qc(k1)) >= 1.0 - 1e-12 {
+            continue;
+        }
+        let bx = [F64I::new(zc(i0), zc(i0 + sz)), F64I::new(qc(j0), qc(j1)), F64I::new(qc(k0), qc(k1))];
+        evaluations += 1;
+        let s = match det.sign_on_proj_box(&bx) {
+            Some(s) => s,
+            None if sz > 1 => {
+                let h = sz / 2;
+                for (a, b, c) in [(0, 0, 0), (0, 0, 1), (0, 1, 0), (0, 1, 1), (1, 0, 0), (1, 0, 1), (1, 1, 0), (1, 1, 1)] {
+                    stack.push((i0 + a * h, j0 + b * h, k0 + c * h, h));
+                }
+                continue;
+            }
+            None => 2,
+        };
+        for i in i0..i0 + sz {
+            for j in j0..j1 {
+                for k in k0..k1 {
+                    if min_norm2(qc(j), qc(j + 1), qc(k), qc(k + 1)) < 1.0 - 1e-12 {
+                        sign[idx(i, j, k)] = s;
+                    }
+                }
+            }
+        }
+    }
+    let total = sign.iter().filter(|&&s| s != 0).count();
+    let cert = sign.iter().filter(|&&s| s == 1 || s == -1).count();
     let mut parent: Vec<usize> = (0..sign.len()).collect();
     for i in 0..nz {
         for j in 0..nq {
@@ -145,23 +197,46 @@ pub fn aspect_cover(sys: &DkpSystem, g: &AspectGrid) -> AspectCover {
                     continue;
                 }
                 let r = find(&mut parent, c);
-                let centre = [0.5 * (zc(i) + zc(i + 1)), 0.5 * (qc(j) + qc(j + 1)), 0.5 * (qc(k) + qc(k + 1))];
+                let mut centre = [0.5 * (zc(i) + zc(i + 1)), 0.5 * (qc(j) + qc(j + 1)), 0.5 * (qc(k) + qc(k + 1))];
+                if centre[1].powi(2) + centre[2].powi(2) >= 0.999 {
+                    // The cell's point nearest the axis: in the cell, and in the open disk.
+                    let near = |a: f64, b: f64| if a <= 0.0 && b >= 0.0 { 0.0 } else if a > 0.0 { a } else { b };
+                    centre[1] = near(qc(j), qc(j + 1));
+                    centre[2] = near(qc(k), qc(k + 1));
+                }
                 let id = *root_of.entry(r).or_insert_with(|| {
-                    classes.push(AspectClass { id: classes.len(), det_a_sign: s, cells: 0, sample: centre, z_range: [zc(i), zc(i + 1)] });
+                    classes.push(AspectClass { id: classes.len(), det_a_sign: s, cells: 0, sample: [f64::NAN; 3], z_range: [zc(i), zc(i + 1)] });
                     classes.len() - 1
                 });
                 let cl = &mut classes[id];
                 cl.cells += 1;
                 cl.z_range[0] = cl.z_range[0].min(zc(i));
                 cl.z_range[1] = cl.z_range[1].max(zc(i + 1));
-                // Prefer a sample well inside the disk.
-                if centre[1].powi(2) + centre[2].powi(2) < cl.sample[1].powi(2) + cl.sample[2].powi(2) && (centre[0] - 3.0f64.copysign(centre[0])).abs() < (cl.sample[0] - 3.0f64.copysign(cl.sample[0])).abs() {
-                    cl.sample = centre;
+                // Sample: a cell centre inside the disk, nearest to |z| = 3 and then to the axis.
+                let n2 = centre[1].powi(2) + centre[2].powi(2);
+                if n2 < 1.0 {
+                    let key = |p: &[f64; 3]| ((p[0].abs() - 3.0).abs(), p[1].powi(2) + p[2].powi(2));
+                    if cl.sample[0].is_nan() || key(&centre) < key(&cl.sample) {
+                        cl.sample = centre;
+                    }
                 }
             }
         }
     }
-    classes.sort_by(|a, b| b.cells.cmp(&a.cells));
+    let mut order: Vec<usize> = (0..classes.len()).collect();
+    order.sort_by(|&a, &b| classes[b].cells.cmp(&classes[a].cells).then(a.cmp(&b)));
+    let mut new_id = vec![0u32; classes.len()];
+    for (n, &o) in order.iter().enumerate() {
+        new_id[o] = n as u32;
+    }
+    let mut cell_class = vec![u32::MAX; sign.len()];
+    for c in 0..sign.len() {
+        if sign[c] == 1 || sign[c] == -1 {
+            let r = find(&mut parent, c);
+            cell_class[c] = new_id[root_of[&r]];
+        }
+    }
+    let mut classes: Vec<AspectClass> = order.iter().map(|&o| classes[o].clone()).collect();
     for (n, c) in classes.iter_mut().enumerate() {
         c.id = n;
     }
@@ -173,5 +248,8 @@ pub fn aspect_cover(sys: &DkpSystem, g: &AspectGrid) -> AspectCover {
         undecided_fraction: (total - cert) as f64 / total.max(1) as f64,
         classes,
         components,
+        evaluations,
+        cell_class,
+        grid: *g,
     }
 }

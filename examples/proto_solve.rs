@@ -11,7 +11,8 @@ fn main() {
     });
     for om in [Om::One, Om::Two] {
         let sys = dkp_system(&Design::unit(), om);
-        let opts = SolveOptions::default();
+        let mut opts = SolveOptions::default();
+        opts.limits.smear = std::env::var("SMEAR").map(|v| v == "1").unwrap_or(true);
         let reps = 50;
         let t = std::time::Instant::now();
         let mut o = solve_with_system(&sys, &rho, &opts);

@@ -51,11 +51,13 @@ pub struct SearchLimits {
     pub krawczyk_width: f64,
     /// First radius tried for a new Krawczyk box around a Newton point.
     pub krawczyk_radius: f64,
+    /// Choose the split coordinate by smear on small boxes.
+    pub smear: bool,
 }
 
 impl Default for SearchLimits {
     fn default() -> Self {
-        SearchLimits { min_width: 1e-11, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.5, krawczyk_radius: 0.1 }
+        SearchLimits { min_width: 1e-11, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.5, krawczyk_radius: 0.1, smear: true }
     }
 }
 
@@ -168,8 +170,19 @@ impl<'a> Search<'a> {
         if wmax <= self.lim.newton_width && self.try_new_solution(&bx, &widths) {
             return self.process_again(bx);
         }
-        // 4. Bisect the widest coordinate.
-        let dim = (0..NV).max_by(|&i, &j| widths[i].total_cmp(&widths[j])).unwrap_or(0);
+        // 4. Bisect: the widest coordinate on large boxes, the one with the largest smear
+        //    (sum over the square system of |df_k/dx_i| w_i) on small ones.
+        let dim = if self.lim.smear && wmax <= self.lim.krawczyk_width {
+            let mut smear = [0.0f64; NV];
+            for k in 0..NV {
+                for i in 0..NV {
+                    smear[i] += self.sys.jac[k][i].eval(&pt).mag() * widths[i];
+                }
+            }
+            (0..NV).max_by(|&i, &j| smear[i].total_cmp(&smear[j])).unwrap_or(0)
+        } else {
+            (0..NV).max_by(|&i, &j| widths[i].total_cmp(&widths[j])).unwrap_or(0)
+        };
         let at = bx[dim].mid();
         if !(bx[dim].lo < at && at < bx[dim].hi) {
             self.unresolved.push(bx);

@@ -10,8 +10,12 @@ use crate::robot::{parse_positive_rational, Om};
 #[derive(clap::Args, Debug)]
 pub struct DvArgs {
     /// Operation mode: 1 (q1 = 0) or 2 (q4 = 0).
-    #[arg(long)]
-    pub om: u8,
+    #[arg(long, required_unless_present = "system")]
+    pub om: Option<u8>,
+    /// Instead of the robot: a parametric square system from a text file (unknowns:,
+    /// parameters:, equations:; see docs/dv.md).
+    #[arg(long, conflicts_with_all = ["om", "rho1", "rho2", "rho3", "cert"])]
+    pub system: Option<String>,
     /// Slice rho1 = R (exact positive rational: 3, 2.5, 7/2).
     #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["rho2", "rho3"])]
     pub rho1: Option<String>,
@@ -61,8 +65,26 @@ pub fn parse_rho(name: &str, text: &str) -> Result<rug::Rational, CliError> {
     Ok(r)
 }
 
+fn run_system(path: &str, json: bool) -> CliResult {
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::usage(format!("cannot read {path}: {e}")))?;
+    let sys = crate::elim::user::parse_system(&text).map_err(|e| CliError::usage(format!("{path}: {e}")))?;
+    let dv = crate::elim::user::user_dv(&sys).map_err(|e| CliError::usage(format!("{path}: {e}")))?;
+    let names: Vec<&str> = dv.parameters.iter().map(|s| s.as_str()).collect();
+    let poly = dv.poly.to_string_with(&names);
+    if json {
+        println!("{}", serde_json::json!({"vars": dv.parameters, "poly": poly}));
+    } else {
+        println!("DV in ({}):", names.join(", "));
+        println!("{poly}");
+    }
+    Ok(super::exit::OK)
+}
+
 pub fn run(a: &DvArgs) -> CliResult {
-    let om = parse_om(a.om)?;
+    if let Some(path) = &a.system {
+        return run_system(path, a.json);
+    }
+    let om = parse_om(a.om.ok_or_else(|| CliError::usage("give --om 1|2 or --system FILE"))?)?;
     let fixed = match (&a.rho1, &a.rho2, &a.rho3) {
         (Some(r), None, None) => Some((0usize, parse_rho("rho1", r)?)),
         (None, Some(r), None) => Some((1, parse_rho("rho2", r)?)),

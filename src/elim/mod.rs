@@ -18,5 +18,6 @@ pub mod proof;
 pub mod cert;
 pub mod cusps;
 pub mod preimage;
+pub mod user;
 
 pub use dv::{discriminant_variety, discriminant_variety_for, Dv};

@@ -1,0 +1,138 @@
+//! The properties the fuzz targets check, in one file so that the cargo-fuzz targets
+//! (`fuzz/fuzz_targets/*.rs`) and the proptest runs in CI (`tests/bad_input_fuzz_props.rs`)
+//! exercise exactly the same code. Each function panics when its
+//! property fails and returns normally otherwise; it must never panic inside rps3 itself.
+#![allow(dead_code)]
+
+use rps3::interval::{eval_natural, F64I, Interval};
+use rps3::poly::{parse_poly, MPoly};
+use rug::Rational;
+
+/// Any bytes: if they are JSON, the checker answers Ok or Err, never panics.
+pub fn verify_certificate_bytes(data: &[u8]) {
+    if data.len() > 1 << 20 {
+        return;
+    }
+    if let Ok(v) = serde_json::from_slice::<serde_json::Value>(data) {
+        let _ = rps3::verify::verify_value(&v);
+    }
+}
+
+pub const POLY_NAMES: [&str; 3] = ["x", "y", "z"];
+
+/// Any text: parse_poly never panics; what it accepts prints to text that parses back to the
+/// same polynomial.
+pub fn poly_roundtrip(text: &str) {
+    if text.len() > 4096 {
+        return;
+    }
+    if let Ok(p) = parse_poly(text, &POLY_NAMES) {
+        let printed = p.to_string_with(&POLY_NAMES);
+        let back = parse_poly(&printed, &POLY_NAMES)
+            .unwrap_or_else(|e| panic!("printed form {printed:?} of {text:?} does not parse: {e}"));
+        assert_eq!(back, p, "round trip changed {text:?} (printed {printed:?})");
+    }
+}
+
+/// Any text: the positive-number parser and the CLI's rho parser never panic; what they accept
+/// is positive and reads back from its exact printed form.
+pub fn rho_parse(text: &str) {
+    if text.len() > 4096 {
+        return;
+    }
+    if let Ok(r) = rps3::robot::parse_positive_rational(text) {
+        assert!(r > 0, "accepted non-positive {text:?} as {r}");
+        let again = rps3::robot::parse_positive_rational(&r.to_string())
+            .unwrap_or_else(|e| panic!("{text:?} read as {r}, whose printed form is rejected: {e}"));
+        assert_eq!(again, r);
+    }
+    if let Ok(rho) = rps3::cli::solve::parse_rho(text) {
+        let parts: Vec<&str> = text.split(',').collect();
+        assert_eq!(parts.len(), 3, "parse_rho accepted {text:?} with {} parts", parts.len());
+        for (p, r) in parts.iter().zip(rho.iter()) {
+            assert!(*r > 0);
+            assert_eq!(rps3::robot::parse_positive_rational(p).ok().as_ref(), Some(r), "{text:?}");
+        }
+    }
+}
+
+/// Reads bytes as a little program: a polynomial in 3 variables with at most 6 terms, small
+/// exponents and small rational coefficients, a box with rational endpoints, and sample points.
+struct Bytes<'a>(&'a [u8], usize);
+impl Bytes<'_> {
+    fn next(&mut self) -> u8 {
+        let b = self.0.get(self.1).copied().unwrap_or(0);
+        self.1 += 1;
+        b
+    }
+    fn small_rational(&mut self) -> Rational {
+        let n = self.next() as i8 as i32;
+        let d = (self.next() % 16) as i32 + 1;
+        let shift = self.next() % 8; // spread magnitudes a little: n/d * 2^(shift-4)
+        let r = Rational::from((n, d));
+        if shift >= 4 {
+            r * Rational::from(1u32 << (shift - 4))
+        } else {
+            r / Rational::from(1u32 << (4 - shift))
+        }
+    }
+}
+
+/// Builds the polynomial and the box from bytes; public for the regression tests.
+pub fn poly_and_box(data: &[u8]) -> (MPoly, Vec<(Rational, Rational)>, Bytes2) {
+    let mut b = Bytes(data, 0);
+    let nterms = (b.next() % 6) as usize + 1;
+    let mut terms = Vec::new();
+    for _ in 0..nterms {
+        let e = vec![(b.next() % 6) as u32, (b.next() % 5) as u32, (b.next() % 4) as u32];
+        terms.push((e, b.small_rational()));
+    }
+    let p = MPoly::from_terms(3, terms);
+    let mut bx = Vec::new();
+    for _ in 0..3 {
+        let a = b.small_rational();
+        let c = b.small_rational();
+        if a <= c {
+            bx.push((a, c));
+        } else {
+            bx.push((c, a));
+        }
+    }
+    (p, bx, Bytes2 { rest: data.get(b.1.min(data.len())..).unwrap_or(&[]).to_vec() })
+}
+
+/// The bytes left for choosing sample points.
+pub struct Bytes2 {
+    pub rest: Vec<u8>,
+}
+
+/// The F64I natural extension over a box holds the exact value of the polynomial at rational
+/// points of the box (corners, the midpoint and points chosen by the remaining bytes).
+pub fn interval_kernel(data: &[u8]) {
+    let (p, bx, rest) = poly_and_box(data);
+    let ibox: Vec<F64I> = bx.iter().map(|(lo, hi)| F64I::from_rational_bounds(lo, hi, &())).collect();
+    let enc = eval_natural::<F64I>(&p, &ibox, &());
+    let mut points: Vec<Vec<Rational>> = Vec::new();
+    points.push(bx.iter().map(|(lo, _)| lo.clone()).collect());
+    points.push(bx.iter().map(|(_, hi)| hi.clone()).collect());
+    points.push(bx.iter().map(|(lo, hi)| Rational::from(lo + hi) / 2u32).collect());
+    for chunk in rest.rest.chunks(3).take(8) {
+        let pt = bx
+            .iter()
+            .enumerate()
+            .map(|(i, (lo, hi))| {
+                let t = Rational::from((*chunk.get(i).unwrap_or(&0) as u32, 255u32));
+                Rational::from(lo + Rational::from(hi - lo) * t)
+            })
+            .collect();
+        points.push(pt);
+    }
+    for pt in &points {
+        let exact = p.eval(pt);
+        assert!(
+            enc.contains_rational(&exact),
+            "natural extension {enc:?} of {} over {bx:?} misses p({pt:?}) = {exact}",
+            p.to_string_with(&POLY_NAMES)
+        );
+    }
+}

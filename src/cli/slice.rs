@@ -77,7 +77,8 @@ pub fn run(a: &SliceArgs) -> CliResult {
     let cusps = crate::cad::cusps::cusps_json(&cad);
     if let Some(p) = &a.out {
         let doc = slice_document(&cad, &dv, &cusps, true);
-        crate::cert::write_json_atomic(p, &doc).map_err(CliError::usage)?;
+        let text = serde_json::to_string(&doc).map_err(|e| CliError::usage(e.to_string()))?;
+        crate::cert::write_text_atomic(p, &(text + "\n")).map_err(CliError::usage)?;
     }
     if let Some(p) = &a.plot {
         crate::cad::plot::plot_slice(&cad, p).map_err(CliError::usage)?;

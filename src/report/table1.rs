@@ -77,7 +77,7 @@ pub struct Table1Om {
     pub poses: usize,
     pub det_pos: usize,
     pub det_neg: usize,
-    /// All certified poses (unknowns, det A sign), z descending.
+    /// All certified poses (unknowns, det A sign), z descending, then the other unknowns ascending.
     pub all_poses: Vec<([f64; 4], Option<i8>)>,
     pub matched: Vec<MatchedPose>,
     /// Certificate path (relative to the report folder) and the verifier's answer.
@@ -95,7 +95,11 @@ pub fn reproduce_table1(out: Option<&Path>) -> Result<Vec<Table1Om>, String> {
         let t0 = std::time::Instant::now();
         let o = solve_om(&design, p.om, &p.rho, &SolveOptions::default());
         let solve_ms = t0.elapsed().as_secs_f64() * 1e3;
-        let all_poses: Vec<([f64; 4], Option<i8>)> = o.poses.iter().map(|q| (q.unknowns, q.det_a_sign)).collect();
+        let mut all_poses: Vec<([f64; 4], Option<i8>)> = o.poses.iter().map(|q| (q.unknowns, q.det_a_sign)).collect();
+        // A total order that does not depend on the solver's discovery order: z descending,
+        // then the quaternion unknowns ascending, compared at the printed precision.
+        let key = |u: &[f64; 4]| -> [i64; 4] { std::array::from_fn(|i| ((if i == 0 { -u[i] } else { u[i] }) * 1e6).round() as i64) };
+        all_poses.sort_by_key(|(u, _)| key(u));
         let matched = p
             .poses
             .iter()
@@ -187,7 +191,7 @@ pub fn numbers_markdown(t: &[Table1Om]) -> String {
             );
         }
     }
-    s += "\nAll certified poses (chart representative, z descending):\n\n| OM | z | quaternion unknowns | det A |\n|---|---|---|---|\n";
+    s += "\nAll certified poses (chart representative, z descending, then the quaternion unknowns ascending):\n\n| OM | z | quaternion unknowns | det A |\n|---|---|---|---|\n";
     for o in t {
         for (u, sg) in &o.all_poses {
             s += &format!("| OM{} | {} | ({}, {}, {}) | {} |\n", o.om.number(), f6(u[0]), f6(u[1]), f6(u[2]), f6(u[3]), sign_text(*sg));

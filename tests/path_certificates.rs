@@ -163,7 +163,6 @@ fn named_poses_match_table1() {
         let printed: Vec<f64> = fixture[key]["poses"][p.name].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
         assert_eq!(printed, p.unknowns.to_vec(), "{}: code table differs from the fixture", p.name);
         let n = resolve(&Design::unit(), p.om, p.name).unwrap();
-X
         // Printed to two decimals (P6's 0.586 to three); P4 is 0.0065 off in one coordinate, a
         // little more than rounding explains, still unambiguous (the next pose is far away).
         assert!(n.distance_to_printed < 0.01, "{}: {} from the printed values", p.name, n.distance_to_printed);

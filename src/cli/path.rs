@@ -33,6 +33,9 @@ pub struct PathArgs {
     /// Number of z levels of the detour roadmap.
     #[arg(long, default_value_t = 11)]
     pub detour_nz: usize,
+    /// Radius (< 1) of the disk of the detour roadmap in (q2, q3).
+    #[arg(long, default_value_t = 0.97)]
+    pub detour_radius: f64,
 }
 
 #[derive(serde::Serialize)]
@@ -79,6 +82,10 @@ pub fn run(a: &PathArgs) -> CliResult {
         .map_err(CliError::usage)?;
     let mut opts = PathOptions { detour: !a.no_detour, ..Default::default() };
     opts.roadmap.nz = a.detour_nz.clamp(2, 200);
+    if !(a.detour_radius > 0.0 && a.detour_radius < 1.0) {
+        return Err(CliError::usage("--detour-radius must be in (0, 1)"));
+    }
+    opts.roadmap.radius = a.detour_radius;
     if let Some(r) = &a.detour_z {
         let (lo, hi) = r
             .split_once(':')

@@ -61,7 +61,8 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
         println!("{}", serde_json::to_string_pretty(&j).unwrap_or_default());
     } else {
         println!("OM{} slice z = {}: {} regions on a {}x{} grid", s.om, s.z, s.regions.len(), s.n, s.n);
-        for r in &s.regions {
+        let tiny = s.regions.iter().filter(|r| r.dkp_poses.is_none()).count();
+        for r in s.regions.iter().filter(|r| r.dkp_poses.is_some()) {
             println!(
                 "  region {:>3}: det A {}, DV {}, {:>6} points, sample (q2, q3) = ({:.3}, {:.3}), rho = ({:.4}, {:.4}, {:.4}), DKP poses: {}",
                 r.id,
@@ -75,6 +76,9 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
                 r.rho[2],
                 r.dkp_poses.map_or("-".to_string(), |k| k.to_string())
             );
+        }
+        if tiny > 0 {
+            println!("  ... and {tiny} tiny region(s) (a few grid points, along the curves; not solved, --json lists them)");
         }
         println!("certified: {certified}");
     }

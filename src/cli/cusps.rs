@@ -54,11 +54,24 @@ curves have a cusp (S = S_x = S_y = 0 and Hessian determinant 0)";
 pub fn run(a: &CuspsArgs) -> CliResult {
     let om = parse_om(a.om)?;
     if a.curve {
+        let dv = discriminant_variety(om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
+        // rho1 from 1/2 to 6 in steps of 1/4
+        let rho1s: Vec<rug::Rational> = (2..=24).map(|k| rug::Rational::from((k, 4))).collect();
+        let lines = crate::elim::cusps::cusp_curve_polylines(&dv, &rho1s, 1.0);
         if a.json {
-            println!("{}", serde_json::json!({"om": om.number(), "system": CURVE_SYSTEM, "polylines": []}));
+            println!(
+                "{}",
+                serde_json::json!({"om": om.number(), "system": CURVE_SYSTEM, "vars": ["rho1", "rho2", "rho3"],
+                    "note": "cusps of the slices rho1 = k/4, k = 2..24 (exact H = 0 test), real pose not checked",
+                    "polylines": lines})
+            );
         } else {
             println!("{om}: {CURVE_SYSTEM}");
-            println!("(sample polylines: not built yet)");
+            println!("{} polylines (rho1, rho2, rho3), from the cusps of the slices rho1 = k/4, k = 2..24:", lines.len());
+            for l in &lines {
+                let pts: Vec<String> = l.iter().map(|p| format!("({:.4}, {:.4}, {:.4})", p[0], p[1], p[2])).collect();
+                println!("  {}", pts.join(" "));
+            }
         }
         return Ok(super::exit::OK);
     }

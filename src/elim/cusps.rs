@@ -243,3 +243,53 @@ pub fn slice_cusps(dv: &crate::elim::dv::Dv, r: &Rational, bits: u32) -> (Vec<Sl
     }
     (cusps, pts)
 }
+
+/// Samples of the cusp curves in joint space (rho1, rho2, rho3): the cusps (exact H = 0 test)
+/// of the slices rho1 = r for each r given, chained into polylines (a point joins the nearest
+/// point of the next slice when it is closer than `join`). The real pose above is NOT checked
+/// here (cost); this is for plotting.
+pub fn cusp_curve_polylines(dv: &crate::elim::dv::Dv, rho1s: &[Rational], join: f64) -> Vec<Vec<[f64; 3]>> {
+    let mut layers: Vec<Vec<[f64; 3]>> = Vec::new();
+    for r in rho1s {
+        let s = crate::elim::slice::slice_rho1(dv, r);
+        let pts = singular_points(&s.poly, 30);
+        layers.push(
+            pts.iter()
+                .filter(|p| p.kind == SingularKind::Cusp)
+                .map(|p| [r.to_f64(), p.x_exact.to_f64().sqrt(), p.y_exact.to_f64().sqrt()])
+                .collect(),
+        );
+    }
+    let mut lines: Vec<Vec<[f64; 3]>> = Vec::new();
+    let mut open: Vec<usize> = Vec::new(); // indices of lines ending in the previous layer
+    for layer in layers {
+        let mut next_open = Vec::new();
+        let mut used = vec![false; open.len()];
+        for p in layer {
+            let mut best: Option<(usize, f64)> = None;
+            for (k, &li) in open.iter().enumerate() {
+                if used[k] {
+                    continue;
+                }
+                let q = lines[li].last().copied().unwrap_or(p);
+                let d = ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
+                if d < join && best.map(|b| d < b.1).unwrap_or(true) {
+                    best = Some((k, d));
+                }
+            }
+            match best {
+                Some((k, _)) => {
+                    used[k] = true;
+                    lines[open[k]].push(p);
+                    next_open.push(open[k]);
+                }
+                None => {
+                    lines.push(vec![p]);
+                    next_open.push(lines.len() - 1);
+                }
+            }
+        }
+        open = next_open;
+    }
+    lines
+}

@@ -199,3 +199,47 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn quadratic_refinement_to_many_bits() {
+    let mut s = sqrt2();
+    s.refine_bits(2000);
+    let (lo, hi) = s.enclosure();
+    let w = Rational::from(&hi - &lo);
+    assert!(w <= Rational::from((Integer::from(1), Integer::from(1) << 2000u32)));
+    assert!(Rational::from(&lo * &lo) < 2 && Rational::from(&hi * &hi) > 2);
+    // a rational root inside a non-dyadic starting interval is hit or enclosed
+    let f = &p(&[-1, 3]) * &p(&[-5, 0, 1]); // roots 1/3, +-sqrt 5
+    let mut r = AlgebraicReal::from_interval(&f, &q(1, 7), &q(1, 2)).unwrap();
+    r.refine_bits(300);
+    assert_eq!(r.cmp_rational(&q(1, 3)), Ordering::Equal);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// QIR and plain bisection refine to enclosures that both hold the root (Sturm count 1).
+    #[test]
+    fn qir_agrees_with_bisection(c in prop::collection::vec(-20i64..20, 3..12), bits in 10u32..200) {
+        let f = p(&c);
+        prop_assume!(!f.is_constant());
+        let g = f.square_free_part();
+        for a in real_roots(&f) {
+            let mut fast = a.clone();
+            fast.refine_bits(bits);
+            let mut slow = a.clone();
+            let w = Rational::from((Integer::from(1), Integer::from(1) << bits));
+            while slow.width() > w { slow.refine(); }
+            let (fl, fh) = fast.enclosure();
+            let (sl, sh) = slow.enclosure();
+            prop_assert!(fast.width() <= w);
+            prop_assert!(fl <= sh && sl <= fh, "disjoint enclosures for {}", f);
+            if fl < fh {
+                prop_assert_eq!(count_roots_sturm(&g, &fl, &fh), 1);
+                prop_assert_ne!(g.sign_at(&fh), Ordering::Equal);
+            } else {
+                prop_assert_eq!(g.sign_at(&fl), Ordering::Equal);
+            }
+        }
+    }
+}

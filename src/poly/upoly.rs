@@ -336,8 +336,12 @@ impl UPoly {
     }
     /// Sign of the value at the dyadic `m / 2^k` (exact, shifts instead of multiplications).
     pub fn sign_at_dyadic(&self, m: &Integer, k: u32) -> Ordering {
+        self.eval_dyadic_scaled(m, k).cmp0()
+    }
+    /// `2^(k d) * self(m / 2^k)` with `d = deg self` (exact; zero polynomial gives 0).
+    pub fn eval_dyadic_scaled(&self, m: &Integer, k: u32) -> Integer {
         let n = match self.degree() {
-            None => return Ordering::Equal,
+            None => return Integer::new(),
             Some(n) => n,
         };
         // sum a_i m^i 2^{k(n-i)}, Horner in m with shifted coefficients.
@@ -349,7 +353,7 @@ impl UPoly {
                 acc += t;
             }
         }
-        acc.cmp0()
+        acc
     }
 }
 

@@ -10,7 +10,7 @@
 use crate::poly::upoly::UPoly;
 use crate::roots::descartes::{descartes_proves_no_root, isolate_descartes, isolate_descartes_in, IsolatedRoot};
 use crate::roots::fastsign::{ensure_prec, prec_for, IntervalPoly};
-use crate::roots::refine::midpoint;
+use crate::roots::refine::{midpoint, refine_qir};
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
 use std::cmp::Ordering;
@@ -195,8 +195,10 @@ impl AlgebraicReal {
     /// Refines until the enclosure is at most `width` wide (`width > 0`).
     pub fn refine_to_width(&mut self, width: &Rational) {
         assert!(*width > 0, "refine_to_width: the width must be positive");
-        while self.width() > *width {
-            self.refine();
+        if let AlgebraicReal::Root(r) = self {
+            if let Some(x) = refine_qir(&r.poly, &mut r.lo, &mut r.hi, r.sign_lo, width) {
+                *self = AlgebraicReal::Rational(x);
+            }
         }
     }
     /// Refines until the enclosure is at most `2^-bits` wide.

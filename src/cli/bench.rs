@@ -8,6 +8,14 @@ use crate::solve::{solve_with_system, SolveOptions, Status};
 use rug::Rational;
 use std::time::Instant;
 
+/// println! that ignores a closed stdout (`rps3 ... | head`) instead of panicking.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
 /// msolve's time per point and operation mode (real root isolation of the same system), seconds.
 pub const MSOLVE_SECONDS_PER_POINT_OM: f64 = 0.3;
 
@@ -99,13 +107,13 @@ pub fn run(a: &BenchArgs) -> CliResult {
         msolve_ratio: MSOLVE_SECONDS_PER_POINT_OM / per,
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&r).map_err(|e| CliError::invalid(e.to_string()))?);
+        say!("{}", serde_json::to_string_pretty(&r).map_err(|e| CliError::invalid(e.to_string()))?);
     } else {
-        println!("rps3 bench: {} joint positions x 2 OMs = {} certified solves (certificate built and JSON-encoded), one thread", r.points, r.om_solves);
-        println!("  {:.3} ms per point and OM (OM1 {:.3}, OM2 {:.3}; slowest {:.2} ms); {} certified, {} undecided", r.ms_per_point_om, r.ms_per_point_om_by_om[0], r.ms_per_point_om_by_om[1], r.max_ms_point_om, certified, undecided);
-        println!("  msolve reference ~{MSOLVE_SECONDS_PER_POINT_OM} s per point and OM: rps3 is {:.0}x faster per solve", r.msolve_ratio);
-        println!("  one-off setup (both DKP systems derived from the geometry): {:.1} ms", r.setup_ms);
-        println!("  whole process: `time rps3 batch --input pts.csv --out DIR --jobs N` includes start-up, certificate files and summaries; see docs/performance.md");
+        say!("rps3 bench: {} joint positions x 2 OMs = {} certified solves (certificate built and JSON-encoded), one thread", r.points, r.om_solves);
+        say!("  {:.3} ms per point and OM (OM1 {:.3}, OM2 {:.3}; slowest {:.2} ms); {} certified, {} undecided", r.ms_per_point_om, r.ms_per_point_om_by_om[0], r.ms_per_point_om_by_om[1], r.max_ms_point_om, certified, undecided);
+        say!("  msolve reference ~{MSOLVE_SECONDS_PER_POINT_OM} s per point and OM: rps3 is {:.0}x faster per solve", r.msolve_ratio);
+        say!("  one-off setup (both DKP systems derived from the geometry): {:.1} ms", r.setup_ms);
+        say!("  whole process: `time rps3 batch --input pts.csv --out DIR --jobs N` includes start-up, certificate files and summaries; see docs/performance.md");
     }
     Ok(if undecided > 0 { exit::UNDECIDED } else { exit::OK })
 }

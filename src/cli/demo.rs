@@ -5,6 +5,14 @@ use super::{exit, CliError, CliResult};
 use crate::report::{run_demo, SectionState};
 use std::path::PathBuf;
 
+/// println! that ignores a closed stdout (`rps3 ... | head`) instead of panicking.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
 #[derive(clap::Args, Debug)]
 pub struct DemoArgs {
     /// Output folder for report.md, the figures and certs/.
@@ -14,18 +22,18 @@ pub struct DemoArgs {
 
 pub fn run(a: &DemoArgs) -> CliResult {
     let r = run_demo(&a.out).map_err(CliError::usage)?;
-    println!("rps3 demo: the 3-RPS paper on g = h = 1, {:.1} s", r.seconds);
+    say!("rps3 demo: the 3-RPS paper on g = h = 1, {:.1} s", r.seconds);
     for (i, s) in r.sections.iter().enumerate() {
         let tag = match &s.state {
             SectionState::Built => "ok",
             SectionState::NotBuilt(_) => "NOT BUILT YET",
             SectionState::Failed(_) => "FAILED",
         };
-        println!("{:>2}. [{tag}] {} ({:.1} s): {}", i + 1, s.title, s.seconds, s.summary);
+        say!("{:>2}. [{tag}] {} ({:.1} s): {}", i + 1, s.title, s.seconds, s.summary);
     }
     let bad = r.certs.iter().filter(|c| c.result.is_err()).count();
-    println!("certificates: {} written, {} verified valid, {} rejected", r.certs.len(), r.certs.len() - bad, bad);
-    println!("report: {}", a.out.join("report.md").display());
+    say!("certificates: {} written, {} verified valid, {} rejected", r.certs.len(), r.certs.len() - bad, bad);
+    say!("report: {}", a.out.join("report.md").display());
     if bad > 0 {
         return Err(CliError::invalid(format!("{bad} certificate(s) rejected by the verifier; see the report")));
     }

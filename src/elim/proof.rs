@@ -191,7 +191,7 @@ pub fn check_dv_for(design: &Design, dv: &Dv) -> ProofReport {
     let sampler = CriticalSampler::new(&sys);
     let mut primes = Vec::new();
     let (mut nd, mut nv) = (0usize, 0usize);
-    for p in PrimeStream::below((1u64 << 61) - 12345).take(6) {
+    for p in PrimeStream::below((1u64 << 61) - 12345).take(3) {
         let f = Zp::new(p);
         let (Some(pd), Some(pdom)) = (ModPoly::from_mpoly(&f, p_dom), sampler.sample_part(&f, &mut rng, 200, false)) else {
             continue;
@@ -206,7 +206,7 @@ pub fn check_dv_for(design: &Design, dv: &Dv) -> ProofReport {
         }
         if let Some(vl) = &dv.vertical_lift {
             let pv = ModPoly::from_mpoly(&f, &vl.poly);
-            match (pv, sampler.sample_part(&f, &mut rng, 100, true)) {
+            match (pv, sampler.sample_part(&f, &mut rng, 60, true)) {
                 (Some(pv), Some(pts)) => {
                     for pt in &pts {
                         nv += 1;

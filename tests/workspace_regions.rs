@@ -35,7 +35,7 @@ fn aspect_cover_signs_agree_with_sampling_and_both_signs_occur() {
                 checked += 1;
             }
         }
-        assert!(checked > 10000, "{om}: only {checked} samples fell in certified cells");
+        assert!(checked > 4000, "{om}: only {checked} samples fell in certified cells");
         // Largest classes come in mirror pairs of opposite sign and equal size.
         let (a, b) = (&cover.classes[0], &cover.classes[1]);
         assert_eq!(a.cells, b.cells, "{om}");

@@ -10,7 +10,7 @@ fn rps3(args: &[&str]) -> (i32, String, String) {
 fn bad_input_exits_2_with_one_line() {
     for args in [
         vec!["slice", "--om", "3", "--rho1", "3"],
-        vec!["slice", "--om", "1", "--rho1", "-3"],
+        vec!["slice", "--om", "1", "--rho1=-3"],
         vec!["slice", "--om", "1", "--rho1", "abc"],
         vec!["slice", "--om", "1"],
         vec!["slice", "--om", "1", "--rho1", "3", "--rho2", "2"],

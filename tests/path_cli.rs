@@ -1,0 +1,49 @@
+//! `rps3 path` and `rps3 verify` on path certificates from the command line: exit codes and
+//! one-line errors.
+use std::process::Command;
+
+fn rps3(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_rps3")).args(args).output().expect("run rps3");
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+#[test]
+fn bad_waypoints_are_usage_errors_with_one_line() {
+    for via in ["P9,P1", "P5,P1", "3:0.5:0.5:0.5,P1", "3:0.9:0.9,P1", "3:abc:0,P1", "3:0.1:0.1:0.1:0.1,P1", "P1"] {
+        let (code, _, err) = rps3(&["path", "--om", "1", "--via", via]);
+        assert_eq!(code, 2, "--via {via}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "--via {via}: {err}");
+        assert!(err.starts_with("rps3: error:"), "{err}");
+    }
+}
+
+#[test]
+fn straight_crossing_exits_1_and_explicit_clean_path_exits_0() {
+    let (code, _, err) = rps3(&["path", "--om", "1", "--via", "P1,P4", "--no-detour"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("crosses det A = 0"), "{err}");
+    // Two explicit points near the disk centre at z = 3 (det A < 0 there in OM1, see the slice
+    // figure): a short straight segment, certified; JSON output parses and reports the sign.
+    let (code, out, err) = rps3(&["path", "--om", "1", "--via", "3:0:0,3:0.1:0.05", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["det_a_sign"], -1);
+    assert_eq!(v["closed"], false);
+    assert_eq!(v["distinct_solutions"], 0);
+}
+
+#[test]
+fn verify_accepts_the_stored_path_certificates_and_rejects_a_tampered_one() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    for f in ["path_om1.json", "path_om2.json"] {
+        let (code, out, err) = rps3(&["verify", &format!("{dir}/certs/{f}")]);
+        assert_eq!(code, 0, "{f}: {out}{err}");
+        assert!(out.contains("valid"), "{out}");
+    }
+    let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(format!("{dir}/certs/path_om2.json")).unwrap()).unwrap();
+    v["segments"][1]["signs"][0] = serde_json::Value::from(-1);
+    let tmp = tempfile::NamedTempFile::new().unwrap();
+    std::fs::write(tmp.path(), serde_json::to_string(&v).unwrap()).unwrap();
+    let (code, _, err) = rps3(&["verify", tmp.path().to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+}

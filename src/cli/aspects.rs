@@ -26,6 +26,10 @@ pub struct AspectsArgs {
     /// Adaptive bisections per coarse cell (connectivity on the finest grid).
     #[arg(long, default_value_t = 3)]
     pub depth: u32,
+    /// Try to join the N largest certified classes of each sign by certified paths between their
+    /// samples (0: no joining).
+    #[arg(long, default_value_t = 0)]
+    pub join: usize,
 }
 
 #[derive(serde::Serialize)]
@@ -57,6 +61,11 @@ struct Proof {
     /// Connected classes of certified cells, per sign.
     certified_classes_negative: usize,
     certified_classes_positive: usize,
+    /// Pairs of classes joined by a certified path (with --join).
+    joined_by_certified_paths: Vec<(usize, usize)>,
+    /// Connected sets after joining: classes of certified cells glued by certified paths.
+    connected_sets_negative: usize,
+    connected_sets_positive: usize,
     proven: String,
     not_proven: String,
 }
@@ -101,6 +110,13 @@ pub fn run(a: &AspectsArgs) -> CliResult {
             AspectJson { id: c.id, det_a_sign: c.det_a_sign, certified_cells: c.cells, z_range: c.z_range, sample: Sample { z: u[0], q: [u[1], u[2], u[3]] } }
         })
         .collect();
+    let (groups, joined) = if a.join > 0 {
+        crate::workspace::aspects::join_classes_by_paths(&sys, &cover, a.join)
+    } else {
+        ((0..cover.classes.len()).map(|c| vec![c]).collect(), Vec::new())
+    };
+    let sets = |s: i8| groups.iter().filter(|g| cover.classes[g[0]].det_a_sign == s).count();
+    let (sets_neg, sets_pos) = (sets(-1), sets(1));
     let chart = if om == Om::One { "q4" } else { "q1" };
     let [neg, pos] = cover.components;
     let proof = Proof {
@@ -113,9 +129,13 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         at_least,
         certified_classes_negative: neg,
         certified_classes_positive: pos,
+        joined_by_certified_paths: joined.clone(),
+        connected_sets_negative: sets_neg,
+        connected_sets_positive: sets_pos,
         proven: format!(
-            "at least {at_least} aspects (certified cells of {} sign(s); opposite signs cannot be joined inside the chart without det A = 0); the certified cells of sign - form {neg} connected set(s), those of sign + form {pos}",
-            at_least
+            "at least {at_least} aspects (certified cells of {} sign(s); opposite signs cannot be joined inside the chart without det A = 0); the certified cells of sign - form {neg} connected set(s), those of sign + form {pos}; after joining by {} certified path(s): {sets_neg} and {sets_pos}",
+            at_least,
+            joined.len()
         ),
         not_proven: "that no other component lies entirely in the undecided cells (near det A = 0 or the chart boundary), and whether classes of one sign join through undecided cells; so 'at most' is not proven".into(),
     };

@@ -253,3 +253,49 @@ pub fn aspect_cover(sys: &DkpSystem, g: &AspectGrid) -> AspectCover {
         grid: *g,
     }
 }
+
+/// Joins certified classes of one sign by certified paths between their samples (roadmap detours,
+/// every segment certified by `segment::certify_segment`): a certified path of constant sign from
+/// a point of class A to a point of class B puts both in one aspect. Tries the `max_classes`
+/// largest classes of each sign; returns the groups (class ids) after joining and the joined pairs.
+pub fn join_classes_by_paths(sys: &DkpSystem, cover: &AspectCover, max_classes: usize) -> (Vec<Vec<usize>>, Vec<(usize, usize)>) {
+    use super::roadmap::{find_detour, RoadmapParams};
+    use super::segment::{certify_segment, in_open_disk, SegmentLimits, SegmentOutcome};
+    let det = DetA::new(sys);
+    let lim = SegmentLimits::default();
+    let n = cover.classes.len();
+    let mut parent: Vec<usize> = (0..n).collect();
+    let mut joined = Vec::new();
+    for sign in [-1i8, 1] {
+        let ids: Vec<usize> = cover.classes.iter().filter(|c| c.det_a_sign == sign).map(|c| c.id).take(max_classes).collect();
+        for a in 0..ids.len() {
+            for b in a + 1..ids.len() {
+                let (ra, rb) = (find(&mut parent, ids[a]), find(&mut parent, ids[b]));
+                if ra == rb {
+                    continue;
+                }
+                let (pa, pb) = (cover.classes[ids[a]].sample, cover.classes[ids[b]].sample);
+                if !(in_open_disk(&pa) && in_open_disk(&pb)) {
+                    continue;
+                }
+                let direct = matches!(certify_segment(&det, &pa, &pb, &lim), SegmentOutcome::Certified(_));
+                let ok = direct || {
+                    let rp = RoadmapParams { nz: 15, nq: 33, radius: 0.97, z_margin: 0.5, z_range: None };
+                    find_detour(&det, &pa, &pb, sign, &rp, &lim).is_some()
+                };
+                if ok {
+                    parent[ra] = rb;
+                    joined.push((ids[a], ids[b]));
+                }
+            }
+        }
+    }
+    let mut groups: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
+    for c in 0..n {
+        let r = find(&mut parent, c);
+        groups.entry(r).or_default().push(c);
+    }
+    let mut g: Vec<Vec<usize>> = groups.into_values().collect();
+    g.sort();
+    (g, joined)
+}

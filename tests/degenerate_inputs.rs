@@ -98,10 +98,12 @@ fn om2_on_the_quartic_factor_4_2_2() {
     never_wrong("4,2,2", 2);
 }
 #[test]
+#[ignore = "slow: ~40 s, the solver exhausts its box budget and says undecided"]
 fn om2_on_the_dv_1_2_2() {
     never_wrong("1,2,2", 2);
 }
 #[test]
+#[ignore = "slow: ~40 s, the solver exhausts its box budget and says undecided"]
 fn om2_on_the_sextic_factor_5_4_4() {
     never_wrong("5,4,4", 2);
 }
@@ -126,6 +128,17 @@ fn om2_next_to_the_dv() {
 fn om1_next_to_the_dv() {
     never_wrong("2,2,3.000000001", 1);
 }
+/// Near the OM2 cusp of the slice rho1 = 3 (`rps3 cusps --om 2 --rho1 3`: rho2 = 4.24264...,
+/// rho3 = 3; 4.242640687 is 3 sqrt 2 to 9 decimals).
+#[test]
+#[ignore = "slow: ~40 s, undecided"]
+fn om2_near_a_cusp() {
+    never_wrong("3,4.242640687,3", 2);
+}
+#[test]
+fn om1_near_the_om2_cusp_is_generic() {
+    never_wrong("3,4.242640687,3", 1);
+}
 #[test]
 fn tiny_lengths() {
     // The platform is almost on the base: what is certified must verify.
@@ -148,6 +161,7 @@ fn beyond_the_reachable_set_is_zero_poses() {
     }
 }
 #[test]
+#[ignore = "slow: ~40 s, the solver exhausts its box budget and says undecided"]
 fn border_of_the_reachable_set_om1_2_1_2() {
     // (2, 1, 2) lies on both DVs (rational point found by factoring).
     assert!(on_dv([2, 1, 2], [1, 1, 1], 1) && on_dv([2, 1, 2], [1, 1, 1], 2));

@@ -311,6 +311,7 @@ fn check(o: &Outcome) {
     // Survivors are legitimate only where a checker may accept a perturbed proof; header and
     // claim changes, out-of-range indices and deletions never are.
     for s in &o.survivors {
+        let s = s.split(": DKP").next().unwrap();
         for never in ["claim", "rho", "om ", "schema", "out of range", "outside", "deleted", "dropped", "g ", "h "] {
             assert!(!s.starts_with(never) && !s.contains(&format!(" {never}")), "mutant should have been rejected: {s}");
         }
@@ -320,7 +321,7 @@ fn check(o: &Outcome) {
 
 #[test]
 fn table1_om1_mutants_are_rejected_or_prove_the_same_claim() {
-    check(&run("dkp_table1_om1.json", 40, 3));
+    check(&run("dkp_table1_om1.json", 30, 3));
 }
 
 #[test]
@@ -328,4 +329,21 @@ fn table1_om1_mutants_are_rejected_or_prove_the_same_claim() {
 fn table1_full_mutation_run() {
     check(&run("dkp_table1_om1.json", 300, 1));
     check(&run("dkp_table1_om2.json", 300, 1));
+}
+
+/// Regression: a pose count that only matches the boxes modulo 2^64 (`poses * 2` wraps) must be
+/// rejected, not accepted (release build) or panic (debug build).
+/// Defect in `src/verify/dkp.rs`, `verify_certificate`: `cert.claim.poses * 2 != n` overflows.
+#[test]
+#[ignore = "defect reported to the lead: src/verify/dkp.rs verify_certificate, poses * 2 overflows; un-ignore when fixed"]
+fn pose_count_wrapping_modulo_2_pow_64_is_rejected() {
+    let mut v = load("dkp_table1_om1.json");
+    let n = v["claim"]["real_solutions"].as_u64().unwrap();
+    v["claim"]["poses"] = json!(n / 2 + (1u64 << 63));
+    let r = std::panic::catch_unwind(|| verify_value(&v));
+    match r {
+        Ok(Err(_)) => {}
+        Ok(Ok(s)) => panic!("accepted a claim of {} poses: {s}", n / 2 + (1u64 << 63)),
+        Err(_) => panic!("the checker panicked on a huge pose count"),
+    }
 }

@@ -13,7 +13,7 @@ fn main() {
         let sys = dkp_system(&Design::unit(), om);
         let mut opts = SolveOptions::default();
         opts.limits.smear = std::env::var("SMEAR").map(|v| v == "1").unwrap_or(true);
-        let reps = 50;
+        let reps: usize = std::env::var("REPS").ok().and_then(|v| v.parse().ok()).unwrap_or(50);
         let t = std::time::Instant::now();
         let mut o = solve_with_system(&sys, &rho, &opts);
         for _ in 1..reps {

@@ -7,7 +7,7 @@
 //! mirror image, leaf for leaf.
 
 use super::compiled::{eval_centred, exact_midpoint, Box4, PowerTable, NV};
-use super::krawczyk::{krawczyk_classify, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
+use super::krawczyk::{interval_jacobian, krawczyk_classify, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
 use super::system::{SearchSystem, EQ_F1, EQ_F2, EQ_F3, EQ_N, EQ_SUM};
 use crate::interval::F64I;
 
@@ -70,7 +70,10 @@ pub struct SearchStats {
 
 pub struct SearchResult {
     pub domain: Box4,
-    pub tree: Node,
+    /// The tree of the searched half {q_last >= 0}. The whole domain's tree is
+    /// `Split(q_last, 0, mirror(upper_tree), upper_tree)`; the mirror image is never
+    /// materialised (see `solve::encode_tree`).
+    pub upper_tree: Node,
     pub solutions: Vec<SolutionBox>,
     pub unresolved: Vec<Box4>,
     pub stats: SearchStats,
@@ -138,8 +141,9 @@ impl<'a> Search<'a> {
         let wmax = widths.iter().cloned().fold(0.0, f64::max);
         // 2b'. The Krawczyk operator: excludes boxes near, but not at, solutions of the whole
         //      system, and proves a unique solution where it contracts.
-        if wmax <= self.lim.krawczyk_width {
-            if let Some((data, verdict)) = krawczyk_classify(self.sys, &bx) {
+        let jx = if wmax <= self.lim.krawczyk_width { Some(interval_jacobian(self.sys, &pt)) } else { None };
+        if let Some(jx) = &jx {
+            if let Some((data, verdict)) = krawczyk_classify(self.sys, &bx, jx) {
                 match verdict {
                     KrawczykVerdict::Empty => return Node::ExcludedKrawczyk(Box::new(data.precond)),
                     KrawczykVerdict::Unique => {
@@ -172,11 +176,11 @@ impl<'a> Search<'a> {
         }
         // 4. Bisect: the widest coordinate on large boxes, the one with the largest smear
         //    (sum over the square system of |df_k/dx_i| w_i) on small ones.
-        let dim = if self.lim.smear && wmax <= self.lim.krawczyk_width {
+        let dim = if let (true, Some(jx)) = (self.lim.smear, &jx) {
             let mut smear = [0.0f64; NV];
-            for k in 0..NV {
+            for row in jx.iter() {
                 for i in 0..NV {
-                    smear[i] += self.sys.jac[k][i].eval(&pt).mag() * widths[i];
+                    smear[i] += row[i].mag() * widths[i];
                 }
             }
             (0..NV).max_by(|&i, &j| smear[i].total_cmp(&smear[j])).unwrap_or(0)
@@ -337,41 +341,13 @@ impl<'a> Search<'a> {
     }
 }
 
-/// The mirror image of a subtree under q -> -q: quaternion splits change sign and swap sides,
-/// covered leaves point to the mirror solution box.
-fn mirror_tree(n: &Node, sols: &[SolutionBox]) -> Node {
-    match n {
-        Node::Split { dim, at, lo, hi } => {
-            if *dim == 0 {
-                Node::Split { dim: 0, at: *at, lo: Box::new(mirror_tree(lo, sols)), hi: Box::new(mirror_tree(hi, sols)) }
-            } else {
-                Node::Split { dim: *dim, at: -*at, lo: Box::new(mirror_tree(hi, sols)), hi: Box::new(mirror_tree(lo, sols)) }
-            }
-        }
-        Node::Covered(j) => Node::Covered(sols[*j as usize].mirror as u32),
-        // J(z, -q) = J(z, q) S with S = diag(1, -1, -1, -1), so S Y serves the mirror box.
-        Node::ExcludedKrawczyk(y) => {
-            let mut m = **y;
-            for row in m.iter_mut().skip(1) {
-                for v in row.iter_mut() {
-                    *v = -*v;
-                }
-            }
-            Node::ExcludedKrawczyk(Box::new(m))
-        }
-        other => other.clone(),
-    }
-}
-
 /// Searches the whole domain of `sys`.
 pub fn search(sys: &SearchSystem, lim: &SearchLimits) -> SearchResult {
     let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default() };
     let mut upper = sys.domain;
     upper[NV - 1] = F64I::new(0.0, sys.domain[NV - 1].hi);
     let hi_tree = s.process(upper);
-    let lo_tree = mirror_tree(&hi_tree, &s.sols);
     let unresolved_mirrors: Vec<Box4> = s.unresolved.iter().map(mirror_box).collect();
     s.unresolved.extend(unresolved_mirrors);
-    let tree = Node::Split { dim: (NV - 1) as u8, at: 0.0, lo: Box::new(lo_tree), hi: Box::new(hi_tree) };
-    SearchResult { domain: sys.domain, tree, solutions: s.sols, unresolved: s.unresolved, stats: s.stats }
+    SearchResult { domain: sys.domain, upper_tree: hi_tree, solutions: s.sols, unresolved: s.unresolved, stats: s.stats }
 }

@@ -39,19 +39,29 @@ pub fn residual_at(sys: &SearchSystem, x: &[f64; NV]) -> [f64; NV] {
 
 /// The Krawczyk operator K(X) for the given center and preconditioner.
 pub fn krawczyk_image(sys: &SearchSystem, bx: &Box4, data: &KrawczykData) -> Box4 {
-    let y = data.center;
-    let ybox: Box4 = [F64I::point(y[0]), F64I::point(y[1]), F64I::point(y[2]), F64I::point(y[3])];
-    let pt_y = PowerTable::new(&ybox, &sys.maxdeg);
     let pt_x = PowerTable::new(bx, &sys.maxdeg);
-    let mut fy = [F64I::ZERO; NV];
-    for i in 0..NV {
-        fy[i] = sys.eqs[i].eval(&pt_y);
-    }
+    krawczyk_image_with(sys, bx, data, &interval_jacobian(sys, &pt_x))
+}
+
+/// The interval Jacobian of the square system over the box whose powers are `pt`.
+pub fn interval_jacobian(sys: &SearchSystem, pt: &PowerTable) -> [[F64I; NV]; NV] {
     let mut jx = [[F64I::ZERO; NV]; NV];
     for i in 0..NV {
         for j in 0..NV {
-            jx[i][j] = sys.jac[i][j].eval(&pt_x);
+            jx[i][j] = sys.jac[i][j].eval(pt);
         }
+    }
+    jx
+}
+
+/// K(X) given the interval Jacobian J(X).
+pub fn krawczyk_image_with(sys: &SearchSystem, bx: &Box4, data: &KrawczykData, jx: &[[F64I; NV]; NV]) -> Box4 {
+    let y = data.center;
+    let ybox: Box4 = [F64I::point(y[0]), F64I::point(y[1]), F64I::point(y[2]), F64I::point(y[3])];
+    let pt_y = PowerTable::new(&ybox, &sys.maxdeg);
+    let mut fy = [F64I::ZERO; NV];
+    for i in 0..NV {
+        fy[i] = sys.eqs[i].eval(&pt_y);
     }
     let yy = &data.precond;
     let mut k = [F64I::ZERO; NV];
@@ -84,18 +94,29 @@ pub enum KrawczykVerdict {
     Unknown,
 }
 
-/// The preconditioner rounded to f32 values: short exact dyadic rationals in certificates, and
-/// still any matrix is a valid preconditioner.
+/// The preconditioner rounded to 12 significant bits: short exact dyadic rationals in
+/// certificates (any matrix is a valid preconditioner; 12 bits keep I - Y J(y) near 2^-12, far
+/// below the spread of J over the boxes where it is used).
 pub fn short_preconditioner(y: &Mat4) -> Mat4 {
-    std::array::from_fn(|i| std::array::from_fn(|j| (y[i][j] as f32) as f64))
+    std::array::from_fn(|i| std::array::from_fn(|j| round_bits(y[i][j], 12)))
 }
 
-/// Classifies `bx` with y = its midpoint and Y = J(y)^-1 rounded to f32.
-pub fn krawczyk_classify(sys: &SearchSystem, bx: &Box4) -> Option<(KrawczykData, KrawczykVerdict)> {
+/// `x` rounded to `bits` significant bits (exact dyadic result).
+fn round_bits(x: f64, bits: i32) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let e = x.abs().log2().floor() as i32;
+    let scale = 2f64.powi(bits - 1 - e);
+    (x * scale).round() / scale
+}
+
+/// Classifies `bx` with y = its midpoint and Y = J(y)^-1 rounded to f32; `jx` is J(X).
+pub fn krawczyk_classify(sys: &SearchSystem, bx: &Box4, jx: &[[F64I; NV]; NV]) -> Option<(KrawczykData, KrawczykVerdict)> {
     let center = [bx[0].mid(), bx[1].mid(), bx[2].mid(), bx[3].mid()];
     let precond = short_preconditioner(&inverse(&jacobian_at(sys, &center))?);
     let data = KrawczykData { center, precond };
-    let k = krawczyk_image(sys, bx, &data);
+    let k = krawczyk_image_with(sys, bx, &data, jx);
     let verdict = if (0..NV).all(|i| k[i].interior_of(bx[i])) {
         KrawczykVerdict::Unique
     } else if (0..NV).any(|i| k[i].hi < bx[i].lo || k[i].lo > bx[i].hi) {

@@ -12,7 +12,7 @@ pub mod system;
 use crate::cert::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 use crate::interval::F64I;
 use crate::robot::{chart_orientation, dkp_system, z_abs_bound, Design, DkpSystem, Om};
-use bnb::{search, Node, SearchLimits, SearchResult, SearchStats};
+use bnb::{search, Node, SearchLimits, SearchResult, SearchStats, SolutionBox};
 use compiled::{Box4, CompiledPoly, PowerTable};
 use rug::Rational;
 use system::{ParamEnclosure, SearchSystem, SystemSpec};
@@ -149,9 +149,61 @@ fn report_poses(sys: &DkpSystem, res: &SearchResult) -> Vec<PoseSolution> {
     out
 }
 
-/// The exact rational value of an f64, as a string.
+/// The exact rational value of an f64, as a string "p" or "p/q" in lowest terms.
+/// A hand-written fast path for the dyadic values of moderate exponent that fill certificates
+/// (formatting through rug took half of a solve); rug for the rest.
 pub fn exact(x: f64) -> String {
-    Rational::from_f64(x).map(|r| r.to_string()).unwrap_or_else(|| "nan".into())
+    let mut s = String::new();
+    exact_into(&mut s, x);
+    s
+}
+
+/// Appends the decimal digits of `v`.
+fn push_u128(out: &mut String, mut v: u128) {
+    let mut buf = [0u8; 40];
+    let mut i = buf.len();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    out.push_str(std::str::from_utf8(&buf[i..]).unwrap_or("0"));
+}
+
+/// Appends `exact(x)` to `out`.
+pub fn exact_into(out: &mut String, x: f64) {
+    if x == 0.0 {
+        out.push('0');
+        return;
+    }
+    if x.is_finite() {
+        let bits = x.abs().to_bits();
+        let exp = ((bits >> 52) & 0x7ff) as i32;
+        if exp != 0 {
+            let mut m: u64 = (bits & ((1u64 << 52) - 1)) | (1u64 << 52);
+            let mut e = exp - 1075; // x = m * 2^e
+            let tz = m.trailing_zeros().min(if e < 0 { (-e) as u32 } else { 0 });
+            m >>= tz;
+            e += tz as i32;
+            if (0..=60).contains(&e) || (-127..0).contains(&e) {
+                if x < 0.0 {
+                    out.push('-');
+                }
+                if e >= 0 {
+                    push_u128(out, (m as u128) << e);
+                } else {
+                    push_u128(out, m as u128);
+                    out.push('/');
+                    push_u128(out, 1u128 << (-e));
+                }
+                return;
+            }
+        }
+    }
+    out.push_str(&Rational::from_f64(x).map(|r| r.to_string()).unwrap_or_else(|| "nan".into()));
 }
 
 fn exact_pair(i: F64I) -> [String; 2] {
@@ -159,8 +211,9 @@ fn exact_pair(i: F64I) -> [String; 2] {
 }
 
 fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpCertificate {
-    let mut tree = Vec::new();
-    encode_tree(&res.tree, &mut tree);
+    let mut tree = vec![TreeToken::Split(compiled::NV - 1, "0".into()).encode()];
+    encode_tree(&res.upper_tree, true, &res.solutions, &mut tree);
+    encode_tree(&res.upper_tree, false, &res.solutions, &mut tree);
     let solutions = res
         .solutions
         .iter()
@@ -186,20 +239,63 @@ fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpC
     }
 }
 
-fn encode_tree(n: &Node, out: &mut Vec<String>) {
+/// Preorder tokens of `n`, or of its mirror image under q -> -q when `mirrored`: quaternion
+/// splits change sign and swap sides, covered leaves point to the mirror box, Krawczyk
+/// preconditioners become S Y with S = diag(1, -1, -1, -1) (J(z, -q) = J(z, q) S).
+fn encode_tree(n: &Node, mirrored: bool, sols: &[SolutionBox], out: &mut Vec<String>) {
     match n {
         Node::Split { dim, at, lo, hi } => {
-            out.push(TreeToken::Split(*dim as usize, exact(*at)).encode());
-            encode_tree(lo, out);
-            encode_tree(hi, out);
+            let mut t = String::with_capacity(24);
+            t.push('s');
+            push_u128(&mut t, *dim as u128);
+            t.push(':');
+            if mirrored && *dim != 0 {
+                exact_into(&mut t, -*at);
+                out.push(t);
+                encode_tree(hi, mirrored, sols, out);
+                encode_tree(lo, mirrored, sols, out);
+            } else {
+                exact_into(&mut t, *at);
+                out.push(t);
+                encode_tree(lo, mirrored, sols, out);
+                encode_tree(hi, mirrored, sols, out);
+            }
         }
         Node::Excluded(e) => out.push(TreeToken::Excluded(*e as usize).encode()),
         Node::ExcludedCentred(e) => out.push(TreeToken::ExcludedCentred(*e as usize).encode()),
-        Node::Covered(j) => out.push(TreeToken::Covered(*j as usize).encode()),
+        Node::Covered(j) => {
+            let j = if mirrored { sols[*j as usize].mirror } else { *j as usize };
+            out.push(TreeToken::Covered(j).encode())
+        }
         Node::ExcludedKrawczyk(y) => {
-            let entries: Vec<String> = y.iter().flatten().map(|v| exact(*v)).collect();
-            out.push(TreeToken::ExcludedKrawczyk(entries).encode())
+            // written straight into one string: the `n:<16 rationals>` token of TreeToken
+            let mut t = String::with_capacity(160);
+            t.push_str("n:");
+            for (i, row) in y.iter().enumerate() {
+                for (j, v) in row.iter().enumerate() {
+                    if i + j > 0 {
+                        t.push(',');
+                    }
+                    exact_into(&mut t, if mirrored && i > 0 { -*v } else { *v });
+                }
+            }
+            out.push(t)
         }
         Node::Unresolved => out.push("u".into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::exact;
+    use rug::Rational;
+    #[test]
+    fn exact_formatting_agrees_with_rug() {
+        let xs = [1.0, -1.0, 0.5, -0.375, 3.011376889728769, 1e-30, 5e-324, 1e300, 17.0 / 4.0, -0.055115910282295344, 2f64.powi(60), 2f64.powi(61)];
+        for &x in &xs {
+            let r: Rational = exact(x).parse().unwrap();
+            assert_eq!(r, Rational::from_f64(x).unwrap(), "{x}");
+            assert_eq!(exact(x), Rational::from_f64(x).unwrap().to_string(), "{x}");
+        }
     }
 }

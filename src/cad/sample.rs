@@ -68,8 +68,9 @@ mod tests {
     #[test]
     fn between_is_strict_and_short() {
         assert_eq!(rational_between(&q(0, 1), &q(2, 1)), q(1, 1));
-        let r = rational_between(&q(1, 3), &q(1, 3) + q(1, 1_000_000_000));
-        assert!(r > q(1, 3) && r < q(1, 3) + q(1, 1_000_000_000));
+        let hi = q(1, 3) + q(1, 1_000_000_000);
+        let r = rational_between(&q(1, 3), &hi);
+        assert!(r > q(1, 3) && r < hi);
     }
 
     #[test]

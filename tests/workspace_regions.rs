@@ -87,3 +87,24 @@ fn slice_z3_has_8_and_4_pose_regions_and_the_named_poses_in_distinct_8_regions()
         assert_eq!(regs.len(), 3, "{om}: the three named poses lie in distinct basic regions");
     }
 }
+
+/// Joining classes by certified paths only ever joins classes of one sign, and the groups
+/// partition the classes; the mirror symmetry z -> -z (sign flipped) is kept.
+#[test]
+fn joining_classes_by_certified_paths_respects_signs() {
+    use rps3::workspace::aspects::join_classes_by_paths;
+    let sys = dkp_system(&Design::unit(), Om::One);
+    let cover = aspect_cover(&sys, &AspectGrid { z_max: 7.0, nz: 28, nq: 8, depth: 2 });
+    let (groups, joined) = join_classes_by_paths(&sys, &cover, 4);
+    for &(a, b) in &joined {
+        assert_eq!(cover.classes[a].det_a_sign, cover.classes[b].det_a_sign);
+    }
+    let mut all: Vec<usize> = groups.iter().flatten().copied().collect();
+    all.sort();
+    assert_eq!(all, (0..cover.classes.len()).collect::<Vec<_>>());
+    for g in &groups {
+        assert!(g.iter().all(|&c| cover.classes[c].det_a_sign == cover.classes[g[0]].det_a_sign));
+    }
+    let per_sign = |s: i8| groups.iter().filter(|g| cover.classes[g[0]].det_a_sign == s).count();
+    assert_eq!(per_sign(1), per_sign(-1), "mirror symmetry");
+}

@@ -226,11 +226,15 @@ fn chebyshev_polynomials_have_n_roots_in_unit_interval() {
         let iso = isolate_descartes(&f);
         let el = t.elapsed();
         assert_eq!(iso.len(), n, "T_{n}");
-        check_against_sturm(&f, &iso);
+        if n <= 100 {
+            check_against_sturm(&f, &iso); // (T_200's Sturm sequence alone takes ~30 s)
+        }
         // restricted to [-1, 1]: the same number, all inside
         let inside = isolate_descartes_in(&f, &q(-1, 1), &q(1, 1));
         assert_eq!(inside.len(), n);
-        check_against_sturm(&f, &inside);
+        if n <= 100 {
+            check_against_sturm(&f, &inside);
+        }
         for r in &inside {
             assert!(*r.lo() >= -1 && *r.hi() <= 1);
         }

@@ -34,6 +34,24 @@ pub fn poly_roundtrip(text: &str) {
     }
 }
 
+/// Like [`poly_roundtrip`], but skips texts with a power of a bracket above 40: the parser
+/// expands `(a + b + c)^672` before it looks further (known defect, see
+/// tests/bad_input_fuzz_props.rs::short_power_of_a_sum_is_bounded), which would stop the fuzzer
+/// at that one slow input instead of letting it look for others.
+pub fn poly_roundtrip_skipping_big_powers(text: &str) {
+    let b = text.as_bytes();
+    for (i, _) in text.match_indices('^') {
+        let before = b[..i].iter().rev().find(|c| !c.is_ascii_whitespace());
+        if before == Some(&b')') {
+            let digits: String = text[i + 1..].trim_start().chars().take_while(|c| c.is_ascii_digit()).collect();
+            if digits.len() > 2 || digits.parse::<u32>().map_or(false, |k| k > 40) {
+                return;
+            }
+        }
+    }
+    poly_roundtrip(text)
+}
+
 /// Any text: the positive-number parser and the CLI's rho parser never panic; what they accept
 /// is positive and reads back from its exact printed form.
 pub fn rho_parse(text: &str) {

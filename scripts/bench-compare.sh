@@ -64,6 +64,10 @@ for om in 1 2; do
   timeit T "$RPS3" dv --om $om || echo "  rps3 dv --om $om failed: $(head -1 "$TMP/err")"
   RW[$om]=${T% *}; RC[$om]=${T#* }
   printf "  %-22s wall %8.2f s  cpu %8.2f s\n" "rps3 dv --om $om" "${RW[$om]}" "${RC[$om]}"
+  # With --cert rps3 also runs its proof checks (P vanishes on V, irreducibility) and writes them.
+  if timeit T2 "$RPS3" dv --om $om --cert "$TMP/dv$om.cert.json"; then
+    printf "  %-22s wall %8.2f s  cpu %8.2f s\n" "  ... with --cert" "${T2% *}" "${T2#* }"
+  fi
 done
 MSOLVE=$(python3 -c 'import sys; sys.path.insert(0, "scripts/xcheck"); import dv_msolve; print(dv_msolve.find_msolve())' 2>/dev/null)
 if [ -n "$MSOLVE" ] && [ -x "$MSOLVE" ]; then

@@ -24,6 +24,29 @@ fn json_leaf() -> impl Strategy<Value = serde_json::Value> {
     ]
 }
 
+/// Grammatical polynomial text: signed terms c*x^a*y^b*z^c, sometimes a bracketed power.
+fn poly_text() -> impl Strategy<Value = String> {
+    let term = (-30i32..30, 1u32..9, 0u32..4, 0u32..4, 0u32..4).prop_map(|(c, d, a, b, e)| {
+        let mut t = if d == 1 { format!("{c}") } else { format!("{c}/{d}") };
+        for (v, k) in [("x", a), ("y", b), ("z", e)] {
+            match k {
+                0 => {}
+                1 => t.push_str(&format!("*{v}")),
+                k => t.push_str(&format!("*{v}^{k}")),
+            }
+        }
+        t
+    });
+    (proptest::collection::vec(term, 1..5), 0u32..4, any::<bool>()).prop_map(|(ts, k, wrap)| {
+        let body = ts.join(" + ").replace("+ -", "- ");
+        if wrap && k > 0 {
+            format!("({body})^{k} - x*y")
+        } else {
+            body
+        }
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, .. ProptestConfig::default() })]
 
@@ -43,6 +66,12 @@ proptest! {
 
     #[test]
     fn poly_parse_round_trips(text in "[-+*^()xyz0-9/. ]{0,40}") {
+        props::poly_roundtrip(&text);
+    }
+
+    #[test]
+    fn poly_parse_round_trips_grammatical_text(text in poly_text()) {
+        prop_assert!(rps3::poly::parse_poly(&text, &props::POLY_NAMES).is_ok(), "{text:?} does not parse");
         props::poly_roundtrip(&text);
     }
 
@@ -83,4 +112,36 @@ proptest! {
         v["tree"][pos % n] = serde_json::Value::from(tok);
         let _ = rps3::verify::verify_value(&v);
     }
+}
+
+/// Regression candidate: a 16-byte input must not make the parser do unbounded work. The
+/// expansion of (x + y + z + 1)^1000 has C(1003, 3) ~ 1.7e8 terms; `parse_poly` accepts the power
+/// (MAX_POWER_OF_SUM = 1000 bounds the exponent, not the size of the result).
+/// Defect in `src/poly/parse.rs` (power of a sum): reported to the lead.
+#[test]
+#[ignore = "defect reported to the lead: src/poly/parse.rs expands (x+y+z+1)^1000 (~1.7e8 terms); un-ignore when bounded"]
+fn short_power_of_a_sum_is_bounded() {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        // The first input is the one `fuzz/run.sh` found (libFuzzer timeout after 30 s): the power
+        // is expanded before the parser reaches the NUL byte that makes the input invalid.
+        for text in ["(x+2 - y)^672\0(-(", "(x+y+z+1)^1000"] {
+            let r = rps3::poly::parse_poly(text, &props::POLY_NAMES).map(|p| p.num_terms());
+            let _ = tx.send((text, r.map_err(|e| e.to_string())));
+        }
+    });
+    for _ in 0..2 {
+        match rx.recv_timeout(std::time::Duration::from_secs(10)) {
+            Ok((text, r)) => eprintln!("parse_poly({text:?}) answered: {r:?}"),
+            Err(_) => panic!("parse_poly still running after 10 s on a text of at most 18 bytes"),
+        }
+    }
+}
+
+/// The same expansion at a size that must work: (x + y + z + 1)^30 has C(33, 3) = 5456 terms.
+#[test]
+fn power_of_a_sum_has_the_binomial_number_of_terms() {
+    let p = rps3::poly::parse_poly("(x+y+z+1)^30", &props::POLY_NAMES).unwrap();
+    assert_eq!(p.num_terms(), 5456);
+    props::poly_roundtrip("(x+y+z+1)^30");
 }

@@ -6,5 +6,5 @@ use libfuzzer_sys::fuzz_target;
 mod props;
 
 fuzz_target!(|data: &[u8]| {
-    if let Ok(s) = std::str::from_utf8(data) { props::poly_roundtrip(s); }
+    if let Ok(s) = std::str::from_utf8(data) { props::poly_roundtrip_skipping_big_powers(s); }
 });

@@ -188,8 +188,7 @@ fn excludes_centred(eq: &Equation, grads: &[Equation], b: &VBox) -> bool {
 /// The Krawczyk operator misses the box in some coordinate (center: the exact midpoint).
 fn krawczyk_excludes(inst: &Instance, b: &VBox, yy: &[[BigRational; NV]; NV]) -> bool {
     let y: [BigRational; NV] = std::array::from_fn(|i| b.q[i].mid());
-    let (kf, kq) = (krawczyk_image_f64(inst, b, &y, yy), None::<()>);
-    let _ = kq;
+    let kf = krawczyk_image_f64(inst, b, &y, yy);
     if (0..NV).any(|i| kf[i].hi < b.f[i].lo || kf[i].lo > b.f[i].hi) {
         return true;
     }
@@ -250,50 +249,6 @@ fn krawczyk(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational
     }
     let k = krawczyk_image_exact(inst, b, y, yy);
     (0..NV).all(|i| k[i].interior_of(&b.q[i]))
-}
-
-#[allow(dead_code)]
-fn krawczyk_old(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> bool {
-    // fast path
-    let yf: [F64I; NV] = std::array::from_fn(|i| f64_of(&y[i]));
-    let yyf: [[F64I; NV]; NV] = std::array::from_fn(|i| std::array::from_fn(|j| f64_of(&yy[i][j])));
-    let fy: Vec<F64I> = (0..NV).map(|k| inst.eqs[k].eval_f64(&yf)).collect();
-    let jx: Vec<Vec<F64I>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[k][j].eval_f64(&b.f)).collect()).collect();
-    let ok_f = (0..NV).all(|i| {
-        let mut acc = yf[i];
-        for k in 0..NV {
-            acc = acc.sub(yyf[i][k].mul(fy[k]));
-        }
-        for j in 0..NV {
-            let mut m = if i == j { F64I::ONE } else { F64I::ZERO };
-            for k in 0..NV {
-                m = m.sub(yyf[i][k].mul(jx[k][j]));
-            }
-            acc = acc.add(m.mul(b.f[j].sub(yf[j])));
-        }
-        acc.interior_of(b.f[i])
-    });
-    if ok_f {
-        return true;
-    }
-    // exact path
-    let yq: [QI; NV] = std::array::from_fn(|i| QI::point(y[i].clone()));
-    let fy: Vec<QI> = (0..NV).map(|k| inst.eqs[k].eval_exact(&yq)).collect();
-    let jx: Vec<Vec<QI>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[k][j].eval_exact(&b.q)).collect()).collect();
-    (0..NV).all(|i| {
-        let mut acc = yq[i].clone();
-        for k in 0..NV {
-            acc = acc.sub(&fy[k].scale(&yy[i][k]));
-        }
-        for j in 0..NV {
-            let mut m = QI::point(if i == j { BigRational::one() } else { BigRational::zero() });
-            for k in 0..NV {
-                m = m.sub(&jx[k][j].scale(&yy[i][k]));
-            }
-            acc = acc.add(&m.mul(&b.q[j].sub(&yq[j])));
-        }
-        acc.interior_of(&b.q[i])
-    })
 }
 
 fn mirror(b: &[QI; NV]) -> [QI; NV] {

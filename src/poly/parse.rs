@@ -38,8 +38,32 @@ const MAX_DEGREE: u32 = 1 << 30;
 /// Largest power of a polynomial with several terms accepted (`(x + 1)^1000`): keeps a short
 /// text from asking for an enormous expansion.
 const MAX_POWER_OF_SUM: u32 = 1000;
+/// Largest number of terms an expansion may be asked to produce (a bound computed before
+/// expanding, so that a short text cannot ask for an enormous polynomial; found by fuzzing).
+const MAX_EXPANSION_TERMS: f64 = 100_000.0;
 /// Largest decimal exponent accepted in a number (`1e1000`).
 const MAX_DECIMAL_EXPONENT: u32 = 1000;
+
+/// An upper bound on the number of terms of base^k: the smaller of the dense-box bound
+/// prod_i (k deg_i + 1) and the multinomial bound C(t + k - 1, k) for t terms.
+fn expansion_bound(base: &MPoly, k: u32) -> f64 {
+    let t = base.num_terms() as f64;
+    if t <= 1.0 || k <= 1 {
+        return t;
+    }
+    let mut dense = 1.0f64;
+    for i in 0..base.nvars() {
+        dense *= (k as f64) * base.degree_in(i).unwrap_or(0) as f64 + 1.0;
+    }
+    let mut multinomial = 1.0f64;
+    for i in 1..(base.num_terms() as u64) {
+        multinomial *= (k as f64 + i as f64) / i as f64;
+        if multinomial > 1e300 {
+            break;
+        }
+    }
+    dense.min(multinomial)
+}
 
 /// Parses `text` as a polynomial in the variables `names` (in that order).
 pub fn parse_poly(text: &str, names: &[&str]) -> Result<MPoly, ParseError> {
@@ -132,6 +156,9 @@ impl Parser<'_> {
                             return Err(self.err(start, &format!("degree above {MAX_DEGREE}")));
                         }
                     }
+                    if (acc.num_terms() as f64) * (rhs.num_terms() as f64) > 10.0 * MAX_EXPANSION_TERMS {
+                        return Err(self.err(start, "expansion too large (product of more than 1000000 term pairs)"));
+                    }
                     acc = &acc * &rhs;
                 }
                 Some(b'/') => {
@@ -215,6 +242,9 @@ impl Parser<'_> {
             if base.degree_in(i).unwrap_or(0) as u64 * k as u64 > MAX_DEGREE as u64 {
                 return Err(self.err(start, &format!("degree above {MAX_DEGREE}")));
             }
+        }
+        if expansion_bound(&base, k) > MAX_EXPANSION_TERMS {
+            return Err(self.err(start, "expansion too large (more than 100000 terms)"));
         }
         Ok(base.pow(k))
     }

@@ -119,7 +119,6 @@ proptest! {
 /// (MAX_POWER_OF_SUM = 1000 bounds the exponent, not the size of the result).
 /// Defect in `src/poly/parse.rs` (power of a sum): reported to the lead.
 #[test]
-#[ignore = "defect reported to the lead: src/poly/parse.rs expands (x+y+z+1)^1000 (~1.7e8 terms); un-ignore when bounded"]
 fn short_power_of_a_sum_is_bounded() {
     let (tx, rx) = std::sync::mpsc::channel();
     std::thread::spawn(move || {

@@ -335,7 +335,6 @@ fn table1_full_mutation_run() {
 /// rejected, not accepted (release build) or panic (debug build).
 /// Defect in `src/verify/dkp.rs`, `verify_certificate`: `cert.claim.poses * 2 != n` overflows.
 #[test]
-#[ignore = "defect reported to the lead: src/verify/dkp.rs verify_certificate, poses * 2 overflows; un-ignore when fixed"]
 fn pose_count_wrapping_modulo_2_pow_64_is_rejected() {
     let mut v = load("dkp_table1_om1.json");
     let n = v["claim"]["real_solutions"].as_u64().unwrap();

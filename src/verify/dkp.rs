@@ -391,7 +391,7 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
     }
 
     // 4. The claim.
-    if cert.claim.real_solutions != n || cert.claim.poses * 2 != n {
+    if cert.claim.real_solutions != n || cert.claim.poses.checked_mul(2) != Some(n) {
         return Err(invalid(format!(
             "the claim ({} real solutions, {} poses) is not what the boxes prove ({n} real solutions, {} poses)",
             cert.claim.real_solutions,

@@ -1,5 +1,5 @@
 //! Criterion bench of the certified DKP solver at the two Table 1 joint positions (one OM each,
-//! certificate included). Needs `[[bench]] name = "dkp_solve", harness = false` in Cargo.toml;
+//! certificate included), declared in Cargo.toml with `harness = false`;
 //! run with `cargo bench --bench dkp_solve`.
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use rps3::robot::{dkp_system, parse_positive_rational, Design, Om};

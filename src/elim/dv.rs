@@ -59,20 +59,27 @@ pub struct CriticalSampler {
     k: usize,
 }
 
+/// The image (F1, F2, F3^2)(x) of a point of V(F_p).
+fn image_point(f: &Zp, fm: &[ModPoly], x: &[u64; 4]) -> Vec<u64> {
+    let f3 = fm[2].eval(f, x);
+    vec![fm[0].eval(f, x), fm[1].eval(f, x), f.mul(f3, f3)]
+}
+
 impl CriticalSampler {
     pub fn new(sys: &DkpSystem) -> Self {
         CriticalSampler { f: sys.f.clone(), n: sys.n.clone(), d: sys.jac_det.clone(), k: sys.om.q2_index() }
     }
+    /// F1, F2, F3, N and D reduced modulo p; `None` if p divides a denominator.
+    fn mod_p(&self, f: &Zp) -> Option<(Vec<ModPoly>, ModPoly, ModPoly)> {
+        let fm: Vec<ModPoly> = self.f.iter().map(|p| ModPoly::from_mpoly(f, p)).collect::<Option<_>>()?;
+        Some((fm, ModPoly::from_mpoly(f, &self.n)?, ModPoly::from_mpoly(f, &self.d)?))
+    }
+
     /// Up to `count` image points of the dominant (`vertical = false`) or vertical components;
     /// `None` if p is unusable or (vertical) no point was found.
     pub fn sample_part(&self, f: &Zp, rng: &mut SplitMix, count: usize, vertical: bool) -> Option<Vec<Vec<u64>>> {
-        let fm: Vec<ModPoly> = self.f.iter().map(|p| ModPoly::from_mpoly(f, p)).collect::<Option<_>>()?;
-        let nm = ModPoly::from_mpoly(f, &self.n)?;
-        let dm = ModPoly::from_mpoly(f, &self.d)?;
-        let image = |x: &[u64; 4]| -> Vec<u64> {
-            let f3 = fm[2].eval(f, x);
-            vec![fm[0].eval(f, x), fm[1].eval(f, x), f.mul(f3, f3)]
-        };
+        let (fm, nm, dm) = self.mod_p(f)?;
+        let image = |x: &[u64; 4]| image_point(f, &fm, x);
         if vertical {
             let v = self.vertical_points(f, rng, &nm, &dm, count, &image);
             return if v.len() == count { Some(v) } else { None };
@@ -85,13 +92,8 @@ impl CriticalSampler {
     /// Up to `count` points (F1, F2, F3^2)(x) with x in V(F_p), half of them on vertical
     /// components when there are any; `None` if p is unusable.
     pub fn sample(&self, f: &Zp, rng: &mut SplitMix, count: usize) -> Option<Vec<Vec<u64>>> {
-        let fm: Vec<ModPoly> = self.f.iter().map(|p| ModPoly::from_mpoly(f, p)).collect::<Option<_>>()?;
-        let nm = ModPoly::from_mpoly(f, &self.n)?;
-        let dm = ModPoly::from_mpoly(f, &self.d)?;
-        let image = |x: &[u64; 4]| -> Vec<u64> {
-            let f3 = fm[2].eval(f, x);
-            vec![fm[0].eval(f, x), fm[1].eval(f, x), f.mul(f3, f3)]
-        };
+        let (fm, nm, dm) = self.mod_p(f)?;
+        let image = |x: &[u64; 4]| image_point(f, &fm, x);
         // Vertical part first: half of the points if Gamma is not empty.
         let mut out = self.vertical_points(f, rng, &nm, &dm, count / 2, &image);
         self.dominant_points(f, rng, &nm, &dm, count, &image, &mut out)?;

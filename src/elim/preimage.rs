@@ -126,44 +126,8 @@ pub fn real_preimage(sys: &DkpSystem, target: [f64; 3]) -> Option<Preimage> {
             }
         };
         let h = std::f64::consts::PI / nt as f64;
-        let mut simplex = [[th0, ph0], [th0 + h, ph0], [th0, ph0 + h]];
-        let mut vals = simplex.map(|v| f(v));
-        for _ in 0..600 {
-            let mut idx = [0usize, 1, 2];
-            idx.sort_by(|&a, &b| vals[a].partial_cmp(&vals[b]).unwrap_or(std::cmp::Ordering::Equal));
-            let (b, m, w) = (idx[0], idx[1], idx[2]);
-            let cen = [(simplex[b][0] + simplex[m][0]) / 2.0, (simplex[b][1] + simplex[m][1]) / 2.0];
-            let refl = [2.0 * cen[0] - simplex[w][0], 2.0 * cen[1] - simplex[w][1]];
-            let fr = f(refl);
-            if fr < vals[b] {
-                let exp = [3.0 * cen[0] - 2.0 * simplex[w][0], 3.0 * cen[1] - 2.0 * simplex[w][1]];
-                let fe = f(exp);
-                if fe < fr {
-                    simplex[w] = exp;
-                    vals[w] = fe;
-                } else {
-                    simplex[w] = refl;
-                    vals[w] = fr;
-                }
-            } else if fr < vals[m] {
-                simplex[w] = refl;
-                vals[w] = fr;
-            } else {
-                let con = [(cen[0] + simplex[w][0]) / 2.0, (cen[1] + simplex[w][1]) / 2.0];
-                let fc = f(con);
-                if fc < vals[w] {
-                    simplex[w] = con;
-                    vals[w] = fc;
-                } else {
-                    for k in [m, w] {
-                        simplex[k] = [(simplex[k][0] + simplex[b][0]) / 2.0, (simplex[k][1] + simplex[b][1]) / 2.0];
-                        vals[k] = f(simplex[k]);
-                    }
-                }
-            }
-        }
-        let k = (0..3).min_by(|&a, &b| vals[a].partial_cmp(&vals[b]).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
-        if let Some((x, r)) = best_z(point(simplex[k][0], simplex[k][1]), Some(zref.get())) {
+        let (v, _) = nelder_mead::<2>(&f, [th0, ph0], h, 600);
+        if let Some((x, r)) = best_z(point(v[0], v[1]), Some(zref.get())) {
             if best.as_ref().map(|bp| r < bp.residual).unwrap_or(true) {
                 best = Some(Preimage { x, residual: r });
             }
@@ -173,6 +137,8 @@ pub fn real_preimage(sys: &DkpSystem, target: [f64; 3]) -> Option<Preimage> {
 }
 
 /// Nelder-Mead minimisation in n dimensions (n + 1 simplex vertices), fixed iteration count.
+/// A shrink re-evaluates the vertices from the second best to the worst (the order matters to
+/// objectives with state, such as the z-continuation of `preimage`).
 fn nelder_mead<const N: usize>(f: &dyn Fn([f64; N]) -> f64, start: [f64; N], step: f64, iters: usize) -> ([f64; N], f64) {
     let mut simplex: Vec<[f64; N]> = vec![start; N + 1];
     for (i, v) in simplex.iter_mut().enumerate().skip(1) {
@@ -219,13 +185,11 @@ fn nelder_mead<const N: usize>(f: &dyn Fn([f64; N]) -> f64, start: [f64; N], ste
                 vals[w] = fc;
             } else {
                 let best = simplex[b];
-                for k in 0..=N {
-                    if k != b {
-                        for d in 0..N {
-                            simplex[k][d] = (simplex[k][d] + best[d]) / 2.0;
-                        }
-                        vals[k] = f(simplex[k]);
+                for &k in &idx[1..] {
+                    for d in 0..N {
+                        simplex[k][d] = (simplex[k][d] + best[d]) / 2.0;
                     }
+                    vals[k] = f(simplex[k]);
                 }
             }
         }

@@ -198,15 +198,21 @@ impl<'a> Search<'a> {
     /// Registers `bx` (proven to hold one solution) and its mirror, if the mirror also passes and
     /// neither meets a known solution box.
     fn register(&mut self, bx: Box4, data: KrawczykData) -> bool {
-        let mir = mirror_box(&bx);
-        if interiors_meet(&bx, &mir) || self.sols.iter().any(|s| interiors_meet(&bx, &s.bx) || interiors_meet(&mir, &s.bx)) {
+        if self.clashes(&bx) {
             return false;
         }
+        let mir = mirror_box(&bx);
         let Some(mdata) = krawczyk_test(self.sys, &mir) else { return false };
         let j = self.sols.len();
         self.sols.push(SolutionBox { bx, data, mirror: j + 1 });
         self.sols.push(SolutionBox { bx: mir, data: mdata, mirror: j });
         true
+    }
+
+    /// True when `bx` or its mirror meets a known solution box, or `bx` meets its own mirror.
+    fn clashes(&self, bx: &Box4) -> bool {
+        let mir = mirror_box(bx);
+        interiors_meet(bx, &mir) || self.sols.iter().any(|s| interiors_meet(bx, &s.bx) || interiors_meet(&mir, &s.bx))
     }
 
     /// A cut of `bx` at x_dim = at whose low (removed_low) or high side provably misses equation
@@ -321,14 +327,9 @@ impl<'a> Search<'a> {
                 F64I::new((x[d] - rd).next_down(), (x[d] + rd).next_up())
             });
             self.stats.krawczyk_tries += 1;
-            let mir = mirror_box(&cand);
-            let clash = interiors_meet(&cand, &mir) || self.sols.iter().any(|s| interiors_meet(&cand, &s.bx) || interiors_meet(&mir, &s.bx));
-            if !clash {
+            if !self.clashes(&cand) {
                 if let Some(data) = krawczyk_test(self.sys, &cand) {
-                    if let Some(mdata) = krawczyk_test(self.sys, &mir) {
-                        let j = self.sols.len();
-                        self.sols.push(SolutionBox { bx: cand, data, mirror: j + 1 });
-                        self.sols.push(SolutionBox { bx: mir, data: mdata, mirror: j });
+                    if self.register(cand, data) {
                         return true;
                     }
                 }

@@ -124,11 +124,11 @@ fn report_poses(sys: &DkpSystem, res: &SearchResult) -> Vec<PoseSolution> {
     let d = CompiledPoly::new(&sys.jac_det, F64I::ZERO);
     let ord = crate::robot::chart_order(sys.om);
     let mut out = Vec::new();
-    for (j, s) in res.solutions.iter().enumerate() {
+    for s in &res.solutions {
         let c = s.data.center;
         // Keep the member of the pair that is the chart representative (orientation +1).
         let Some(orient) = chart_orientation(sys.om, &c) else { continue };
-        if orient < 0 || (orient == 0 && j > s.mirror) {
+        if orient < 0 {
             continue;
         }
         // Certified sign: D over the box, times the chart coordinate's sign over the box.

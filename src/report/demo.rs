@@ -69,6 +69,7 @@ fn section(title: &str, t0: Instant, r: Result<(String, String), String>) -> Sec
     }
 }
 
+#[allow(dead_code)] // for a part of the paper the engine does not build (none at present)
 fn not_built(title: &str, what: &str) -> Section {
     Section {
         title: title.into(),
@@ -370,7 +371,10 @@ fn basic_regions_section(out: &Path) -> Result<(String, String), String> {
     Ok((md, summary.join("; ")))
 }
 
-fn paths_section(out: &Path, certs: &mut Vec<CertCheck>) -> Result<(String, String), String> {
+/// A trajectory of section 7 with its f64 samples (s, det A, rho), for section 8.
+type PlannedPath = (crate::workspace::path::PathPlan, Vec<(f64, f64, [f64; 3])>);
+
+fn paths_section(out: &Path, certs: &mut Vec<CertCheck>, planned: &mut Vec<PlannedPath>) -> Result<(String, String), String> {
     use crate::workspace::path::{parse_waypoint, plan_path, PathOptions};
     let mut md = String::new();
     let mut summary = Vec::new();
@@ -394,7 +398,67 @@ fn paths_section(out: &Path, certs: &mut Vec<CertCheck>) -> Result<(String, Stri
             n = om.number()
         );
         summary.push(format!("{om} {via}: certified, {inserted} detour(s)"));
+        planned.push((plan, samples));
     }
+    Ok((md, summary.join("; ")))
+}
+
+/// Slices per unit of rho1 for the cusp curves of section 8.
+const CUSP_SLICES_PER_UNIT: i64 = 8;
+
+/// The paper's last figure: each trajectory's joint-space loops with the cusp curves around
+/// them (`crate::elim::cusps::cusp_curve_polylines`, sampled over the rho1 range of the loops).
+fn cusp_curves_section(out: &Path, planned: &[PlannedPath]) -> Result<(String, String), String> {
+    use super::cusp_curves::{cusp_curves, encircled, joint_loops, plot_cusp_curves_svg, rho1_grid};
+    if planned.is_empty() {
+        return Err("no certified trajectory from section 7".into());
+    }
+    let mut md = format!(
+        "The image in joint space of each certified trajectory of section 7. All named poses of a cycle are solutions of the same DKP, so the image is made of closed **loops**, one per leg (P1 -> P2, P2 -> P3, ...). Cusp curves: the cusps of the DV slices rho1 = k/{CUSP_SLICES_PER_UNIT} over the loops' rho1 range (exact test on each slice's singular points, `crate::elim::cusps::cusp_curve_polylines`), chained into polylines; the real pose above a cusp is not checked here (see `rps3 cusps`). **Goes around**: the signed count of crossings of a cusp polyline with the cone from the loop's centroid over the loop (its linking number), computed in f64 on the plotted samples: a figure-level statement, not a certificate.\n\n"
+    );
+    let mut summary = Vec::new();
+    for (plan, samples) in planned {
+        let om = plan.om;
+        let loops = joint_loops(plan, samples);
+        let (lo, hi) = loops.iter().flat_map(|l| l.points.iter()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[0]), b.max(p[0])));
+        if !lo.is_finite() {
+            return Err(format!("{om}: the trajectory has no joint-space samples"));
+        }
+        let grid = rho1_grid(lo - 0.2, hi + 0.2, CUSP_SLICES_PER_UNIT);
+        let curves = cusp_curves(om, &grid)?;
+        let hits = encircled(&loops, &curves);
+        let file = format!("cusp_curves_om{}.svg", om.number());
+        plot_cusp_curves_svg(&out.join(&file), om, &loops, &curves, 0.5)?;
+        let mut all: Vec<usize> = hits.iter().flatten().map(|h| h.0).collect();
+        all.sort_unstable();
+        all.dedup();
+        md += &format!(
+            "**{om}**: {} slices rho1 in [{}, {}], {} cusp polylines; the cycle goes around **{} distinct cusp curve(s)**.\n\n| loop | rho1 range | closure gap | cusp curves it goes around (polyline: count) |\n|---|---|---|---|\n",
+            grid.len(),
+            grid.first().map(|r| r.to_string()).unwrap_or_default(),
+            grid.last().map(|r| r.to_string()).unwrap_or_default(),
+            curves.polylines.len(),
+            all.len()
+        );
+        let rho1_range = |pts: &[[f64; 3]]| pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[0]), b.max(p[0])));
+        for (l, h) in loops.iter().zip(&hits) {
+            let (la, lb) = rho1_range(&l.points);
+            let list = h
+                .iter()
+                .map(|&(k, n)| {
+                    let (a, b) = rho1_range(&curves.polylines[k]);
+                    // The count is a linking number when the curve leaves the loop's rho1 slab on both sides.
+                    let kind = if a < la && b > lb { "through the slab" } else { "ends inside the slab: a crossing count" };
+                    format!("#{k}: {n:+} (curve rho1 {a:.3}..{b:.3}, {kind})")
+                })
+                .collect::<Vec<_>>()
+                .join("; ");
+            md += &format!("| {} -> {} | {la:.3}..{lb:.3} | {:.1e} | {} |\n", l.from, l.to, l.closure_gap, if list.is_empty() { "none".into() } else { list });
+        }
+        md += &format!("\n![{om}: trajectories in joint space with the cusp curves]({file})\n\n");
+        summary.push(format!("{om}: the loops go around {} cusp curve(s), figure {file}", all.len()));
+    }
+    md += "The paper: the projection of each cycle onto the joint space encloses three curves of cusps.\n";
     Ok((md, summary.join("; ")))
 }
 
@@ -428,12 +492,11 @@ pub fn run_demo(out: &Path) -> Result<DemoReport, String> {
     sections.push(section("Basic regions of the workspace slice z = 3 (crate::workspace::slice)", t, basic_regions_section(out)));
 
     let t = Instant::now();
-    sections.push(section("Non-singular assembly-mode changing trajectories (crate::workspace::path)", t, paths_section(out, &mut certs)));
+    let mut planned = Vec::new();
+    sections.push(section("Non-singular assembly-mode changing trajectories (crate::workspace::path)", t, paths_section(out, &mut certs, &mut planned)));
 
-    sections.push(not_built(
-        "Cusp curves in joint space with the trajectories' images (the paper's last figure)",
-        "`crate::elim` gives the cusp curves' defining system (`rps3 cusps --curve`) and the cusps of slices, but no sample polylines of the curves yet; the trajectories' joint-space images are in section 7",
-    ));
+    let t = Instant::now();
+    sections.push(section("The trajectories in joint space with the cusp curves (the paper's last figure)", t, cusp_curves_section(out, &planned)));
 
     let report = DemoReport { out: out.to_path_buf(), sections, certs, seconds: t_all.elapsed().as_secs_f64() };
     crate::cert::write_text_atomic(&out.join("report.md"), &markdown(&report))?;

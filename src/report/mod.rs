@@ -3,8 +3,10 @@
 //!
 //! - [`table1`]: Table 1 with certificates, against the printed values (embedded);
 //! - [`singularity`]: the z = 3 singularity curves (a plot: marching squares on D);
+//! - [`cusp_curves`]: the trajectories' joint-space loops with the cusp curves they go around;
 //! - [`demo`]: the sections, the report folder, `report.md`.
 
+pub mod cusp_curves;
 pub mod demo;
 pub mod singularity;
 pub mod table1;

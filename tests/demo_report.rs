@@ -1,6 +1,7 @@
 //! The demo and its committed report (docs/report/): Table 1 against the paper, the committed
 //! numbers are current, the committed certificates verify, and the z = 3 singularity plot has the
-//! symmetry the paper's poses show (P1/P2 mirror in q3 for OM1, P5/P6 mirror in q2 for OM2).
+//! symmetry the paper's poses show (P1/P2 mirror in q3 for OM1, P5/P6 mirror in q2 for OM2),
+//! and the committed figures (docs/report, docs/figures) are byte for byte what the code makes.
 
 use rps3::report::singularity::{singularity_curves, unknowns_at};
 use rps3::report::{numbers_block, numbers_markdown, reproduce_table1};
@@ -96,10 +97,55 @@ fn demo_runs_end_to_end() {
     assert_eq!(o.status.code(), Some(0), "{text}{}", String::from_utf8_lossy(&o.stderr));
     assert!(text.contains("0 rejected"), "{text}");
     let md = std::fs::read_to_string(out.join("report.md")).expect("report.md");
-    let committed = std::fs::read_to_string(committed().join("report.md")).expect("committed report.md");
-    assert_eq!(numbers_block(&md), numbers_block(&committed));
+    let committed_md = std::fs::read_to_string(committed().join("report.md")).expect("committed report.md");
+    assert_eq!(numbers_block(&md), numbers_block(&committed_md));
     assert!(out.join("certs/table1_om1.json").exists() && out.join("singularity_z3_om2.svg").exists());
+    // The committed report is current: figures byte for byte, report.md line by line (the
+    // verifier's leaf counts aside: the solver may change certificate shapes).
+    let d = rps3::report::compare_reports(committed(), &out).expect("compare");
+    assert!(d.is_current(), "docs/report is stale: run `cargo run --release -- demo --out docs/report`\n{}", d.describe().join("\n"));
+    // Section 8: each loop of each cycle goes around a cusp curve, three per OM (the paper).
+    for om in ["OM1", "OM2"] {
+        assert!(md.contains(&format!("**{om}**: ")) && text.contains(&format!("{om}: the loops go around 3 cusp curve(s)")), "{text}");
+    }
     // A bad --out is a one-line usage error.
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_rps3")).args(["demo", "--out", "/proc/none/x"]).output().expect("run demo");
     assert_eq!(o.status.code(), Some(2));
+}
+
+/// The commands of the ```sh block of docs/figures/README.md, run into a temporary folder,
+/// remake every committed figure of docs/figures byte for byte.
+#[test]
+fn committed_figures_are_current() {
+    let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/figures"));
+    let readme = std::fs::read_to_string(dir.join("README.md")).expect("docs/figures/README.md");
+    let block = readme.split("```sh\n").nth(1).and_then(|b| b.split("```").next()).expect("a sh block");
+    let t = tempfile::tempdir().expect("tempdir");
+    let mut made = Vec::new();
+    for line in block.lines().filter(|l| l.starts_with("rps3 ")) {
+        let args: Vec<String> = line
+            .split_whitespace()
+            .skip(1)
+            .map(|a| match a.strip_prefix("docs/figures/") {
+                Some(rest) => t.path().join(rest).to_string_lossy().into_owned(),
+                None => a.to_string(),
+            })
+            .collect();
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_rps3")).args(&args).output().expect("run rps3");
+        assert!(o.status.success(), "{line}: {}", String::from_utf8_lossy(&o.stderr));
+        made.push(line.to_string());
+    }
+    assert!(made.len() >= 6, "{made:?}");
+    let mut compared = 0;
+    for e in std::fs::read_dir(dir).expect("docs/figures") {
+        let name = e.expect("entry").file_name().into_string().expect("utf-8 name");
+        if !name.ends_with(".svg") {
+            continue;
+        }
+        let fresh = std::fs::read(t.path().join(&name)).unwrap_or_else(|_| panic!("{name} is committed but no command of docs/figures/README.md makes it"));
+        let old = std::fs::read(dir.join(&name)).expect("committed figure");
+        assert!(fresh == old, "docs/figures/{name} is stale: rerun the commands of docs/figures/README.md");
+        compared += 1;
+    }
+    assert_eq!(compared, 8, "every figure of docs/figures is compared");
 }

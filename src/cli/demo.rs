@@ -1,6 +1,8 @@
 //! `rps3 demo`: reproduces the paper end to end on g = h = 1 and writes a report folder
 //! (report.md, SVG figures, certificates). Exit 0 when every built part succeeded and every
 //! certificate verified; 1 when a certificate was rejected; 3 when a built part failed.
+//! `--check`: run the demo into a temporary folder and compare it with the report in `--out`
+//! (`crate::report::check`); exit 0 when current, 1 when stale (the differences on stderr).
 use super::{exit, CliError, CliResult};
 use crate::report::{run_demo, SectionState};
 use std::path::PathBuf;
@@ -18,9 +20,39 @@ pub struct DemoArgs {
     /// Output folder for report.md, the figures and certs/.
     #[arg(long, default_value = "rps3-report")]
     pub out: PathBuf,
+    /// Do not write: check that the report in --out is what the demo makes now (figures byte
+    /// for byte, report.md line by line, committed certificates verified).
+    #[arg(long)]
+    pub check: bool,
+}
+
+fn check(a: &DemoArgs) -> CliResult {
+    if !a.out.join("report.md").is_file() {
+        return Err(CliError::usage(format!("--check: no report.md in {}", a.out.display())));
+    }
+    let tmp = std::env::temp_dir().join(format!("rps3-demo-check-{}", std::process::id()));
+    let r = run_demo(&tmp).map_err(CliError::usage);
+    let d = r.and_then(|r| Ok((r.all_certificates_valid(), crate::report::compare_reports(&a.out, &tmp).map_err(CliError::usage)?)));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let (fresh_valid, d) = d?;
+    if !fresh_valid {
+        return Err(CliError::invalid("the demo's fresh certificates were rejected by the verifier: nothing to compare against"));
+    }
+    for line in d.describe() {
+        eprintln!("rps3 demo --check: {line}");
+    }
+    if d.is_current() {
+        say!("rps3 demo --check: {} is current", a.out.display());
+        Ok(exit::OK)
+    } else {
+        Err(CliError::invalid(format!("{} is stale: regenerate with `rps3 demo --out {}`", a.out.display(), a.out.display())))
+    }
 }
 
 pub fn run(a: &DemoArgs) -> CliResult {
+    if a.check {
+        return check(a);
+    }
     let r = run_demo(&a.out).map_err(CliError::usage)?;
     say!("rps3 demo: the 3-RPS paper on g = h = 1, {:.1} s", r.seconds);
     for (i, s) in r.sections.iter().enumerate() {

@@ -4,12 +4,15 @@
 //! - [`table1`]: Table 1 with certificates, against the printed values (embedded);
 //! - [`singularity`]: the z = 3 singularity curves (a plot: marching squares on D);
 //! - [`cusp_curves`]: the trajectories' joint-space loops with the cusp curves they go around;
-//! - [`demo`]: the sections, the report folder, `report.md`.
+//! - [`demo`]: the sections, the report folder, `report.md`;
+//! - [`check`]: whether a committed report folder is what the current code makes.
 
+pub mod check;
 pub mod cusp_curves;
 pub mod demo;
 pub mod singularity;
 pub mod table1;
 
+pub use check::{compare_reports, ReportDiff};
 pub use demo::{markdown, numbers_block, run_demo, DemoReport, Section, SectionState, NUMBERS_BEGIN, NUMBERS_END};
 pub use table1::{numbers_markdown, printed_table1, reproduce_table1, Table1Om, TABLE1_JSON};

@@ -71,3 +71,78 @@ fn exact_check_rejects_a_wrong_polynomial() {
     let rep = rps3::elim::proof::check_dv(&dv);
     assert!(!rep.ok);
 }
+
+/// The slow obvious method for the membership proof, on OM2's dominant factor (small enough):
+/// build the remainder R of d3^e g modulo D with exact polynomials, reduce it modulo N, and
+/// compare with what the fast proof claims (R = 0 mod N; the coefficient bound is a bound).
+#[test]
+fn membership_proof_agrees_with_exact_remainder_computation() {
+    use rps3::elim::membership::{remainder_bounds, u_to_abc};
+    use rps3::robot::{dkp_system, Design};
+    let sys = dkp_system(&Design::unit(), Om::Two);
+    let dv = discriminant_variety(Om::Two).unwrap();
+    let rep = rps3::elim::proof::check_dv(&dv);
+    let m = rep.membership.as_ref().expect("membership proof built");
+    let f = &dv.factors[m.dominant.factor];
+    let exact_nf_remainder = |f: &MPoly| -> (Vec<MPoly>, u32) {
+        let p = u_to_abc(f).unwrap();
+        let f3 = &sys.f[2];
+        let g = p.compose(&[sys.f[0].clone(), sys.f[1].clone(), f3 * f3]);
+        let gz = g.coeffs_in(0);
+        let d = sys.jac_det.coeffs_in(0);
+        assert_eq!(d.len(), 4);
+        let e = gz.len() as u32 - 3;
+        let z = MPoly::var(4, 0);
+        let (mut a, mut b, mut c) = (MPoly::one(4), MPoly::zero(4), MPoly::zero(4));
+        let mut r = MPoly::zero(4);
+        for (mi, gm) in gz.iter().enumerate() {
+            let mi = mi as u32;
+            if mi < 2 {
+                r = &r + &(&(gm * &d[3].pow(e)) * &z.pow(mi));
+                continue;
+            }
+            if mi > 2 {
+                let na = &(&d[3] * &b) - &(&d[2] * &a);
+                let nb = &(&d[3] * &c) - &(&d[1] * &a);
+                let nc = -(&d[0] * &a);
+                a = na;
+                b = nb;
+                c = nc;
+            }
+            let k = gm * &d[3].pow(e + 2 - mi);
+            r = &r + &(&k * &(&(&(&a * &z.pow(2)) + &(&b * &z)) + &c));
+        }
+        // d3^e g - R is a multiple of D: check with exact division
+        let diff = &(&g * &d[3].pow(e)) - &r;
+        assert!(diff.is_zero() || diff.div_exact(&sys.jac_det).is_some(), "d3^e g - R not divisible by D");
+        (r.coeffs_in(0).iter().map(|ri| ri.rem_monic(&sys.n, 1)).collect(), e)
+    };
+    let (nf, e) = exact_nf_remainder(f);
+    assert_eq!(e, m.dominant.bounds.lc_exponent);
+    assert!(nf.iter().all(|p| p.is_zero()), "NF(R) != 0 for the dominant factor");
+    // a perturbed factor: NF(R) != 0, and its coefficients are within the proof's bound
+    let bad = &(f + &MPoly::var(3, 1)) + &MPoly::one(3);
+    let (nf_bad, _) = exact_nf_remainder(&bad);
+    assert!(nf_bad.iter().any(|p| !p.is_zero()));
+    let (_, bound) = remainder_bounds(&u_to_abc(&bad).unwrap(), &sys.f, &sys.jac_det).unwrap();
+    let max = nf_bad.iter().flat_map(|p| p.terms().map(|(_, c)| c.clone().abs()).collect::<Vec<_>>()).max().unwrap();
+    assert_eq!(*max.denom(), 1);
+    assert!(rug::Integer::from(max.numer()) <= bound, "bound {bound} below an actual coefficient {max}");
+    eprintln!("perturbed: max |coeff| {} bits <= bound {} bits", max.numer().significant_bits(), bound.significant_bits());
+}
+
+#[test]
+fn membership_proof_rejects_a_wrong_factor_and_finds_the_vertical_plane() {
+    use rps3::robot::{dkp_system, Design};
+    let sys1 = dkp_system(&Design::unit(), Om::One);
+    let sys2 = dkp_system(&Design::unit(), Om::Two);
+    assert!((1..4).all(|k| !rps3::elim::membership::is_vertical_plane(&sys1, k)));
+    let planes2: Vec<usize> = (1..4).filter(|&k| rps3::elim::membership::is_vertical_plane(&sys2, k)).collect();
+    assert_eq!(planes2, vec![1], "OM2: the vertical component lies over q1 = 0");
+    let dv = discriminant_variety(Om::One).unwrap();
+    let wrong = vec![(&dv.factors[0] + &MPoly::var(3, 2)).primitive_part()];
+    assert!(rps3::elim::proof::prove_membership(&sys1, &wrong).is_err());
+    let ok = rps3::elim::proof::prove_membership(&sys1, &dv.factors).expect("OM1 proof");
+    assert!(ok.vertical.planes.is_empty());
+    assert!(ok.dominant.primes.len() >= 2);
+}

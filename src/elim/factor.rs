@@ -9,15 +9,47 @@
 //! mod f and gcd(x^(p^(n/r)) - x, f) = 1 for the primes r | n).
 //!
 //! Content 1 in x is shown by specialisation too: a common factor h(y) of the coefficients
-//! c_j(y) would, after fixing all but one y-variable at an integer where some c_j keeps its
-//! degree in that variable, divide the univariate gcd of the specialised coefficients; that gcd
-//! is 1 when it is 1 modulo a prime not dividing those leading coefficients.
+//! c_j(y) would, after fixing all but one y-variable at an integer where one coefficient c_k
+//! (the "keeper") keeps its degree in that variable, keep its own degree and divide the
+//! univariate gcd of the specialised coefficients; its primitive part's leading coefficient
+//! divides that of c_k, so for a prime p not dividing the latter the gcd mod p is not 1.
+//! Contrapositive: gcd 1 mod such a p proves content degree 0 in that variable. (The keeper
+//! must be one and the same coefficient for both conditions.)
 //!
 //! If no certificate is found the polynomial is *not* claimed irreducible (error).
 
 use super::modp::{upoly_gcd, upoly_powmod, upoly_trim, SplitMix, Zp};
 use crate::poly::MPoly;
 use rug::{Integer, Rational};
+use serde::Serialize;
+
+/// The data of an irreducibility certificate, enough to re-check it (`verify::dv`).
+#[derive(Clone, Debug, Serialize)]
+pub struct IrreducibilityWitness {
+    /// Index of the main variable x.
+    pub main_var: usize,
+    /// Integer values of all variables (the entry of x is 0 and unused).
+    pub point: Vec<i64>,
+    /// P(x, point) has degree `degree` = deg_x P and is irreducible mod `prime` (Rabin).
+    pub prime: u64,
+    pub degree: u32,
+    /// Content 1 in x: `Some(j)` if the coefficient of x^j is a nonzero constant, else one step
+    /// per other variable.
+    pub constant_coefficient: Option<usize>,
+    pub content_steps: Vec<ContentStep>,
+}
+
+/// For variable `var`: at `point` (other variables; x and var entries unused) the coefficient of
+/// x^`keeper` keeps its leading coefficient in var mod `prime`, and the gcd mod `prime` of all
+/// specialised x-coefficients is 1. Hence no polynomial of positive degree in var divides all
+/// x-coefficients.
+#[derive(Clone, Debug, Serialize)]
+pub struct ContentStep {
+    pub var: usize,
+    pub point: Vec<i64>,
+    pub prime: u64,
+    pub keeper: usize,
+}
 
 /// The irreducible factors (primitive) and one line per factor saying how it was certified.
 /// Only the case "P itself is irreducible" is certified; otherwise an error is returned.
@@ -106,6 +138,11 @@ fn prime_divisors(mut n: usize) -> Vec<usize> {
 
 /// Shows that `p` (nonconstant) is irreducible over Q; returns a one-line certificate.
 pub fn certify_irreducible(p: &MPoly) -> Result<String, String> {
+    certify_irreducible_witness(p).map(|(s, _)| s)
+}
+
+/// As [`certify_irreducible`], with the re-checkable data.
+pub fn certify_irreducible_witness(p: &MPoly) -> Result<(String, IrreducibilityWitness), String> {
     let nv = p.nvars();
     let used = p.vars_used();
     if used.is_empty() {
@@ -114,7 +151,7 @@ pub fn certify_irreducible(p: &MPoly) -> Result<String, String> {
     let mut rng = SplitMix(_seed(nv));
     // Try each variable as the main one.
     for &x in &used {
-        let content = match content_is_one(p, x, &mut rng) {
+        let (content, constant_coefficient, content_steps) = match content_is_one(p, x, &mut rng) {
             Some(w) => w,
             None => continue,
         };
@@ -132,11 +169,20 @@ pub fn certify_irreducible(p: &MPoly) -> Result<String, String> {
                     continue;
                 }
                 if irreducible_mod_p(&f, &to_mod(&f, &uni)) {
-                    return Ok(format!(
+                    let text = format!(
                         "irreducible over Q: content 1 in var {x} ({content}); specialisation of the other variables at {:?} has degree {} in var {x} and is irreducible mod {pr} (Rabin test)",
                         point.iter().enumerate().filter(|(i, _)| *i != x).map(|(_, v)| *v).collect::<Vec<_>>(),
                         uni.len() - 1
-                    ));
+                    );
+                    let w = IrreducibilityWitness {
+                        main_var: x,
+                        point: point.clone(),
+                        prime: pr,
+                        degree: (uni.len() - 1) as u32,
+                        constant_coefficient,
+                        content_steps,
+                    };
+                    return Ok((text, w));
                 }
             }
         }
@@ -162,13 +208,16 @@ fn small_primes(rng: &mut SplitMix) -> Vec<u64> {
 
 /// Content of p in variable x over Q[other variables] is 1: returns a description, or None if
 /// not shown.
-fn content_is_one(p: &MPoly, x: usize, rng: &mut SplitMix) -> Option<String> {
+/// Returns a description, the index of a constant coefficient if there is one, and the steps.
+fn content_is_one(p: &MPoly, x: usize, rng: &mut SplitMix) -> Option<(String, Option<usize>, Vec<ContentStep>)> {
     let nv = p.nvars();
-    let coeffs = p.coeffs_in(x);
-    let coeffs: Vec<MPoly> = coeffs.into_iter().filter(|c| !c.is_zero()).collect();
-    if coeffs.iter().any(|c| c.is_constant()) {
-        return Some("a coefficient in that variable is a nonzero constant".into());
+    let all = p.coeffs_in(x);
+    if let Some(j) = all.iter().position(|c| !c.is_zero() && c.is_constant()) {
+        return Some(("a coefficient in that variable is a nonzero constant".into(), Some(j), Vec::new()));
     }
+    let index: Vec<usize> = (0..all.len()).filter(|&j| !all[j].is_zero()).collect();
+    let coeffs: Vec<MPoly> = index.iter().map(|&j| all[j].clone()).collect();
+    let mut steps = Vec::new();
     // For every other variable y used by the coefficients: the content has degree 0 in y.
     let others: Vec<usize> = p.vars_used().into_iter().filter(|&v| v != x).collect();
     for &y in &others {
@@ -176,23 +225,19 @@ fn content_is_one(p: &MPoly, x: usize, rng: &mut SplitMix) -> Option<String> {
         'tries: for _ in 0..40 {
             let point: Vec<i64> = (0..nv).map(|i| if i == x || i == y { 0 } else { rng.below(41) as i64 - 20 }).collect();
             let rpoint: Vec<Rational> = point.iter().map(|&v| Rational::from(v)).collect();
-            // Need one coefficient whose y-leading coefficient survives the specialisation.
-            let keeps = coeffs.iter().any(|c| c.coeffs_in(y).last().map(|t| t.eval(&rpoint) != 0).unwrap_or(false));
-            if !keeps {
+            // One coefficient (the keeper) whose y-leading coefficient survives the
+            // specialisation, over Q and mod p: then a common factor of positive degree in y
+            // would keep its degree and give a nontrivial gcd mod p.
+            let lcs: Vec<Rational> = coeffs.iter().map(|c| c.coeffs_in(y).last().map(|t| t.eval(&rpoint)).unwrap_or_default()).collect();
+            if lcs.iter().all(|v| *v == 0) {
                 continue;
             }
             let unis: Vec<Vec<Integer>> = coeffs.iter().map(|c| specialise(c, y, &point)).collect();
             for pr in small_primes(rng).into_iter().take(10) {
                 let f = Zp::new(pr);
-                // some specialised coefficient keeps its leading coefficient mod p
-                let lc_survives = unis.iter().any(|u| {
-                    let mut t = u.clone();
-                    while t.last().map(|v| *v == 0).unwrap_or(false) { t.pop(); }
-                    t.last().map(|v| f.from_integer(v) != 0).unwrap_or(false)
-                });
-                if !lc_survives {
+                let Some(keeper) = lcs.iter().position(|v| *v != 0 && f.from_rational(v).map(|r| r != 0).unwrap_or(false)) else {
                     continue;
-                }
+                };
                 let mut g: Vec<u64> = Vec::new();
                 for u in &unis {
                     let m = to_mod(&f, u);
@@ -200,6 +245,7 @@ fn content_is_one(p: &MPoly, x: usize, rng: &mut SplitMix) -> Option<String> {
                 }
                 if g.len() == 1 {
                     shown = true;
+                    steps.push(ContentStep { var: y, point: point.clone(), prime: pr, keeper: index[keeper] });
                     break 'tries;
                 }
             }
@@ -208,5 +254,5 @@ fn content_is_one(p: &MPoly, x: usize, rng: &mut SplitMix) -> Option<String> {
             return None;
         }
     }
-    Some(format!("coefficients coprime after specialisation, variables {others:?}"))
+    Some((format!("coefficients coprime after specialisation, variables {others:?}"), None, steps))
 }

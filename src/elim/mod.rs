@@ -19,5 +19,6 @@ pub mod cert;
 pub mod cusps;
 pub mod preimage;
 pub mod user;
+pub mod membership;
 
 pub use dv::{discriminant_variety, discriminant_variety_for, Dv};

@@ -12,10 +12,15 @@
 //!    (`factor`), so a factor vanishing on an irreducible component's image W (a surface) is W's
 //!    defining polynomial, and nothing of lower degree vanishes on W.
 //!
-//! Full ideal membership P(F) in (N, D) is NOT proven here (see docs/dv.md for why and for what
-//! the independent msolve elimination adds).
+//! 4. The exact membership proof (`membership`): d3^e f_dom(F) in (N, D) for the dominant
+//!    factor, the vertical components located exactly and covered, and a surface witness per
+//!    factor. This is the proof; 1 and 2 are kept as cheap independent cross-checks.
 
 use super::dv::{CriticalSampler, Dv};
+use super::membership::{
+    dominant_witness, grid_check_mod_p, plane_witness, prove_dominant, prove_vertical, u_to_abc, DominantProof, SurfaceWitness,
+    VerticalProof,
+};
 use super::modp::{ModPoly, PrimeStream, SplitMix, Zp};
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design, DkpSystem};
@@ -35,9 +40,52 @@ pub struct ProofReport {
     pub modular_primes: Vec<u64>,
     pub modular_points_dominant: usize,
     pub modular_points_vertical: usize,
+    /// The exact proof (see `membership`); `None` only if it could not be built (then `ok` is
+    /// false).
+    pub membership: Option<MembershipProof>,
     pub ok: bool,
     /// Failures, if any (one line each).
     pub failures: Vec<String>,
+}
+
+/// The exact proof that the DV vanishes on V (all components) and is minimal.
+#[derive(Clone, Debug, Serialize)]
+pub struct MembershipProof {
+    pub dominant: DominantProof,
+    pub vertical: VerticalProof,
+    pub surfaces: Vec<SurfaceWitness>,
+    /// Wall time of building and checking this proof.
+    pub seconds: f64,
+}
+
+/// Builds and checks the exact membership proof for the factors of a DV.
+pub fn prove_membership(sys: &DkpSystem, factors: &[MPoly]) -> Result<MembershipProof, String> {
+    let t = std::time::Instant::now();
+    let names = sys.om.unknowns();
+    // The dominant factor: the one vanishing at a first grid point (cheap), then proven.
+    let probe = (1u64 << 62) - 57;
+    let mut dom = None;
+    for (i, f) in factors.iter().enumerate() {
+        let Some(p_abc) = u_to_abc(f) else { continue };
+        if grid_check_mod_p(probe, &p_abc, &sys.f, &sys.jac_det, 1, 2, 3, 0).is_ok() {
+            dom = Some(i);
+            break;
+        }
+    }
+    let dom = dom.ok_or("no factor vanishes on the dominant part of V")?;
+    let dominant = prove_dominant(sys, &factors[dom], dom, &names)?;
+    let vertical = prove_vertical(sys, factors, &names)?;
+    let mut surfaces = vec![dominant_witness(sys, dom).ok_or("no dominant surface witness found")?];
+    for pl in &vertical.planes {
+        let k = (1..4).find(|&k| names[k] == pl.variable).ok_or("plane variable")?;
+        surfaces.push(plane_witness(sys, pl.factor, k).ok_or("no plane surface witness found")?);
+    }
+    for i in 0..factors.len() {
+        if !surfaces.iter().any(|w| w.factor == i) {
+            return Err(format!("factor {i} is not shown to be the image of a component of V"));
+        }
+    }
+    Ok(MembershipProof { dominant, vertical, surfaces, seconds: t.elapsed().as_secs_f64() })
 }
 
 /// Arithmetic in Q[z]/(m(z)), m monic.
@@ -220,14 +268,23 @@ pub fn check_dv_for(design: &Design, dv: &Dv) -> ProofReport {
             }
         }
     }
+    let membership = match prove_membership(&sys, &dv.factors) {
+        Ok(m) => Some(m),
+        Err(e) => {
+            failures.push(format!("exact membership proof: {e}"));
+            None
+        }
+    };
+    let membership_ok = membership.is_some();
     ProofReport {
+        membership,
         exact_cubic_fields: fields,
         exact_points: 3 * fields,
         exact_sphere_parameters: params,
         modular_primes: primes,
         modular_points_dominant: nd,
         modular_points_vertical: nv,
-        ok: failures.is_empty() && fields > 0,
+        ok: failures.is_empty() && fields > 0 && membership_ok,
         failures,
     }
 }

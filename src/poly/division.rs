@@ -11,6 +11,19 @@ use std::collections::BTreeMap;
 /// lm(d) does not divide (then d does not divide p). Since deg_i(q d) = deg_i(q) + deg_i(d), a
 /// quotient term above deg_i(p) - deg_i(d) in some variable also proves non-divisibility and
 /// keeps the loop short in that case.
+///
+/// # Examples
+///
+/// ```
+/// use rps3::poly::parse_poly;
+///
+/// let v = ["x", "y"];
+/// let p = parse_poly("x^3 - y^3", &v).unwrap();
+/// let d = parse_poly("x - y", &v).unwrap();
+/// assert_eq!(p.div_exact(&d), Some(parse_poly("x^2 + x*y + y^2", &v).unwrap()));
+/// // x - y does not divide x^3 + y^3 over Q.
+/// assert_eq!(parse_poly("x^3 + y^3", &v).unwrap().div_exact(&d), None);
+/// ```
 pub fn div_exact_lex(p: &MPoly, d: &MPoly) -> Option<MPoly> {
     assert_eq!(p.nvars, d.nvars, "div_exact: nvars differ");
     let n = p.nvars;
@@ -191,6 +204,22 @@ fn divide_packed_integer(
 
 /// Remainder of p modulo m, m monic in `var`: working on the coefficients in var from the top,
 /// x^k with k >= deg m is replaced by -x^(k - deg m) * (m - x^deg m).
+///
+/// # Examples
+///
+/// The reduction the model uses: modulo the unit quaternion relation, solved for q2^2.
+///
+/// ```
+/// use rps3::poly::parse_poly;
+///
+/// let v = ["q2", "q3", "q4"];
+/// let n = parse_poly("q2^2 + q3^2 + q4^2 - 1", &v).unwrap();
+/// let p = parse_poly("q2^4 + q2*q3", &v).unwrap();
+/// let r = p.rem_monic(&n, 0);
+/// assert_eq!(r, parse_poly("(1 - q3^2 - q4^2)^2 + q2*q3", &v).unwrap());
+/// // p - r is a multiple of n.
+/// assert!((&p - &r).div_exact(&n).is_some());
+/// ```
 pub fn rem_monic_in(p: &MPoly, m: &MPoly, var: usize) -> MPoly {
     assert_eq!(p.nvars, m.nvars, "rem_monic: nvars differ");
     let n = p.nvars;

@@ -15,6 +15,20 @@ use rug::Rational;
 
 /// gcd normalized like `MPoly::primitive_part` (integer coefficients with gcd 1, positive
 /// leading coefficient); gcd(0, 0) = 0, and 1 when one of them is a nonzero constant.
+///
+/// # Examples
+///
+/// ```
+/// use rps3::poly::parse_poly;
+///
+/// let v = ["x", "y"];
+/// let a = parse_poly("(x - 1)*(x + y)^2", &v).unwrap();
+/// let b = parse_poly("(2*x - 2)*(x + y)*(x - y)", &v).unwrap();
+/// // Normalized: integer coefficients with gcd 1, positive leading coefficient.
+/// assert_eq!(a.gcd(&b), parse_poly("(x - 1)*(x + y)", &v).unwrap());
+/// assert_eq!(a.squarefree_part(), parse_poly("(x - 1)*(x + y)", &v).unwrap());
+/// assert!(parse_poly("x^2 + 1", &v).unwrap().gcd(&parse_poly("x - 1", &v).unwrap()).is_constant());
+/// ```
 pub fn gcd_subresultant(a: &MPoly, b: &MPoly) -> MPoly {
     assert_eq!(a.nvars(), b.nvars(), "gcd: nvars differ");
     if a.is_zero() {

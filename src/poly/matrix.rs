@@ -4,6 +4,24 @@ use super::MPoly;
 /// Exact determinant by fraction-free Gaussian elimination (Bareiss 1968): after step k every
 /// entry is a k+1 by k+1 minor, so the division by the previous pivot is exact. Panics on an
 /// empty or non-square matrix.
+///
+/// # Examples
+///
+/// Bareiss elimination against the cofactor expansion:
+///
+/// ```
+/// use rps3::poly::{det, matrix::det_cofactor, parse_poly};
+///
+/// let v = ["x", "y"];
+/// let e = |s: &str| parse_poly(s, &v).unwrap();
+/// assert_eq!(det(&[vec![e("x"), e("y")], vec![e("y"), e("x")]]), e("x^2 - y^2"));
+/// let m = vec![
+///     vec![e("x"), e("1"), e("y^2")],
+///     vec![e("2"), e("x*y"), e("0")],
+///     vec![e("y"), e("x - 1"), e("3")],
+/// ];
+/// assert_eq!(det(&m), det_cofactor(&m));
+/// ```
 pub fn det(m: &[Vec<MPoly>]) -> MPoly {
     let n = m.len();
     assert!(n > 0, "det: empty matrix");

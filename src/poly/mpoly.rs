@@ -10,6 +10,23 @@ use std::collections::BTreeMap;
 pub type Monomial = Vec<u32>;
 
 /// A polynomial in `nvars` variables with rational coefficients; no zero coefficient is stored.
+///
+/// # Examples
+///
+/// ```
+/// use rps3::poly::MPoly;
+/// use rug::Rational;
+///
+/// // 3 variables (x, y, z); p = x^2 y - 2 z + 1/3.
+/// let (x, y, z) = (MPoly::var(3, 0), MPoly::var(3, 1), MPoly::var(3, 2));
+/// let p = &(&x.pow(2) * &y) - &z.scale(&Rational::from(2)) + MPoly::constant(3, Rational::from((1, 3)));
+/// assert_eq!((p.num_terms(), p.degree(), p.degree_in(0)), (3, Some(3), Some(2)));
+/// assert_eq!(p.to_string_with(&["x", "y", "z"]), "x^2*y - 2*z + 1/3");
+/// assert_eq!(p.derivative(0), (&x * &y).scale(&Rational::from(2)));
+/// // Exact evaluation at (1/2, 4, 1): 1 - 2 + 1/3 = -2/3.
+/// let at = [Rational::from((1, 2)), Rational::from(4), Rational::from(1)];
+/// assert_eq!(p.eval(&at), Rational::from((-2, 3)));
+/// ```
 #[derive(Clone, PartialEq, Eq, Debug, Hash)]
 pub struct MPoly {
     pub(super) nvars: usize,

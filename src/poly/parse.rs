@@ -66,6 +66,27 @@ fn expansion_bound(base: &MPoly, k: u32) -> f64 {
 }
 
 /// Parses `text` as a polynomial in the variables `names` (in that order).
+///
+/// # Examples
+///
+/// Numbers are read exactly, and the printer writes what the parser reads:
+///
+/// ```
+/// use rps3::poly::parse_poly;
+/// use rug::Rational;
+///
+/// let names = ["z", "q2"];
+/// let p = parse_poly("3*q2^2*z - 1/2 + (z - q2)^2", &names).unwrap();
+/// // At z = 1, q2 = 1/3: 1/3 - 1/2 + 4/9 = 5/18, exactly.
+/// assert_eq!(p.eval(&[Rational::from(1), Rational::from((1, 3))]), Rational::from((5, 18)));
+/// assert_eq!(parse_poly(&p.to_string_with(&names), &names).unwrap(), p);
+/// // 0.1 is the rational 1/10, not the nearest binary64 number.
+/// let tenth = parse_poly("0.1", &names).unwrap();
+/// assert_eq!(tenth.as_constant(), Some(Rational::from((1, 10))));
+/// // Errors carry the byte position; unknown names are errors, not new variables.
+/// assert_eq!(parse_poly("z + * q2", &names).unwrap_err().pos, 4);
+/// assert!(parse_poly("z + w", &names).is_err());
+/// ```
 pub fn parse_poly(text: &str, names: &[&str]) -> Result<MPoly, ParseError> {
     let mut p = Parser { s: text.as_bytes(), pos: 0, names, depth: 0 };
     p.skip_ws();

@@ -54,6 +54,28 @@ fn exact(p: &MPoly, d: &MPoly) -> MPoly {
 }
 
 /// Res_var(p, q) (see `MPoly::resultant` for the convention).
+///
+/// # Examples
+///
+/// Eliminating x from x^2 = 2 and y = x leaves y^2 = 2; the subresultant PRS agrees with the
+/// Sylvester determinant (the slow obvious method):
+///
+/// ```
+/// use rps3::poly::{matrix::resultant_sylvester, parse_poly, resultant::resultant_subresultant_prs};
+///
+/// let v = ["x", "y"];
+/// let p = parse_poly("x^2 - 2", &v).unwrap();
+/// let q = parse_poly("x - y", &v).unwrap();
+/// assert_eq!(resultant_subresultant_prs(&p, &q, 0), parse_poly("y^2 - 2", &v).unwrap());
+///
+/// let a = parse_poly("x^3*y - 2*x + y^2", &v).unwrap();
+/// let b = parse_poly("3*x^2 + x*y - 5", &v).unwrap();
+/// assert_eq!(resultant_subresultant_prs(&a, &b, 0), resultant_sylvester(&a, &b, 0));
+/// // The discriminant of a x^2 + b x + c is b^2 - 4ac.
+/// let w = ["x", "a", "b", "c"];
+/// let quad = parse_poly("a*x^2 + b*x + c", &w).unwrap();
+/// assert_eq!(quad.discriminant(0), parse_poly("b^2 - 4*a*c", &w).unwrap());
+/// ```
 pub fn resultant_subresultant_prs(p: &MPoly, q: &MPoly, var: usize) -> MPoly {
     assert_eq!(p.nvars(), q.nvars(), "resultant: nvars differ");
     let n = p.nvars();

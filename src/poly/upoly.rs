@@ -20,6 +20,22 @@ use std::fmt;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// A univariate polynomial with integer coefficients, `coeffs[i]` is the coefficient of `x^i`.
+///
+/// # Examples
+///
+/// ```
+/// use rps3::poly::upoly::UPoly;
+/// use rug::{Integer, Rational};
+///
+/// // Coefficients low degree first: x^3 - 2x.
+/// let f = UPoly::from_i64s(&[0, -2, 0, 1]);
+/// assert_eq!(f.degree(), Some(3));
+/// assert_eq!(f.derivative(), UPoly::from_i64s(&[-2, 0, 3]));
+/// assert_eq!(f.eval(&Rational::from((1, 2))), Rational::from((-7, 8)));
+/// assert_eq!(f.eval_integer(&Integer::from(2)), 4);
+/// let g = UPoly::from_integer_roots(&[0, 1, 1]); // x (x - 1)^2
+/// assert_eq!(f.gcd(&g), UPoly::x());
+/// ```
 #[derive(Clone, PartialEq, Eq, Hash, Debug, Default)]
 pub struct UPoly {
     coeffs: Vec<Integer>,

@@ -32,6 +32,21 @@ pub fn box_widest_dim<I: Interval>(bx: &[I]) -> Option<usize> {
 }
 
 /// The two halves of the box along `dim`, cut at that side's representable midpoint.
+///
+/// # Examples
+///
+/// ```
+/// use rps3::interval::{box_bisect, box_contains_rational, box_hull, box_widest_dim, F64I};
+/// use rug::Rational;
+///
+/// let bx = vec![F64I::new(0.0, 1.0), F64I::new(-2.0, 2.0)];
+/// assert_eq!(box_widest_dim(&bx), Some(1));
+/// let (a, b) = box_bisect(&bx, 1);
+/// assert_eq!(box_hull(&a, &b), bx);
+/// // The halves are closed and share the cut, so no point is lost.
+/// let on_cut = [Rational::from((1, 2)), Rational::from(0)];
+/// assert!(box_contains_rational(&a, &on_cut) && box_contains_rational(&b, &on_cut));
+/// ```
 pub fn box_bisect<I: Interval>(bx: &[I], dim: usize) -> (Vec<I>, Vec<I>) {
     let (a, b) = bx[dim].bisect();
     let mut left = bx.to_vec();

@@ -115,6 +115,27 @@ pub fn eval_at_rational_point<I: Interval>(p: &MPoly, x: &[Rational], ctx: &I::C
 
 /// The sign of p on the whole box when `eval_best` proves it: `Some(Greater)` if p > 0 on the
 /// box, `Some(Less)` if p < 0, `None` when the enclosure contains 0 (undecided, or p vanishes).
+///
+/// # Examples
+///
+/// x^2 - x + 1 > 0 on [0, 1] (its minimum is 3/4): the natural extension alone gives [0, 2] and
+/// cannot tell, the centred form proves it.
+///
+/// ```
+/// use rps3::interval::{certified_sign, eval_natural, F64I};
+/// use rps3::poly::parse_poly;
+/// use std::cmp::Ordering;
+///
+/// let q = parse_poly("x^2 - x + 1", &["x"]).unwrap();
+/// let bx = [F64I::new(0.0, 1.0)];
+/// assert!(eval_natural(&q, &bx, &()).contains_zero());
+/// assert_eq!(certified_sign(&q, &bx, &()), Some(Ordering::Greater));
+/// // x^2 - x has range [-1/4, 0] there: enclosed, sign undecided.
+/// let p = parse_poly("x^2 - x", &["x"]).unwrap();
+/// let v = eval_natural(&p, &bx, &());
+/// assert!(v.contains(-0.25) && v.contains(0.0));
+/// assert_eq!(certified_sign(&p, &bx, &()), None);
+/// ```
 pub fn certified_sign<I: Interval>(p: &MPoly, bx: &[I], ctx: &I::Ctx) -> Option<std::cmp::Ordering> {
     let v = eval_best(p, bx, ctx);
     if v.is_positive() {

@@ -12,6 +12,28 @@
 use rug::Rational;
 
 /// A closed interval [lo, hi] of reals; lo <= hi (or the whole line).
+///
+/// # Examples
+///
+/// 1/10 is not a binary64 number: its interval is two neighbours wide, and a sum of ten of them
+/// encloses the exact 1 where the plain f64 sum misses it.
+///
+/// ```
+/// use rps3::interval::{F64I, Interval};
+/// use rug::Rational;
+///
+/// let tenth = F64I::from_rational(&Rational::from((1, 10)));
+/// assert!(tenth.contains_rational(&Rational::from((1, 10))) && tenth.lo < tenth.hi);
+/// let mut sum = F64I::ZERO;
+/// for _ in 0..10 {
+///     sum = sum.add(tenth);
+/// }
+/// let plain: f64 = (0..10).map(|_| 0.1).sum();
+/// assert!(plain != 1.0 && sum.contains(1.0) && sum.width() < 1e-14);
+/// // Wide but never wrong: x - x over [0, 1] encloses [-1, 1] (the operands are independent).
+/// let x = F64I::new(0.0, 1.0);
+/// assert!(x.sub(x).contains(-1.0) && x.sub(x).contains(1.0));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct F64I {
     pub lo: f64,

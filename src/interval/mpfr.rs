@@ -17,6 +17,23 @@ use rug::{Float, Rational};
 use std::cmp::Ordering;
 
 /// A closed interval [lo, hi] with MPFR endpoints; lo <= hi (or the whole line).
+///
+/// # Examples
+///
+/// sqrt(2) at 128 bits, the enclosure checked exactly in rationals:
+///
+/// ```
+/// use rps3::interval::{Interval, MpfrI};
+/// use rug::Rational;
+///
+/// let r = MpfrI::from_rational(&Rational::from(2), 128).sqrt().unwrap();
+/// let (lo, hi) = (r.lo_rational().unwrap(), r.hi_rational().unwrap());
+/// assert!(Rational::from(&lo * &lo) < 2 && Rational::from(&hi * &hi) > 2);
+/// assert!(r.width() < 1e-37);
+/// // Its square encloses 2, so the sign of x^2 - 2 there is (rightly) undecided.
+/// let d = r.sqr().sub(&MpfrI::from_rational(&Rational::from(2), 128));
+/// assert!(d.contains_zero());
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct MpfrI {
     pub lo: Float,

@@ -12,6 +12,25 @@ use rug::Rational;
 
 /// The context an interval type needs to build intervals from numbers: nothing for f64, the
 /// precision in bits for MPFR.
+///
+/// # Examples
+///
+/// One generic enclosure, run in both arithmetics: x^2 - 2 at x = 99/70 (exactly 1/4900).
+///
+/// ```
+/// use rps3::interval::{F64I, Interval, MpfrI, Prec};
+/// use rug::Rational;
+///
+/// fn residual<I: Interval>(ctx: &I::Ctx) -> I {
+///     let x = I::from_rational(&Rational::from((99, 70)), ctx);
+///     x.sqr().sub(&I::from_rational(&Rational::from(2), ctx))
+/// }
+/// let exact = Rational::from((1, 4900));
+/// let f = residual::<F64I>(&());
+/// let m = residual::<MpfrI>(&Prec(200));
+/// assert!(f.contains_rational(&exact) && m.contains_rational(&exact));
+/// assert!(f.is_positive() && m.is_positive() && m.width() < f.width());
+/// ```
 pub trait Interval: Clone + PartialEq + std::fmt::Debug + Send + Sync {
     type Ctx: Clone + std::fmt::Debug + Send + Sync;
 

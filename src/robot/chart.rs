@@ -54,6 +54,20 @@ pub fn chart_orientation_exact(om: Om, u: &[rug::Rational; 4]) -> Option<i8> {
 }
 
 /// The chart representative of the pose given by `u`: (z, q) or (z, -q).
+///
+/// # Examples
+///
+/// ```
+/// use rps3::robot::{chart_representative, dkp_system, Design, Om};
+///
+/// // -q of the Table 1 pose P3 (q4 < 0): the representative has q4 > 0.
+/// let u = [3.0, -0.85, 0.0, -0.53];
+/// assert_eq!(chart_representative(Om::One, &u), Some([3.0, 0.85, 0.0, 0.53]));
+/// // So det A is a property of the pose, not of the sign of q.
+/// let sys = dkp_system(&Design::unit(), Om::One);
+/// assert_eq!(sys.det_a_sign_chart(&u), sys.det_a_sign_chart(&[3.0, 0.85, 0.0, 0.53]));
+/// assert_eq!(chart_representative(Om::One, &[1.0, 0.0, 0.0, 0.0]), None); // no unit quaternion
+/// ```
 pub fn chart_representative(om: Om, u: &[f64; 4]) -> Option<[f64; 4]> {
     let s = chart_orientation(om, u)? as f64;
     Some([u[0], s * u[1], s * u[2], s * u[3]])

@@ -18,6 +18,18 @@ pub struct Design {
 
 impl Design {
     /// A design; both radii must be positive.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use rps3::robot::Design;
+    /// use rug::Rational;
+    ///
+    /// let d = Design::new(Rational::from(2), Rational::from((1, 2))).unwrap();
+    /// assert_eq!((d.g, d.h), (Rational::from(2), Rational::from((1, 2))));
+    /// assert_eq!(Design::unit(), Design::new(Rational::from(1), Rational::from(1)).unwrap());
+    /// assert!(Design::new(Rational::from(0), Rational::from(1)).is_err());
+    /// ```
     pub fn new(g: Rational, h: Rational) -> Result<Design, String> {
         if g <= 0 {
             return Err(format!("the base circumradius g must be positive, got {g}"));

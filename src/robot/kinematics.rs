@@ -61,6 +61,24 @@ pub fn joints(design: &Design, pose: &Pose) -> [([f64; 3], [f64; 3]); 3] {
 
 /// Inverse kinematics: the joint lengths rho_i = ||A_i - B_i|| of the pose `u` (unknowns of
 /// `om`; the quaternion part should be a unit vector, see [`normalize_unknowns`]).
+///
+/// # Examples
+///
+/// The Table 1 pose P3 of OM1, printed with two decimals, lies above rho = (3.90, 3.24, 3.24);
+/// q and -q are the same pose.
+///
+/// ```
+/// use rps3::robot::{inverse_kinematics, normalize_unknowns, Design, Om};
+///
+/// let p3 = normalize_unknowns(&[3.0, 0.85, 0.0, 0.53]).unwrap();
+/// let rho = inverse_kinematics(&Design::unit(), Om::One, &p3);
+/// for (r, printed) in rho.iter().zip([3.90, 3.24, 3.24]) {
+///     assert!((r - printed).abs() < 0.03, "{rho:?}");
+/// }
+/// let minus = [p3[0], -p3[1], -p3[2], -p3[3]];
+/// let again = inverse_kinematics(&Design::unit(), Om::One, &minus);
+/// assert!((0..3).all(|i| (again[i] - rho[i]).abs() < 1e-12));
+/// ```
 pub fn inverse_kinematics(design: &Design, om: Om, u: &[f64; 4]) -> [f64; 3] {
     let pz = pose(design, om, u);
     joints(design, &pz).map(|(a, b)| ((0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>()).sqrt())

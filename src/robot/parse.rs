@@ -56,6 +56,20 @@ fn parse_unsigned_decimal(s: &str) -> Option<Rational> {
 }
 
 /// A positive rational from text (see the module doc for the accepted syntax).
+///
+/// # Examples
+///
+/// ```
+/// use rps3::robot::parse_positive_rational;
+/// use rug::Rational;
+///
+/// assert_eq!(parse_positive_rational("3.24").unwrap(), Rational::from((81, 25)));
+/// assert_eq!(parse_positive_rational("81/25").unwrap(), Rational::from((81, 25)));
+/// assert_eq!(parse_positive_rational("1e-2").unwrap(), Rational::from((1, 100)));
+/// for bad in ["0", "-1", "nan", "inf", "3,24", ""] {
+///     assert!(parse_positive_rational(bad).is_err(), "{bad}");
+/// }
+/// ```
 pub fn parse_positive_rational(text: &str) -> Result<Rational, String> {
     let s = text.trim();
     let body = s.strip_prefix('+').unwrap_or(s);

@@ -167,6 +167,31 @@ pub fn original_system(design: &Design, om: Om) -> OriginalSystem {
 /// The rational-form DKP system of a mode, derived from the geometry: plane constraints solved
 /// for x, y; the squared leg lengths; F1 = f1, F2 = (f2 + f3)/2, F3 = (f2 - f3) sqrt3 / 6; the
 /// Jacobian determinant; the leg-sum polynomial Q.
+///
+/// # Examples
+///
+/// The rational form of OM1 (unknowns z, q2, q3, q4), its det A polynomial D, the leg-sum
+/// identity, and the sign of the paper's S_OM1 at the Table 1 pose P1:
+///
+/// ```
+/// use rps3::poly::parse_poly;
+/// use rps3::robot::{algebra::eval_f64, dkp_system, normalize_unknowns, Design, Om};
+/// use rug::Rational;
+///
+/// let sys = dkp_system(&Design::unit(), Om::One);
+/// assert_eq!(sys.names(), ["z", "q2", "q3", "q4"]);
+/// // D = det Jacobian(F1, F2, F3, N): degree 9, 34 terms (37 in OM2).
+/// assert_eq!((sys.jac_det.degree(), sys.jac_det.num_terms()), (Some(9), 34));
+/// assert_eq!(dkp_system(&Design::unit(), Om::Two).jac_det.num_terms(), 37);
+/// // F1 + 2 F2 = 3 z^2 + 3 q4^4 + 9 modulo N.
+/// let sum = &sys.f[0] + &sys.f[1].scale(&Rational::from(2));
+/// let rhs = parse_poly("3*z^2 + 3*q4^4 + 9", &sys.names()).unwrap();
+/// assert_eq!(sys.reduce_mod_n(&sum), rhs);
+/// // P1 = (3.01, -0.34, -0.94, 0.06), printed with two decimals: S_OM1 < 0, i.e. det A > 0.
+/// let p1 = normalize_unknowns(&[3.01, -0.34, -0.94, 0.06]).unwrap();
+/// assert!(eval_f64(&sys.singularity_chart(), &p1) < 0.0);
+/// assert_eq!(sys.det_a_sign_chart(&p1), Some(1));
+/// ```
 pub fn dkp_system(design: &Design, om: Om) -> DkpSystem {
     let f = leg_lengths_in_mode(design, om);
     let half = Rational::from((1, 2));

@@ -18,6 +18,28 @@ use std::fmt;
 use std::sync::Arc;
 
 /// A real algebraic number, see the module doc.
+///
+/// # Examples
+///
+/// sqrt2 as the largest root of x^2 - 2: exact comparisons and exact signs.
+///
+/// ```
+/// use rps3::poly::upoly::UPoly;
+/// use rps3::roots::real_roots;
+/// use rug::Rational;
+/// use std::cmp::Ordering;
+///
+/// let mut sqrt2 = real_roots(&UPoly::from_i64s(&[-2, 0, 1])).pop().unwrap();
+/// assert!(!sqrt2.is_rational());
+/// assert_eq!(sqrt2.cmp_rational(&Rational::from((7, 5))), Ordering::Greater);
+/// assert_eq!(sqrt2.cmp_rational(&Rational::from((3, 2))), Ordering::Less);
+/// // x^2 - 2 vanishes there; x^3 - 3 is negative (2 sqrt2 < 3).
+/// assert_eq!(sqrt2.sign_of(&UPoly::from_i64s(&[-2, 0, 1])), Ordering::Equal);
+/// assert_eq!(sqrt2.sign_of(&UPoly::from_i64s(&[-3, 0, 0, 1])), Ordering::Less);
+/// // The same number defined by x^4 - 4 compares equal, exactly.
+/// let mut other = real_roots(&UPoly::from_i64s(&[-4, 0, 0, 0, 1])).pop().unwrap();
+/// assert_eq!(sqrt2.cmp_exact(&mut other), Ordering::Equal);
+/// ```
 #[derive(Clone, Debug)]
 pub enum AlgebraicReal {
     Rational(Rational),

@@ -242,6 +242,25 @@ fn isolate_unit_ordered(p: UPoly) -> Vec<UnitRoot> {
 ///
 /// # Panics
 /// If `f` is the zero polynomial (every real is a root).
+///
+/// # Examples
+///
+/// x^3 - 2x = x (x^2 - 2): 0 exactly, -sqrt2 and sqrt2 in open intervals with rational ends.
+///
+/// ```
+/// use rps3::poly::upoly::UPoly;
+/// use rps3::roots::{count_real_roots_sturm, isolate_descartes, IsolatedRoot};
+/// use rug::Rational;
+///
+/// let f = UPoly::from_i64s(&[0, -2, 0, 1]);
+/// let roots = isolate_descartes(&f);
+/// assert_eq!(roots.len(), 3);
+/// assert_eq!(roots[1], IsolatedRoot::Exact(Rational::from(0)));
+/// let (lo, hi) = (roots[2].lo().clone(), roots[2].hi().clone());
+/// assert!(lo > 0 && Rational::from(&lo * &lo) < 2 && Rational::from(&hi * &hi) > 2);
+/// // Against the slow obvious method:
+/// assert_eq!(count_real_roots_sturm(&f), 3);
+/// ```
 pub fn isolate_descartes(f: &UPoly) -> Vec<IsolatedRoot> {
     assert!(!f.is_zero(), "isolate_descartes: the zero polynomial has every real as a root");
     let g = f.square_free_part();

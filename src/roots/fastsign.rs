@@ -11,6 +11,22 @@ use std::cmp::Ordering;
 use std::sync::Arc;
 
 /// A polynomial with coefficients as MPFR intervals at one precision.
+///
+/// # Examples
+///
+/// ```
+/// use rps3::poly::upoly::UPoly;
+/// use rps3::roots::fastsign::IntervalPoly;
+/// use rug::Rational;
+/// use std::cmp::Ordering;
+///
+/// let q = IntervalPoly::new(&UPoly::from_i64s(&[-2, 0, 1]), 64); // x^2 - 2 at 64 bits
+/// assert_eq!(q.sign_at(&Rational::from((141, 100))), Some(Ordering::Less));
+/// assert_eq!(q.sign_at(&Rational::from((142, 100))), Some(Ordering::Greater));
+/// assert_eq!(q.sign_on(&Rational::from((3, 2)), &Rational::from(2)), Some(Ordering::Greater));
+/// // A root inside [1, 2]: no sign on the whole interval.
+/// assert_eq!(q.sign_on(&Rational::from(1), &Rational::from(2)), None);
+/// ```
 #[derive(Clone, Debug)]
 pub struct IntervalPoly {
     coeffs: Vec<MpfrI>,

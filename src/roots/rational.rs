@@ -17,6 +17,19 @@ use std::cmp::Ordering;
 ///
 /// # Panics
 /// If `f` is zero.
+///
+/// # Examples
+///
+/// ```
+/// use rps3::poly::upoly::UPoly;
+/// use rps3::roots::rational_roots;
+/// use rug::Rational;
+///
+/// // (2x - 1)(x + 3)(x^2 + 1): the rational roots are 1/2 and -3, the others are not real.
+/// let f = &(&UPoly::from_i64s(&[-1, 2]) * &UPoly::from_i64s(&[3, 1])) * &UPoly::from_i64s(&[1, 0, 1]);
+/// assert_eq!(rational_roots(&f), vec![Rational::from(-3), Rational::from((1, 2))]);
+/// assert!(rational_roots(&UPoly::from_i64s(&[-2, 0, 1])).is_empty()); // sqrt2 is irrational
+/// ```
 pub fn rational_roots(f: &UPoly) -> Vec<Rational> {
     assert!(!f.is_zero(), "rational_roots of the zero polynomial");
     let out = Vec::new();

@@ -40,6 +40,21 @@ pub fn midpoint(a: &Rational, b: &Rational) -> Rational {
 /// # Panics
 /// If the interval does not have a sign change of `f` at its ends (not an isolating interval
 /// of the square-free `f`), or `width <= 0`.
+///
+/// # Examples
+///
+/// ```
+/// use rps3::poly::upoly::UPoly;
+/// use rps3::roots::{isolate_descartes, refine_to_width};
+/// use rug::Rational;
+///
+/// let f = UPoly::from_i64s(&[-2, 0, 1]); // x^2 - 2
+/// let width = Rational::from((1, 1u64 << 40));
+/// let r = refine_to_width(&f, &isolate_descartes(&f)[1], &width);
+/// assert!(r.width() <= width);
+/// assert!(Rational::from(r.lo() * r.lo()) < 2 && Rational::from(r.hi() * r.hi()) > 2);
+/// assert!((r.lo().to_f64() - std::f64::consts::SQRT_2).abs() < 1e-11);
+/// ```
 pub fn refine_to_width(f: &UPoly, root: &IsolatedRoot, width: &Rational) -> IsolatedRoot {
     assert!(*width > 0, "refine_to_width: the width must be positive");
     let (mut lo, mut hi) = match root {

@@ -152,6 +152,22 @@ pub fn sturm_variations_at_infinity(seq: &[UPoly], positive: bool) -> usize {
 }
 
 /// Number of distinct real roots of nonzero `f` in the half-open interval `(lo, hi]`.
+///
+/// # Examples
+///
+/// Chebyshev T_5 = 16x^5 - 20x^3 + 5x has its five roots cos((2k - 1) pi / 10) in (-1, 1),
+/// two of them in (1/10, 1]:
+///
+/// ```
+/// use rps3::poly::upoly::UPoly;
+/// use rps3::roots::{count_real_roots_sturm, count_roots_sturm};
+/// use rug::Rational;
+///
+/// let t5 = UPoly::from_i64s(&[0, 5, 0, -20, 0, 16]);
+/// assert_eq!(count_real_roots_sturm(&t5), 5);
+/// assert_eq!(count_roots_sturm(&t5, &Rational::from(-1), &Rational::from(1)), 5);
+/// assert_eq!(count_roots_sturm(&t5, &Rational::from((1, 10)), &Rational::from(1)), 2);
+/// ```
 pub fn count_roots_sturm(f: &UPoly, lo: &Rational, hi: &Rational) -> usize {
     if lo >= hi {
         return 0;

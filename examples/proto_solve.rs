@@ -13,6 +13,10 @@ fn main() {
         let sys = dkp_system(&Design::unit(), om);
         let mut opts = SolveOptions::default();
         opts.limits.smear = std::env::var("SMEAR").map(|v| v == "1").unwrap_or(true);
+        let envf = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f64>().ok());
+        if let Some(v) = envf("KW") { opts.limits.krawczyk_width = v; }
+        if let Some(v) = envf("NW") { opts.limits.newton_width = v; }
+        if let Some(v) = envf("KR") { opts.limits.krawczyk_radius = v; }
         let reps: usize = std::env::var("REPS").ok().and_then(|v| v.parse().ok()).unwrap_or(50);
         let t = std::time::Instant::now();
         let mut o = solve_with_system(&sys, &rho, &opts);

@@ -89,7 +89,15 @@ fn number_mutants(out: &mut Vec<(String, Mutate)>, name: String, path: Vec<PathS
 
 fn header_mutants(orig: &Value) -> Vec<(String, Mutate)> {
     let mut out: Vec<(String, Mutate)> = Vec::new();
-    out.push(("schema version 2".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/2"))));
+    out.push(("schema version 3".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/3"))));
+    let old_schema_kills = orig["tree"].as_array().unwrap().iter().any(|t| {
+        let t = t.as_str().unwrap();
+        t.starts_with('m') || t.starts_with('l') || t.starts_with('p')
+    });
+    if old_schema_kills {
+        // narrowed leaves are not part of schema 1
+        out.push(("schema version 1 with narrowed leaves".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/1"))));
+    }
     out.push(("schema kind path".into(), Box::new(|v| v["schema"] = json!("rps3/path/1"))));
     for f in ["g", "h"] {
         number_mutants(&mut out, f.into(), vec![K(f)], orig[f].as_str().unwrap());
@@ -248,6 +256,38 @@ fn tree_mutants(orig: &Value, sample: usize) -> Vec<(String, Mutate)> {
                 set(format!("tree[{i}] n preconditioner changed"), format!("n:{}", changed.join(",")), &mut out);
                 set(format!("tree[{i}] n -> x4"), "x4".into(), &mut out);
                 set(format!("tree[{i}] n entry dropped"), format!("n:{}", entries[1..].join(",")), &mut out);
+            }
+            b'm' if t == "me" => {
+                set(format!("tree[{i}] me -> m7"), "m7".into(), &mut out);
+                set(format!("tree[{i}] me -> k0"), "k0".into(), &mut out);
+            }
+            b'm' => {
+                let e: usize = t[1..].parse().unwrap();
+                set(format!("tree[{i}] {t} equation changed"), format!("m{}", (e + 3) % 8), &mut out);
+                set(format!("tree[{i}] {t} equation out of range"), "m9".into(), &mut out);
+                set(format!("tree[{i}] {t} -> me"), "me".into(), &mut out);
+                set(format!("tree[{i}] {t} -> x{e}"), format!("x{e}"), &mut out);
+            }
+            b'l' => {
+                let j: usize = t[1..].parse().unwrap();
+                set(format!("tree[{i}] {t} covered index changed"), format!("l{}", (j + 1) % nsol), &mut out);
+                set(format!("tree[{i}] {t} covered index out of range"), format!("l{nsol}"), &mut out);
+                set(format!("tree[{i}] {t} -> me"), "me".into(), &mut out);
+            }
+            b'p' => {
+                let (row, body) = t[1..].split_once(':').unwrap();
+                let r: usize = row.parse().unwrap();
+                let entries: Vec<&str> = body.split(',').collect();
+                let mut changed: Vec<String> = entries.iter().map(|s| s.to_string()).collect();
+                changed[4] = qs(&(-q(entries[4]) + BigRational::new(1.into(), 2.into())));
+                set(format!("tree[{i}] p preconditioner changed"), format!("p{row}:{}", changed.join(",")), &mut out);
+                let mut moved: Vec<String> = entries.iter().map(|s| s.to_string()).collect();
+                moved[0] = qs(&(q(entries[0]) + BigRational::from_integer(10.into())));
+                set(format!("tree[{i}] p center moved outside"), format!("p{row}:{}", moved.join(",")), &mut out);
+                set(format!("tree[{i}] p row changed"), format!("p{}:{body}", (r + 1) % 4), &mut out);
+                set(format!("tree[{i}] p row out of range"), format!("p4:{body}"), &mut out);
+                set(format!("tree[{i}] p entry dropped"), format!("p{row}:{}", entries[1..].join(",")), &mut out);
+                set(format!("tree[{i}] p -> me"), "me".into(), &mut out);
             }
             _ => panic!("unknown token {t}"),
         }

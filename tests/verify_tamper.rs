@@ -80,20 +80,45 @@ fn dropped_solution_pair_is_rejected() {
 fn changed_exclusion_equation_is_rejected() {
     let v = table1_om1();
     let t = v["tree"].as_array().unwrap();
-    // a leaf excluded by the leg-sum equation (x4) is in general not excluded by F3 - c:
-    // try x4 leaves until one such change is caught
-    let idx: Vec<usize> = t.iter().enumerate().filter(|(_, s)| s.as_str() == Some("x4")).map(|(i, _)| i).collect();
+    // a leaf excluded by G3 - c over its narrowed box (m7) is in general not excluded by
+    // G1 - a (m5): try m7 leaves until one such change is caught
+    let idx: Vec<usize> = t.iter().enumerate().filter(|(_, s)| s.as_str() == Some("m7")).map(|(i, _)| i).collect();
     assert!(!idx.is_empty());
     let mut rejected = false;
     for &i in idx.iter().take(50) {
         let mut w = v.clone();
-        w["tree"][i] = Value::String("x2".into());
+        w["tree"][i] = Value::String("m5".into());
         if verify_value(&w).is_err() {
             rejected = true;
             break;
         }
     }
-    assert!(rejected, "no x4 -> x2 change was caught");
+    assert!(rejected, "no m7 -> m5 change was caught");
+}
+
+#[test]
+fn narrowed_leaf_without_narrowing_is_rejected() {
+    // the same test without the narrowing (x7 instead of m7) fails on the unnarrowed box
+    let v = table1_om1();
+    let t = v["tree"].as_array().unwrap();
+    let idx: Vec<usize> = t.iter().enumerate().filter(|(_, s)| s.as_str() == Some("m7")).map(|(i, _)| i).collect();
+    let caught = idx.iter().take(50).any(|&i| {
+        let mut w = v.clone();
+        w["tree"][i] = Value::String("x7".into());
+        verify_value(&w).is_err()
+    });
+    assert!(caught, "no m7 -> x7 change was caught");
+}
+
+#[test]
+fn schema1_certificate_still_verifies_and_rejects_narrowed_leaves() {
+    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/dkp_table1_om1_schema1.json");
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
+    assert_eq!(v["schema"], "rps3/dkp/1");
+    assert!(verify_value(&v).is_ok());
+    let mut w = table1_om1();
+    w["schema"] = Value::String("rps3/dkp/1".into());
+    assert_invalid(&w, "narrowed leaves under schema 1");
 }
 
 #[test]

@@ -1,4 +1,4 @@
-//! The DKP certificate (schema `rps3/dkp/1`).
+//! The DKP certificate (schema `rps3/dkp/2`; `rps3/dkp/1` is the same without the narrowed leaves).
 //!
 //! Claim: for the robot (g, h) at joint lengths rho, in operation mode `om`, the rational-form
 //! system F1 = a, F2 = b, F3 = c, N = 0 has exactly `claim.real_solutions` real solutions
@@ -16,15 +16,20 @@
 
 use serde::{Deserialize, Serialize};
 
-pub const DKP_SCHEMA: &str = "rps3/dkp/1";
+pub const DKP_SCHEMA: &str = "rps3/dkp/2";
+/// The first schema: the same certificate without the narrowed leaf kinds (`me`, `m`, `l`, `p`).
+pub const DKP_SCHEMA_V1: &str = "rps3/dkp/1";
 
 /// The equations an exclusion leaf may name, by index. The verifier rebuilds them itself.
-pub const DKP_EQUATIONS: [&str; 5] = [
+pub const DKP_EQUATIONS: [&str; 8] = [
     "F1 - a",
     "F2 - b",
     "F3 - c",
     "N",
     "3 z^2 + Q(q) - (a + 2 b), the remainder of F1 + 2 F2 - (a + 2 b) modulo N",
+    "G1 - a, G_k = F_k reduced modulo N (q2^2 -> 1 - other squares) then z^2 -> ((a + 2 b) - Q(q)) / 3",
+    "G2 - b",
+    "G3 - c",
 ];
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -87,6 +92,16 @@ pub enum TreeToken {
     /// preconditioner (16 rationals, row by row) misses the box in some coordinate, so the box
     /// holds no solution of the square system.
     ExcludedKrawczyk(Vec<String>),
+    /// `me` (schema 2): the narrowing by N and E (docs/certificates.md) leaves nothing of the box.
+    NarrowEmpty,
+    /// `m<e>` (schema 2): equation e's natural extension over the narrowed box misses 0.
+    NarrowExcluded(usize),
+    /// `l<j>` (schema 2): the narrowed box lies inside solution box j.
+    NarrowCovered(usize),
+    /// `p<i>:<y1>,..,<y4>,<Y_i1>,..,<Y_i4>` (schema 2): row i of the Krawczyk operator over the
+    /// narrowed box, with center y (a point of the narrowed box) and preconditioner row Y_i,
+    /// misses the narrowed box's coordinate i.
+    NarrowKrawczyk(usize, Vec<String>),
 }
 
 impl TreeToken {
@@ -97,6 +112,10 @@ impl TreeToken {
             TreeToken::ExcludedCentred(e) => format!("c{e}"),
             TreeToken::Covered(j) => format!("k{j}"),
             TreeToken::ExcludedKrawczyk(y) => format!("n:{}", y.join(",")),
+            TreeToken::NarrowEmpty => "me".to_string(),
+            TreeToken::NarrowExcluded(e) => format!("m{e}"),
+            TreeToken::NarrowCovered(j) => format!("l{j}"),
+            TreeToken::NarrowKrawczyk(i, v) => format!("p{i}:{}", v.join(",")),
         }
     }
     pub fn decode(s: &str) -> Result<TreeToken, String> {
@@ -111,6 +130,17 @@ impl TreeToken {
             "x" => Ok(TreeToken::Excluded(num(rest)?)),
             "c" => Ok(TreeToken::ExcludedCentred(num(rest)?)),
             "k" => Ok(TreeToken::Covered(num(rest)?)),
+            "m" if rest == "e" => Ok(TreeToken::NarrowEmpty),
+            "m" => Ok(TreeToken::NarrowExcluded(num(rest)?)),
+            "l" => Ok(TreeToken::NarrowCovered(num(rest)?)),
+            "p" => {
+                let (i, body) = rest.split_once(':').ok_or_else(bad)?;
+                let v: Vec<String> = body.split(',').map(str::to_string).collect();
+                if v.len() != 8 {
+                    return Err(bad());
+                }
+                Ok(TreeToken::NarrowKrawczyk(num(i)?, v))
+            }
             "n" => {
                 let body = rest.strip_prefix(':').ok_or_else(bad)?;
                 let y: Vec<String> = body.split(',').map(str::to_string).collect();

@@ -6,16 +6,18 @@
 //! same equations) halves the work: the half {q_last >= 0} is searched and the other half is its
 //! mirror image, leaf for leaf.
 
-use super::compiled::{eval_centred, exact_midpoint, Box4, PowerTable, NV};
-use super::krawczyk::{interval_jacobian, krawczyk_classify, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
-use super::system::{SearchSystem, EQ_F1, EQ_F2, EQ_F3, EQ_N, EQ_SUM};
+use super::compiled::{Box4, PowerTable, NV};
+use super::krawczyk::{interval_jacobian, krawczyk_classify_with_center, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
+use super::narrow::{narrow, short_point_inside};
+use super::system::{SearchSystem, EQ_G1, EQ_G3};
 use crate::interval::F64I;
 
-/// A node of the split tree.
+/// A node of the split tree, stored in preorder (a flat list: no allocation per node).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Node {
-    /// Split `dim` at `at`: `lo` is the part with x_dim <= at, `hi` the part with x_dim >= at.
-    Split { dim: u8, at: f64, lo: Box<Node>, hi: Box<Node> },
+    /// Split `dim` at `at`; followed by the subtree of the part with x_dim <= at, then the
+    /// subtree of the part with x_dim >= at.
+    Split { dim: u8, at: f64 },
     /// The interval value of equation `eq` over the box misses 0 (natural extension).
     Excluded(u8),
     /// The centred form of equation `eq` at the box's exact midpoint misses 0.
@@ -24,6 +26,15 @@ pub enum Node {
     ExcludedKrawczyk(Box<super::linalg::Mat4>),
     /// The box lies inside solution box number `sol`.
     Covered(u32),
+    /// The narrowing by N and E (`super::narrow`) leaves nothing of the box.
+    NarrowEmpty,
+    /// Equation `eq`'s natural extension over the narrowed box misses 0.
+    NarrowExcluded(u8),
+    /// The narrowed box lies inside solution box number `sol`.
+    NarrowCovered(u32),
+    /// Row `row` of the Krawczyk operator over the narrowed box, with this center (a point of the
+    /// narrowed box) and this preconditioner row, misses the narrowed box.
+    NarrowKrawczyk { row: u8, center: [f64; NV], y: [f64; NV] },
     /// Neither could be shown before the width or budget limit.
     Unresolved,
 }
@@ -57,7 +68,7 @@ pub struct SearchLimits {
 
 impl Default for SearchLimits {
     fn default() -> Self {
-        SearchLimits { min_width: 1e-11, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.5, krawczyk_radius: 0.1, smear: true }
+        SearchLimits { min_width: 1e-11, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true }
     }
 }
 
@@ -70,10 +81,10 @@ pub struct SearchStats {
 
 pub struct SearchResult {
     pub domain: Box4,
-    /// The tree of the searched half {q_last >= 0}. The whole domain's tree is
+    /// The tree of the searched half {q_last >= 0}, in preorder. The whole domain's tree is
     /// `Split(q_last, 0, mirror(upper_tree), upper_tree)`; the mirror image is never
     /// materialised (see `solve::encode_tree`).
-    pub upper_tree: Node,
+    pub upper_tree: Vec<Node>,
     pub solutions: Vec<SolutionBox>,
     pub unresolved: Vec<Box4>,
     pub stats: SearchStats,
@@ -93,8 +104,6 @@ pub fn interiors_meet(a: &Box4, b: &Box4) -> bool {
     (0..NV).all(|d| a[d].lo < b[d].hi && b[d].lo < a[d].hi)
 }
 
-/// The order in which exclusion is tried: the cheap and strong ones first.
-const EXCLUSION_ORDER: [usize; 5] = [EQ_SUM, EQ_N, EQ_F3, EQ_F1, EQ_F2];
 
 struct Search<'a> {
     sys: &'a SearchSystem,
@@ -102,80 +111,70 @@ struct Search<'a> {
     sols: Vec<SolutionBox>,
     unresolved: Vec<Box4>,
     stats: SearchStats,
+    tree: Vec<Node>,
 }
 
 impl<'a> Search<'a> {
-    fn process(&mut self, bx: Box4) -> Node {
+    fn process(&mut self, bx: Box4) {
         self.stats.boxes += 1;
-        // 1. Solution boxes: covered, or split along the face of one that cuts the box.
+        // 1. Narrow with N and E: every solution in bx lies in nb.
+        let Some(narrowed) = narrow(self.sys, &bx) else { return self.leaf(Node::NarrowEmpty) };
+        let nb = narrowed.bx;
+        // 2. Solution boxes: covered, or split along the face of one that cuts the narrowed box.
         for (j, s) in self.sols.iter().enumerate() {
-            if inside(&bx, &s.bx) {
-                return Node::Covered(j as u32);
+            if inside(&nb, &s.bx) {
+                return self.leaf(Node::NarrowCovered(j as u32));
             }
         }
-        if let Some((dim, at)) = self.cutting_face(&bx) {
+        if let Some((dim, at)) = self.cutting_face(&nb) {
             return self.split(bx, dim, at);
         }
-        // 2. Exclusion.
-        let pt = PowerTable::new(&bx, &self.sys.maxdeg);
-        for &e in &EXCLUSION_ORDER {
+        // 3. Exclusion by the three leg equations over the narrowed box.
+        let pt = PowerTable::new(&nb, &self.sys.maxdeg);
+        for &e in &[EQ_G3, EQ_G1] {
             if !self.sys.eqs[e].eval(&pt).contains_zero() {
-                return Node::Excluded(e as u8);
+                return self.leaf(Node::NarrowExcluded(e as u8));
             }
         }
-        // 2b. Narrowing with N (each quaternion coordinate) and E (z), written as cuts whose
-        //     removed side is an excluded leaf.
-        if let Some((dim, at, eq, removed_low)) = self.find_cut(&bx, &pt) {
-            let mut lo = bx;
-            let mut hi = bx;
-            lo[dim] = F64I::new(bx[dim].lo, at);
-            hi[dim] = F64I::new(at, bx[dim].hi);
-            let (lo_node, hi_node) = if removed_low {
-                (Node::Excluded(eq as u8), self.process(hi))
-            } else {
-                (self.process(lo), Node::Excluded(eq as u8))
-            };
-            return Node::Split { dim: dim as u8, at, lo: Box::new(lo_node), hi: Box::new(hi_node) };
-        }
-        let widths = [bx[0].width(), bx[1].width(), bx[2].width(), bx[3].width()];
+        let widths = [nb[0].width(), nb[1].width(), nb[2].width(), nb[3].width()];
         let wmax = widths.iter().cloned().fold(0.0, f64::max);
-        // 2b'. The Krawczyk operator: excludes boxes near, but not at, solutions of the whole
-        //      system, and proves a unique solution where it contracts.
+        // 4. The Krawczyk operator over the narrowed box: one row missing the box excludes it
+        //    (near, but not at, solutions of the whole system); contraction proves a unique
+        //    solution, which becomes a solution box.
         let jx = if wmax <= self.lim.krawczyk_width { Some(interval_jacobian(self.sys, &pt)) } else { None };
         if let Some(jx) = &jx {
-            if let Some((data, verdict)) = krawczyk_classify(self.sys, &bx, jx) {
-                match verdict {
-                    KrawczykVerdict::Empty => return Node::ExcludedKrawczyk(Box::new(data.precond)),
-                    KrawczykVerdict::Unique => {
-                        if self.register(bx, data) {
-                            return self.process_again(bx);
+            if let Some(center) = short_center(&nb) {
+                if let Some((data, verdict)) = krawczyk_classify_with_center(self.sys, &nb, jx, center) {
+                    match verdict {
+                        KrawczykVerdict::Empty { row } => {
+                            return self.leaf(Node::NarrowKrawczyk { row: row as u8, center: data.center, y: data.precond[row] });
                         }
-                    }
-                    KrawczykVerdict::Unknown => {}
-                }
-            }
-        }
-        // 2c. The centred form, much tighter on small boxes near solutions.
-        if wmax <= self.lim.centred_width {
-            if let Some(m) = exact_midpoint(&bx) {
-                for &e in &EXCLUSION_ORDER {
-                    let v = eval_centred(&self.sys.eqs[e], &self.sys.jac[e], &bx, &m, &self.sys.maxdeg, &pt);
-                    if !v.contains_zero() {
-                        return Node::ExcludedCentred(e as u8);
+                        KrawczykVerdict::Unique => {
+                            if self.register(nb, data) {
+                                return self.process_again(bx);
+                            }
+                        }
+                        KrawczykVerdict::Unknown => {}
                     }
                 }
             }
         }
         if wmax < self.lim.min_width || self.stats.boxes > self.lim.max_boxes {
             self.unresolved.push(bx);
-            return Node::Unresolved;
+            return self.leaf(Node::Unresolved);
         }
-        // 3. A new solution box around a Newton point.
-        if wmax <= self.lim.newton_width && self.try_new_solution(&bx, &widths) {
+        // 5. A new solution box around a Newton point.
+        if wmax <= self.lim.newton_width && self.try_new_solution(&nb, &widths) {
             return self.process_again(bx);
         }
-        // 4. Bisect: the widest coordinate on large boxes, the one with the largest smear
-        //    (sum over the square system of |df_k/dx_i| w_i) on small ones.
+        // 6. Bisect: at 0 where that separates two branches of a square root, else the widest
+        //    coordinate on large boxes, the one with the largest smear on small ones; the split
+        //    point is a short dyadic inside the narrowed interval.
+        for d in 0..NV {
+            if narrowed.gap_at_zero[d] && nb[d].lo < 0.0 && 0.0 < nb[d].hi {
+                return self.split(bx, d, 0.0);
+            }
+        }
         let dim = if let (true, Some(jx)) = (self.lim.smear, &jx) {
             let mut smear = [0.0f64; NV];
             for row in jx.iter() {
@@ -187,12 +186,11 @@ impl<'a> Search<'a> {
         } else {
             (0..NV).max_by(|&i, &j| widths[i].total_cmp(&widths[j])).unwrap_or(0)
         };
-        let at = bx[dim].mid();
-        if !(bx[dim].lo < at && at < bx[dim].hi) {
+        let Some(at) = short_point_inside(nb[dim].lo, nb[dim].hi) else {
             self.unresolved.push(bx);
-            return Node::Unresolved;
-        }
-        self.split(bx, dim, at)
+            return self.leaf(Node::Unresolved);
+        };
+        self.split(bx, dim, at);
     }
 
     /// Registers `bx` (proven to hold one solution) and its mirror, if the mirror also passes and
@@ -215,77 +213,23 @@ impl<'a> Search<'a> {
         interiors_meet(bx, &mir) || self.sols.iter().any(|s| interiors_meet(bx, &s.bx) || interiors_meet(&mir, &s.bx))
     }
 
-    /// A cut of `bx` at x_dim = at whose low (removed_low) or high side provably misses equation
-    /// `eq`, removing at least a tenth of the width. Candidates come from |x_dim| in sqrt(T) with
-    /// T = 1 - (sum of the other squared quaternion coordinates) for N, and
-    /// T = -(Q(q) - (a + 2b)) / 3 for z with E; each is checked by evaluating `eq` on the removed
-    /// slab, so the cut is sound whatever the candidate.
-    fn find_cut(&self, bx: &Box4, pt: &PowerTable) -> Option<(usize, f64, usize, bool)> {
-        for d in 0..NV {
-            let (t, eq) = if d == 0 {
-                (self.sys.sum_rest.eval(pt).neg().div_pos(3.0), EQ_SUM)
-            } else {
-                let mut t = F64I::ONE;
-                for j in 1..NV {
-                    if j != d {
-                        t = t.sub(bx[j].sqr());
-                    }
-                }
-                (t, EQ_N)
-            };
-            let Some(r) = t.sqrt() else { continue };
-            let (sl, sh) = (r.lo, r.hi);
-            let b = bx[d];
-            let w = b.hi - b.lo;
-            let margin = 1e-10 * (1.0 + sh);
-            let mut cands: [(f64, bool); 4] = [(f64::NAN, false); 4];
-            cands[0] = (sh + margin, false); // remove x >= sh
-            cands[1] = (-sh - margin, true); // remove x <= -sh
-            if sl > 2.0 * margin {
-                cands[2] = (sl - margin, true); // remove [lo, sl) when the box starts in the gap
-                cands[3] = (-sl + margin, false); // remove (-sl, hi] when it ends in the gap
-            }
-            for &(at, removed_low) in &cands {
-                if !(b.lo < at && at < b.hi) {
-                    continue;
-                }
-                let removed = if removed_low { at - b.lo } else { b.hi - at };
-                if removed < 0.1 * w {
-                    continue;
-                }
-                // The gap cuts only apply when the removed side lies inside (-sl, sl).
-                let in_gap_ok = match (removed_low, at) {
-                    (true, a) if a > 0.0 && a < sh => b.lo > -sl + margin,
-                    (false, a) if a < 0.0 && a > -sh => b.hi < sl - margin,
-                    _ => true,
-                };
-                if !in_gap_ok {
-                    continue;
-                }
-                let mut slab = *bx;
-                slab[d] = if removed_low { F64I::new(b.lo, at) } else { F64I::new(at, b.hi) };
-                let spt = PowerTable::new(&slab, &self.sys.maxdeg);
-                if !self.sys.eqs[eq].eval(&spt).contains_zero() {
-                    return Some((d, at, eq, removed_low));
-                }
-            }
-        }
-        None
-    }
-
-    fn process_again(&mut self, bx: Box4) -> Node {
+    fn process_again(&mut self, bx: Box4) {
         self.stats.boxes -= 1;
         self.process(bx)
     }
 
-    fn split(&mut self, bx: Box4, dim: usize, at: f64) -> Node {
+    fn leaf(&mut self, n: Node) {
+        self.tree.push(n);
+    }
+
+    fn split(&mut self, bx: Box4, dim: usize, at: f64) {
         let mut lo = bx;
         let mut hi = bx;
         lo[dim] = F64I::new(bx[dim].lo, at);
         hi[dim] = F64I::new(at, bx[dim].hi);
-        let lo_node = self.process(lo);
-        let hi_node = self.process(hi);
-        Node::Split { dim: dim as u8, at, lo: Box::new(lo_node), hi: Box::new(hi_node) }
+        self.tree.push(Node::Split { dim: dim as u8, at });
+        self.process(lo);
+        self.process(hi);
     }
 
     /// A face of a solution box that lies strictly inside `bx` while the interiors meet.
@@ -342,12 +286,23 @@ impl<'a> Search<'a> {
     }
 }
 
+/// A short dyadic point inside the box near its midpoint (Krawczyk centers in certificates).
+fn short_center(b: &Box4) -> Option<[f64; NV]> {
+    let mut c = [0.0; NV];
+    for d in 0..NV {
+        c[d] = if b[d].lo == b[d].hi { b[d].lo } else { short_point_inside(b[d].lo, b[d].hi)? };
+    }
+    Some(c)
+}
+
+
 /// Searches the whole domain of `sys`.
 pub fn search(sys: &SearchSystem, lim: &SearchLimits) -> SearchResult {
-    let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default() };
+    let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default(), tree: Vec::new() };
     let mut upper = sys.domain;
     upper[NV - 1] = F64I::new(0.0, sys.domain[NV - 1].hi);
-    let hi_tree = s.process(upper);
+    s.process(upper);
+    let hi_tree = std::mem::take(&mut s.tree);
     let unresolved_mirrors: Vec<Box4> = s.unresolved.iter().map(mirror_box).collect();
     s.unresolved.extend(unresolved_mirrors);
     SearchResult { domain: sys.domain, upper_tree: hi_tree, solutions: s.sols, unresolved: s.unresolved, stats: s.stats }

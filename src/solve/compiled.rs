@@ -92,6 +92,22 @@ impl CompiledPoly {
         }
         acc
     }
+    /// Natural interval extension computing each power on the fly: cheaper than a power table
+    /// for polynomials with few terms (the leg-sum remainder used by the narrowing).
+    pub fn eval_box(&self, bx: &Box4) -> F64I {
+        let mut acc = F64I::ZERO;
+        for t in &self.terms {
+            let mut v = t.coef;
+            for i in 0..NV {
+                let k = t.exps[i] as u32;
+                if k > 0 {
+                    v = v.mul(bx[i].powi(k));
+                }
+            }
+            acc = acc.add(v);
+        }
+        acc
+    }
     /// Plain f64 value at a point (no rounding control: only guides Newton, never decides).
     pub fn eval_f64(&self, x: &[f64; NV]) -> f64 {
         let mut acc = 0.0;

@@ -89,8 +89,8 @@ pub fn krawczyk_image_with(sys: &SearchSystem, bx: &Box4, data: &KrawczykData, j
 pub enum KrawczykVerdict {
     /// K(X) lies in the interior of X: exactly one solution in X.
     Unique,
-    /// K(X) misses X in some coordinate: no solution in X.
-    Empty,
+    /// K(X) misses X in coordinate `row`: no solution in X.
+    Empty { row: usize },
     Unknown,
 }
 
@@ -111,16 +111,16 @@ fn round_bits(x: f64, bits: i32) -> f64 {
     (x * scale).round() / scale
 }
 
-/// Classifies `bx` with y = its midpoint and Y = J(y)^-1 rounded to f32; `jx` is J(X).
-pub fn krawczyk_classify(sys: &SearchSystem, bx: &Box4, jx: &[[F64I; NV]; NV]) -> Option<(KrawczykData, KrawczykVerdict)> {
-    let center = [bx[0].mid(), bx[1].mid(), bx[2].mid(), bx[3].mid()];
+/// Classifies `bx` with the given center y (a point of the box) and Y = J(y)^-1 rounded to
+/// 12 bits; `jx` is J(X).
+pub fn krawczyk_classify_with_center(sys: &SearchSystem, bx: &Box4, jx: &[[F64I; NV]; NV], center: [f64; NV]) -> Option<(KrawczykData, KrawczykVerdict)> {
     let precond = short_preconditioner(&inverse(&jacobian_at(sys, &center))?);
     let data = KrawczykData { center, precond };
     let k = krawczyk_image_with(sys, bx, &data, jx);
     let verdict = if (0..NV).all(|i| k[i].interior_of(bx[i])) {
         KrawczykVerdict::Unique
-    } else if (0..NV).any(|i| k[i].hi < bx[i].lo || k[i].lo > bx[i].hi) {
-        KrawczykVerdict::Empty
+    } else if let Some(row) = (0..NV).find(|&i| k[i].hi < bx[i].lo || k[i].lo > bx[i].hi) {
+        KrawczykVerdict::Empty { row }
     } else {
         KrawczykVerdict::Unknown
     };

@@ -7,6 +7,7 @@ pub mod bnb;
 pub mod compiled;
 pub mod krawczyk;
 pub mod linalg;
+pub mod narrow;
 pub mod system;
 
 use crate::cert::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
@@ -62,7 +63,7 @@ pub struct SolveOptions {
 
 /// The search system of `sys` at joint lengths `rho`.
 pub fn search_system(sys: &DkpSystem, rho: &[Rational; 3]) -> SearchSystem {
-    let spec = SystemSpec { f: [&sys.f[0], &sys.f[1], &sys.f[2]], n: &sys.n, sum_q: &sys.sum_q };
+    let spec = SystemSpec { om: sys.om, f: [&sys.f[0], &sys.f[1], &sys.f[2]], n: &sys.n, sum_q: &sys.sum_q };
     let p = ParamEnclosure::from_rho(rho);
     SearchSystem::new(&spec, &p, &z_abs_bound(&sys.design, rho))
 }
@@ -212,8 +213,11 @@ fn exact_pair(i: F64I) -> [String; 2] {
 
 fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpCertificate {
     let mut tree = vec![TreeToken::Split(compiled::NV - 1, "0".into()).encode()];
-    encode_tree(&res.upper_tree, true, &res.solutions, &mut tree);
-    encode_tree(&res.upper_tree, false, &res.solutions, &mut tree);
+    let ends = subtree_ends(&res.upper_tree);
+    if !res.upper_tree.is_empty() {
+        encode_tree(&res.upper_tree, &ends, 0, true, &res.solutions, &mut tree);
+        encode_tree(&res.upper_tree, &ends, 0, false, &res.solutions, &mut tree);
+    }
     let solutions = res
         .solutions
         .iter()
@@ -239,12 +243,33 @@ fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpC
     }
 }
 
-/// Preorder tokens of `n`, or of its mirror image under q -> -q when `mirrored`: quaternion
+/// For a preorder tree, the index just past the subtree that starts at each node.
+fn subtree_ends(nodes: &[Node]) -> Vec<usize> {
+    fn fill(nodes: &[Node], i: usize, ends: &mut [usize]) -> usize {
+        let e = match nodes[i] {
+            Node::Split { .. } => {
+                let m = fill(nodes, i + 1, ends);
+                fill(nodes, m, ends)
+            }
+            _ => i + 1,
+        };
+        ends[i] = e;
+        e
+    }
+    let mut ends = vec![0; nodes.len() + 1];
+    if !nodes.is_empty() {
+        fill(nodes, 0, &mut ends);
+    }
+    ends
+}
+
+/// Preorder tokens of the subtree at `nodes[i]`, or of its mirror image under q -> -q when `mirrored`: quaternion
 /// splits change sign and swap sides, covered leaves point to the mirror box, Krawczyk
 /// preconditioners become S Y with S = diag(1, -1, -1, -1) (J(z, -q) = J(z, q) S).
-fn encode_tree(n: &Node, mirrored: bool, sols: &[SolutionBox], out: &mut Vec<String>) {
-    match n {
-        Node::Split { dim, at, lo, hi } => {
+fn encode_tree(nodes: &[Node], ends: &[usize], i: usize, mirrored: bool, sols: &[SolutionBox], out: &mut Vec<String>) {
+    match &nodes[i] {
+        Node::Split { dim, at } => {
+            let (lo, hi) = (i + 1, ends[i + 1]);
             let mut t = String::with_capacity(24);
             t.push('s');
             push_u128(&mut t, *dim as u128);
@@ -252,13 +277,13 @@ fn encode_tree(n: &Node, mirrored: bool, sols: &[SolutionBox], out: &mut Vec<Str
             if mirrored && *dim != 0 {
                 exact_into(&mut t, -*at);
                 out.push(t);
-                encode_tree(hi, mirrored, sols, out);
-                encode_tree(lo, mirrored, sols, out);
+                encode_tree(nodes, ends, hi, mirrored, sols, out);
+                encode_tree(nodes, ends, lo, mirrored, sols, out);
             } else {
                 exact_into(&mut t, *at);
                 out.push(t);
-                encode_tree(lo, mirrored, sols, out);
-                encode_tree(hi, mirrored, sols, out);
+                encode_tree(nodes, ends, lo, mirrored, sols, out);
+                encode_tree(nodes, ends, hi, mirrored, sols, out);
             }
         }
         Node::Excluded(e) => out.push(TreeToken::Excluded(*e as usize).encode()),
@@ -278,6 +303,31 @@ fn encode_tree(n: &Node, mirrored: bool, sols: &[SolutionBox], out: &mut Vec<Str
                     }
                     exact_into(&mut t, if mirrored && i > 0 { -*v } else { *v });
                 }
+            }
+            out.push(t)
+        }
+        Node::NarrowEmpty => out.push("me".into()),
+        Node::NarrowExcluded(e) => out.push(TreeToken::NarrowExcluded(*e as usize).encode()),
+        Node::NarrowCovered(j) => {
+            let j = if mirrored { sols[*j as usize].mirror } else { *j as usize };
+            out.push(TreeToken::NarrowCovered(j).encode())
+        }
+        Node::NarrowKrawczyk { row, center, y } => {
+            // mirror: center S y, row s_i Y_i with S = diag(1, -1, -1, -1) (see above)
+            let mut t = String::with_capacity(96);
+            t.push('p');
+            push_u128(&mut t, *row as u128);
+            t.push(':');
+            let row_sign = if mirrored && *row > 0 { -1.0 } else { 1.0 };
+            for (d, v) in center.iter().enumerate() {
+                if d > 0 {
+                    t.push(',');
+                }
+                exact_into(&mut t, if mirrored && d > 0 { -*v } else { *v });
+            }
+            for v in y.iter() {
+                t.push(',');
+                exact_into(&mut t, row_sign * *v);
             }
             out.push(t)
         }

@@ -14,10 +14,17 @@ pub const EQ_F2: usize = 1;
 pub const EQ_F3: usize = 2;
 pub const EQ_N: usize = 3;
 pub const EQ_SUM: usize = 4;
-pub const NUM_EQS: usize = 5;
+/// G_k: F_k reduced modulo N (q2^2 -> 1 - the other squares) and E (z^2 -> ((a + 2b) - Q(q)) / 3),
+/// minus its parameter. Equal to F_k - p_k on every solution, and far tighter in interval
+/// evaluation (z and q2 appear at most linearly).
+pub const EQ_G1: usize = 5;
+pub const EQ_G2: usize = 6;
+pub const EQ_G3: usize = 7;
+pub const NUM_EQS: usize = 8;
 
 /// The polynomials a DKP instance is made of (rational form, unknowns z first).
 pub struct SystemSpec<'a> {
+    pub om: crate::robot::Om,
     pub f: [&'a MPoly; 3],
     pub n: &'a MPoly,
     /// Q(q) with F1 + 2 F2 == 3 z^2 + Q(q) modulo N.
@@ -59,6 +66,16 @@ pub fn sqrt3_enclosure(bits: u32) -> (Rational, Rational) {
     (Rational::from((r.clone(), den.clone())), Rational::from((r + 1u32, den)))
 }
 
+/// `p` reduced modulo N (q2^2 -> 1 - the other squares) and then modulo the leg-sum identity
+/// (z^2 -> ((a + 2b) - Q(q)) / 3, with Q free of z and q2): the G_k equations.
+pub fn reduce_mod_n_and_e(p: &MPoly, om: crate::robot::Om, sum_q: &MPoly, ab2: &Rational) -> MPoly {
+    use crate::robot::algebra;
+    let pn = crate::robot::reduce_mod_unit(p, om);
+    let qn = crate::robot::reduce_mod_unit(sum_q, om);
+    let t = algebra::scale(&algebra::sub(&MPoly::constant(NV, ab2.clone()), &qn), &Rational::from((1, 3)));
+    algebra::reduce_square(&pn, 0, &t)
+}
+
 /// Compiled equations and Jacobian of one instance, plus the search domain.
 pub struct SearchSystem {
     /// EQ_F1..EQ_SUM.
@@ -86,12 +103,16 @@ impl SearchSystem {
         z2[0] = 2;
         e.add_term(z2, Rational::from(3));
         let ab2 = Rational::from(&p.a + Rational::from(&p.b * 2u32));
+        let g: Vec<MPoly> = spec.f.iter().map(|f| reduce_mod_n_and_e(f, spec.om, spec.sum_q, &ab2)).collect();
         let eqs = vec![
             CompiledPoly::new(spec.f[0], enclose(&p.a)),
             CompiledPoly::new(spec.f[1], enclose(&p.b)),
             CompiledPoly::new(spec.f[2], c),
             CompiledPoly::new(spec.n, F64I::ZERO),
             CompiledPoly::new(&e, enclose(&ab2)),
+            CompiledPoly::new(&g[0], enclose(&p.a)),
+            CompiledPoly::new(&g[1], enclose(&p.b)),
+            CompiledPoly::new(&g[2], c),
         ];
         let jac = (0..NUM_EQS).map(|i| (0..NV).map(|j| eqs[i].derivative(j)).collect()).collect();
         let maxdeg = max_degrees(eqs.iter());

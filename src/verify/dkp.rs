@@ -1,4 +1,5 @@
-//! Independent verification of DKP certificates (schema `rps3/dkp/1`, see `crate::cert::dkp`).
+//! Independent verification of DKP certificates (schemas `rps3/dkp/1` and `rps3/dkp/2`, see
+//! `crate::cert::dkp` and docs/certificates.md).
 //!
 //! The checker rebuilds the equations from (g, h, rho) with `crate::robot`, proves the leg-sum
 //! identity it relies on by exact reduction modulo N, encloses c = d sqrt3 / 6 with its own
@@ -6,14 +7,14 @@
 //! outward-rounded intervals (fast), and where that does not decide, in exact rational interval
 //! arithmetic (`super::exact`, a second big-number library). Nothing from `crate::solve` is used.
 
-use super::exact::{from_rug, parse_q, sqrt3_enclosure, to_rug, QI};
+use super::exact::{from_rug, parse_q, sqrt3_enclosure, sqrt_bounds, to_rug, QI};
 use super::VerifyError;
-use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA};
+use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA, DKP_SCHEMA_V1};
 use crate::interval::F64I;
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, parse_positive_rational, Design, Om};
 use num_rational::BigRational;
-use num_traits::{One, Zero};
+use num_traits::{One, Signed, Zero};
 
 const NV: usize = 4;
 
@@ -95,6 +96,8 @@ impl Equation {
 struct Instance {
     eqs: Vec<Equation>,
     grads: Vec<Vec<Equation>>,
+    /// Q(q) - (a + 2b): E = 3 z^2 + qrest, so 3 z^2 = -qrest on solutions (narrowing of z).
+    qrest: Equation,
 }
 
 fn parse_pos(s: &str, what: &str) -> Result<rug::Rational, VerifyError> {
@@ -120,15 +123,28 @@ fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3]) -> Result<I
     let c = s3.scale(&(d / six));
     let e = &z2 + &sys.sum_q;
     let ab2 = &a + &b * &two;
+    // Schema 2's G_k = F_k reduced modulo N (q2^2 -> 1 - the other squares) and the leg-sum
+    // identity (z^2 -> ((a + 2b) - Q) / 3): equal to F_k on every solution.
+    let ab2_rug = rug::Rational::from(&rug::Rational::from(&rho[0] * &rho[0]) + rug::Rational::from(&rho[1] * &rho[1]) + rug::Rational::from(&rho[2] * &rho[2]));
+    let z2_image = {
+        let q = crate::robot::reduce_mod_unit(&sys.sum_q, om);
+        let t = &MPoly::constant(NV, ab2_rug) - &q;
+        t.scale(&rug::Rational::from((1, 3)))
+    };
+    let g: Vec<MPoly> = sys.f.iter().map(|f| crate::robot::algebra::reduce_square(&crate::robot::reduce_mod_unit(f, om), 0, &z2_image)).collect();
     let eqs = vec![
-        Equation::new(&sys.f[0], QI::point(a)),
-        Equation::new(&sys.f[1], QI::point(b)),
-        Equation::new(&sys.f[2], c),
+        Equation::new(&sys.f[0], QI::point(a.clone())),
+        Equation::new(&sys.f[1], QI::point(b.clone())),
+        Equation::new(&sys.f[2], c.clone()),
         Equation::new(&sys.n, QI::point(BigRational::zero())),
-        Equation::new(&e, QI::point(ab2)),
+        Equation::new(&e, QI::point(ab2.clone())),
+        Equation::new(&g[0], QI::point(a)),
+        Equation::new(&g[1], QI::point(b)),
+        Equation::new(&g[2], c),
     ];
     let grads = eqs.iter().map(|q| (0..NV).map(|j| q.derivative(j)).collect()).collect();
-    Ok(Instance { eqs, grads })
+    let qrest = Equation::new(&sys.sum_q, QI::point(ab2.clone()));
+    Ok(Instance { eqs, grads, qrest })
 }
 
 /// A box with both exact and f64 (outward) forms.
@@ -158,6 +174,154 @@ fn parse_pair(p: &[String; 2], what: &str) -> Result<QI, VerifyError> {
         return Err(malformed(format!("{what}: empty or degenerate interval [{}, {}]", p[0], p[1])));
     }
     Ok(QI::new(lo, hi))
+}
+
+/// Passes of the narrowing of schema 2 (docs/certificates.md): each pass narrows z by E, then
+/// q_1, q_2, q_3 (the three quaternion unknowns, in order) by N, each with the others as narrowed
+/// so far. Every real solution in a box lies in its narrowing.
+const NARROW_PASSES: usize = 2;
+
+/// x intersected with {v : v^2 in t} (hull of the two signed pieces), f64 outward.
+fn signed_sqrt_cut_f64(x: F64I, t: F64I) -> Option<F64I> {
+    let s = t.sqrt()?;
+    match (x.intersect(s), x.intersect(s.neg())) {
+        (Some(p), Some(n)) => Some(p.hull(n)),
+        (Some(p), None) => Some(p),
+        (None, Some(n)) => Some(n),
+        (None, None) => None,
+    }
+}
+
+/// The same, exact: sqrt enclosed by `sqrt_bounds`.
+fn signed_sqrt_cut_exact(x: &QI, t: &QI) -> Option<QI> {
+    if t.hi.is_negative() {
+        return None;
+    }
+    let lo_sq = if t.lo.is_positive() { t.lo.clone() } else { BigRational::zero() };
+    let s = QI::new(sqrt_bounds(&lo_sq).0, sqrt_bounds(&t.hi).1);
+    let cut = |a: &BigRational, b: &BigRational| -> Option<QI> {
+        let lo = if x.lo > *a { x.lo.clone() } else { a.clone() };
+        let hi = if x.hi < *b { x.hi.clone() } else { b.clone() };
+        if lo <= hi { Some(QI::new(lo, hi)) } else { None }
+    };
+    let pos = cut(&s.lo, &s.hi);
+    let neg = cut(&-s.hi.clone(), &-s.lo.clone());
+    match (pos, neg) {
+        (Some(p), Some(n)) => Some(QI::new(n.lo, p.hi)),
+        (Some(p), None) => Some(p),
+        (None, Some(n)) => Some(n),
+        (None, None) => None,
+    }
+}
+
+fn narrow_f64(inst: &Instance, b: &[F64I; NV]) -> Option<[F64I; NV]> {
+    let mut b = *b;
+    for _ in 0..NARROW_PASSES {
+        let t = inst.qrest.eval_f64(&b).neg().div_pos(3.0);
+        b[0] = signed_sqrt_cut_f64(b[0], t)?;
+        for i in 1..NV {
+            let mut t = F64I::ONE;
+            for j in 1..NV {
+                if j != i {
+                    t = t.sub(b[j].sqr());
+                }
+            }
+            b[i] = signed_sqrt_cut_f64(b[i], t)?;
+        }
+    }
+    Some(b)
+}
+
+fn narrow_exact(inst: &Instance, b: &[QI; NV]) -> Option<[QI; NV]> {
+    let mut b = b.clone();
+    let three = BigRational::from_integer(3.into());
+    let one = QI::point(BigRational::one());
+    for _ in 0..NARROW_PASSES {
+        let r = inst.qrest.eval_exact(&b);
+        let t = QI::new(-r.hi / &three, -r.lo / &three);
+        b[0] = signed_sqrt_cut_exact(&b[0], &t)?;
+        for i in 1..NV {
+            let mut t = one.clone();
+            for j in 1..NV {
+                if j != i {
+                    t = t.sub(&b[j].powi(2));
+                }
+            }
+            b[i] = signed_sqrt_cut_exact(&b[i], &t)?;
+        }
+    }
+    Some(b)
+}
+
+/// An f64 interval as an exact rational interval.
+fn q_of_f64(x: F64I) -> Option<QI> {
+    Some(QI::new(BigRational::from_float(x.lo)?, BigRational::from_float(x.hi)?))
+}
+
+/// Schema 2 leaves: the box's narrowing (f64 first, then exact) passes `test_f64` / `test_exact`,
+/// or is empty.
+fn narrowed_leaf_holds(
+    inst: &Instance,
+    b: &VBox,
+    test_f64: impl Fn(&[F64I; NV]) -> bool,
+    test_exact: impl Fn(&[QI; NV]) -> bool,
+) -> bool {
+    match narrow_f64(inst, &b.f) {
+        None => return true,
+        Some(nf) => {
+            if test_f64(&nf) {
+                return true;
+            }
+        }
+    }
+    match narrow_exact(inst, &b.q) {
+        None => true,
+        Some(nq) => test_exact(&nq),
+    }
+}
+
+/// Row `i` of the Krawczyk operator over the box `bf` (which must hold the center `y`) misses
+/// `bf`'s coordinate i (f64 outward).
+fn krawczyk_row_misses_f64(inst: &Instance, bf: &[F64I; NV], y: &[BigRational; NV], row: &[BigRational; NV], i: usize) -> bool {
+    let yq: Vec<F64I> = y.iter().map(f64_of).collect();
+    let yb: [F64I; NV] = std::array::from_fn(|d| yq[d]);
+    let inside = (0..NV).all(|d| bf[d].lo <= yq[d].lo && yq[d].hi <= bf[d].hi);
+    if !inside {
+        return false;
+    }
+    let rf: Vec<F64I> = row.iter().map(f64_of).collect();
+    let mut acc = yq[i];
+    for k in 0..NV {
+        acc = acc.sub(rf[k].mul(inst.eqs[k].eval_f64(&yb)));
+    }
+    for j in 0..NV {
+        let mut m = if i == j { F64I::ONE } else { F64I::ZERO };
+        for k in 0..NV {
+            m = m.sub(rf[k].mul(inst.grads[k][j].eval_f64(bf)));
+        }
+        acc = acc.add(m.mul(bf[j].sub(yq[j])));
+    }
+    acc.hi < bf[i].lo || acc.lo > bf[i].hi
+}
+
+/// The same in exact arithmetic.
+fn krawczyk_row_misses_exact(inst: &Instance, bq: &[QI; NV], y: &[BigRational; NV], row: &[BigRational; NV], i: usize) -> bool {
+    if !(0..NV).all(|d| bq[d].lo <= y[d] && y[d] <= bq[d].hi) {
+        return false;
+    }
+    let yq: [QI; NV] = std::array::from_fn(|d| QI::point(y[d].clone()));
+    let mut acc = yq[i].clone();
+    for k in 0..NV {
+        acc = acc.sub(&inst.eqs[k].eval_exact(&yq).scale(&row[k]));
+    }
+    for j in 0..NV {
+        let mut m = QI::point(if i == j { BigRational::one() } else { BigRational::zero() });
+        for k in 0..NV {
+            m = m.sub(&inst.grads[k][j].eval_exact(bq).scale(&row[k]));
+        }
+        acc = acc.add(&m.mul(&bq[j].sub(&yq[j])));
+    }
+    acc.hi < bq[i].lo || acc.lo > bq[i].hi
 }
 
 /// Natural extension misses 0 (fast path, then exact).
@@ -264,8 +428,9 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
 
 /// Checks a parsed DKP certificate.
 pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> {
-    if cert.schema != DKP_SCHEMA {
-        return Err(malformed(format!("schema {:?} is not {DKP_SCHEMA:?}", cert.schema)));
+    let schema2 = cert.schema == DKP_SCHEMA;
+    if !schema2 && cert.schema != DKP_SCHEMA_V1 {
+        return Err(malformed(format!("schema {:?} is neither {DKP_SCHEMA:?} nor {DKP_SCHEMA_V1:?}", cert.schema)));
     }
     let g = parse_pos(&cert.g, "g")?;
     let h = parse_pos(&cert.h, "h")?;
@@ -381,6 +546,47 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
                 let s = sols.get(*j).ok_or_else(|| malformed(format!("no solution box {j}")))?;
                 if !b.inside(s) {
                     return Err(invalid(format!("leaf {pos}: not inside solution box {j}")));
+                }
+                leaves += 1;
+            }
+            t @ (TreeToken::NarrowEmpty | TreeToken::NarrowExcluded(_) | TreeToken::NarrowCovered(_) | TreeToken::NarrowKrawczyk(..)) => {
+                if !schema2 {
+                    return Err(malformed(format!("leaf {pos}: narrowed leaves need schema {DKP_SCHEMA}")));
+                }
+                let ok = match t {
+                    TreeToken::NarrowEmpty => narrowed_leaf_holds(&inst, &b, |_| false, |_| false),
+                    TreeToken::NarrowExcluded(e) => {
+                        let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
+                        narrowed_leaf_holds(&inst, &b, |nf| !eq.eval_f64(nf).contains_zero(), |nq| !eq.eval_exact(nq).contains_zero())
+                    }
+                    TreeToken::NarrowCovered(j) => {
+                        let s = sols.get(*j).ok_or_else(|| malformed(format!("no solution box {j}")))?;
+                        let inside_q = |nq: &[QI; NV]| (0..NV).all(|d| nq[d].subset_of(&s.q[d]));
+                        narrowed_leaf_holds(
+                            &inst,
+                            &b,
+                            |nf| (0..NV).all(|d| q_of_f64(nf[d]).is_some_and(|q| q.subset_of(&s.q[d]))),
+                            inside_q,
+                        )
+                    }
+                    TreeToken::NarrowKrawczyk(i, v) => {
+                        if *i >= NV {
+                            return Err(malformed(format!("leaf {pos}: Krawczyk row {i}")));
+                        }
+                        let v: Vec<BigRational> = v.iter().map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
+                        let y: [BigRational; NV] = std::array::from_fn(|d| v[d].clone());
+                        let row: [BigRational; NV] = std::array::from_fn(|d| v[NV + d].clone());
+                        narrowed_leaf_holds(
+                            &inst,
+                            &b,
+                            |nf| krawczyk_row_misses_f64(&inst, nf, &y, &row, *i),
+                            |nq| krawczyk_row_misses_exact(&inst, nq, &y, &row, *i),
+                        )
+                    }
+                    _ => false,
+                };
+                if !ok {
+                    return Err(invalid(format!("leaf {pos}: the narrowed test {} does not hold on its box", t.encode())));
                 }
                 leaves += 1;
             }

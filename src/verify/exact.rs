@@ -99,6 +99,25 @@ pub fn sqrt3_enclosure(bits: u32) -> QI {
     QI { lo, hi }
 }
 
+/// Exact rational bounds of sqrt(x) for x >= 0, with relative accuracy about 2^-64:
+/// [isqrt(floor(x 4^m)) / 2^m, (isqrt(ceil(x 4^m)) + 1) / 2^m].
+pub fn sqrt_bounds(x: &BigRational) -> (BigRational, BigRational) {
+    if !x.is_positive() {
+        return (BigRational::zero(), BigRational::zero());
+    }
+    let nb = x.numer().bits() as i64;
+    let db = x.denom().bits() as i64;
+    // sqrt(x) ~ 2^((nb - db) / 2): m such that sqrt(x) 2^m has at least 64 bits.
+    let m = (64 - (nb - db) / 2 + 1).max(0) as usize;
+    let scaled = x * BigRational::from_integer(BigInt::one() << (2 * m));
+    let fl = scaled.floor().to_integer();
+    let ce = scaled.ceil().to_integer();
+    let den = BigInt::one() << m;
+    let lo = BigRational::new(BigInt::from(fl.magnitude().sqrt()), den.clone());
+    let hi = BigRational::new(BigInt::from(ce.magnitude().sqrt() + 1u32), den);
+    (lo, hi)
+}
+
 /// Converts a rug rational (the robot model's coefficients) exactly.
 pub fn from_rug(r: &rug::Rational) -> BigRational {
     let n = BigInt::from_str(&r.numer().to_string()).expect("integer text");
@@ -121,6 +140,20 @@ mod tests {
         let s = sqrt3_enclosure(64);
         let three = BigRational::from_integer(BigInt::from(3));
         assert!(&s.lo * &s.lo < three && three < &s.hi * &s.hi);
+    }
+    #[test]
+    fn sqrt_bounds_bracket_the_root() {
+        for t in ["2", "1/3", "9/4", "1/1000000000000000000000", "123456789012345678901234567890", "0"] {
+            let x = parse_q(t).unwrap();
+            let (lo, hi) = sqrt_bounds(&x);
+            assert!(&lo * &lo <= x && x <= &hi * &hi, "{t}");
+            if x.is_positive() {
+                // relative accuracy well below f64's
+                let rel = (&hi - &lo) / &lo;
+                assert!(rel < parse_q("1/1000000000000000000").unwrap(), "{t}");
+            }
+        }
+        assert_eq!(sqrt_bounds(&parse_q("9/4").unwrap()).0, parse_q("3/2").unwrap());
     }
     #[test]
     fn even_power_of_straddling_interval() {

@@ -85,6 +85,22 @@ fn verifier_rejects_tampered_proofs() {
         Err(VerifyError::Invalid(m)) => eprintln!("wrong factor: rejected: {m}"),
         other => panic!("wrong factor not rejected: {other:?}"),
     }
+    // ... and with every record made consistent by a forger using the producer's own tools
+    // (irreducibility witness, bound, primes, surface witness): only the grid can catch it.
+    use rps3::elim::membership::{primes_exceeding, remainder_bounds, u_to_abc};
+    let (_, w) = rps3::elim::factor::certify_irreducible_witness(&g2).expect("perturbed factor irreducible");
+    v["irreducibility_witnesses"][i] = serde_json::to_value(&w).unwrap();
+    let sys = rps3::robot::dkp_system(&rps3::robot::Design::unit(), Om::Two);
+    let (b, bound) = remainder_bounds(&u_to_abc(&g2).unwrap(), &sys.f, &sys.jac_det).unwrap();
+    *v.pointer_mut("/checks/membership/dominant/bounds").unwrap() = serde_json::to_value(&b).unwrap();
+    *v.pointer_mut("/checks/membership/dominant/primes").unwrap() = serde_json::to_value(primes_exceeding(&bound)).unwrap();
+    match verify_value(&v) {
+        Err(VerifyError::Invalid(m)) => {
+            eprintln!("forged factor: rejected: {m}");
+            assert!(m.contains("does not vanish") || m.contains("grid_degree"), "{m}");
+        }
+        other => panic!("forged factor not rejected: {other:?}"),
+    }
     // 5. poly not the product of the factors
     let mut v = base.clone();
     edit(&mut v, "/poly", "u1", "u2");

@@ -84,14 +84,16 @@ fn membership_proof_agrees_with_exact_remainder_computation() {
     let rep = rps3::elim::proof::check_dv(&dv);
     let m = rep.membership.as_ref().expect("membership proof built");
     let f = &dv.factors[m.dominant.factor];
-    let exact_nf_remainder = |f: &MPoly| -> (Vec<MPoly>, u32) {
+    let e = m.dominant.bounds.lc_exponent;
+    let exact_nf_remainder = |f: &MPoly| -> Vec<MPoly> {
         let p = u_to_abc(f).unwrap();
         let f3 = &sys.f[2];
         let g = p.compose(&[sys.f[0].clone(), sys.f[1].clone(), f3 * f3]);
         let gz = g.coeffs_in(0);
         let d = sys.jac_det.coeffs_in(0);
         assert_eq!(d.len(), 4);
-        let e = gz.len() as u32 - 3;
+        // the proof's e is the z-degree bound of g minus 2 (the true degree may be lower)
+        assert!(gz.len() as u32 <= e + 3);
         let z = MPoly::var(4, 0);
         let (mut a, mut b, mut c) = (MPoly::one(4), MPoly::zero(4), MPoly::zero(4));
         let mut r = MPoly::zero(4);
@@ -115,14 +117,13 @@ fn membership_proof_agrees_with_exact_remainder_computation() {
         // d3^e g - R is a multiple of D: check with exact division
         let diff = &(&g * &d[3].pow(e)) - &r;
         assert!(diff.is_zero() || diff.div_exact(&sys.jac_det).is_some(), "d3^e g - R not divisible by D");
-        (r.coeffs_in(0).iter().map(|ri| ri.rem_monic(&sys.n, 1)).collect(), e)
+        r.coeffs_in(0).iter().map(|ri| ri.rem_monic(&sys.n, 1)).collect()
     };
-    let (nf, e) = exact_nf_remainder(f);
-    assert_eq!(e, m.dominant.bounds.lc_exponent);
+    let nf = exact_nf_remainder(f);
     assert!(nf.iter().all(|p| p.is_zero()), "NF(R) != 0 for the dominant factor");
     // a perturbed factor: NF(R) != 0, and its coefficients are within the proof's bound
-    let bad = &(f + &MPoly::var(3, 1)) + &MPoly::one(3);
-    let (nf_bad, _) = exact_nf_remainder(&bad);
+    let bad = &(f + &MPoly::var(3, 0)) + &MPoly::one(3); // still even in c (symmetric in u2, u3)
+    let nf_bad = exact_nf_remainder(&bad);
     assert!(nf_bad.iter().any(|p| !p.is_zero()));
     let (_, bound) = remainder_bounds(&u_to_abc(&bad).unwrap(), &sys.f, &sys.jac_det).unwrap();
     let max = nf_bad.iter().flat_map(|p| p.terms().map(|(_, c)| c.clone().abs()).collect::<Vec<_>>()).max().unwrap();

@@ -7,8 +7,8 @@
 //! Hessian f_xx f_yy - f_xy^2 over the box: < 0 "node" (two real branches), > 0 "acnode"
 //! (isolated point), 0 not excluded: "cusp candidate" (degenerate Hessian, as at a cusp).
 
+use super::bivariate;
 use super::slice::{roots_inside, SliceCad};
-use crate::poly::upoly::UPoly;
 use crate::poly::MPoly;
 use rug::Rational;
 use serde_json::{json, Value};
@@ -16,10 +16,13 @@ use serde_json::{json, Value};
 /// Exact range of `p` over the box [x0, x1] x [y0, y1] with 0 <= x0, 0 <= y0: every monomial is
 /// nondecreasing there, so its range is [m(x0, y0), m(x1, y1)].
 pub fn range_on_positive_box(p: &MPoly, x: (&Rational, &Rational), y: (&Rational, &Rational)) -> (Rational, Rational) {
+    let (dx, dy) = (p.degree_in(0).unwrap_or(0) as usize, p.degree_in(1).unwrap_or(0) as usize);
+    let (x0, x1, y0, y1) = (powers(x.0, dx), powers(x.1, dx), powers(y.0, dy), powers(y.1, dy));
     let (mut lo, mut hi) = (Rational::new(), Rational::new());
     for (e, c) in p.terms() {
-        let a = Rational::from(pow(x.0, e[0]) * pow(y.0, e[1]));
-        let b = Rational::from(pow(x.1, e[0]) * pow(y.1, e[1]));
+        let (i, j) = (e[0] as usize, e[1] as usize);
+        let a = Rational::from(&x0[i] * &y0[j]);
+        let b = Rational::from(&x1[i] * &y1[j]);
         if *c > 0 {
             lo += Rational::from(c * &a);
             hi += Rational::from(c * &b);
@@ -31,12 +34,15 @@ pub fn range_on_positive_box(p: &MPoly, x: (&Rational, &Rational), y: (&Rational
     (lo, hi)
 }
 
-fn pow(x: &Rational, k: u32) -> Rational {
-    let mut r = Rational::from(1);
-    for _ in 0..k {
-        r *= x;
+/// 1, x, ..., x^n.
+fn powers(x: &Rational, n: usize) -> Vec<Rational> {
+    let mut v = Vec::with_capacity(n + 1);
+    v.push(Rational::from(1));
+    for k in 0..n {
+        let next = Rational::from(&v[k] * x);
+        v.push(next);
     }
-    r
+    v
 }
 
 fn excludes_zero(r: &(Rational, Rational)) -> bool {
@@ -51,8 +57,9 @@ pub struct SingularCandidate {
     pub kind: &'static str,
 }
 
-fn uni(p: &MPoly, var: usize) -> UPoly {
-    UPoly::from_mpoly(p, var).unwrap_or_else(|_| UPoly::zero())
+/// True when f(x, y) = f(y, x) exactly.
+pub fn is_symmetric(f: &MPoly) -> bool {
+    f.nvars() == 2 && *f == MPoly::from_terms(2, f.terms().map(|(e, c)| (vec![e[1], e[0]], c.clone())))
 }
 
 /// The candidates inside the open box.
@@ -60,8 +67,10 @@ pub fn singular_candidates(cad: &SliceCad) -> Vec<SingularCandidate> {
     let f = &cad.poly;
     let (fx, fy) = (f.derivative(0), f.derivative(1));
     let [xl, xh, yl, yh] = cad.spec.ubox();
-    let gx = cad.projection.disc.gcd(&uni(&f.resultant(&fx, 1), 0));
-    let gy = uni(&f.discriminant(0), 1).gcd(&uni(&f.resultant(&fy, 0), 1));
+    let gx = cad.projection.disc.gcd(&bivariate::resultant(f, &fx, 1));
+    // f(x, y) = f(y, x) (the slices rho1 = r of the symmetric robot, checked exactly): the
+    // y-coordinates are the roots of the same polynomial; else two more resultants.
+    let gy = if is_symmetric(f) { gx.clone() } else { bivariate::discriminant(f, 0).gcd(&bivariate::resultant(f, &fy, 0)) };
     let mut xs = roots_inside(&gx, &xl, &xh);
     let mut ys = roots_inside(&gy, &yl, &yh);
     let w = Rational::from(Rational::from(&xh - &xl) >> 50u32);

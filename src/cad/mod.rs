@@ -11,19 +11,50 @@ pub mod doc;
 pub mod locate;
 
 pub use slice::{decompose, SliceCad, SliceSpec};
+pub mod bivariate;
 pub mod cusps;
+pub mod dvcache;
 pub mod plot;
 
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design};
 use crate::solve::SolveOptions;
 
+/// Wall-clock seconds of the phases of [`slice_with_counts_timed`] (for benchmarks and reports).
+#[derive(Clone, Debug, Default)]
+pub struct SliceTimings {
+    /// The exact DV of the OM: parsed from the embedded DV certificate (`dvcache`).
+    pub dv: f64,
+    /// Restriction of the DV to the slice.
+    pub slice: f64,
+    /// The CAD itself: projection, root isolation, samples, adjacencies.
+    pub decompose: f64,
+    /// The certified DKP solves at the cell samples (`crate::solve`).
+    pub counts: f64,
+    /// Singular-point candidates (only when asked for).
+    pub cusps: f64,
+}
+
 /// The slice CAD of the unit robot with certified counts; also returns the DV polynomial
 /// P(u1, u2, u3) it was sliced from (computed by `crate::elim`).
 pub fn slice_with_counts(spec: &SliceSpec, tries: usize) -> Result<(SliceCad, MPoly), String> {
-    let dv = crate::elim::discriminant_variety(spec.om)?;
-    let s = crate::elim::slice::slice(&dv, spec.fixed, &spec.rho);
-    let mut cad = decompose(spec, &s.poly)?;
+    slice_with_counts_timed(spec, tries).map(|(c, p, _)| (c, p))
+}
+
+/// [`slice_with_counts`] and the time of each phase.
+pub fn slice_with_counts_timed(spec: &SliceSpec, tries: usize) -> Result<(SliceCad, MPoly, SliceTimings), String> {
+    let mut t = SliceTimings::default();
+    let clock = std::time::Instant::now();
+    let dv = dvcache::dv_poly(spec.om)?;
+    t.dv = clock.elapsed().as_secs_f64();
+    let clock = std::time::Instant::now();
+    let s = dvcache::slice_poly(dv, spec.fixed, &spec.rho);
+    t.slice = clock.elapsed().as_secs_f64();
+    let clock = std::time::Instant::now();
+    let mut cad = decompose(spec, &s)?;
+    t.decompose = clock.elapsed().as_secs_f64();
+    let clock = std::time::Instant::now();
     cad.count(&dkp_system(&Design::unit(), spec.om), &SolveOptions::default(), tries);
-    Ok((cad, dv.poly))
+    t.counts = clock.elapsed().as_secs_f64();
+    Ok((cad, dv.poly.clone(), t))
 }

@@ -105,7 +105,7 @@ pub fn project(f: &MPoly, ylo: &Rational, yhi: &Rational) -> Result<Projection, 
         return Err("the slice polynomial does not involve the second free length".into());
     }
     let lc = UPoly::from_mpoly(&lc_m, 0).map_err(|e| e.to_string())?;
-    let disc = UPoly::from_mpoly(&f.discriminant(1), 0).map_err(|e| e.to_string())?;
+    let disc = super::bivariate::discriminant(f, 1);
     if disc.is_zero() {
         return Err("the slice polynomial is not square-free in y".into());
     }
@@ -135,8 +135,20 @@ pub fn count_inside(p: &UPoly, lo: &Rational, hi: &Rational) -> usize {
 }
 
 /// True when `p` has no real root in the closed interval `[lo, hi]` (exact).
+/// A certified sign of `p` on all of `[lo, hi]` by MPFR interval arithmetic (Taylor form) is
+/// tried first; Descartes isolation decides when it is inconclusive.
 pub fn root_free_closed(p: &UPoly, lo: &Rational, hi: &Rational) -> bool {
-    !p.is_zero() && (p.is_constant() || isolate_descartes_in(p, lo, hi).is_empty())
+    if p.is_zero() {
+        return false;
+    }
+    if p.is_constant() {
+        return true;
+    }
+    let prec = 64 + p.max_coeff_bits().min(4000);
+    if crate::roots::fastsign::IntervalPoly::new(p, prec).sign_on(lo, hi).is_some() {
+        return true;
+    }
+    isolate_descartes_in(p, lo, hi).is_empty()
 }
 
 fn refine_to(a: &mut AlgebraicReal, w: &Rational) {
@@ -348,6 +360,7 @@ impl SliceCad {
             let mut alpha = self.critical[i].clone();
             let mut found: Vec<(usize, usize)> = Vec::new();
             for level in 1..=5u32 {
+                let found_before = if level == 1 { usize::MAX } else { found.len() };
                 // x_L in (left.sep_lo, alpha), x_R in (alpha, right.sep_hi), both near alpha
                 let shift = 6 * level;
                 let (alo, ahi) = alpha.enclosure();
@@ -392,7 +405,16 @@ impl SliceCad {
                         out.push(Adjacency::Path { a, b, critical: i, x_lo: x_lo.clone(), x_hi: x_hi.clone(), y: y0 });
                     }
                 }
-                if all_ok {
+                // Stop when every candidate passed, or when every cell on both sides has a
+                // neighbour across the line and moving the ends closer to alpha found nothing
+                // new. A candidate between a left root and its continuation on the right (a
+                // branch crossing the line) fails at every level, so waiting for `all_ok` alone
+                // runs all five levels at almost every critical value.
+                let matched = |cells: &[usize], side: usize| {
+                    cells.iter().all(|c| found.iter().any(|p| if side == 0 { p.0 == *c } else { p.1 == *c }))
+                };
+                let settled = found.len() == found_before && matched(&left.cells, 0) && matched(&right.cells, 1);
+                if all_ok || settled {
                     break;
                 }
                 let (alo, ahi) = alpha.enclosure();

@@ -72,9 +72,11 @@ pub fn run(a: &SliceArgs) -> CliResult {
     }
     let spec = SliceSpec { om, fixed, rho, bbox };
     let t = std::time::Instant::now();
-    let (cad, dv) = crate::cad::slice_with_counts(&spec, a.tries).map_err(CliError::invalid)?;
-    let secs = t.elapsed().as_secs_f64();
+    let (cad, dv, mut times) = crate::cad::slice_with_counts_timed(&spec, a.tries).map_err(CliError::invalid)?;
+    let clock = std::time::Instant::now();
     let cusps = crate::cad::cusps::cusps_json(&cad);
+    times.cusps = clock.elapsed().as_secs_f64();
+    let secs = t.elapsed().as_secs_f64();
     if let Some(p) = &a.out {
         let doc = slice_document(&cad, &dv, &cusps, true);
         let text = serde_json::to_string(&doc).map_err(|e| CliError::usage(e.to_string()))?;
@@ -95,7 +97,10 @@ pub fn run(a: &SliceArgs) -> CliResult {
         }
         println!("regions by count: {}", s["regions_by_count"]);
         println!("undecided cells: {:?}", cad.undecided());
-        println!("time: {secs:.2} s");
+        println!(
+            "time: {secs:.2} s (DV {:.2}, restriction {:.2}, CAD {:.2}, DKP counts {:.2}, cusps {:.2})",
+            times.dv, times.slice, times.decompose, times.counts, times.cusps
+        );
     }
     if !cad.inconsistencies.is_empty() {
         return Err(CliError::invalid(format!("inconsistent counts across a DV-free path: {}", cad.inconsistencies[0])));

@@ -1,0 +1,71 @@
+//! The DV polynomials P(u1, u2, u3) the decompositions are taken from, without recomputing
+//! them in every run.
+//!
+//! `crate::elim::discriminant_variety` takes about 1 s for OM1 (modular implicitization and an
+//! irreducibility proof), several times the CAD itself. Its output is committed as the DV
+//! certificates `certs/dv_om{1,2}.json` (checked by `rps3 verify`, see docs/dv.md); those are
+//! embedded at compile time and parsed here. `tests/cad_dvcache.rs` asserts that the embedded
+//! polynomials and factors are exactly what `crate::elim` computes now, so a stale file fails
+//! the tests instead of silently changing the decompositions. The slice checker treats `dv` as
+//! the claim of the DV certificate either way.
+
+use crate::poly::{parse_poly, MPoly};
+use crate::robot::Om;
+use std::sync::OnceLock;
+
+/// A DV polynomial and its irreducible factors over Q (primitive, integer coefficients).
+#[derive(Clone, Debug)]
+pub struct DvPoly {
+    pub om: Om,
+    pub poly: MPoly,
+    pub factors: Vec<MPoly>,
+}
+
+const U: [&str; 3] = ["u1", "u2", "u3"];
+const OM1: &str = include_str!("../../certs/dv_om1.json");
+const OM2: &str = include_str!("../../certs/dv_om2.json");
+
+fn parse_certificate(om: Om, text: &str) -> Result<DvPoly, String> {
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("embedded DV certificate: {e}"))?;
+    if v.get("om").and_then(|o| o.as_u64()) != Some(om.number() as u64) {
+        return Err("embedded DV certificate: wrong OM".into());
+    }
+    let poly_text = v.get("poly").and_then(|p| p.as_str()).ok_or("embedded DV certificate: no poly")?;
+    let poly = parse_poly(poly_text, &U).map_err(|e| format!("embedded DV: {e}"))?;
+    let factors = v
+        .get("factors")
+        .and_then(|f| f.as_array())
+        .ok_or("embedded DV certificate: no factors")?
+        .iter()
+        .map(|f| {
+            let s = f.as_str().ok_or("embedded DV certificate: bad factor")?;
+            parse_poly(s, &U).map_err(|e| format!("embedded DV factor: {e}"))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let mut product = MPoly::one(3);
+    for f in &factors {
+        product = &product * f;
+    }
+    if product.primitive_part() != poly.primitive_part() {
+        return Err("embedded DV certificate: the factors do not multiply to the polynomial".into());
+    }
+    Ok(DvPoly { om, poly, factors })
+}
+
+/// The DV of the unit robot's OM, from the committed DV certificate (parsed once per process).
+pub fn dv_poly(om: Om) -> Result<&'static DvPoly, String> {
+    static CACHE: [OnceLock<Result<DvPoly, String>>; 2] = [OnceLock::new(), OnceLock::new()];
+    let (k, text) = if om == Om::One { (0, OM1) } else { (1, OM2) };
+    CACHE[k].get_or_init(|| parse_certificate(om, text)).as_ref().map_err(|e| e.clone())
+}
+
+/// The DV restricted to rho_{fixed+1} = rho, primitive (as `crate::elim::slice::slice`).
+pub fn slice_poly(dv: &DvPoly, fixed: usize, rho: &rug::Rational) -> MPoly {
+    let u = rug::Rational::from(rho * rho);
+    let p = crate::elim::slice::restrict(&dv.poly, fixed, &u);
+    if p.is_zero() {
+        p
+    } else {
+        p.primitive_part()
+    }
+}

@@ -321,7 +321,10 @@ fn slice_section(out: &Path) -> Result<(String, String), String> {
     Ok((md, summary.join("; ")))
 }
 
-fn aspects_section() -> Result<(String, String), String> {
+/// z-slices drawn per OM in the aspects figure.
+const ASPECT_SLICES: usize = 8;
+
+fn aspects_section(out: &Path) -> Result<(String, String), String> {
     use crate::workspace::aspects::{aspect_cover, AspectGrid};
     let mut md = String::new();
     let mut summary = Vec::new();
@@ -336,7 +339,10 @@ fn aspects_section() -> Result<(String, String), String> {
             "**{om}**: certified cover of (z, q2, q3), |z| <= {}, grid {} x {} x {} (adaptive): {} cells in the chart, {} certified (det A enclosed away from 0), {} undecided ({:.1}%). **Proven: at least {signs} aspects** (certified cells of both signs; opposite signs cannot be joined inside the chart without crossing det A = 0). Connected sets of certified cells: {} with det A < 0, {} with det A > 0 (they may join through undecided cells: the paper's 'exactly two aspects per OM' is not proven here).\n\n",
             grid.z_max, grid.nz, grid.nq, grid.nq, c.cells_total, c.cells_certified, c.cells_undecided, 100.0 * c.undecided_fraction, c.components[0], c.components[1]
         );
-        summary.push(format!("{om}: at least {signs} aspects proven"));
+        let file = format!("aspects_om{}.svg", om.number());
+        super::aspects_plot::plot_aspect_slices_svg(&out.join(&file), om, &c, ASPECT_SLICES)?;
+        md += &format!("![{om}: aspects, {ASPECT_SLICES} slices z = const of the certified cover]({file})\n\n");
+        summary.push(format!("{om}: at least {signs} aspects proven, figure {file}"));
     }
     Ok((md, summary.join("; ")))
 }
@@ -486,7 +492,7 @@ pub fn run_demo(out: &Path) -> Result<DemoReport, String> {
     sections.push(section("Joint-space slice rho1 = 3: DV, cusps, CAD (crate::elim, crate::cad)", t, slice_section(out)));
 
     let t = Instant::now();
-    sections.push(section("Aspects (crate::workspace::aspects)", t, aspects_section()));
+    sections.push(section("Aspects (crate::workspace::aspects)", t, aspects_section(out)));
 
     let t = Instant::now();
     sections.push(section("Basic regions of the workspace slice z = 3 (crate::workspace::slice)", t, basic_regions_section(out)));

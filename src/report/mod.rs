@@ -3,10 +3,12 @@
 //!
 //! - [`table1`]: Table 1 with certificates, against the printed values (embedded);
 //! - [`singularity`]: the z = 3 singularity curves (a plot: marching squares on D);
+//! - [`aspects_plot`]: the aspects as a stack of slices z = const of the certified cover;
 //! - [`cusp_curves`]: the trajectories' joint-space loops with the cusp curves they go around;
 //! - [`demo`]: the sections, the report folder, `report.md`;
 //! - [`check`]: whether a committed report folder is what the current code makes.
 
+pub mod aspects_plot;
 pub mod check;
 pub mod cusp_curves;
 pub mod demo;

@@ -147,3 +147,35 @@ fn membership_proof_rejects_a_wrong_factor_and_finds_the_vertical_plane() {
     assert!(ok.vertical.planes.is_empty());
     assert!(ok.dominant.primes.len() >= 2);
 }
+
+/// The real triple points above the slice rho1 = 3 cusps, certified by the Krawczyk test on the
+/// cusp system (src/elim/cusp_cert.rs): a unique real solution in a small box whose image
+/// (u2, u3) lies in the cusp's exact isolating box.
+#[test]
+fn slice_cusp_triple_points_are_interval_certified() {
+    for om in Om::ALL {
+        let dv = discriminant_variety(om).unwrap();
+        let (cusps, _) = rps3::elim::cusps::slice_cusps(&dv, &rug::Rational::from(3), 40);
+        let sys = rps3::robot::dkp_system(&rps3::robot::Design::unit(), om);
+        for c in &cusps {
+            let t = std::time::Instant::now();
+            let again = rps3::elim::cusp_cert::certify_cusp_pose(&sys, &rug::Rational::from(9), c.pose.x, (&c.point.x_exact, &c.point.y_exact));
+            assert_eq!(again.is_some(), c.certified.is_some());
+            eprintln!("{om}: cusp u = (9, {:.6}, {:.6}): {:?} ({:?})", c.point.x_exact.to_f64(), c.point.y_exact.to_f64(), c.certified, t.elapsed());
+        }
+        let ok = cusps.iter().filter(|c| c.certified.as_ref().map(|k| k.inside_cusp_box).unwrap_or(false)).count();
+        eprintln!("{om}: {ok} of {} cusps certified", cusps.len());
+        // OM1: the two cusps off the symmetry line u2 = u3 are certified; the one on it,
+        // (24, 24), has its triple point on q3 = 0 where the cusp system is singular (known
+        // limitation, docs/dv.md).
+        if om == Om::One {
+            assert!(ok >= 2, "OM1: the cusps (18/7, 9) and (9, 18/7) certified");
+        } else {
+            assert_eq!(ok, 2, "OM2: both cusps (9, 18), (18, 9) certified");
+        }
+        for c in cusps.iter().filter_map(|c| c.certified.as_ref()) {
+            // a certified enclosure is a genuine box around the f64 pose
+            assert!(c.x_box.iter().all(|b| b[0] < b[1]));
+        }
+    }
+}

@@ -15,7 +15,10 @@
 //!    real branches cross); H > 0: isolated real point; 0 in H(box) and alpha a root of
 //!    gcd(gx, Res_y(S_y, H)) and beta a root of gcd(gy, Res_x(S_x, H)) (exact tests): cusp
 //!    (degenerate singular point, H = 0: the fibre has a triple solution); otherwise undecided.
-//!    That a *real pose* lies above a cusp is not checked here (see docs/dv.md).
+//!    That a *real pose* lies above a cusp is not checked by `singular_points`. `slice_cusps`
+//!    finds one with an f64 search (`preimage`: numerical evidence, residual < 1e-7) and then
+//!    tries to certify the real triple point with a Krawczyk test on the cusp system
+//!    (`cusp_cert`, MPFR intervals): `SliceCusp::certified` (see that module for the statement).
 
 use crate::poly::upoly::UPoly;
 use crate::poly::MPoly;
@@ -213,6 +216,9 @@ pub struct SliceCusp {
     pub point: SingularPoint,
     /// A real point (z, q) of V with F(z, q) at the cusp (f64 search, residual reported).
     pub pose: crate::elim::preimage::Preimage,
+    /// The triple point certified by a Krawczyk test on the cusp system (`cusp_cert`), when it
+    /// succeeds; see there for exactly what it proves.
+    pub certified: Option<crate::elim::cusp_cert::CertifiedCuspPose>,
 }
 
 /// Relative residual below which the f64 search counts as having found a real pose.
@@ -237,7 +243,9 @@ pub fn slice_cusps(dv: &crate::elim::dv::Dv, r: &Rational, bits: u32) -> (Vec<Sl
                 eprintln!("cusp candidate u = ({a}, {u2}, {u3}): best real point of V residual {:.3e}", pose.residual);
             }
             if pose.residual < POSE_RESIDUAL {
-                cusps.push(SliceCusp { point: p.clone(), pose });
+                let a_exact = Rational::from(r * r);
+                let certified = crate::elim::cusp_cert::certify_cusp_pose(&sys, &a_exact, pose.x, (&p.x_exact, &p.y_exact));
+                cusps.push(SliceCusp { point: p.clone(), pose, certified });
             }
         }
     }

@@ -20,5 +20,6 @@ pub mod cusps;
 pub mod preimage;
 pub mod user;
 pub mod membership;
+pub mod cusp_cert;
 
 pub use dv::{discriminant_variety, discriminant_variety_for, Dv};

@@ -793,6 +793,9 @@ fn check_dominant(sys: &DkpSystem, factors: &[MPoly], d: &Value) -> Result<(usiz
             return Err(inv("system degree beyond the checker's tables"));
         }
     }
+    if sys.f.iter().any(|p| p.degree_in(0).unwrap_or(0) > 2) {
+        return Err(inv("F of degree > 2 in z: not supported by this checker"));
+    }
     let i = as_u64(field(d, "factor")?, "dominant.factor")? as usize;
     let f = factors.get(i).ok_or_else(|| mal("dominant.factor out of range"))?;
     let f_abc = abc_form(f)?;

@@ -36,6 +36,10 @@ pub struct PathArgs {
     /// Radius (< 1) of the disk of the detour roadmap in (q2, q3).
     #[arg(long, default_value_t = 0.97)]
     pub detour_radius: f64,
+    /// Prove instead that *no* non-singular path joins the two waypoints (a wall certificate,
+    /// schema rps3/path/separation/1; implemented for OM1, P1 and P4).
+    #[arg(long)]
+    pub prove_separated: bool,
 }
 
 #[derive(serde::Serialize)]
@@ -73,6 +77,9 @@ struct SegmentJson {
 
 pub fn run(a: &PathArgs) -> CliResult {
     let om = Om::from_number(a.om).ok_or_else(|| CliError::usage("--om must be 1 or 2"))?;
+    if a.prove_separated {
+        return run_separation(a, om);
+    }
     let specs = a
         .via
         .split(',')
@@ -183,4 +190,27 @@ fn print_text(r: &PathJson) {
             if r.closed { " by a closed loop (its joint-space image is a closed loop too)" } else { "" }
         );
     }
+}
+
+/// `--prove-separated`: the wall certificate that no non-singular path joins P1 and P4 (OM1).
+fn run_separation(a: &PathArgs, om: Om) -> CliResult {
+    let mut names: Vec<String> = a.via.split(',').map(|s| s.trim().to_uppercase()).filter(|s| !s.is_empty()).collect();
+    names.sort();
+    if om != Om::One || names != ["P1", "P4"] {
+        return Err(CliError::usage("--prove-separated is implemented for --om 1 --via P1,P4 (or P4,P1) only"));
+    }
+    let cert = crate::workspace::separation::om1_p1_p4_certificate().map_err(CliError::undecided)?;
+    let summary = crate::verify::path::verify(&cert)
+        .map_err(|e| CliError::undecided(format!("the independent checker rejected the wall: {e}")))?;
+    if let Some(out) = &a.out {
+        crate::cert::write_json_atomic(out, &cert).map_err(CliError::usage)?;
+    }
+    if a.json {
+        let v = serde_json::json!({"om": 1, "separated": true, "verifier": summary, "certificate": cert});
+        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+    } else {
+        println!("OM1: no non-singular path from P1 to P4 (proven)");
+        println!("checker: {summary}");
+    }
+    Ok(super::exit::OK)
 }

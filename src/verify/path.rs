@@ -171,6 +171,9 @@ fn krawczyk(om: Om, f: &[MPoly; 3], rho: &[Rational; 3], lo: &[Rational; 3], hi:
 /// Checks a `rps3/path/1` certificate; Ok carries a one-line summary.
 pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let schema = field(v, "schema")?.as_str().unwrap_or("");
+    if schema == SEPARATION_SCHEMA {
+        return verify_separation(v);
+    }
     if schema != "rps3/path/1" {
         return Err(mal(format!("schema {schema:?} is not rps3/path/1")));
     }
@@ -321,5 +324,484 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
         if sign > 0 { "> 0" } else { "< 0" },
         if distinct > 0 { format!("; visits {distinct} distinct DKP solutions of one joint position (Krawczyk)") } else { String::new() },
         if closed { "; closed" } else { "" }
+    ))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Separation certificates (`rps3/path/separation/1`): *no* non-singular path joins two poses.
+//
+// The claim: every continuous path of poses of the mode (any z, any orientation, across the
+// chart boundary too) from the DKP solution in the `inside` box to the one in the `outside` box
+// meets det A = 0. The proof is a wall: a closed region K of the chart with D > 0 at the inside
+// pose and D <= 0 on the whole boundary of K, the outside pose not in K. A path starting in K
+// has its chart representative continuous until it leaves K (K stays away from the chart
+// boundary), so D, positive at the start, is <= 0 where the path leaves: it vanishes on the way.
+//
+// Coordinates (OM1 only): z = sqrt5 Z, and the stereographic chart of the hemisphere q4 > 0,
+// (q2, q3, q4) = (2 sqrt5 A, 2 sqrt5 B, 5 - m) / (5 + m), m = A^2 + B^2 < 5. Because every term
+// of D has deg_z + deg_q2 odd and deg_q3 even (checked), D (5 + m)^9 = sqrt5 E(Z, A, B) with E
+// rational: sign E = sign D on the chart. K = {Z <= 0, m <= sigma(Z)^2}, sigma piecewise linear
+// through exact knots (sigma(0) = 0, constant below the last knot), sigma^2 < 5.
+// The boundary of K is the wall {m = sigma(Z)^2} plus the apex (0, 0, 0). D is invariant under
+// the rotation by 120 degrees about the z axis (checked exactly modulo N, with sqrt3 as a ring
+// variable), and so is the wall: the wall is checked on the sector |phi| <= 2 atan(t_max) >= 60
+// degrees, parametrised by t = tan(phi / 2): (A, B) = sigma ((1 - t^2), 2t) / (1 + t^2).
+// - apex: E has no terms of degree < 3 (checked), so on the cone Z = -mu rho, (A, B) = rho (c, s)
+//   E / rho^3 is a polynomial P(rho, c, s); P < 0 on [0, rho0] x sector (interval bisection);
+// - singular point p = (Z*, A*, 0) of {E = 0}, on the wall: along the wall near p,
+//   G(u, t) = E(Z* + u, sigma (1 - t^2), sigma 2t) (1 + t^2)^d with sigma = A* + kappa u has
+//   G = 0 and grad G = 0 at 0 exactly, and its Hessian enclosed on [-du, du] x [-dt, dt] is
+//   negative definite (upper bound of G_uu < 0, lower bound of det > 0): G < 0 there except at 0
+//   (Taylor with integral remainder);
+// - elsewhere on Z in [Z_min, -mu rho0]: E < 0 on every cell (MPFR interval bisection);
+// - tail Z <= Z_min: with tau = -1/Z, tau^deg E is a polynomial in tau; < 0 on [0, -1/Z_min].
+
+pub const SEPARATION_SCHEMA: &str = "rps3/path/separation/1";
+
+fn qr(n: i64, d: i64) -> Rational {
+    Rational::from((n, d))
+}
+
+fn q_pow(r: &Rational, k: u32) -> Rational {
+    let mut out = Rational::from(1);
+    for _ in 0..k {
+        out *= r;
+    }
+    out
+}
+
+/// D(-z, -q2, q3, q4) = -D and D even in q3 (term parities), OM1 unknowns (z, q2, q3, q4).
+pub fn om1_parities_hold(d: &MPoly) -> bool {
+    d.terms().all(|(e, _)| (e[0] + e[1]) % 2 == 1 && e[2] % 2 == 0)
+}
+
+/// D(z, R(q2, q3), q4) = D modulo N for the rotation R by 120 degrees, decided exactly (sqrt3 as
+/// a fifth variable reduced by s^2 - 3).
+pub fn om1_rotation_invariant(d: &MPoly) -> bool {
+    let n = 5;
+    let v = |i: usize| MPoly::var(n, i);
+    let half = qr(1, 2);
+    let s = v(4);
+    // (q2, q3) -> (-q2/2 - s q3/2, s q2/2 - q3/2)
+    let q2r = (&(-&v(1)) - &(&s * &v(2))).scale(&half);
+    let q3r = (&(&s * &v(1)) - &v(2)).scale(&half);
+    let d5 = d.remap(n, &[0, 1, 2, 3]);
+    let rot = d5.compose(&[v(0), q2r, q3r, v(3), v(4)]);
+    let three = MPoly::constant(n, Rational::from(3));
+    let sq = &(&s * &s) - &three;
+    let diff = (&rot - &d5).rem_monic(&sq, 4);
+    let nn = &(&(&(&v(1) * &v(1)) + &(&v(2) * &v(2))) + &(&v(3) * &v(3))) - &MPoly::one(n);
+    diff.rem_monic(&nn, 3).is_zero()
+}
+
+/// E(Z, A, B) = D (5 + m)^dq / sqrt5 in the scaled stereographic chart (requires the parities).
+pub fn om1_scaled_stereographic(d: &MPoly) -> MPoly {
+    let n = 3;
+    let (zv, av, bv) = (MPoly::var(n, 0), MPoly::var(n, 1), MPoly::var(n, 2));
+    let m = &(&av * &av) + &(&bv * &bv);
+    let five = MPoly::constant(n, Rational::from(5));
+    let (minus, plus) = (&five - &m, &five + &m);
+    let dq = d.terms().map(|(e, _)| e[1] + e[2] + e[3]).max().unwrap_or(0);
+    let mut out = MPoly::zero(n);
+    for (e, c) in d.terms() {
+        let (i, j, k, l) = (e[0], e[1], e[2], e[3]);
+        // 5^{(i+j+k-1)/2} 2^{j+k} Z^i A^j B^k (5 - m)^l (5 + m)^{dq - j - k - l}
+        let coef = Rational::from(c * q_pow(&Rational::from(5), (i + j + k - 1) / 2)) * q_pow(&Rational::from(2), j + k);
+        let mono = MPoly::monomial(vec![i, j, k], coef);
+        let t = &(&mono * &minus.pow(l)) * &plus.pow(dq - j - k - l);
+        out += &t;
+    }
+    let _ = zv;
+    out
+}
+
+/// Exact range of c(t) = (1 - t^2)/(1 + t^2) and s(t) = 2t/(1 + t^2) for t in [t0, t1] within
+/// [-1, 1] (s is increasing there; c depends on t^2 only).
+fn circle_ranges(t0: &Rational, t1: &Rational) -> ([Rational; 2], [Rational; 2]) {
+    let c = |t: &Rational| {
+        let t2 = Rational::from(t * t);
+        Rational::from(1 - t2.clone()) / Rational::from(1 + t2)
+    };
+    let s = |t: &Rational| {
+        let t2 = Rational::from(t * t);
+        Rational::from(t * 2u32) / Rational::from(1 + t2)
+    };
+    let (a0, a1) = (Rational::from(t0.abs_ref()), Rational::from(t1.abs_ref()));
+    let cmax = if *t0 <= 0 && *t1 >= 0 { Rational::from(1) } else if a0 < a1 { c(t0) } else { c(t1) };
+    let cmin = if a0 > a1 { c(t0) } else { c(t1) };
+    ([cmin, cmax], [s(t0), s(t1)])
+}
+
+/// The wall sigma(Z): exact knots (Z_k, sigma_k), Z_0 = 0 > Z_1 > ..., constant below the last.
+#[derive(Clone, Debug)]
+pub struct Wall {
+    pub knots: Vec<(Rational, Rational)>,
+}
+
+impl Wall {
+    /// sigma at an exact Z <= 0.
+    pub fn sigma(&self, z: &Rational) -> Rational {
+        let k = &self.knots;
+        if *z <= k[k.len() - 1].0 {
+            return k[k.len() - 1].1.clone();
+        }
+        for w in k.windows(2) {
+            if *z <= w[0].0 && *z >= w[1].0 {
+                let f = Rational::from(z - &w[1].0) / Rational::from(&w[0].0 - &w[1].0);
+                return Rational::from(&w[1].1 + Rational::from(&f * Rational::from(&w[0].1 - &w[1].1)));
+            }
+        }
+        k[0].1.clone()
+    }
+    /// min and max of sigma over [z0, z1] (z0 <= z1 <= 0), exactly (piecewise linear).
+    pub fn range(&self, z0: &Rational, z1: &Rational) -> (Rational, Rational) {
+        let mut vals = vec![self.sigma(z0), self.sigma(z1)];
+        for (zk, sk) in &self.knots {
+            if zk > z0 && zk < z1 {
+                vals.push(sk.clone());
+            }
+        }
+        let mn = vals.iter().min().cloned().unwrap_or_default();
+        let mx = vals.iter().max().cloned().unwrap_or_default();
+        (mn, mx)
+    }
+}
+
+/// Parameters of a wall proof (all exact).
+#[derive(Clone, Debug)]
+pub struct WallProof {
+    pub wall: Wall,
+    pub mu: Rational,
+    pub rho0: Rational,
+    pub point: [Rational; 3],
+    pub kappa: Rational,
+    pub du: Rational,
+    pub dt: Rational,
+    pub t_max: Rational,
+    pub max_depth: u32,
+}
+
+/// What a checked wall proof measured.
+#[derive(Clone, Debug, Default)]
+pub struct WallReport {
+    pub cells: usize,
+    pub apex_cells: usize,
+    pub tail_cells: usize,
+}
+
+fn mi(lo: &Rational, hi: &Rational) -> MpfrI {
+    MpfrI::from_rational_bounds(lo, hi, PREC)
+}
+
+/// Bisection of the rectangle [x0, x1] x [t0, t1] until `neg` proves each cell; `skip` cells are
+/// covered elsewhere. Err(cell) on failure.
+fn bisect2(
+    x0: Rational,
+    x1: Rational,
+    t0: Rational,
+    t1: Rational,
+    max_depth: u32,
+    skip: &dyn Fn(&Rational, &Rational, &Rational, &Rational) -> bool,
+    neg: &dyn Fn(&Rational, &Rational, &Rational, &Rational) -> bool,
+    count: &mut usize,
+) -> Result<(), String> {
+    let mut stack = vec![(x0, x1, t0, t1, 0u32)];
+    while let Some((a, b, c, d, dep)) = stack.pop() {
+        if skip(&a, &b, &c, &d) {
+            continue;
+        }
+        *count += 1;
+        if neg(&a, &b, &c, &d) {
+            continue;
+        }
+        if dep >= max_depth {
+            return Err(format!("cell [{}, {}] x [{}, {}] not proven (depth {dep})", a.to_f64(), b.to_f64(), c.to_f64(), d.to_f64()));
+        }
+        let mx = Rational::from(&a + &b) / 2u32;
+        let mt = Rational::from(&c + &d) / 2u32;
+        stack.push((a.clone(), mx.clone(), c.clone(), mt.clone(), dep + 1));
+        stack.push((a, mx.clone(), mt.clone(), d.clone(), dep + 1));
+        stack.push((mx.clone(), b.clone(), c, mt.clone(), dep + 1));
+        stack.push((mx, b, mt, d, dep + 1));
+    }
+    Ok(())
+}
+
+/// Checks the wall proof for E (see the section comment): E <= 0 on the whole wall, = 0 only at
+/// the apex and the singular point (and its rotations).
+pub fn check_wall(e: &MPoly, p: &WallProof) -> Result<WallReport, String> {
+    use crate::interval::CompiledWithGradient;
+    let k = &p.wall.knots;
+    let zero = Rational::new();
+    if k.len() < 3 || k[0].0 != 0 || k[0].1 != 0 {
+        return Err("the wall must start at the apex knot (0, 0)".into());
+    }
+    if k.windows(2).any(|w| w[1].0 >= w[0].0) {
+        return Err("wall knots must have strictly decreasing Z".into());
+    }
+    if k[1..].iter().any(|(_, s)| *s <= 0 || Rational::from(s * s) >= 5) {
+        return Err("sigma must be in (0, sqrt5) below the apex (K inside the chart)".into());
+    }
+    // Sector: 2 atan(t_max) >= 60 degrees <=> 3 t_max^2 >= 1, and t_max <= 1.
+    if !(Rational::from(&p.t_max * &p.t_max) * 3u32 >= 1 && p.t_max <= 1) {
+        return Err("t_max must satisfy 1/sqrt3 <= t_max <= 1".into());
+    }
+    // Apex: knot 1 is (-mu rho0, rho0).
+    let z_apex = -Rational::from(&p.mu * &p.rho0);
+    if k[1].0 != z_apex || k[1].1 != p.rho0 || p.mu <= 0 || p.rho0 <= 0 {
+        return Err("the first wall piece must be the cone Z = -mu sigma up to sigma = rho0".into());
+    }
+    let mut rep = WallReport::default();
+    // Homogeneous parts below degree 3 vanish.
+    if e.terms().any(|(ex, _)| ex.iter().sum::<u32>() < 3) {
+        return Err("E has terms of degree < 3 at the apex".into());
+    }
+    // P(rho, c, s) = sum over terms of coef (-mu)^i rho^{deg-3} c^j s^k.
+    let mut papex = MPoly::zero(3);
+    for (ex, c) in e.terms() {
+        let deg = ex[0] + ex[1] + ex[2];
+        let coef = Rational::from(c * q_pow(&Rational::from(-&p.mu), ex[0]));
+        papex.add_term(vec![deg - 3, ex[1], ex[2]], coef);
+    }
+    let papex_c = CompiledWithGradient::<MpfrI>::new(&papex, &CTX);
+    let tneg = Rational::from(-&p.t_max);
+    bisect2(
+        zero.clone(),
+        p.rho0.clone(),
+        tneg.clone(),
+        p.t_max.clone(),
+        p.max_depth,
+        &|_, _, _, _| false,
+        &|r0, r1, t0, t1| {
+            let (c, s) = circle_ranges(t0, t1);
+            papex_c.eval_best(&[mi(r0, r1), mi(&c[0], &c[1]), mi(&s[0], &s[1])]).is_negative()
+        },
+        &mut rep.apex_cells,
+    )
+    .map_err(|m| format!("apex: {m}"))?;
+    // Singular point.
+    let [zs, a_s, bs] = &p.point;
+    if *bs != 0 || *a_s <= 0 || *zs >= z_apex {
+        return Err("the singular point must be (Z*, A* > 0, 0) below the apex piece".into());
+    }
+    let (zlo, zhi) = (Rational::from(zs - &p.du), Rational::from(zs + &p.du));
+    for (zz, want) in [(zlo.clone(), Rational::from(a_s - Rational::from(&p.kappa * &p.du))), (zhi.clone(), Rational::from(a_s + Rational::from(&p.kappa * &p.du)))] {
+        if !k.iter().any(|(zk, sk)| *zk == zz && *sk == want) {
+            return Err(format!("no wall knot (Z* -+ du, A* -+ kappa du) at Z = {zz}"));
+        }
+    }
+    if k.iter().any(|(zk, sk)| *zk > zlo && *zk < zhi && (*zk != *zs || sk != a_s)) {
+        return Err("the wall is not the line sigma = A* + kappa (Z - Z*) on [Z* - du, Z* + du]".into());
+    }
+    if p.du <= 0 || p.dt <= 0 || p.dt >= p.t_max || zlo <= *k.last().map(|x| &x.0).unwrap_or(&zero) {
+        return Err("bad du or dt".into());
+    }
+    let g = wall_local_polynomial(e, p);
+    let origin = [Rational::new(), Rational::new()];
+    if g.eval(&origin) != 0 || g.derivative(0).eval(&origin) != 0 || g.derivative(1).eval(&origin) != 0 {
+        return Err("the singular point is not a critical zero of E along the wall".into());
+    }
+    let v = [mi(&Rational::from(-&p.du), &p.du), mi(&Rational::from(-&p.dt), &p.dt)];
+    let guu = eval_best(&g.derivative(0).derivative(0), &v, &CTX);
+    let gut = eval_best(&g.derivative(0).derivative(1), &v, &CTX);
+    let gtt = eval_best(&g.derivative(1).derivative(1), &v, &CTX);
+    if !(guu.is_negative() && guu.mul(&gtt).sub(&gut.sqr()).is_positive()) {
+        return Err("the Hessian along the wall is not proven negative definite near the singular point".into());
+    }
+    // Regular part.
+    let ec = CompiledWithGradient::<MpfrI>::new(e, &CTX);
+    let wall = &p.wall;
+    let dt = p.dt.clone();
+    let (zlo2, zhi2) = (zlo.clone(), zhi.clone());
+    let skip = move |z0: &Rational, z1: &Rational, t0: &Rational, t1: &Rational| -> bool {
+        *z0 >= zlo2 && *z1 <= zhi2 && *t0 >= Rational::from(-&dt) && *t1 <= dt
+    };
+    let negf = |z0: &Rational, z1: &Rational, t0: &Rational, t1: &Rational| -> bool {
+        let (smin, smax) = wall.range(z0, z1);
+        let sg = mi(&smin, &smax);
+        let (c, s) = circle_ranges(t0, t1);
+        let a = sg.mul(&mi(&c[0], &c[1]));
+        let b = sg.mul(&mi(&s[0], &s[1]));
+        ec.eval_best(&[mi(z0, z1), a, b]).is_negative()
+    };
+    for w in k[1..].windows(2) {
+        bisect2(w[1].0.clone(), w[0].0.clone(), tneg.clone(), p.t_max.clone(), p.max_depth, &skip, &negf, &mut rep.cells)
+            .map_err(|m| format!("wall: {m}"))?;
+    }
+    // Tail.
+    let zmin = &k[k.len() - 1].0;
+    let smin = &k[k.len() - 1].1;
+    let coeffs = e.coeffs_in(0);
+    let dz = coeffs.len().saturating_sub(1) as u32;
+    let mut tail = MPoly::zero(3);
+    for (i, ci) in coeffs.iter().enumerate() {
+        let sgn = if i % 2 == 0 { Rational::from(1) } else { Rational::from(-1) };
+        for (ex, c) in ci.terms() {
+            tail.add_term(vec![dz - i as u32, ex[1], ex[2]], Rational::from(c * &sgn));
+        }
+    }
+    let tail_c = CompiledWithGradient::<MpfrI>::new(&tail, &CTX);
+    let tau_max = Rational::from(-Rational::from(1) / zmin.clone());
+    let sg = mi(smin, smin);
+    bisect2(
+        zero,
+        tau_max,
+        tneg,
+        p.t_max.clone(),
+        p.max_depth,
+        &|_, _, _, _| false,
+        &|u0, u1, t0, t1| {
+            let (c, s) = circle_ranges(t0, t1);
+            tail_c.eval_best(&[mi(u0, u1), sg.mul(&mi(&c[0], &c[1])), sg.mul(&mi(&s[0], &s[1]))]).is_negative()
+        },
+        &mut rep.tail_cells,
+    )
+    .map_err(|m| format!("tail: {m}"))?;
+    Ok(rep)
+}
+
+/// G(u, t) = E(Z* + u, sigma (1 - t^2), sigma 2t) (1 + t^2)^d, sigma = A* + kappa u, d the degree
+/// of E in (A, B): E along the wall near the singular point, times a positive factor.
+pub fn wall_local_polynomial(e: &MPoly, p: &WallProof) -> MPoly {
+    let dab = e.terms().map(|(ex, _)| ex[1] + ex[2]).max().unwrap_or(0);
+    let mut eh = MPoly::zero(4);
+    for (ex, c) in e.terms() {
+        eh.add_term(vec![ex[0], ex[1], ex[2], dab - ex[1] - ex[2]], c.clone());
+    }
+    let (u, t) = (MPoly::var(2, 0), MPoly::var(2, 1));
+    let one = MPoly::one(2);
+    let sigma = &MPoly::constant(2, p.point[1].clone()) + &u.scale(&p.kappa);
+    let t2 = &t * &t;
+    let images = [
+        &MPoly::constant(2, p.point[0].clone()) + &u,
+        &sigma * &(&one - &t2),
+        &sigma * &t.scale(&Rational::from(2)),
+        &one + &t2,
+    ];
+    eh.compose(&images)
+}
+
+fn rat_list(v: &Value, what: &str) -> Result<Vec<Rational>, VerifyError> {
+    arr(v, what)?.iter().map(|x| rat(x, what)).collect()
+}
+
+fn solution_box(v: &Value, what: &str) -> Result<([Rational; 3], [Rational; 3]), VerifyError> {
+    let rows = arr(v, what)?;
+    if rows.len() != 3 {
+        return Err(mal(format!("{what}: expected 3 rows")));
+    }
+    let mut lo: [Rational; 3] = Default::default();
+    let mut hi: [Rational; 3] = Default::default();
+    for i in 0..3 {
+        let r = rat_list(&rows[i], what)?;
+        if r.len() != 2 || r[0] > r[1] {
+            return Err(mal(format!("{what}: rows must be [lo, hi]")));
+        }
+        lo[i] = r[0].clone();
+        hi[i] = r[1].clone();
+    }
+    Ok((lo, hi))
+}
+
+/// Upper bound of m = A^2 + B^2 = 5 r^2 / (1 + q4)^2 (r^2 = q2^2 + q3^2) and the Z range of a
+/// projection box (z, q2, q3), as MPFR intervals.
+fn stereo_of_box(lo: &[Rational; 3], hi: &[Rational; 3]) -> Option<(MpfrI, MpfrI)> {
+    let u = lift(Om::One, lo, hi)?;
+    let r2 = u[1].sqr().add(&u[2].sqr());
+    let five = MpfrI::from_rational(&Rational::from(5), PREC);
+    let m = five.mul(&r2).div(&MpfrI::one(PREC).add(&u[3]).sqr())?;
+    let z = u[0].div(&five.sqrt()?)?;
+    Some((m, z))
+}
+
+/// Checks a `rps3/path/separation/1` certificate.
+pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
+    let g = rat(field(v, "g")?, "g")?;
+    let h = rat(field(v, "h")?, "h")?;
+    let design = Design::new(g, h).map_err(mal)?;
+    let om = field(v, "om")?.as_u64().and_then(|n| Om::from_number(n as u8)).ok_or_else(|| mal("om must be 1 or 2"))?;
+    if om != Om::One {
+        return Err(mal("separation certificates are implemented for OM1 only"));
+    }
+    let sys = dkp_system(&design, om);
+    let d = &sys.jac_det;
+    if !om1_parities_hold(d) {
+        return Err(inv("D does not have the parities the scaled chart needs"));
+    }
+    if !om1_rotation_invariant(d) {
+        return Err(inv("D is not invariant under the rotation by 120 degrees"));
+    }
+    let e = om1_scaled_stereographic(d);
+    let w = field(v, "wall")?;
+    let knots = arr(field(w, "knots")?, "knots")?
+        .iter()
+        .map(|kn| {
+            let r = rat_list(kn, "knot")?;
+            if r.len() != 2 {
+                return Err(mal("a knot is [Z, sigma]"));
+            }
+            Ok((r[0].clone(), r[1].clone()))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let sp = field(w, "singular_point")?;
+    let pt = rat_list(field(sp, "point")?, "singular_point.point")?;
+    if pt.len() != 3 {
+        return Err(mal("singular_point.point: 3 entries"));
+    }
+    let proof = WallProof {
+        wall: Wall { knots },
+        mu: rat(field(field(w, "apex")?, "mu")?, "mu")?,
+        rho0: rat(field(field(w, "apex")?, "rho0")?, "rho0")?,
+        point: [pt[0].clone(), pt[1].clone(), pt[2].clone()],
+        kappa: rat(field(sp, "kappa")?, "kappa")?,
+        du: rat(field(sp, "du")?, "du")?,
+        dt: rat(field(sp, "dt")?, "dt")?,
+        t_max: rat(field(w, "t_max")?, "t_max")?,
+        max_depth: field(w, "max_depth")?.as_u64().filter(|d| *d <= 30).ok_or_else(|| mal("max_depth <= 30"))? as u32,
+    };
+    let rep = check_wall(&e, &proof).map_err(|m| inv(format!("wall: {m}")))?;
+    // The two poses.
+    let rho = rat3(field(v, "rho")?, "rho")?;
+    if rho.iter().any(|r| *r <= 0) {
+        return Err(mal("rho must be positive"));
+    }
+    let inside = field(v, "inside")?;
+    let outside = field(v, "outside")?;
+    let (ilo, ihi) = solution_box(field(inside, "solution_box")?, "inside.solution_box")?;
+    let (olo, ohi) = solution_box(field(outside, "solution_box")?, "outside.solution_box")?;
+    for (name, lo, hi) in [("inside", &ilo, &ihi), ("outside", &olo, &ohi)] {
+        if !box_in_open_disk(lo, hi) {
+            return Err(inv(format!("{name} box: not inside the open disk")));
+        }
+        if !krawczyk(om, &sys.f, &rho, lo, hi) {
+            return Err(inv(format!("{name} box: Krawczyk test fails (no proven unique DKP solution)")));
+        }
+    }
+    let u = lift(om, &ilo, &ihi).ok_or_else(|| inv("inside box outside the disk"))?;
+    if sign_of(d, &u) != Some(1) {
+        return Err(inv("inside box: det A not proven > 0"));
+    }
+    // Inside K: Z < 0 and m < sigma(Z)^2 on the whole box.
+    let (m, z) = stereo_of_box(&ilo, &ihi).ok_or_else(|| inv("inside box: no lift"))?;
+    let (Some(z0), Some(z1)) = (z.lo_rational(), z.hi_rational()) else { return Err(inv("inside box: unbounded")) };
+    if z1 >= 0 {
+        return Err(inv("inside box: not below z = 0"));
+    }
+    let (smin, _) = proof.wall.range(&z0, &z1);
+    if !MpfrI::from_rational(&Rational::from(&smin * &smin), PREC).sub(&m).is_positive() {
+        return Err(inv("inside box: not proven inside the wall"));
+    }
+    // Outside K: z > 0 on the whole box.
+    if olo[0] <= 0 {
+        return Err(inv("outside box: not proven above z = 0 (outside the wall)"));
+    }
+    let il = inside.get("label").and_then(|l| l.as_str()).unwrap_or("inside");
+    let ol = outside.get("label").and_then(|l| l.as_str()).unwrap_or("outside");
+    Ok(format!(
+        "separation OM1: every path of poses from {il} to {ol} meets det A = 0 (wall of {} knots: {} wall cells, {} apex cells, {} tail cells, D <= 0 on the wall, = 0 only at the apex and a conical point)",
+        proof.wall.knots.len(),
+        rep.cells,
+        rep.apex_cells,
+        rep.tail_cells
     ))
 }

@@ -18,3 +18,4 @@ pub mod segment;
 pub mod plot;
 pub mod aspects;
 pub mod slice;
+pub mod separation;

@@ -1,0 +1,88 @@
+//! Proofs that *no* non-singular path joins two poses: a wall around one of them on which
+//! det A <= 0 (see `verify::path`, "Separation certificates", for the argument and the checks).
+//!
+//! Found for OM1: P4 (z = -2.88, det A > 0) lies in a component of {det A > 0} that a wall
+//! encloses: a surface of revolution about the z axis, from the apex (0, 0, 0) of a cone of
+//! {D = 0} (D has a triple zero there: its lowest terms are the cubic 6 Re(zeta^3) - 7 z |zeta|^2
+//! + z^3, zeta = q2 + i q3, up to a constant) down to z = -infinity, through the three conical
+//! points (z, |q|) = (-16 sqrt5/9, sqrt5/3) of {D = 0}, where the blob of P4 touches the rest of
+//! {det A > 0} in a single point (D = 0 there). So P1 -> P4 has no non-singular path, not even
+//! across the chart boundary, and {det A > 0} has at least two components (P1's and P4's); by the
+//! mirror symmetry (z, q2, q3) -> (-z, -q2, q3), which maps D to -D, so has {det A < 0}.
+//!
+//! The wall's knots were chosen from an f64 scan (the midpoint of the band of radii where D < 0
+//! on the whole circle); they are proof hints: the checker proves the claim from them.
+
+use super::endpoint::ReducedSystem;
+use super::named::resolve;
+use crate::robot::{dkp_system, Design, Om};
+use crate::solve::exact;
+use rug::Rational;
+use serde_json::{json, Value};
+
+fn q(s: &str) -> String {
+    s.to_string()
+}
+
+/// The wall of OM1 (unit design) in the scaled stereographic coordinates (Z, sigma).
+pub fn om1_wall_json() -> Value {
+    let knots: Vec<[String; 2]> = [
+        ("0", "0"),
+        ("-3/50", "1/10"),
+        ("-1/10", "19/100"),
+        ("-1/5", "21/50"),
+        ("-3/10", "3/4"),
+        ("-1/2", "17/20"),
+        ("-1", "9/10"),
+        ("-3/2", "24/25"),
+        ("-311/180", "397/400"),
+        ("-329/180", "403/400"),
+        ("-2", "103/100"),
+        ("-5/2", "109/100"),
+        ("-3", "567/500"),
+        ("-16/5", "23/20"),
+    ]
+    .iter()
+    .map(|(a, b)| [q(a), q(b)])
+    .collect();
+    json!({
+        "coordinates": "z = sqrt5 Z; (q2, q3, q4) = (2 sqrt5 A, 2 sqrt5 B, 5 - m) / (5 + m), m = A^2 + B^2; wall m = sigma(Z)^2",
+        "knots": knots,
+        "apex": {"mu": "3/5", "rho0": "1/10"},
+        "singular_point": {"point": ["-16/9", "1", "0"], "kappa": "-3/20", "du": "1/20", "dt": "3/80"},
+        "t_max": "3/5",
+        "max_depth": 16
+    })
+}
+
+/// A box holding exactly one DKP solution around a named pose, as certificate rows.
+fn named_box(design: &Design, om: Om, name: &str) -> Result<(Value, [Rational; 3]), String> {
+    let sys = dkp_system(design, om);
+    let np = resolve(design, om, name)?;
+    let red = ReducedSystem::new(&sys, &np.rho);
+    let (c, r) = red.isolating_box(&np.proj()).ok_or_else(|| format!("no isolating box around {name}"))?;
+    let rows: Vec<[String; 2]> = (0..3).map(|i| [exact(c[i] - r), exact(c[i] + r)]).collect();
+    Ok((json!({"label": name, "point": c.map(exact), "solution_box": rows}), np.rho))
+}
+
+/// The separation certificate P4 | P1 (OM1, unit design), unchecked: run
+/// `verify::path::verify` on it.
+pub fn om1_p1_p4_certificate() -> Result<Value, String> {
+    let design = Design::unit();
+    let (inside, rho) = named_box(&design, Om::One, "P4")?;
+    let (outside, rho1) = named_box(&design, Om::One, "P1")?;
+    if rho != rho1 {
+        return Err("P1 and P4 are not of one joint position".into());
+    }
+    Ok(json!({
+        "schema": crate::verify::path::SEPARATION_SCHEMA,
+        "g": "1",
+        "h": "1",
+        "om": 1,
+        "rho": rho.map(|r| r.to_string()),
+        "inside": inside,
+        "outside": outside,
+        "wall": om1_wall_json(),
+        "claim": "every continuous path of OM1 poses from the DKP solution in the inside box to the one in the outside box meets det A = 0"
+    }))
+}

@@ -1,0 +1,91 @@
+//! No non-singular path from P1 to P4 (OM1): the wall certificate is accepted, and broken walls
+//! are rejected.
+
+use rps3::verify::verify_value;
+
+#[test]
+fn separation_certificate_is_accepted() {
+    let v = rps3::workspace::separation::om1_p1_p4_certificate().unwrap();
+    let t = std::time::Instant::now();
+    let r = verify_value(&v);
+    eprintln!("{:?} in {:?}", r, t.elapsed());
+    r.unwrap();
+}
+
+fn load(name: &str) -> serde_json::Value {
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("certs").join(name);
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+}
+
+fn rejected(f: impl FnOnce(&mut serde_json::Value)) -> rps3::verify::VerifyError {
+    let mut v = load("path_om1_p1p4.json");
+    f(&mut v);
+    verify_value(&v).expect_err("tampered separation certificate accepted")
+}
+
+#[test]
+fn stored_separation_certificate_is_accepted() {
+    let s = verify_value(&load("path_om1_p1p4.json")).unwrap();
+    assert!(s.contains("from P4 to P1 meets det A = 0"), "{s}");
+}
+
+#[test]
+fn broken_walls_are_rejected() {
+    use rps3::verify::VerifyError::Invalid;
+    // A knot pulled into the blob of P4 (sigma 0.6 at Z = -1: D > 0 on part of that circle).
+    let e = rejected(|v| v["wall"]["knots"][6][1] = "3/5".into());
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // A knot pushed out into the rim patches (sigma 1.2 at Z = -1).
+    let e = rejected(|v| v["wall"]["knots"][6][1] = "6/5".into());
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // The wall no longer through the conical point.
+    let e = rejected(|v| v["wall"]["singular_point"]["point"][1] = "101/100".into());
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // Inside and outside swapped.
+    let e = rejected(|v| {
+        let i = v["inside"].clone();
+        v["inside"] = v["outside"].clone();
+        v["outside"] = i;
+    });
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // The apex cone too wide (it would leave the band where D < 0).
+    let e = rejected(|v| {
+        v["wall"]["apex"]["mu"] = "1/5".into();
+        v["wall"]["knots"][1][0] = "-1/50".into();
+    });
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // A sector too narrow for the rotation symmetry to cover the circle.
+    let e = rejected(|v| v["wall"]["t_max"] = "1/2".into());
+    assert!(matches!(e, Invalid(_)), "{e}");
+}
+
+/// The scaled stereographic E against the slower obvious method: its sign equals the sign of D
+/// (f64, at the lifted point) at sample points of the chart.
+#[test]
+fn scaled_chart_has_the_sign_of_det_a() {
+    use rps3::robot::{dkp_system, Design, Om};
+    use rps3::verify::path::{om1_parities_hold, om1_rotation_invariant, om1_scaled_stereographic};
+    use rps3::workspace::segment::DetA;
+    let sys = dkp_system(&Design::unit(), Om::One);
+    assert!(om1_parities_hold(&sys.jac_det));
+    assert!(om1_rotation_invariant(&sys.jac_det));
+    let e = om1_scaled_stereographic(&sys.jac_det);
+    let det = DetA::new(&sys);
+    let s5 = 5f64.sqrt();
+    let mut agree = 0;
+    for i in 0..400 {
+        let (zz, a, b) = (-6.0 + 0.031 * i as f64, 1.9 * ((i * 7 % 400) as f64 / 400.0 - 0.5), 1.9 * ((i * 13 % 400) as f64 / 400.0 - 0.5));
+        let m = a * a + b * b;
+        let p = [s5 * zz, 2.0 * s5 * a / (5.0 + m), 2.0 * s5 * b / (5.0 + m)];
+        let dv = det.value_f64(&p).unwrap();
+        let ev = rps3::robot::algebra::eval_f64(&e, &[zz, a, b]);
+        if dv.abs() > 1e-9 {
+            assert_eq!(dv > 0.0, ev > 0.0, "at (Z, A, B) = ({zz}, {a}, {b})");
+            agree += 1;
+        }
+    }
+    assert!(agree > 390);
+    // The point the wall passes through is a zero of D with zero gradient (a conical point).
+    let p = [-16.0 / 9.0 * s5, s5 / 3.0, 0.0];
+    assert!(det.value_f64(&p).unwrap().abs() < 1e-12);
+}

@@ -87,6 +87,13 @@ pub fn slice_document(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value, wi
             };
             o.insert("status".into(), st);
             o.insert("tries".into(), json!(cell.tries));
+            // sample solutions (decimal, for people; the proof is the certificate)
+            let poses: Vec<Value> = cell
+                .poses
+                .iter()
+                .map(|p| json!({"z": p.unknowns[0], "x": p.x, "y": p.y, "quaternion": p.quaternion, "det_a_sign": p.det_a_sign}))
+                .collect();
+            o.insert("sample_poses".into(), json!(poses));
             if with_certificates {
                 if let Some(cert) = &cell.certificate {
                     o.insert("certificate".into(), serde_json::to_value(cert).unwrap_or(Value::Null));

@@ -12,6 +12,9 @@ pub mod locate;
 
 pub use slice::{decompose, SliceCad, SliceSpec};
 pub mod bivariate;
+pub mod project3d;
+pub mod cad3d;
+pub mod doc3d;
 pub mod cusps;
 pub mod dvcache;
 pub mod plot;

@@ -27,7 +27,7 @@ use crate::poly::upoly::UPoly;
 use crate::poly::MPoly;
 use crate::robot::{DkpSystem, Om};
 use crate::roots::{isolate_descartes_in, real_roots_in, AlgebraicReal};
-use crate::solve::{solve_with_system, SolveOptions, Status};
+use crate::solve::{solve_with_system, PoseSolution, SolveOptions, Status};
 use rug::Rational;
 use std::cmp::Ordering;
 
@@ -157,6 +157,34 @@ fn refine_to(a: &mut AlgebraicReal, w: &Rational) {
     }
 }
 
+/// Refines sorted distinct roots until their enclosures are strictly ordered and strictly
+/// inside (lo, hi) (isolating intervals may share an endpoint; very close roots need more bits
+/// than the default width).
+pub fn separate(roots: &mut [AlgebraicReal], lo: &Rational, hi: &Rational) {
+    for _ in 0..200 {
+        let mut ok = true;
+        for k in 0..roots.len() {
+            let (a, b) = roots[k].enclosure();
+            let below = if k == 0 { lo.clone() } else { roots[k - 1].enclosure().1 };
+            if a < below || (a == below && roots[k].as_rational().is_none()) || (k > 0 && a <= below) {
+                ok = false;
+            }
+            if k + 1 == roots.len() && b >= *hi && roots[k].as_rational().is_none() {
+                ok = false;
+            }
+        }
+        if ok {
+            return;
+        }
+        for r in roots.iter_mut() {
+            let w = r.width();
+            if w > 0 {
+                r.refine_to_width(&Rational::from(&w >> 4u32));
+            }
+        }
+    }
+}
+
 /// An open x-sector (between two consecutive critical values or box edges) and its cylinder.
 #[derive(Clone, Debug)]
 pub struct Column {
@@ -198,6 +226,8 @@ pub struct Cell {
     pub certificate: Option<DkpCertificate>,
     /// Samples tried (1 when the first solve was certified).
     pub tries: usize,
+    /// The certified poses at the sample (one per pair q, -q), when certified.
+    pub poses: Vec<PoseSolution>,
 }
 
 /// Why two cells are adjacent.
@@ -270,6 +300,7 @@ pub fn decompose(spec: &SliceSpec, poly: &MPoly) -> Result<SliceCad, String> {
     for c in critical.iter_mut() {
         refine_to(c, &tiny_x);
     }
+    separate(&mut critical, &xl, &xh);
     // sector columns
     let mut columns = Vec::new();
     let mut cells = Vec::new();
@@ -292,6 +323,7 @@ pub fn decompose(spec: &SliceSpec, poly: &MPoly) -> Result<SliceCad, String> {
         for s in sections.iter_mut() {
             refine_to(s, &tiny_y);
         }
+        separate(&mut sections, &yl, &yh);
         let col = columns.len();
         let mut ids = Vec::new();
         for k in 0..=sections.len() {
@@ -312,6 +344,7 @@ pub fn decompose(spec: &SliceSpec, poly: &MPoly) -> Result<SliceCad, String> {
                 status: CountStatus::NotComputed,
                 certificate: None,
                 tries: 0,
+                poses: Vec::new(),
             });
             ids.push(id);
         }
@@ -432,7 +465,8 @@ impl SliceCad {
     pub fn count(&mut self, sys: &DkpSystem, opts: &SolveOptions, max_tries: usize) {
         use rayon::prelude::*;
         let spec = self.spec.clone();
-        let results: Vec<(Rational, CountStatus, Option<usize>, Option<DkpCertificate>, usize)> = self
+        type Solved = (Rational, CountStatus, Option<usize>, Option<DkpCertificate>, usize, Vec<PoseSolution>);
+        let results: Vec<Solved> = self
             .cells
             .par_iter()
             .map(|cell| {
@@ -443,15 +477,16 @@ impl SliceCad {
                     let out = solve_with_system(sys, &rho, opts);
                     match out.status {
                         Status::Certified => {
-                            return (ry, CountStatus::Certified, Some(out.real_solutions / 2), out.certificate, t + 1);
+                            return (ry, CountStatus::Certified, Some(out.real_solutions / 2), out.certificate, t + 1, out.poses);
                         }
                         Status::Undecided { reason } => last = reason,
                     }
                 }
-                (cell.sample[1].clone(), CountStatus::Undecided(last), None, None, max_tries.max(1))
+                (cell.sample[1].clone(), CountStatus::Undecided(last), None, None, max_tries.max(1), Vec::new())
             })
             .collect();
-        for (cell, (ry, st, n, cert, tries)) in self.cells.iter_mut().zip(results) {
+        for (cell, (ry, st, n, cert, tries, poses)) in self.cells.iter_mut().zip(results) {
+            cell.poses = poses;
             cell.sample[1] = ry;
             cell.status = st;
             cell.count = n;

@@ -1,6 +1,10 @@
-//! `rps3 cad`: a box of joint space swept by slice CADs rho1 = r at rational r, each with a
-//! certified count per open cell (the exact 3D projection is not computed, see docs/cad.md).
+//! `rps3 cad`: a 3D decomposition of a box of joint space with a certified count per open cell.
+//! By default the exact projection gives the critical rho1 values and every open rho1-interval
+//! is described by one sample slice (see src/cad/cad3d.rs); when the projection does not fit
+//! `--budget`, the measured steps are printed and, with `--sweep N`, a sweep of N rational
+//! slices is done instead (counts per slice only, no claim between slices).
 use super::{CliError, CliResult};
+use crate::cad::cad3d::{decompose3, Cad3Spec};
 use crate::cad::slice::SliceSpec;
 use crate::robot::parse_positive_rational;
 use rug::Rational;
@@ -14,16 +18,25 @@ pub struct CadArgs {
     /// lo1,hi1,lo2,hi2,lo3,hi3 (positive rationals); default 1,5,1/100,6,1/100,6.
     #[arg(long = "box")]
     pub bbox: Option<String>,
-    /// Number of rho1 slices (evenly spaced, rational, strictly inside [lo1, hi1]).
-    #[arg(long, default_value_t = 5)]
-    pub slices: usize,
+    /// Seconds allowed for the exact projection (checked between its steps).
+    #[arg(long, default_value_t = 60.0)]
+    pub budget: f64,
+    /// Instead of the exact 3D decomposition: N evenly spaced rational rho1 slices (1..=200).
+    #[arg(long)]
+    pub sweep: Option<usize>,
+    /// Deprecated alias of --sweep.
+    #[arg(long, hide = true)]
+    pub slices: Option<usize>,
+    /// Write the decomposition as JSON to this file (schema rps3/cad/2; a description, not a
+    /// certificate: `rps3 verify` checks the embedded slice certificates only via `rps3 slice`).
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
     #[arg(long)]
     pub json: bool,
 }
 
-pub fn run(a: &CadArgs) -> CliResult {
-    let om = super::slice::parse_om(a.om)?;
-    let b: Vec<Rational> = match &a.bbox {
+fn parse_box6(s: Option<&String>) -> Result<[Rational; 6], CliError> {
+    let b: Vec<Rational> = match s {
         Some(s) => s
             .split(',')
             .map(|p| parse_positive_rational(p).map_err(|e| CliError::usage(format!("--box: {e}"))))
@@ -33,25 +46,101 @@ pub fn run(a: &CadArgs) -> CliResult {
     if b.len() != 6 || b[0] >= b[1] || b[2] >= b[3] || b[4] >= b[5] {
         return Err(CliError::usage("--box needs lo1,hi1,lo2,hi2,lo3,hi3 with lo < hi"));
     }
-    if a.slices == 0 || a.slices > 200 {
-        return Err(CliError::usage("--slices must be in 1..=200"));
+    Ok(std::array::from_fn(|i| b[i].clone()))
+}
+
+pub fn run(a: &CadArgs) -> CliResult {
+    let om = super::slice::parse_om(a.om)?;
+    let b = parse_box6(a.bbox.as_ref())?;
+    if let Some(n) = a.sweep.or(a.slices) {
+        return sweep(om, &b, n, a.json);
+    }
+    if !(a.budget > 0.0 && a.budget.is_finite()) {
+        return Err(CliError::usage("--budget must be a positive number of seconds"));
+    }
+    let spec = Cad3Spec { om, bbox: b, budget: std::time::Duration::from_secs_f64(a.budget), tries: 3 };
+    let t0 = std::time::Instant::now();
+    let cad = match decompose3(&spec) {
+        Ok(c) => c,
+        Err(Err(e)) => return Err(CliError::invalid(e)),
+        Err(Ok(aborted)) => {
+            let steps: Vec<_> = aborted.steps.iter().map(|(n, s)| json!({"step": n, "seconds": s})).collect();
+            if a.json {
+                println!("{}", serde_json::to_string_pretty(&json!({"schema": "rps3/cad/2", "om": om.number(), "projection": "aborted", "reason": aborted.reason, "steps": steps})).unwrap_or_default());
+            } else {
+                println!("exact 3D projection of OM{} not finished: {}", om.number(), aborted.reason);
+                for (n, s) in &aborted.steps {
+                    println!("  {s:8.2} s  {n}");
+                }
+                println!("(use --sweep N for rational rho1 slices without the 3D claim)");
+            }
+            return Ok(super::exit::UNDECIDED);
+        }
+    };
+    let doc = crate::cad::doc3d::cad3_document(&cad);
+    if let Some(p) = &a.out {
+        let text = serde_json::to_string(&doc).map_err(|e| CliError::usage(e.to_string()))?;
+        crate::cert::write_text_atomic(p, &(text + "\n")).map_err(CliError::usage)?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+    } else {
+        println!("3D decomposition of OM{} in the box {:?}", om.number(), spec.bbox.iter().map(|r| r.to_string()).collect::<Vec<_>>());
+        println!(
+            "projection: {} level-2 polynomials, {} level-1 polynomials, critical-value polynomial of degree {}",
+            cad.projection.level2.len(),
+            cad.projection.level1.len(),
+            cad.projection.combined.degree().unwrap_or(0)
+        );
+        let crit: Vec<String> = cad.critical.iter().map(|c| format!("{:.6}", c.to_f64().sqrt())).collect();
+        println!("critical rho1 values ({}): {}", crit.len(), crit.join(", "));
+        for (s, sec) in cad.sectors.iter().enumerate() {
+            let mut by = std::collections::BTreeMap::new();
+            for c in &sec.slice.cells {
+                *by.entry(c.count.map_or("undecided".to_string(), |n| n.to_string())).or_insert(0usize) += 1;
+            }
+            println!("interval {s}: sample rho1 = {}, {} open cells, cells by count {:?}", sec.sample_rho1, sec.slice.cells.len(), by);
+        }
+        let segs = cad.adjacencies.iter().filter(|a| matches!(a, crate::cad::cad3d::Adjacency3::Segment { .. })).count();
+        println!("open 3D cells: {}, adjacencies: {} ({} across critical values)", cad.cells.len(), cad.adjacencies.len(), segs);
+        let mut by = std::collections::BTreeMap::new();
+        for r in &cad.regions {
+            *by.entry(r.count).or_insert(0usize) += 1;
+        }
+        println!("regions: {} (by count {:?}), undecided cells: {}", cad.regions.len(), by, cad.undecided().len());
+        println!("section planes: described by their isolating intervals, not decomposed; {} proven points on them", cad.section_points.len());
+        for (n, s) in &cad.timings {
+            println!("  {s:8.2} s  {n}");
+        }
+        println!("total {:.2} s", t0.elapsed().as_secs_f64());
+    }
+    if !cad.inconsistencies.is_empty() {
+        return Err(CliError::invalid(format!("inconsistent counts across a DV-free path: {}", cad.inconsistencies[0])));
+    }
+    Ok(if cad.undecided().is_empty() { super::exit::OK } else { super::exit::UNDECIDED })
+}
+
+/// Rational rho1 slices, counts per slice only.
+fn sweep(om: crate::robot::Om, b: &[Rational; 6], n: usize, json_out: bool) -> CliResult {
+    if n == 0 || n > 200 {
+        return Err(CliError::usage("--sweep must be in 1..=200"));
     }
     let mut out = Vec::new();
     let mut undecided = 0usize;
     let t0 = std::time::Instant::now();
-    for k in 0..a.slices {
-        let r = Rational::from(&b[0] + Rational::from(&b[1] - &b[0]) * Rational::from((2 * k as i64 + 1, 2 * a.slices as i64)));
+    for k in 0..n {
+        let r = Rational::from(&b[0] + Rational::from(&b[1] - &b[0]) * Rational::from((2 * k as i64 + 1, 2 * n as i64)));
         let spec = SliceSpec { om, fixed: 0, rho: r.clone(), bbox: [b[2].clone(), b[3].clone(), b[4].clone(), b[5].clone()] };
         let t = std::time::Instant::now();
         let (cad, _) = crate::cad::slice_with_counts(&spec, 3).map_err(CliError::invalid)?;
         undecided += cad.undecided().len();
         let s = crate::cad::doc::summary(&cad);
-        if !a.json {
+        if !json_out {
             println!("rho1 = {r}: {} cells, regions by count {}, undecided {}, {:.2} s", cad.cells.len(), s["regions_by_count"], cad.undecided().len(), t.elapsed().as_secs_f64());
         }
         out.push(json!({"rho1": r.to_string(), "summary": s, "seconds": t.elapsed().as_secs_f64()}));
     }
-    if a.json {
+    if json_out {
         println!("{}", serde_json::to_string_pretty(&json!({"schema": "rps3/cad/1", "om": om.number(), "kind": "rho1 sweep at rational slices (no 3D projection)", "slices": out, "seconds": t0.elapsed().as_secs_f64()})).unwrap_or_default());
     } else {
         println!("total {:.2} s", t0.elapsed().as_secs_f64());

@@ -1,0 +1,177 @@
+//! The exact CAD projection of a surface P(u1, u2, u3) = 0 over a box, down to u1: the critical
+//! u1 values of a 3D decomposition (where the topology of the slices u1 = t can change).
+//!
+//! Level 2 (eliminate u3), for the irreducible factors F_i of P: lc_{u3} F_i, disc_{u3} F_i,
+//! res_{u3}(F_i, F_j) and F_i(u1, u2, ylo), F_i(u1, u2, yhi) (box faces), each made square-free
+//! and primitive. Level 1 (eliminate u2), for those bivariate g_k: lc_{u2} g_k, disc_{u2} g_k,
+//! res_{u2}(g_k, g_l), g_k(u1, xlo), g_k(u1, xhi) (a g_k free of u2 is itself in level 1).
+//! Over an open u1-interval free of level-1 roots every g_k has a constant number of distinct
+//! real roots in (xlo, xhi), continuous, never meeting each other nor the box edges, and over
+//! each 2D sector between them every F_i is delineable in u3 and its roots never meet the box
+//! faces (leading coefficients are in the sets: no degree drop). So the slice CAD at any
+//! rational u1 of the interval (`cad::slice`, whose projection is the specialisation of level 2)
+//! has the same columns, sections and cells, which vary continuously with u1: each open 2D cell
+//! sweeps an open 3D cell. This is Collins' projection with the leading coefficients only
+//! (McCallum's degree-invariance argument applies on the open cells, where lc != 0); it is
+//! used for the open cells only, never for cells over the critical values.
+//!
+//! Cost is the issue: for OM1 (P irreducible of total degree 12, degree 8 in u3) the u3
+//! discriminant alone has degree 112 and thousands of terms, and its square-free part needs a
+//! gcd the sparse subresultant gcd of `crate::poly` cannot do in reasonable time; the work is
+//! therefore bounded by a time budget checked between steps, and the steps and their times are
+//! reported either way (docs/cad.md has the measurements).
+
+use super::bivariate;
+use super::slice::roots_inside;
+use crate::poly::upoly::UPoly;
+use crate::poly::MPoly;
+use crate::roots::AlgebraicReal;
+use rug::Rational;
+use std::time::{Duration, Instant};
+
+/// The two projection levels and the critical u1 values.
+#[derive(Clone, Debug)]
+pub struct Projection3d {
+    /// Bivariate polynomials in (u1, u2): square-free, primitive, nonconstant, distinct.
+    pub level2: Vec<MPoly>,
+    /// Univariate polynomials in u1: square-free, primitive, nonconstant, distinct.
+    pub level1: Vec<UPoly>,
+    /// The square-free product of `level1`: its real roots in the open u1-range are the
+    /// critical values.
+    pub combined: UPoly,
+    /// What was computed, with wall-clock seconds, in order.
+    pub steps: Vec<(String, f64)>,
+}
+
+/// Why the projection stopped.
+#[derive(Clone, Debug)]
+pub struct ProjectionAborted {
+    pub reason: String,
+    pub steps: Vec<(String, f64)>,
+}
+
+struct Budget {
+    start: Instant,
+    limit: Duration,
+    steps: Vec<(String, f64)>,
+}
+
+impl Budget {
+    fn step<T>(&mut self, name: impl Into<String>, f: impl FnOnce() -> T) -> Result<T, ProjectionAborted> {
+        let name = name.into();
+        if self.start.elapsed() > self.limit {
+            return Err(ProjectionAborted {
+                reason: format!("time budget of {:.0} s exceeded before step {name:?}", self.limit.as_secs_f64()),
+                steps: self.steps.clone(),
+            });
+        }
+        let t = Instant::now();
+        let out = f();
+        self.steps.push((name, t.elapsed().as_secs_f64()));
+        Ok(out)
+    }
+}
+
+fn push_distinct_m(set: &mut Vec<MPoly>, p: MPoly) {
+    if !p.is_zero() && !p.is_constant() && !set.contains(&p) {
+        set.push(p);
+    }
+}
+
+fn push_distinct_u(set: &mut Vec<UPoly>, p: UPoly) {
+    if p.is_zero() || p.is_constant() {
+        return;
+    }
+    let p = p.square_free_part().primitive_part();
+    if !set.contains(&p) {
+        set.push(p);
+    }
+}
+
+fn terms_and_degree(p: &MPoly) -> String {
+    format!("{} terms, degree {}", p.num_terms(), p.degree().unwrap_or(0))
+}
+
+/// The projection of the factors `factors` (3 variables, integer coefficients) over the box
+/// `ubox = [l1, h1, l2, h2, l3, h3]` (squared lengths), within `budget`.
+pub fn project3d(factors: &[MPoly], ubox: &[Rational; 6], budget: Duration) -> Result<Projection3d, ProjectionAborted> {
+    let mut b = Budget { start: Instant::now(), limit: budget, steps: Vec::new() };
+    let [_, _, xl, xh, yl, yh] = ubox.clone();
+    // level 2: eliminate u3 (variable 2)
+    let mut raw2: Vec<(String, MPoly)> = Vec::new();
+    for (i, f) in factors.iter().enumerate() {
+        let d = f.degree_in(2).unwrap_or(0);
+        if d == 0 {
+            raw2.push((format!("F{i} (free of u3)"), f.truncate_vars(2)));
+            continue;
+        }
+        let c = f.coeffs_in(2);
+        raw2.push((format!("lc_u3 F{i}"), c[c.len() - 1].truncate_vars(2)));
+        if d >= 2 {
+            let disc = b.step(format!("disc_u3 F{i}"), || f.discriminant(2))?;
+            let label = format!("disc_u3 F{i}: {}", terms_and_degree(&disc));
+            b.steps.push((label, 0.0));
+            raw2.push((format!("disc_u3 F{i}"), disc.truncate_vars(2)));
+        }
+        raw2.push((format!("F{i}(u3 = lo)"), f.eval_var(2, &yl).truncate_vars(2)));
+        raw2.push((format!("F{i}(u3 = hi)"), f.eval_var(2, &yh).truncate_vars(2)));
+        for (j, g) in factors.iter().enumerate().skip(i + 1) {
+            if g.degree_in(2).unwrap_or(0) > 0 {
+                let r = b.step(format!("res_u3(F{i}, F{j})"), || f.resultant(g, 2))?;
+                raw2.push((format!("res_u3(F{i}, F{j})"), r.truncate_vars(2)));
+            }
+        }
+    }
+    let mut level2: Vec<MPoly> = Vec::new();
+    for (name, p) in raw2 {
+        if p.is_zero() || p.is_constant() {
+            continue;
+        }
+        let sq = b.step(format!("square-free part of {name} ({})", terms_and_degree(&p)), || p.squarefree_part())?;
+        push_distinct_m(&mut level2, sq.primitive_part());
+    }
+    // level 1: eliminate u2 (variable 1)
+    let mut level1: Vec<UPoly> = Vec::new();
+    let as_u1 = |p: &MPoly| UPoly::from_mpoly(p, 0).unwrap_or_else(|_| UPoly::zero());
+    for (k, g) in level2.iter().enumerate() {
+        let d = g.degree_in(1).unwrap_or(0);
+        if d == 0 {
+            push_distinct_u(&mut level1, as_u1(g));
+            continue;
+        }
+        let c = g.coeffs_in(1);
+        push_distinct_u(&mut level1, as_u1(&c[c.len() - 1]));
+        if d >= 2 {
+            let disc = b.step(format!("disc_u2 g{k} ({})", terms_and_degree(g)), || bivariate::discriminant(g, 1))?;
+            push_distinct_u(&mut level1, disc);
+        }
+        push_distinct_u(&mut level1, as_u1(&g.eval_var(1, &xl)));
+        push_distinct_u(&mut level1, as_u1(&g.eval_var(1, &xh)));
+        for (l, h) in level2.iter().enumerate().skip(k + 1) {
+            if h.degree_in(1).unwrap_or(0) > 0 {
+                let r = b.step(format!("res_u2(g{k}, g{l})"), || bivariate::resultant(g, h, 1))?;
+                push_distinct_u(&mut level1, r);
+            }
+        }
+    }
+    let combined = b.step("square-free product of level 1", || {
+        let mut q = UPoly::one();
+        for p in &level1 {
+            q = &q * p;
+        }
+        q.square_free_part().primitive_part()
+    })?;
+    Ok(Projection3d { level2, level1, combined, steps: b.steps })
+}
+
+impl Projection3d {
+    /// The critical u1 values in the open range (l1, h1), sorted, refined to `bits` relative bits.
+    pub fn critical(&self, l1: &Rational, h1: &Rational, bits: u32) -> Vec<AlgebraicReal> {
+        let mut c = roots_inside(&self.combined, l1, h1);
+        let w = Rational::from(Rational::from(h1 - l1) >> bits);
+        for a in c.iter_mut() {
+            a.refine_to_width(&w);
+        }
+        c
+    }
+}

@@ -11,6 +11,7 @@ use super::krawczyk::{interval_jacobian, krawczyk_classify_with_center, krawczyk
 use super::narrow::{narrow, short_point_inside};
 use super::system::{SearchSystem, EQ_G1, EQ_G3};
 use crate::interval::F64I;
+use rug::Rational;
 
 /// A node of the split tree, stored in preorder (a flat list: no allocation per node).
 #[derive(Clone, Debug, PartialEq)]
@@ -37,14 +38,20 @@ pub enum Node {
     NarrowKrawczyk { row: u8, center: [f64; NV], y: [f64; NV] },
     /// Neither could be shown before the width or budget limit.
     Unresolved,
+    /// Unresolved at f64, tiled by the high-precision subtree `SearchResult::highprec[k]`.
+    HighPrec(u32),
 }
 
 /// A box with exactly one solution, and the index of its mirror image in the solution list.
 #[derive(Clone, Debug)]
 pub struct SolutionBox {
+    /// The box (for a high-precision solution: its outward f64 rounding, for reports only).
     pub bx: Box4,
     pub data: KrawczykData,
     pub mirror: usize,
+    /// The exact box, center and preconditioner of a solution found at high precision (what
+    /// its certificate records).
+    pub exact: Option<Box<super::highprec::HpSolution>>,
 }
 
 /// Limits of one search.
@@ -64,11 +71,15 @@ pub struct SearchLimits {
     pub krawczyk_radius: f64,
     /// Choose the split coordinate by smear on small boxes.
     pub smear: bool,
+    /// The high-precision stage is tried when at most this many boxes are unresolved.
+    pub max_highprec_boxes: usize,
+    /// Box budget of the high-precision search of one unresolved box, per precision.
+    pub highprec_box_budget: usize,
 }
 
 impl Default for SearchLimits {
     fn default() -> Self {
-        SearchLimits { min_width: 1e-11, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true }
+        SearchLimits { min_width: 1e-9, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true, max_highprec_boxes: 64, highprec_box_budget: 20_000 }
     }
 }
 
@@ -88,6 +99,9 @@ pub struct SearchResult {
     pub solutions: Vec<SolutionBox>,
     pub unresolved: Vec<Box4>,
     pub stats: SearchStats,
+    /// High-precision subtrees (see `Node::HighPrec`), with the index of their first solution in
+    /// `solutions`.
+    pub highprec: Vec<(usize, super::highprec::HpResult)>,
 }
 
 /// Image of a box under q -> -q (z is kept).
@@ -202,8 +216,8 @@ impl<'a> Search<'a> {
         let mir = mirror_box(&bx);
         let Some(mdata) = krawczyk_test(self.sys, &mir) else { return false };
         let j = self.sols.len();
-        self.sols.push(SolutionBox { bx, data, mirror: j + 1 });
-        self.sols.push(SolutionBox { bx: mir, data: mdata, mirror: j });
+        self.sols.push(SolutionBox { bx, data, mirror: j + 1, exact: None });
+        self.sols.push(SolutionBox { bx: mir, data: mdata, mirror: j, exact: None });
         true
     }
 
@@ -265,7 +279,7 @@ impl<'a> Search<'a> {
         // solution's uncertainty is not.
         let wmax = widths.iter().cloned().fold(0.0, f64::max);
         let mut r = [wmax.max(self.lim.krawczyk_radius); NV];
-        for _ in 0..10 {
+        for _ in 0..40 {
             let cand: Box4 = std::array::from_fn(|d| {
                 let rd = r[d].max(1e-12 * (1.0 + x[d].abs()));
                 F64I::new((x[d] - rd).next_down(), (x[d] + rd).next_up())
@@ -296,14 +310,63 @@ fn short_center(b: &Box4) -> Option<[f64; NV]> {
 }
 
 
-/// Searches the whole domain of `sys`.
+/// Searches the whole domain of `sys` in f64 only.
 pub fn search(sys: &SearchSystem, lim: &SearchLimits) -> SearchResult {
+    search_with_highprec(sys, lim, None)
+}
+
+/// Searches the whole domain of `sys`; with `hp`, boxes f64 leaves unresolved are searched again
+/// at increasing MPFR precision (`super::highprec`).
+pub fn search_with_highprec(sys: &SearchSystem, lim: &SearchLimits, hp: Option<&super::highprec::HpSpec>) -> SearchResult {
     let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default(), tree: Vec::new() };
     let mut upper = sys.domain;
     upper[NV - 1] = F64I::new(0.0, sys.domain[NV - 1].hi);
     s.process(upper);
-    let hi_tree = std::mem::take(&mut s.tree);
+    let mut hi_tree = std::mem::take(&mut s.tree);
+    let mut highprec = Vec::new();
+    if let (Some(spec), false, true) = (hp, s.unresolved.is_empty(), s.unresolved.len() <= lim.max_highprec_boxes) {
+        let mut results = Vec::new();
+        let nsols0 = s.sols.len();
+        let mut new_sols: Vec<SolutionBox> = Vec::new();
+        for u in &s.unresolved {
+            let known: Vec<super::highprec::KnownBox> = s.sols.iter().chain(new_sols.iter())
+                .map(|b| match &b.exact {
+                    Some(h) => super::highprec::KnownBox::Exact(&h.bx),
+                    None => super::highprec::KnownBox::F64(&b.bx),
+                })
+                .collect();
+            let first = nsols0 + new_sols.len();
+            match super::highprec::resolve(spec, u, lim.highprec_box_budget, &known) {
+                Some(r) => {
+                    for (i, h) in r.solutions.iter().enumerate() {
+                        let f = |a: &Rational, b: &Rational| F64I::from_rational(a).hull(F64I::from_rational(b));
+                        let bx: Box4 = std::array::from_fn(|d| f(&h.bx[d].0, &h.bx[d].1));
+                        let center = std::array::from_fn(|d| h.center[d].to_f64());
+                        let precond = std::array::from_fn(|a| std::array::from_fn(|b| h.precond[a][b].to_f64()));
+                        new_sols.push(SolutionBox { bx, data: KrawczykData { center, precond }, mirror: first + (i ^ 1), exact: Some(Box::new(h.clone())) });
+                    }
+                    results.push((first, r));
+                }
+                None => break,
+            }
+        }
+        if results.len() == s.unresolved.len() {
+            let mut k = 0u32;
+            for n in hi_tree.iter_mut() {
+                if *n == Node::Unresolved {
+                    *n = Node::HighPrec(k);
+                    k += 1;
+                }
+            }
+            s.sols.extend(new_sols);
+            for (first, r) in results {
+                s.stats.boxes += r.boxes;
+                highprec.push((first, r));
+            }
+            s.unresolved.clear();
+        }
+    }
     let unresolved_mirrors: Vec<Box4> = s.unresolved.iter().map(mirror_box).collect();
     s.unresolved.extend(unresolved_mirrors);
-    SearchResult { domain: sys.domain, upper_tree: hi_tree, solutions: s.sols, unresolved: s.unresolved, stats: s.stats }
+    SearchResult { domain: sys.domain, upper_tree: hi_tree, solutions: s.sols, unresolved: s.unresolved, stats: s.stats, highprec }
 }

@@ -5,6 +5,7 @@
 
 pub mod bnb;
 pub mod compiled;
+pub mod highprec;
 pub mod krawczyk;
 pub mod linalg;
 pub mod narrow;
@@ -13,7 +14,7 @@ pub mod system;
 use crate::cert::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 use crate::interval::F64I;
 use crate::robot::{chart_orientation, dkp_system, z_abs_bound, Design, DkpSystem, Om};
-use bnb::{search, Node, SearchLimits, SearchResult, SearchStats, SolutionBox};
+use bnb::{Node, SearchLimits, SearchResult, SearchStats, SolutionBox};
 use compiled::{Box4, CompiledPoly, PowerTable};
 use rug::Rational;
 use system::{ParamEnclosure, SearchSystem, SystemSpec};
@@ -72,7 +73,18 @@ pub fn search_system(sys: &DkpSystem, rho: &[Rational; 3]) -> SearchSystem {
 /// across many joint positions).
 pub fn solve_with_system(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> OmOutcome {
     let ss = search_system(sys, rho);
-    let res = search(&ss, &opts.limits);
+    let p = ParamEnclosure::from_rho(rho);
+    let spec = highprec::HpSpec {
+        f: [&sys.f[0], &sys.f[1], &sys.f[2]],
+        n: &sys.n,
+        g: [&ss.g_polys[0], &ss.g_polys[1], &ss.g_polys[2]],
+        sum_q: &sys.sum_q,
+        a: &p.a,
+        b: &p.b,
+        c_lo: &p.c_lo,
+        c_hi: &p.c_hi,
+    };
+    let res = bnb::search_with_highprec(&ss, &opts.limits, Some(&spec));
     outcome(sys, rho, &res)
 }
 
@@ -83,18 +95,24 @@ pub fn solve_om(design: &Design, om: Om, rho: &[Rational; 3], opts: &SolveOption
 
 fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> OmOutcome {
     if !res.unresolved.is_empty() {
-        let budget = res.stats.boxes > SearchLimits::default().max_boxes;
+        let lim = SearchLimits::default();
+        let budget = res.stats.boxes > lim.max_boxes;
+        let hp = if res.unresolved.len() / 2 <= lim.max_highprec_boxes {
+            format!("; raising the precision to {} bits (MPFR) did not resolve them either", highprec::MAX_PREC_BITS)
+        } else {
+            format!("; too many for the MPFR stage (at most {} are tried)", lim.max_highprec_boxes)
+        };
         let reason = if budget {
             format!(
-                "box budget of {} exhausted with {} box(es) unresolved: typically a singular solution (joint position on or very near the discriminant variety)",
-                SearchLimits::default().max_boxes,
+                "box budget of {} exhausted with {} box(es) unresolved{hp}: typically a singular solution (joint position on or very near the discriminant variety)",
+                lim.max_boxes,
                 res.unresolved.len()
             )
         } else {
             format!(
-                "{} box(es) neither excluded nor isolated down to width {:e}: a singular or nearly singular solution (joint position on or very near the discriminant variety)",
+                "{} box(es) neither excluded nor isolated down to width {:e} in f64{hp}: a singular or nearly singular solution (joint position on or very near the discriminant variety)",
                 res.unresolved.len(),
-                SearchLimits::default().min_width
+                lim.min_width
             )
         };
         return OmOutcome {
@@ -215,17 +233,28 @@ fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpC
     let mut tree = vec![TreeToken::Split(compiled::NV - 1, "0".into()).encode()];
     let ends = subtree_ends(&res.upper_tree);
     if !res.upper_tree.is_empty() {
-        encode_tree(&res.upper_tree, &ends, 0, true, &res.solutions, &mut tree);
-        encode_tree(&res.upper_tree, &ends, 0, false, &res.solutions, &mut tree);
+        let hp: Vec<(usize, &[highprec::HpNode], Vec<usize>)> =
+            res.highprec.iter().map(|(first, r)| (*first, r.tree.as_slice(), hp_subtree_ends(&r.tree))).collect();
+        let ctx = EncodeCtx { nodes: &res.upper_tree, ends: &ends, sols: &res.solutions, hp: &hp };
+        encode_tree(&ctx, 0, true, &mut tree);
+        encode_tree(&ctx, 0, false, &mut tree);
     }
     let solutions = res
         .solutions
         .iter()
-        .map(|s| DkpSolutionBox {
-            bx: std::array::from_fn(|i| exact_pair(s.bx[i])),
-            center: std::array::from_fn(|i| exact(s.data.center[i])),
-            precond: std::array::from_fn(|i| std::array::from_fn(|j| exact(s.data.precond[i][j]))),
-            mirror: s.mirror,
+        .map(|s| match &s.exact {
+            Some(h) => DkpSolutionBox {
+                bx: std::array::from_fn(|i| [h.bx[i].0.to_string(), h.bx[i].1.to_string()]),
+                center: std::array::from_fn(|i| h.center[i].to_string()),
+                precond: std::array::from_fn(|i| std::array::from_fn(|j| h.precond[i][j].to_string())),
+                mirror: s.mirror,
+            },
+            None => DkpSolutionBox {
+                bx: std::array::from_fn(|i| exact_pair(s.bx[i])),
+                center: std::array::from_fn(|i| exact(s.data.center[i])),
+                precond: std::array::from_fn(|i| std::array::from_fn(|j| exact(s.data.precond[i][j]))),
+                mirror: s.mirror,
+            },
         })
         .collect();
     DkpCertificate {
@@ -266,7 +295,68 @@ fn subtree_ends(nodes: &[Node]) -> Vec<usize> {
 /// Preorder tokens of the subtree at `nodes[i]`, or of its mirror image under q -> -q when `mirrored`: quaternion
 /// splits change sign and swap sides, covered leaves point to the mirror box, Krawczyk
 /// preconditioners become S Y with S = diag(1, -1, -1, -1) (J(z, -q) = J(z, q) S).
-fn encode_tree(nodes: &[Node], ends: &[usize], i: usize, mirrored: bool, sols: &[SolutionBox], out: &mut Vec<String>) {
+struct EncodeCtx<'a> {
+    nodes: &'a [Node],
+    ends: &'a [usize],
+    sols: &'a [SolutionBox],
+    hp: &'a [(usize, &'a [highprec::HpNode], Vec<usize>)],
+}
+
+/// `subtree_ends` for a high-precision subtree.
+fn hp_subtree_ends(nodes: &[highprec::HpNode]) -> Vec<usize> {
+    fn fill(nodes: &[highprec::HpNode], i: usize, ends: &mut [usize]) -> usize {
+        let e = match nodes[i] {
+            highprec::HpNode::Split { .. } => {
+                let m = fill(nodes, i + 1, ends);
+                fill(nodes, m, ends)
+            }
+            _ => i + 1,
+        };
+        ends[i] = e;
+        e
+    }
+    let mut ends = vec![0; nodes.len() + 1];
+    if !nodes.is_empty() {
+        fill(nodes, 0, &mut ends);
+    }
+    ends
+}
+
+/// Tokens of a high-precision subtree (or its mirror image), as in `encode_tree`.
+fn encode_hp(ctx: &EncodeCtx, k: usize, i: usize, mirrored: bool, out: &mut Vec<String>) {
+    use highprec::HpNode;
+    let (nodes, ends) = (ctx.hp[k].1, &ctx.hp[k].2);
+    let neg = |q: &Rational| Rational::from(-q);
+    match &nodes[i] {
+        HpNode::Split { dim, at } => {
+            let (lo, hi) = (i + 1, ends[i + 1]);
+            if mirrored && *dim != 0 {
+                out.push(format!("s{dim}:{}", neg(at)));
+                encode_hp(ctx, k, hi, mirrored, out);
+                encode_hp(ctx, k, lo, mirrored, out);
+            } else {
+                out.push(format!("s{dim}:{at}"));
+                encode_hp(ctx, k, lo, mirrored, out);
+                encode_hp(ctx, k, hi, mirrored, out);
+            }
+        }
+        HpNode::NarrowEmpty => out.push("me".into()),
+        HpNode::NarrowExcluded(e) => out.push(format!("m{e}")),
+        HpNode::NarrowCovered(j) => {
+            let g = *j as usize;
+            let g = if mirrored { ctx.sols[g].mirror } else { g };
+            out.push(format!("l{g}"))
+        }
+        HpNode::NarrowKrawczyk { row, center, y } => {
+            let c: Vec<String> = center.iter().enumerate().map(|(d, v)| if mirrored && d > 0 { neg(v).to_string() } else { v.to_string() }).collect();
+            let r: Vec<String> = y.iter().map(|v| if mirrored && *row > 0 { neg(v).to_string() } else { v.to_string() }).collect();
+            out.push(format!("p{row}:{},{}", c.join(","), r.join(",")))
+        }
+    }
+}
+
+fn encode_tree(ctx: &EncodeCtx, i: usize, mirrored: bool, out: &mut Vec<String>) {
+    let (nodes, ends, sols) = (ctx.nodes, ctx.ends, ctx.sols);
     match &nodes[i] {
         Node::Split { dim, at } => {
             let (lo, hi) = (i + 1, ends[i + 1]);
@@ -277,13 +367,13 @@ fn encode_tree(nodes: &[Node], ends: &[usize], i: usize, mirrored: bool, sols: &
             if mirrored && *dim != 0 {
                 exact_into(&mut t, -*at);
                 out.push(t);
-                encode_tree(nodes, ends, hi, mirrored, sols, out);
-                encode_tree(nodes, ends, lo, mirrored, sols, out);
+                encode_tree(ctx, hi, mirrored, out);
+                encode_tree(ctx, lo, mirrored, out);
             } else {
                 exact_into(&mut t, *at);
                 out.push(t);
-                encode_tree(nodes, ends, lo, mirrored, sols, out);
-                encode_tree(nodes, ends, hi, mirrored, sols, out);
+                encode_tree(ctx, lo, mirrored, out);
+                encode_tree(ctx, hi, mirrored, out);
             }
         }
         Node::Excluded(e) => out.push(TreeToken::Excluded(*e as usize).encode()),
@@ -332,6 +422,7 @@ fn encode_tree(nodes: &[Node], ends: &[usize], i: usize, mirrored: bool, sols: &
             out.push(t)
         }
         Node::Unresolved => out.push("u".into()),
+        Node::HighPrec(k) => encode_hp(ctx, *k as usize, 0, mirrored, out),
     }
 }
 

@@ -87,6 +87,8 @@ pub struct SearchSystem {
     pub domain: Box4,
     /// Q(q) - (a + 2b), so that E = 3 z^2 + sum_rest; narrows z.
     pub sum_rest: CompiledPoly,
+    /// G1, G2, G3 as exact polynomials (for the high-precision stage).
+    pub g_polys: Vec<MPoly>,
 }
 
 fn enclose(r: &Rational) -> F64I {
@@ -119,6 +121,6 @@ impl SearchSystem {
         // A short dyadic bound (a multiple of 1/16) keeps every split point short in certificates.
         let zb = (enclose(z_bound).hi * 16.0).ceil() / 16.0;
         let domain = [F64I::new(-zb, zb), F64I::new(-1.0, 1.0), F64I::new(-1.0, 1.0), F64I::new(-1.0, 1.0)];
-        SearchSystem { eqs, jac, maxdeg, domain, sum_rest }
+        SearchSystem { eqs, jac, maxdeg, domain, sum_rest, g_polys: g }
     }
 }

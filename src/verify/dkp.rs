@@ -7,7 +7,7 @@
 //! outward-rounded intervals (fast), and where that does not decide, in exact rational interval
 //! arithmetic (`super::exact`, a second big-number library). Nothing from `crate::solve` is used.
 
-use super::exact::{from_rug, parse_q, sqrt3_enclosure, sqrt_bounds, to_rug, QI};
+use super::exact::{from_rug, parse_q, sqrt3_enclosure, sqrt_bounds_bits, to_rug, QI};
 use super::VerifyError;
 use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA, DKP_SCHEMA_V1};
 use crate::interval::F64I;
@@ -193,12 +193,12 @@ fn signed_sqrt_cut_f64(x: F64I, t: F64I) -> Option<F64I> {
 }
 
 /// The same, exact: sqrt enclosed by `sqrt_bounds`.
-fn signed_sqrt_cut_exact(x: &QI, t: &QI) -> Option<QI> {
+fn signed_sqrt_cut_exact(x: &QI, t: &QI, bits: u64) -> Option<QI> {
     if t.hi.is_negative() {
         return None;
     }
     let lo_sq = if t.lo.is_positive() { t.lo.clone() } else { BigRational::zero() };
-    let s = QI::new(sqrt_bounds(&lo_sq).0, sqrt_bounds(&t.hi).1);
+    let s = QI::new(sqrt_bounds_bits(&lo_sq, bits).0, sqrt_bounds_bits(&t.hi, bits).1);
     let cut = |a: &BigRational, b: &BigRational| -> Option<QI> {
         let lo = if x.lo > *a { x.lo.clone() } else { a.clone() };
         let hi = if x.hi < *b { x.hi.clone() } else { b.clone() };
@@ -233,13 +233,15 @@ fn narrow_f64(inst: &Instance, b: &[F64I; NV]) -> Option<[F64I; NV]> {
 }
 
 fn narrow_exact(inst: &Instance, b: &[QI; NV]) -> Option<[QI; NV]> {
+    // square roots to 64 bits beyond the box's own resolution (its endpoints' denominators)
+    let bits = 64 + b.iter().map(|q| q.lo.denom().bits().max(q.hi.denom().bits())).max().unwrap_or(0);
     let mut b = b.clone();
     let three = BigRational::from_integer(3.into());
     let one = QI::point(BigRational::one());
     for _ in 0..NARROW_PASSES {
         let r = inst.qrest.eval_exact(&b);
         let t = QI::new(-r.hi / &three, -r.lo / &three);
-        b[0] = signed_sqrt_cut_exact(&b[0], &t)?;
+        b[0] = signed_sqrt_cut_exact(&b[0], &t, bits)?;
         for i in 1..NV {
             let mut t = one.clone();
             for j in 1..NV {
@@ -247,7 +249,7 @@ fn narrow_exact(inst: &Instance, b: &[QI; NV]) -> Option<[QI; NV]> {
                     t = t.sub(&b[j].powi(2));
                 }
             }
-            b[i] = signed_sqrt_cut_exact(&b[i], &t)?;
+            b[i] = signed_sqrt_cut_exact(&b[i], &t, bits)?;
         }
     }
     Some(b)

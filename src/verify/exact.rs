@@ -102,13 +102,18 @@ pub fn sqrt3_enclosure(bits: u32) -> QI {
 /// Exact rational bounds of sqrt(x) for x >= 0, with relative accuracy about 2^-64:
 /// [isqrt(floor(x 4^m)) / 2^m, (isqrt(ceil(x 4^m)) + 1) / 2^m].
 pub fn sqrt_bounds(x: &BigRational) -> (BigRational, BigRational) {
+    sqrt_bounds_bits(x, 64)
+}
+
+/// `sqrt_bounds` with relative accuracy about 2^-bits.
+pub fn sqrt_bounds_bits(x: &BigRational, bits: u64) -> (BigRational, BigRational) {
     if !x.is_positive() {
         return (BigRational::zero(), BigRational::zero());
     }
     let nb = x.numer().bits() as i64;
     let db = x.denom().bits() as i64;
     // sqrt(x) ~ 2^((nb - db) / 2): m such that sqrt(x) 2^m has at least 64 bits.
-    let m = (64 - (nb - db) / 2 + 1).max(0) as usize;
+    let m = (bits as i64 - (nb - db) / 2 + 1).max(0) as usize;
     let scaled = x * BigRational::from_integer(BigInt::one() << (2 * m));
     let fl = scaled.floor().to_integer();
     let ce = scaled.ceil().to_integer();

@@ -16,6 +16,7 @@
 //!    with d3 != 0, g = 0 in F_p[z]/(D(z, q0)), and R(q0) = d3(q0)^e (g mod D(., q0)). A bivariate
 //!    polynomial of total degree <= delta vanishing on such a grid is zero; so NF(R) = 0 mod p
 //!    for every p, hence NF(R) = 0 over Z.
+//!
 //! Then g = 0 on V minus {d3 = 0}, which is dense in every dominant component.
 //!
 //! **Vertical components** (Gamma x z-line, Gamma a curve of the sphere where every d_j
@@ -288,7 +289,7 @@ impl Field {
     fn mul(&self, a: u64, b: u64) -> u64 {
         self.mo.mul(a, b)
     }
-    fn from_int(&self, n: &Integer) -> u64 {
+    fn residue(&self, n: &Integer) -> u64 {
         let r = Integer::from(n % self.p);
         let r = if r < 0 { r + self.p } else { r };
         self.mo.to_mont(r.to_u64().unwrap_or(0))
@@ -326,7 +327,7 @@ impl ZPolyMod {
             if *c.denom() != 1 {
                 return Err("non-integer coefficient".into());
             }
-            by_z[e[0] as usize].push(([e[1], e[2], e[3]], fl.from_int(c.numer())));
+            by_z[e[0] as usize].push(([e[1], e[2], e[3]], fl.residue(c.numer())));
         }
         Ok(ZPolyMod { by_z })
     }
@@ -399,7 +400,7 @@ impl Horner {
         let da = p.degree_in(0).unwrap_or(0) as usize;
         let mut by_c = vec![vec![vec![0u64; da + 1]; db + 1]; dc + 1];
         for (e, c) in p.terms() {
-            by_c[e[2] as usize][e[1] as usize][e[0] as usize] = fl.from_int(c.numer());
+            by_c[e[2] as usize][e[1] as usize][e[0] as usize] = fl.residue(c.numer());
         }
         // trim
         for bj in by_c.iter_mut() {

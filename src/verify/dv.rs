@@ -15,6 +15,7 @@
 //!    here; the gcd of Res(N, d_j / planes) is a constant (no other curve); the named factor
 //!    vanishes exactly on each plane component;
 //! 5. each factor has an exact surface witness (smooth point of V, rank 2 of F on it).
+//!
 //! Then the product of the factors is the least polynomial vanishing on F(V).
 
 use super::VerifyError;

@@ -168,3 +168,20 @@ fn named_poses_match_table1() {
         assert!(n.distance_to_printed < 0.01, "{}: {} from the printed values", p.name, n.distance_to_printed);
     }
 }
+
+/// Every path certificate in certs/ (trajectories and separation walls) is accepted by the
+/// checker `rps3 verify` uses.
+#[test]
+fn every_stored_path_certificate_is_accepted() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("certs");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        let name = p.file_name().unwrap().to_string_lossy().to_string();
+        if name.starts_with("path_") && name.ends_with(".json") {
+            rps3::verify::verify_file(&p).unwrap_or_else(|e| panic!("{name}: {e}"));
+            n += 1;
+        }
+    }
+    assert!(n >= 3, "expected the two loops and the P1 | P4 wall, found {n}");
+}

@@ -89,3 +89,26 @@ fn scaled_chart_has_the_sign_of_det_a() {
     let p = [-16.0 / 9.0 * s5, s5 / 3.0, 0.0];
     assert!(det.value_f64(&p).unwrap().abs() < 1e-12);
 }
+
+/// `rps3 aspects --json` carries the wall: at least 4 aspects for OM1 (two of each sign, with
+/// witnesses P1, P4 and their mirror images), 2 for OM2 (no wall there).
+#[test]
+fn aspects_cli_reports_the_wall() {
+    let run = |om: &str| -> serde_json::Value {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
+            .args(["aspects", "--om", om, "--nz", "8", "--nq", "4", "--depth", "1", "--json"])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let v = run("1");
+    assert_eq!(v["proof"]["at_least"], 4);
+    let w = v["proof"]["witnesses"].as_array().unwrap();
+    assert_eq!(w.len(), 4);
+    assert_eq!(w.iter().filter(|x| x["det_a_sign"] == 1).count(), 2);
+    assert!(v["proof"]["separation"].as_str().unwrap().contains("from P4 to P1"));
+    let v = run("2");
+    assert_eq!(v["proof"]["at_least"], 2);
+    assert!(v["proof"]["separation"].is_null());
+}

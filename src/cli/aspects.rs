@@ -66,8 +66,20 @@ struct Proof {
     /// Connected sets after joining: classes of certified cells glued by certified paths.
     connected_sets_negative: usize,
     connected_sets_positive: usize,
+    /// OM1: the checker's summary of the wall certificate (P4's component of det A > 0 is not
+    /// P1's), when it verified.
+    separation: Option<String>,
+    /// One witness pose per proven aspect (with the wall: P1, P4 and their mirror images).
+    witnesses: Vec<Witness>,
     proven: String,
     not_proven: String,
+}
+
+#[derive(serde::Serialize)]
+struct Witness {
+    name: String,
+    det_a_sign: i8,
+    sample: Sample,
 }
 
 #[derive(serde::Serialize)]
@@ -101,7 +113,29 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq, depth: a.depth };
     let cover = aspect_cover(&sys, &grid);
     let has = |s: i8| cover.classes.iter().any(|c| c.det_a_sign == s);
-    let at_least = has(1) as usize + has(-1) as usize;
+    let signs_seen = has(1) as usize + has(-1) as usize;
+    let mut at_least = signs_seen;
+    // OM1: the wall around P4 separates two components of det A > 0; the mirror
+    // (z, q2, q3) -> (-z, -q2, q3) maps D to -D (a term parity the checker verifies), so the
+    // images are two components of det A < 0.
+    let separation = if om == Om::One {
+        crate::workspace::separation::om1_p1_p4_certificate().ok().and_then(|c| crate::verify::path::verify(&c).ok())
+    } else {
+        None
+    };
+    let mut witnesses = Vec::new();
+    if separation.is_some() {
+        at_least = at_least.max(4);
+        for name in ["P1", "P4"] {
+            if let Ok(np) = crate::workspace::named::resolve(&design, om, name) {
+                let p = np.proj();
+                for (label, sign, q) in [(name.to_string(), 1i8, p), (format!("mirror of {name}"), -1, [-p[0], -p[1], p[2]])] {
+                    let u = lift_f64(om, &q).unwrap_or([f64::NAN; 4]);
+                    witnesses.push(Witness { name: label, det_a_sign: sign, sample: Sample { z: u[0], q: [u[1], u[2], u[3]] } });
+                }
+            }
+        }
+    }
     let aspects = cover
         .classes
         .iter()
@@ -132,12 +166,17 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         joined_by_certified_paths: joined.clone(),
         connected_sets_negative: sets_neg,
         connected_sets_positive: sets_pos,
+        separation: separation.clone(),
+        witnesses,
         proven: format!(
-            "at least {at_least} aspects (certified cells of {} sign(s); opposite signs cannot be joined inside the chart without det A = 0); the certified cells of sign - form {neg} connected set(s), those of sign + form {pos}; after joining by {} certified path(s): {sets_neg} and {sets_pos}",
-            at_least,
+            "{}at least {at_least} aspects (certified cells of {signs_seen} sign(s); opposite signs cannot be joined inside the chart without det A = 0); the certified cells of sign - form {neg} connected set(s), those of sign + form {pos}; after joining by {} certified path(s): {sets_neg} and {sets_pos}",
+            if separation.is_some() { "wall certificate (no path of poses from P4 to P1 avoids det A = 0; P4's component of det A > 0 is not P1's, and their mirror images (z, q2, q3) -> (-z, -q2, q3) are two components of det A < 0): " } else { "" },
             joined.len()
         ),
-        not_proven: "that no other component lies entirely in the undecided cells (near det A = 0 or the chart boundary), and whether classes of one sign join through undecided cells; so 'at most' is not proven".into(),
+        not_proven: format!(
+            "an upper bound: that no other component lies entirely in the undecided cells (near det A = 0 or the chart boundary), and whether classes of one sign join through undecided cells; so 'at most' is not proven{}",
+            if separation.is_some() { " (the paper's count of 2 per mode is refuted for OM1 by the wall)" } else { "" }
+        ),
     };
     let named_poses = crate::workspace::named::TABLE1
         .iter()
@@ -176,6 +215,9 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         }
         println!("domain: {}", out.proof.domain);
         println!("undecided: {} of {} chart cells ({:.2}%)", out.proof.cells_undecided, out.proof.cells_in_chart, 100.0 * out.proof.undecided_fraction);
+        if let Some(sep) = &out.proof.separation {
+            println!("wall: {sep}");
+        }
         println!("proven: {}", out.proof.proven);
         println!("not proven: {}", out.proof.not_proven);
     }

@@ -22,7 +22,8 @@
 //! aspects (a path in the chart between opposite signs meets D = 0 by continuity); (b) the
 //! certified cells of each sign form `components[sign]` connected sets. Not proven: that no
 //! further (small) component hides in the undecided cells, and that two classes of one sign are
-//! not joined through undecided cells; the undecided volume is reported.
+//! not joined through undecided cells; the undecided volume is reported. For OM1 a stronger lower
+//! bound (4) comes from the wall certificate of [`super::separation`].
 
 use super::segment::DetA;
 use crate::interval::F64I;

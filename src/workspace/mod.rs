@@ -7,7 +7,8 @@
 //! - [`endpoint`]: Krawczyk boxes around named DKP solutions in the projection space;
 //! - [`named`]: Table 1's P1..P8 recomputed by the certified solver;
 //! - [`roadmap`]: detours around det A = 0 on a grid roadmap;
-//! - [`path`]: the planner and the `rps3/path/1` certificate.
+//! - [`path`]: the planner and the `rps3/path/1` certificate;
+//! - [`separation`]: the wall proving that no non-singular path joins P1 and P4 (OM1).
 
 pub mod endpoint;
 pub mod lift;

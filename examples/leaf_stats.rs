@@ -31,6 +31,7 @@ fn walk(nodes: &[Node], i: &mut usize, depth: usize, kinds: &mut BTreeMap<String
         Node::NarrowCovered(_) => add("NCov".into()),
         Node::NarrowKrawczyk { .. } => add("NKraw".into()),
         Node::Unresolved => add("Unres".into()),
+        Node::HighPrec(_) => add("HighPrec".into()),
     }
 }
 
@@ -45,7 +46,7 @@ fn main() {
         let res = search(&ss, &SearchLimits::default());
         let mut kinds = BTreeMap::new();
         walk(&res.upper_tree, &mut 0, 0, &mut kinds);
-        println!("OM{} boxes {} sols {}", om.number(), res.stats.boxes, res.solutions.len());
+        println!("OM{} boxes {} sols {} krawczyk evaluations {}", om.number(), res.stats.boxes, res.solutions.len(), res.stats.krawczyk_classifications);
         for (k, (c, d)) in kinds {
             println!("  {k}: {c} leaves, mean depth {:.1}", d as f64 / c as f64);
         }

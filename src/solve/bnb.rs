@@ -88,6 +88,8 @@ pub struct SearchStats {
     pub boxes: usize,
     pub krawczyk_tries: usize,
     pub newton_tries: usize,
+    /// Boxes on which the Krawczyk operator was evaluated (exclusion or proof).
+    pub krawczyk_classifications: usize,
 }
 
 pub struct SearchResult {
@@ -158,6 +160,7 @@ impl<'a> Search<'a> {
         let jx = if wmax <= self.lim.krawczyk_width { Some(interval_jacobian(self.sys, &pt)) } else { None };
         if let Some(jx) = &jx {
             if let Some(center) = short_center(&nb) {
+                self.stats.krawczyk_classifications += 1;
                 if let Some((data, verdict)) = krawczyk_classify_with_center(self.sys, &nb, jx, center) {
                     match verdict {
                         KrawczykVerdict::Empty { row } => {
@@ -279,7 +282,7 @@ impl<'a> Search<'a> {
         // solution's uncertainty is not.
         let wmax = widths.iter().cloned().fold(0.0, f64::max);
         let mut r = [wmax.max(self.lim.krawczyk_radius); NV];
-        for _ in 0..40 {
+        for _ in 0..20 {
             let cand: Box4 = std::array::from_fn(|d| {
                 let rd = r[d].max(1e-12 * (1.0 + x[d].abs()));
                 F64I::new((x[d] - rd).next_down(), (x[d] + rd).next_up())
@@ -293,7 +296,7 @@ impl<'a> Search<'a> {
                 }
             }
             for d in 0..NV {
-                r[d] *= 0.5;
+                r[d] *= 0.25;
             }
         }
         false

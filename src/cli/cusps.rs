@@ -35,6 +35,12 @@ struct PointJson {
     /// For cusps: whether a real pose above was found (f64 search).
     #[serde(skip_serializing_if = "Option::is_none")]
     real_pose_found: Option<bool>,
+    /// For cusps: how the real triple pose above was established: "krawczyk" (a unique real
+    /// triple point of the cusp system certified with MPFR intervals, its u2/u3 enclosure
+    /// isolating this cusp; see elim::cusp_cert) or "float" (an f64 search with a small
+    /// residual only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pose_evidence: Option<&'static str>,
 }
 
 #[derive(serde::Serialize)]
@@ -87,7 +93,9 @@ pub fn run(a: &CuspsArgs) -> CliResult {
     let mut undecided = false;
     for p in &pts {
         // a cusp without a real pose above is not a cusp of the real DKP: listed with --all
-        let has_pose = with_pose.iter().any(|c| c.point.x == p.x && c.point.y == p.y);
+        let found = with_pose.iter().find(|c| c.point.x == p.x && c.point.y == p.y);
+        let has_pose = found.is_some();
+        let evidence = found.map(|c| if c.certified.as_ref().is_some_and(|k| k.inside_cusp_box) { "krawczyk" } else { "float" });
         let rho2 = sqrt_box(&p.x, bits / 2);
         let rho3 = sqrt_box(&p.y, bits / 2);
         let j = PointJson {
@@ -97,6 +105,7 @@ pub fn run(a: &CuspsArgs) -> CliResult {
             u3: [p.y.0.to_string(), p.y.1.to_string()],
             kind: p.kind,
             real_pose_found: if p.kind == SingularKind::Cusp { Some(has_pose) } else { None },
+            pose_evidence: if p.kind == SingularKind::Cusp { evidence } else { None },
         };
         match p.kind {
             SingularKind::Cusp if has_pose => cusps.push(j),
@@ -119,7 +128,8 @@ pub fn run(a: &CuspsArgs) -> CliResult {
     } else {
         println!("{om}, slice rho1 = {r}: {} cusp(s)", cusps.len());
         for c in cusps.iter().chain(others.iter()) {
-            println!("  {:?}: rho2 in [{}, {}], rho3 in [{}, {}]", c.kind, c.rho2[0], c.rho2[1], c.rho3[0], c.rho3[1]);
+            let ev = c.pose_evidence.map(|e| format!(" (real pose: {e})")).unwrap_or_default();
+            println!("  {:?}: rho2 in [{}, {}], rho3 in [{}, {}]{ev}", c.kind, c.rho2[0], c.rho2[1], c.rho3[0], c.rho3[1]);
         }
     }
     Ok(if undecided { super::exit::UNDECIDED } else { super::exit::OK })

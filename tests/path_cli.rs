@@ -47,3 +47,20 @@ fn verify_accepts_the_stored_path_certificates_and_rejects_a_tampered_one() {
     let (code, _, err) = rps3(&["verify", tmp.path().to_str().unwrap()]);
     assert_eq!(code, 1, "{err}");
 }
+
+/// `--prove-separated`: P1 | P4 (OM1) is proven and printed; other pairs are usage errors.
+#[test]
+fn prove_separated_p1_p4_and_rejects_other_pairs() {
+    let bin = env!("CARGO_BIN_EXE_rps3");
+    let out = std::process::Command::new(bin).args(["path", "--om", "1", "--via", "P4,P1", "--prove-separated", "--json"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["separated"], true);
+    assert!(v["verifier"].as_str().unwrap().contains("meets det A = 0"));
+    for args in [["path", "--om", "2", "--via", "P5,P8", "--prove-separated"], ["path", "--om", "1", "--via", "P1,P2", "--prove-separated"]] {
+        let out = std::process::Command::new(bin).args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+    }
+}

@@ -21,6 +21,7 @@ fn built() -> &'static Cad3 {
             bbox: [q(2, 1), q(5, 2), q(1, 1), q(5, 1), q(1, 1), q(5, 1)],
             budget: std::time::Duration::from_secs(120),
             tries: 3,
+            progress: false,
         };
         decompose3(&spec).unwrap_or_else(|e| panic!("3D decomposition failed: {e:?}"))
     })

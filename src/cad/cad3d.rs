@@ -22,7 +22,7 @@
 //!   different counts is an inconsistency (it is a DV-free path).
 
 use super::dvcache::{dv_poly, slice_poly};
-use super::project3d::{project3d, Projection3d, ProjectionAborted};
+use super::project3d::{project3d_logged, Projection3d, ProjectionAborted};
 use super::sample::rational_sqrt_between;
 use super::slice::{at_x, decompose, root_free_closed, roots_inside, Adjacency, SliceCad, SliceSpec};
 use crate::poly::upoly::UPoly;
@@ -42,6 +42,8 @@ pub struct Cad3Spec {
     /// Time allowed for the exact projection.
     pub budget: Duration,
     pub tries: usize,
+    /// Print the projection steps to stderr as they run.
+    pub progress: bool,
 }
 
 /// One open rho1-interval (between two critical values or box faces) and its sample slice.
@@ -160,7 +162,7 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
     let u = ubox(&spec.bbox);
     let mut timings = Vec::new();
     let clock = Instant::now();
-    let projection = project3d(&dv.factors, &u, spec.budget).map_err(Ok)?;
+    let projection = project3d_logged(&dv.factors, &u, spec.budget, spec.progress).map_err(Ok)?;
     let critical = projection.critical(&u[0], &u[1], 40);
     timings.push(("projection and critical values".to_string(), clock.elapsed().as_secs_f64()));
     // sectors and their sample slices

@@ -78,6 +78,18 @@ pub fn slice_document(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value, wi
             o.insert(RHO_NAMES[i].into(), json!([x_lo.max(0.0).sqrt(), x_hi.max(0.0).sqrt()]));
             o.insert(RHO_NAMES[j].into(), json!([y_lo.max(0.0).sqrt(), y_hi.max(0.0).sqrt()]));
             o.insert("gap".into(), json!([q(&cell.gap.0), q(&cell.gap.1)]));
+            // the cell as a formula (RootFinding[Parametric] CellDescription style): x between two
+            // consecutive critical values (roots of `projection`, see `critical`), y between two
+            // consecutive real roots of slice_poly(x, y) in y over that x
+            let xlo_s = if c == 0 { format!("{} > {}", vars[0], xl) } else { format!("{} > critical[{}]", vars[0], c - 1) };
+            let xhi_s = if c == cad.columns.len() - 1 { format!("{} < {}", vars[0], xh) } else { format!("{} < critical[{c}]", vars[0]) };
+            let nsec = col.sections.len();
+            let ylo_s = if cell.index == 0 { format!("{} > {}", vars[1], yl) } else { format!("{} > root {} of slice_poly in {}", vars[1], cell.index, vars[1]) };
+            let yhi_s = if cell.index == nsec { format!("{} < {}", vars[1], yh) } else { format!("{} < root {} of slice_poly in {}", vars[1], cell.index + 1, vars[1]) };
+            o.insert(
+                "description".into(),
+                json!(format!("{xlo_s}, {xhi_s}; {ylo_s}, {yhi_s} (roots counted from below in the open box; {nsec} over this column)")),
+            );
             o.insert("sample".into(), json!([q(&cell.sample[0]), q(&cell.sample[1])]));
             o.insert("count".into(), cell.count.map_or(Value::Null, |n| json!(n)));
             let st = match &cell.status {
@@ -133,6 +145,8 @@ pub fn slice_document(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value, wi
     o.insert("cells".into(), json!(cells));
     o.insert("adjacencies".into(), json!(adjacencies));
     o.insert("regions".into(), json!(regions));
+    let with: Vec<usize> = cad.cells.iter().filter(|c| c.count.is_some_and(|n| n > 0)).map(|c| c.id).collect();
+    o.insert("cells_with_solutions".into(), json!(with));
     o.insert("cusps".into(), cusps.clone());
     o.insert("inconsistencies".into(), json!(cad.inconsistencies));
     Value::Object(o)

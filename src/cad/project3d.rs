@@ -54,6 +54,8 @@ struct Budget {
     start: Instant,
     limit: Duration,
     steps: Vec<(String, f64)>,
+    /// Print each step to stderr as it starts and ends (long runs).
+    log: bool,
 }
 
 impl Budget {
@@ -65,9 +67,16 @@ impl Budget {
                 steps: self.steps.clone(),
             });
         }
+        if self.log {
+            eprintln!("[{:8.2} s] start {name}", self.start.elapsed().as_secs_f64());
+        }
         let t = Instant::now();
         let out = f();
-        self.steps.push((name, t.elapsed().as_secs_f64()));
+        let secs = t.elapsed().as_secs_f64();
+        if self.log {
+            eprintln!("[{:8.2} s] done  {name} ({secs:.2} s)", self.start.elapsed().as_secs_f64());
+        }
+        self.steps.push((name, secs));
         Ok(out)
     }
 }
@@ -95,7 +104,12 @@ fn terms_and_degree(p: &MPoly) -> String {
 /// The projection of the factors `factors` (3 variables, integer coefficients) over the box
 /// `ubox = [l1, h1, l2, h2, l3, h3]` (squared lengths), within `budget`.
 pub fn project3d(factors: &[MPoly], ubox: &[Rational; 6], budget: Duration) -> Result<Projection3d, ProjectionAborted> {
-    let mut b = Budget { start: Instant::now(), limit: budget, steps: Vec::new() };
+    project3d_logged(factors, ubox, budget, false)
+}
+
+/// [`project3d`], printing every step to stderr when `log`.
+pub fn project3d_logged(factors: &[MPoly], ubox: &[Rational; 6], budget: Duration, log: bool) -> Result<Projection3d, ProjectionAborted> {
+    let mut b = Budget { start: Instant::now(), limit: budget, steps: Vec::new(), log };
     let [_, _, xl, xh, yl, yh] = ubox.clone();
     // level 2: eliminate u3 (variable 2)
     let mut raw2: Vec<(String, MPoly)> = Vec::new();

@@ -33,6 +33,9 @@ pub struct CadArgs {
     pub out: Option<std::path::PathBuf>,
     #[arg(long)]
     pub json: bool,
+    /// Print the projection steps to stderr as they run.
+    #[arg(long)]
+    pub progress: bool,
 }
 
 fn parse_box6(s: Option<&String>) -> Result<[Rational; 6], CliError> {
@@ -58,7 +61,7 @@ pub fn run(a: &CadArgs) -> CliResult {
     if !(a.budget > 0.0 && a.budget.is_finite()) {
         return Err(CliError::usage("--budget must be a positive number of seconds"));
     }
-    let spec = Cad3Spec { om, bbox: b, budget: std::time::Duration::from_secs_f64(a.budget), tries: 3 };
+    let spec = Cad3Spec { om, bbox: b, budget: std::time::Duration::from_secs_f64(a.budget), tries: 3, progress: a.progress };
     let t0 = std::time::Instant::now();
     let cad = match decompose3(&spec) {
         Ok(c) => c,

@@ -218,7 +218,7 @@ fn cell_index(g: &UPoly, lo: &Rational, y: &Rational) -> Option<usize> {
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     let schema = get(v, "schema")?.as_str().unwrap_or("");
     if schema != "rps3/slice/1" {
-        return Err(malformed(format!("schema {schema:?}: only rps3/slice/1 has a checker (rps3/cad/1 documents are not certificates yet)")));
+        return Err(malformed(format!("schema {schema:?}: only rps3/slice/1 has a checker (rps3/cad/1 sweeps and rps3/cad/2 3D decompositions are descriptions, not certificates: certify a slice with rps3 slice --out)")));
     }
     let om = get(v, "om")?.as_u64().ok_or_else(|| malformed("bad om"))?;
     if om != 1 && om != 2 {

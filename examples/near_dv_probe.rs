@@ -14,5 +14,9 @@ fn main() {
     let res = search(&ss, &lim);
     println!("boxes {} sols {} unresolved {} newton {} kraw {}", res.stats.boxes, res.solutions.len(), res.unresolved.len(), res.stats.newton_tries, res.stats.krawczyk_tries);
     for s in &res.solutions { println!("sol center {:?} w {:e}", s.data.center, s.bx[1].width()); }
-    for u in res.unresolved.iter().take(3) { println!("unres {:?}", u); }
+    for u in res.unresolved.iter().take(3) {
+        println!("unres {:?}", u);
+        let n = rps3::solve::narrow::narrow(&ss, u).map(|n| n.bx);
+        println!("  narrowed {:?}", n);
+    }
 }

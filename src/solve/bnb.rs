@@ -71,7 +71,7 @@ pub struct SearchLimits {
     pub krawczyk_radius: f64,
     /// Choose the split coordinate by smear on small boxes.
     pub smear: bool,
-    /// The high-precision stage is tried when at most this many boxes are unresolved.
+    /// At most this many boxes are handed to the high-precision stage in one search.
     pub max_highprec_boxes: usize,
     /// Box budget of the high-precision search of one unresolved box, per precision.
     pub highprec_box_budget: usize,
@@ -79,7 +79,7 @@ pub struct SearchLimits {
 
 impl Default for SearchLimits {
     fn default() -> Self {
-        SearchLimits { min_width: 1e-9, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true, max_highprec_boxes: 64, highprec_box_budget: 20_000 }
+        SearchLimits { min_width: 1e-7, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true, max_highprec_boxes: 2000, highprec_box_budget: 20_000 }
     }
 }
 
@@ -128,6 +128,8 @@ struct Search<'a> {
     unresolved: Vec<Box4>,
     stats: SearchStats,
     tree: Vec<Node>,
+    hp: Option<&'a super::highprec::HpSpec<'a>>,
+    highprec: Vec<(usize, super::highprec::HpResult)>,
 }
 
 impl<'a> Search<'a> {
@@ -175,6 +177,9 @@ impl<'a> Search<'a> {
                     }
                 }
             }
+        }
+        if wmax < self.lim.min_width && self.stats.boxes <= self.lim.max_boxes && self.try_highprec(&bx) {
+            return;
         }
         if wmax < self.lim.min_width || self.stats.boxes > self.lim.max_boxes {
             self.unresolved.push(bx);
@@ -228,6 +233,37 @@ impl<'a> Search<'a> {
     fn clashes(&self, bx: &Box4) -> bool {
         let mir = mirror_box(bx);
         interiors_meet(bx, &mir) || self.sols.iter().any(|s| interiors_meet(bx, &s.bx) || interiors_meet(&mir, &s.bx))
+    }
+
+    /// Hands a box f64 cannot decide to the MPFR stage; on success its subtree and solution
+    /// boxes are recorded (leaf `HighPrec`).
+    fn try_highprec(&mut self, bx: &Box4) -> bool {
+        let Some(spec) = self.hp else { return false };
+        if self.highprec.len() >= self.lim.max_highprec_boxes {
+            return false;
+        }
+        let known: Vec<super::highprec::KnownBox> = self
+            .sols
+            .iter()
+            .map(|b| match &b.exact {
+                Some(h) => super::highprec::KnownBox::Exact(&h.bx),
+                None => super::highprec::KnownBox::F64(&b.bx),
+            })
+            .collect();
+        let first = self.sols.len();
+        let Some(r) = super::highprec::resolve(spec, bx, self.lim.highprec_box_budget, &known) else { return false };
+        for (i, h) in r.solutions.iter().enumerate() {
+            let f = |a: &Rational, b: &Rational| F64I::from_rational(a).hull(F64I::from_rational(b));
+            let hb: Box4 = std::array::from_fn(|d| f(&h.bx[d].0, &h.bx[d].1));
+            let center = std::array::from_fn(|d| h.center[d].to_f64());
+            let precond = std::array::from_fn(|a| std::array::from_fn(|b| h.precond[a][b].to_f64()));
+            self.sols.push(SolutionBox { bx: hb, data: KrawczykData { center, precond }, mirror: first + (i ^ 1), exact: Some(Box::new(h.clone())) });
+        }
+        self.stats.boxes += r.boxes;
+        let k = self.highprec.len() as u32;
+        self.highprec.push((first, r));
+        self.leaf(Node::HighPrec(k));
+        true
     }
 
     fn process_again(&mut self, bx: Box4) {
@@ -321,54 +357,12 @@ pub fn search(sys: &SearchSystem, lim: &SearchLimits) -> SearchResult {
 /// Searches the whole domain of `sys`; with `hp`, boxes f64 leaves unresolved are searched again
 /// at increasing MPFR precision (`super::highprec`).
 pub fn search_with_highprec(sys: &SearchSystem, lim: &SearchLimits, hp: Option<&super::highprec::HpSpec>) -> SearchResult {
-    let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default(), tree: Vec::new() };
+    let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default(), tree: Vec::new(), hp, highprec: Vec::new() };
     let mut upper = sys.domain;
     upper[NV - 1] = F64I::new(0.0, sys.domain[NV - 1].hi);
     s.process(upper);
-    let mut hi_tree = std::mem::take(&mut s.tree);
-    let mut highprec = Vec::new();
-    if let (Some(spec), false, true) = (hp, s.unresolved.is_empty(), s.unresolved.len() <= lim.max_highprec_boxes) {
-        let mut results = Vec::new();
-        let nsols0 = s.sols.len();
-        let mut new_sols: Vec<SolutionBox> = Vec::new();
-        for u in &s.unresolved {
-            let known: Vec<super::highprec::KnownBox> = s.sols.iter().chain(new_sols.iter())
-                .map(|b| match &b.exact {
-                    Some(h) => super::highprec::KnownBox::Exact(&h.bx),
-                    None => super::highprec::KnownBox::F64(&b.bx),
-                })
-                .collect();
-            let first = nsols0 + new_sols.len();
-            match super::highprec::resolve(spec, u, lim.highprec_box_budget, &known) {
-                Some(r) => {
-                    for (i, h) in r.solutions.iter().enumerate() {
-                        let f = |a: &Rational, b: &Rational| F64I::from_rational(a).hull(F64I::from_rational(b));
-                        let bx: Box4 = std::array::from_fn(|d| f(&h.bx[d].0, &h.bx[d].1));
-                        let center = std::array::from_fn(|d| h.center[d].to_f64());
-                        let precond = std::array::from_fn(|a| std::array::from_fn(|b| h.precond[a][b].to_f64()));
-                        new_sols.push(SolutionBox { bx, data: KrawczykData { center, precond }, mirror: first + (i ^ 1), exact: Some(Box::new(h.clone())) });
-                    }
-                    results.push((first, r));
-                }
-                None => break,
-            }
-        }
-        if results.len() == s.unresolved.len() {
-            let mut k = 0u32;
-            for n in hi_tree.iter_mut() {
-                if *n == Node::Unresolved {
-                    *n = Node::HighPrec(k);
-                    k += 1;
-                }
-            }
-            s.sols.extend(new_sols);
-            for (first, r) in results {
-                s.stats.boxes += r.boxes;
-                highprec.push((first, r));
-            }
-            s.unresolved.clear();
-        }
-    }
+    let hi_tree = std::mem::take(&mut s.tree);
+    let highprec = std::mem::take(&mut s.highprec);
     let unresolved_mirrors: Vec<Box4> = s.unresolved.iter().map(mirror_box).collect();
     s.unresolved.extend(unresolved_mirrors);
     SearchResult { domain: sys.domain, upper_tree: hi_tree, solutions: s.sols, unresolved: s.unresolved, stats: s.stats, highprec }

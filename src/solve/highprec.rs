@@ -203,6 +203,12 @@ fn inverse(m: &[[Float; NV]; NV], prec: u32) -> Option<[[Float; NV]; NV]> {
     Some(std::array::from_fn(|i| std::array::from_fn(|j| a[i][NV + j].clone())))
 }
 
+fn dbg_hp(why: &str) {
+    if std::env::var_os("RPS3_DEBUG_HIGHPREC").is_some() {
+        eprintln!("highprec: gave up: {why}");
+    }
+}
+
 struct Search<'a> {
     sys: &'a HpSystem,
     /// Solution boxes found before (outward enclosures): new ones must not meet them, and they
@@ -253,6 +259,7 @@ impl<'a> Search<'a> {
     fn process(&mut self, bx: HBox) -> Result<(), ()> {
         self.boxes += 1;
         if self.boxes > self.max_boxes {
+            dbg_hp("budget");
             return Err(());
         }
         let Some((nb, gap)) = narrow(self.sys, &bx) else {
@@ -300,6 +307,7 @@ impl<'a> Search<'a> {
         let widths: Vec<Float> = nb.iter().map(width).collect();
         let dim = (0..NV).max_by(|&i, &j| widths[i].partial_cmp(&widths[j]).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
         if widths[dim] < self.min_width {
+            dbg_hp("min width");
             return Err(());
         }
         if self.try_newton(&nb) {
@@ -313,6 +321,7 @@ impl<'a> Search<'a> {
         }
         let at = nb[dim].mid();
         if !(nb[dim].lo < at && at < nb[dim].hi) {
+            dbg_hp("mid not inside");
             return Err(());
         }
         self.split(bx, dim, at)
@@ -320,6 +329,7 @@ impl<'a> Search<'a> {
 
     fn split(&mut self, bx: HBox, dim: usize, at: Float) -> Result<(), ()> {
         if !(bx[dim].lo < at && at < bx[dim].hi) {
+            dbg_hp("split point outside");
             return Err(());
         }
         let mut lo = bx.clone();

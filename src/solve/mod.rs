@@ -127,6 +127,23 @@ fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> OmOutcom
     }
     let poses = report_poses(sys, res);
     let cert = certificate(sys, rho, res);
+    // The MPFR stage is young: whenever it contributed, the independent checker must accept the
+    // certificate before the count is called certified (otherwise: undecided, never a guess).
+    if !res.highprec.is_empty() {
+        if let Err(e) = crate::verify::dkp::verify_certificate(&cert) {
+            return OmOutcome {
+                om: sys.om,
+                status: Status::Undecided {
+                    reason: format!("the MPFR stage resolved the f64-unresolved boxes, but its certificate failed the independent check ({e}); not claimed"),
+                },
+                real_solutions: 0,
+                poses: Vec::new(),
+                certificate: None,
+                unresolved: res.highprec.iter().map(|_| res.domain).take(1).collect(),
+                stats: res.stats.clone(),
+            };
+        }
+    }
     OmOutcome {
         om: sys.om,
         status: Status::Certified,

@@ -233,8 +233,9 @@ fn narrow_f64(inst: &Instance, b: &[F64I; NV]) -> Option<[F64I; NV]> {
 }
 
 fn narrow_exact(inst: &Instance, b: &[QI; NV]) -> Option<[QI; NV]> {
-    // square roots to 64 bits beyond the box's own resolution (its endpoints' denominators)
-    let bits = 64 + b.iter().map(|q| q.lo.denom().bits().max(q.hi.denom().bits())).max().unwrap_or(0);
+    // square roots to 128 bits beyond the box's own resolution (its endpoints' denominators):
+    // at least as tight as the producer's high-precision stage
+    let bits = 128 + b.iter().map(|q| q.lo.denom().bits().max(q.hi.denom().bits())).max().unwrap_or(0);
     let mut b = b.clone();
     let three = BigRational::from_integer(3.into());
     let one = QI::point(BigRational::one());

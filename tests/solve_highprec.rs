@@ -45,3 +45,24 @@ fn mpfr_stage_finishes_table1_om2() {
 fn mpfr_stage_finishes_a_generic_point() {
     check(["3.5", "3.1", "3.3"], Om::One, 0.05);
 }
+
+#[test]
+fn next_to_the_om1_dv_the_mpfr_stage_certifies_what_f64_cannot() {
+    // rho1 about 4.0976142900746 (rho2 = rho3 = 3.24) lies within ~1e-13 of the OM1 DV, between
+    // two points found by bisection where the count is 8 (below) and 4 (above). f64 alone leaves
+    // boxes unresolved there; with the MPFR stage the count is certified, the certificate passes
+    // the independent checker, and the count is that of the nearby point on the same side.
+    let sys = dkp_system(&Design::unit(), Om::One);
+    let at = rho(["90107491161563/21990232555520", "3.24", "3.24"]);
+    let f64_only = search(&search_system(&sys, &at), &SearchLimits::default());
+    assert!(!f64_only.unresolved.is_empty(), "f64 alone decided it: the test would not exercise the MPFR stage");
+    let o = solve_with_system(&sys, &at, &SolveOptions::default());
+    assert_eq!(o.status, Status::Certified);
+    let cert = serde_json::to_value(o.certificate.unwrap()).unwrap();
+    rps3::verify::verify_value(&cert).unwrap();
+    let below = solve_with_system(&sys, &rho(["45053745580781/10995116277760", "3.24", "3.24"]), &SolveOptions::default());
+    let above = solve_with_system(&sys, &rho(["22526872790391/5497558138880", "3.24", "3.24"]), &SolveOptions::default());
+    assert_eq!((below.status.clone(), above.status.clone()), (Status::Certified, Status::Certified));
+    assert_ne!(below.real_solutions, above.real_solutions, "the two neighbours straddle the DV");
+    assert_eq!(o.real_solutions, below.real_solutions);
+}

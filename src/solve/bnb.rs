@@ -54,6 +54,25 @@ pub struct SolutionBox {
     pub exact: Option<Box<super::highprec::HpSolution>>,
 }
 
+impl SolutionBox {
+    /// An f64 box inside the solution box, for "leaf inside solution box" claims: the box itself
+    /// for f64 solutions; for high-precision ones the inward rounding of the exact box (None when
+    /// it is thinner than f64 resolution). `bx` is the outward one, for overlap tests.
+    pub fn cover_box(&self) -> Option<Box4> {
+        let Some(h) = &self.exact else { return Some(self.bx) };
+        let mut b = self.bx;
+        for d in 0..NV {
+            let lo = F64I::from_rational(&h.bx[d].0).hi;
+            let hi = F64I::from_rational(&h.bx[d].1).lo;
+            if !(lo < hi) {
+                return None;
+            }
+            b[d] = F64I::new(lo, hi);
+        }
+        Some(b)
+    }
+}
+
 /// Limits of one search.
 #[derive(Clone, Debug)]
 pub struct SearchLimits {
@@ -79,7 +98,7 @@ pub struct SearchLimits {
 
 impl Default for SearchLimits {
     fn default() -> Self {
-        SearchLimits { min_width: 1e-7, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true, max_highprec_boxes: 2000, highprec_box_budget: 20_000 }
+        SearchLimits { min_width: 1e-7, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true, max_highprec_boxes: 400, highprec_box_budget: 3_000 }
     }
 }
 
@@ -130,6 +149,9 @@ struct Search<'a> {
     tree: Vec<Node>,
     hp: Option<&'a super::highprec::HpSpec<'a>>,
     highprec: Vec<(usize, super::highprec::HpResult)>,
+    /// Boxes handed to the MPFR stage, and how many of them it could not decide.
+    hp_attempts: usize,
+    hp_failures: usize,
 }
 
 impl<'a> Search<'a> {
@@ -140,7 +162,7 @@ impl<'a> Search<'a> {
         let nb = narrowed.bx;
         // 2. Solution boxes: covered, or split along the face of one that cuts the narrowed box.
         for (j, s) in self.sols.iter().enumerate() {
-            if inside(&nb, &s.bx) {
+            if s.cover_box().is_some_and(|cb| inside(&nb, &cb)) {
                 return self.leaf(Node::NarrowCovered(j as u32));
             }
         }
@@ -239,9 +261,11 @@ impl<'a> Search<'a> {
     /// boxes are recorded (leaf `HighPrec`).
     fn try_highprec(&mut self, bx: &Box4) -> bool {
         let Some(spec) = self.hp else { return false };
-        if self.highprec.len() >= self.lim.max_highprec_boxes {
+        // bounded effort: on the discriminant variety itself no precision helps
+        if self.hp_attempts >= self.lim.max_highprec_boxes || self.hp_failures >= 2 {
             return false;
         }
+        self.hp_attempts += 1;
         let known: Vec<super::highprec::KnownBox> = self
             .sols
             .iter()
@@ -251,7 +275,10 @@ impl<'a> Search<'a> {
             })
             .collect();
         let first = self.sols.len();
-        let Some(r) = super::highprec::resolve(spec, bx, self.lim.highprec_box_budget, &known) else { return false };
+        let Some(r) = super::highprec::resolve(spec, bx, self.lim.highprec_box_budget, &known) else {
+            self.hp_failures += 1;
+            return false;
+        };
         for (i, h) in r.solutions.iter().enumerate() {
             let f = |a: &Rational, b: &Rational| F64I::from_rational(a).hull(F64I::from_rational(b));
             let hb: Box4 = std::array::from_fn(|d| f(&h.bx[d].0, &h.bx[d].1));
@@ -357,7 +384,7 @@ pub fn search(sys: &SearchSystem, lim: &SearchLimits) -> SearchResult {
 /// Searches the whole domain of `sys`; with `hp`, boxes f64 leaves unresolved are searched again
 /// at increasing MPFR precision (`super::highprec`).
 pub fn search_with_highprec(sys: &SearchSystem, lim: &SearchLimits, hp: Option<&super::highprec::HpSpec>) -> SearchResult {
-    let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default(), tree: Vec::new(), hp, highprec: Vec::new() };
+    let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default(), tree: Vec::new(), hp, highprec: Vec::new(), hp_attempts: 0, hp_failures: 0 };
     let mut upper = sys.domain;
     upper[NV - 1] = F64I::new(0.0, sys.domain[NV - 1].hi);
     s.process(upper);

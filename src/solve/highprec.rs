@@ -221,6 +221,8 @@ struct Search<'a> {
     min_width: Float,
     /// Whether `known[j]` is exactly the solution box (not an outward rounding).
     known_exact: Vec<bool>,
+    /// The search stopped on its box budget (more precision would not help).
+    out_of_budget: bool,
 }
 
 impl<'a> Search<'a> {
@@ -260,6 +262,7 @@ impl<'a> Search<'a> {
         self.boxes += 1;
         if self.boxes > self.max_boxes {
             dbg_hp("budget");
+            self.out_of_budget = true;
             return Err(());
         }
         let Some((nb, gap)) = narrow(self.sys, &bx) else {
@@ -483,9 +486,13 @@ pub fn resolve(spec: &HpSpec, bx: &Box4, max_boxes: usize, known: &[KnownBox]) -
                 }
             }
         }
-        let mut s = Search { sys: &sys, known: kb, tree: Vec::new(), sols: Vec::new(), boxes: 0, max_boxes, min_width, known_exact };
+        let mut s = Search { sys: &sys, known: kb, tree: Vec::new(), sols: Vec::new(), boxes: 0, max_boxes, min_width, known_exact, out_of_budget: false };
         if s.process(root).is_ok() {
             return Some(HpResult { prec, tree: s.tree, solutions: s.sols.into_iter().map(|(_, h)| h).collect(), boxes: s.boxes });
+        }
+        if s.out_of_budget {
+            // a box budget, not the precision, stopped it: more bits would not help
+            return None;
         }
     }
     None

@@ -97,11 +97,11 @@ fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> OmOutcom
     if !res.unresolved.is_empty() {
         let lim = SearchLimits::default();
         let budget = res.stats.boxes > lim.max_boxes;
-        let hp = if res.unresolved.len() / 2 <= lim.max_highprec_boxes {
-            format!("; raising the precision to {} bits (MPFR) did not resolve them either", highprec::MAX_PREC_BITS)
-        } else {
-            format!("; too many for the MPFR stage (at most {} are tried)", lim.max_highprec_boxes)
-        };
+        let hp = format!(
+            "; the MPFR stage (up to {} bits, at most {} boxes, given up after 2 failures) did not resolve them",
+            highprec::MAX_PREC_BITS,
+            lim.max_highprec_boxes
+        );
         let reason = if budget {
             format!(
                 "box budget of {} exhausted with {} box(es) unresolved{hp}: typically a singular solution (joint position on or very near the discriminant variety)",

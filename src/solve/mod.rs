@@ -289,24 +289,28 @@ fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpC
     }
 }
 
-/// For a preorder tree, the index just past the subtree that starts at each node.
-fn subtree_ends(nodes: &[Node]) -> Vec<usize> {
-    fn fill(nodes: &[Node], i: usize, ends: &mut [usize]) -> usize {
-        let e = match nodes[i] {
-            Node::Split { .. } => {
-                let m = fill(nodes, i + 1, ends);
-                fill(nodes, m, ends)
-            }
-            _ => i + 1,
+/// For a preorder binary tree of `len` nodes (`is_split(i)`: node i has two subtrees following
+/// it), the index just past the subtree that starts at each node.
+fn preorder_subtree_ends(len: usize, is_split: &dyn Fn(usize) -> bool) -> Vec<usize> {
+    fn fill(i: usize, is_split: &dyn Fn(usize) -> bool, ends: &mut [usize]) -> usize {
+        let e = if is_split(i) {
+            let m = fill(i + 1, is_split, ends);
+            fill(m, is_split, ends)
+        } else {
+            i + 1
         };
         ends[i] = e;
         e
     }
-    let mut ends = vec![0; nodes.len() + 1];
-    if !nodes.is_empty() {
-        fill(nodes, 0, &mut ends);
+    let mut ends = vec![0; len + 1];
+    if len > 0 {
+        fill(0, is_split, &mut ends);
     }
     ends
+}
+
+fn subtree_ends(nodes: &[Node]) -> Vec<usize> {
+    preorder_subtree_ends(nodes.len(), &|i| matches!(nodes[i], Node::Split { .. }))
 }
 
 /// Preorder tokens of the subtree at `nodes[i]`, or of its mirror image under q -> -q when `mirrored`: quaternion
@@ -321,22 +325,7 @@ struct EncodeCtx<'a> {
 
 /// `subtree_ends` for a high-precision subtree.
 fn hp_subtree_ends(nodes: &[highprec::HpNode]) -> Vec<usize> {
-    fn fill(nodes: &[highprec::HpNode], i: usize, ends: &mut [usize]) -> usize {
-        let e = match nodes[i] {
-            highprec::HpNode::Split { .. } => {
-                let m = fill(nodes, i + 1, ends);
-                fill(nodes, m, ends)
-            }
-            _ => i + 1,
-        };
-        ends[i] = e;
-        e
-    }
-    let mut ends = vec![0; nodes.len() + 1];
-    if !nodes.is_empty() {
-        fill(nodes, 0, &mut ends);
-    }
-    ends
+    preorder_subtree_ends(nodes.len(), &|i| matches!(nodes[i], highprec::HpNode::Split { .. }))
 }
 
 /// Tokens of a high-precision subtree (or its mirror image), as in `encode_tree`.

@@ -78,12 +78,8 @@ pub enum Adjacency3 {
     Segment { a: usize, b: usize, critical: usize, t_lo: Rational, t_hi: Rational, x: Rational, y: Rational },
 }
 
-#[derive(Clone, Debug)]
-pub struct Region3 {
-    pub id: usize,
-    pub count: usize,
-    pub cells: Vec<usize>,
-}
+/// A 3D region: the same record as a slice region (cells of one count joined by adjacencies).
+pub type Region3 = super::slice::Region;
 
 /// The decomposition.
 #[derive(Clone, Debug)]
@@ -252,44 +248,23 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
 
 impl Cad3 {
     fn build_regions(&mut self) {
-        let n = self.cells.len();
-        let mut parent: Vec<usize> = (0..n).collect();
-        fn find(p: &mut [usize], mut x: usize) -> usize {
-            while p[x] != x {
-                p[x] = p[p[x]];
-                x = p[x];
-            }
-            x
-        }
-        for adj in &self.adjacencies {
-            let (a, b) = match adj {
-                Adjacency3::InSector { a, b, .. } | Adjacency3::Segment { a, b, .. } => (*a, *b),
-            };
-            match (self.cells[a].count, self.cells[b].count) {
-                (Some(x), Some(y)) if x == y => {
-                    let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
-                    parent[ra] = rb;
-                }
-                (Some(x), Some(y)) => {
-                    let dv_free = matches!(adj, Adjacency3::Segment { .. } | Adjacency3::InSector { kind: "path", .. });
-                    if dv_free {
-                        self.inconsistencies.push(format!("cells {a} ({x} poses) and {b} ({y} poses) are joined by a DV-free path"));
-                    }
-                }
-                _ => {}
-            }
-        }
-        let mut regions: Vec<Region3> = Vec::new();
-        let mut index = std::collections::HashMap::new();
-        for c in 0..n {
-            let Some(count) = self.cells[c].count else { continue };
-            let r = find(&mut parent, c);
-            let id = *index.entry(r).or_insert_with(|| {
-                regions.push(Region3 { id: regions.len(), count, cells: Vec::new() });
-                regions.len() - 1
-            });
-            regions[id].cells.push(c);
-        }
+        let counts: Vec<Option<usize>> = self.cells.iter().map(|c| c.count).collect();
+        let joins: Vec<(usize, usize, bool)> = self
+            .adjacencies
+            .iter()
+            .map(|adj| {
+                let (a, b) = match adj {
+                    Adjacency3::InSector { a, b, .. } | Adjacency3::Segment { a, b, .. } => (*a, *b),
+                };
+                (a, b, matches!(adj, Adjacency3::Segment { .. } | Adjacency3::InSector { kind: "path", .. }))
+            })
+            .collect();
+        let (regions, conflicts) = super::slice::regions_by_count(&counts, &joins);
+        self.inconsistencies.extend(
+            conflicts
+                .into_iter()
+                .map(|(a, x, b, y)| format!("cells {a} ({x} poses) and {b} ({y} poses) are joined by a DV-free path")),
+        );
         self.regions = regions;
     }
 

@@ -248,6 +248,44 @@ impl Adjacency {
     }
 }
 
+/// Regions: union-find over `joins` (cell a, cell b, whether the join is a path avoiding the DV)
+/// between cells of equal certified count; regions in order of their first cell. Also the
+/// DV-avoiding joins between cells of different counts (a, count a, b, count b): each would
+/// contradict the DV, so callers report them.
+pub fn regions_by_count(counts: &[Option<usize>], joins: &[(usize, usize, bool)]) -> (Vec<Region>, Vec<(usize, usize, usize, usize)>) {
+    let mut parent: Vec<usize> = (0..counts.len()).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    let mut conflicts = Vec::new();
+    for &(a, b, dv_free) in joins {
+        match (counts[a], counts[b]) {
+            (Some(x), Some(y)) if x == y => {
+                let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+                parent[ra] = rb;
+            }
+            (Some(x), Some(y)) if dv_free => conflicts.push((a, x, b, y)),
+            _ => {}
+        }
+    }
+    let mut regions: Vec<Region> = Vec::new();
+    let mut root_to_region = std::collections::HashMap::new();
+    for (c, count) in counts.iter().enumerate() {
+        let Some(count) = *count else { continue };
+        let r = find(&mut parent, c);
+        let id = *root_to_region.entry(r).or_insert_with(|| {
+            regions.push(Region { id: regions.len(), count, cells: Vec::new() });
+            regions.len() - 1
+        });
+        regions[id].cells.push(c);
+    }
+    (regions, conflicts)
+}
+
 /// A region: cells of one count joined by adjacencies.
 #[derive(Clone, Debug)]
 pub struct Region {
@@ -498,43 +536,20 @@ impl SliceCad {
 
     /// Regions by union-find over adjacencies between cells of equal certified count.
     pub fn build_regions(&mut self) {
-        let n = self.cells.len();
-        let mut parent: Vec<usize> = (0..n).collect();
-        fn find(p: &mut [usize], mut x: usize) -> usize {
-            while p[x] != x {
-                p[x] = p[p[x]];
-                x = p[x];
-            }
-            x
-        }
-        self.inconsistencies.clear();
-        for adj in &self.adjacencies {
-            let (a, b) = adj.cells();
-            let (ca, cb) = (self.cells[a].count, self.cells[b].count);
-            match (ca, cb) {
-                (Some(x), Some(y)) if x == y => {
-                    let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
-                    parent[ra] = rb;
-                }
-                (Some(x), Some(y)) => {
-                    if matches!(adj, Adjacency::Path { .. }) {
-                        self.inconsistencies.push(format!("cells {a} ({x} poses) and {b} ({y} poses) are joined by a path avoiding the DV"));
-                    }
-                }
-                _ => {}
-            }
-        }
-        let mut regions: Vec<Region> = Vec::new();
-        let mut root_to_region = std::collections::HashMap::new();
-        for c in 0..n {
-            let Some(count) = self.cells[c].count else { continue };
-            let r = find(&mut parent, c);
-            let id = *root_to_region.entry(r).or_insert_with(|| {
-                regions.push(Region { id: regions.len(), count, cells: Vec::new() });
-                regions.len() - 1
-            });
-            regions[id].cells.push(c);
-        }
+        let counts: Vec<Option<usize>> = self.cells.iter().map(|c| c.count).collect();
+        let joins: Vec<(usize, usize, bool)> = self
+            .adjacencies
+            .iter()
+            .map(|adj| {
+                let (a, b) = adj.cells();
+                (a, b, matches!(adj, Adjacency::Path { .. }))
+            })
+            .collect();
+        let (regions, conflicts) = regions_by_count(&counts, &joins);
+        self.inconsistencies = conflicts
+            .into_iter()
+            .map(|(a, x, b, y)| format!("cells {a} ({x} poses) and {b} ({y} poses) are joined by a path avoiding the DV"))
+            .collect();
         self.regions = regions;
     }
 

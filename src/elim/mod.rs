@@ -19,6 +19,8 @@ pub mod cert;
 pub mod cusps;
 pub mod preimage;
 pub mod user;
+pub mod user_gb;
+pub mod user_sample;
 pub mod membership;
 pub mod cusp_cert;
 

@@ -1,0 +1,400 @@
+//! Sampling the critical variety W = {f = 0, det(df/dx) = 0} of a user system over F_p along
+//! random lines of parameter space, and the modular implicitization of its image from those
+//! lines.
+//!
+//! Why lines and not points: on a random line a = a0 + t d the system {f(x, a0 + t d) = 0,
+//! J(x, a0 + t d) = 0} in (x, t) is zero-dimensional, and the minimal polynomial E(t) of t in its
+//! quotient ring (Groebner basis mod p, `user_gb`) has as roots exactly the t where the line
+//! meets the projection of W. A generic line meets every hypersurface component of the
+//! projection (also components whose points have positive-dimensional fibres in x: those are not
+//! missed, unlike samplers that fix unknowns), and for the reduced DV polynomial P,
+//! P(a0 + t d) = lambda * sqfree(E)(t): one line gives deg P linear equations on the coefficients
+//! of P instead of the ~1 point a root-finding sampler gets, and needs no root over F_p. It needs
+//! no structure of the system (linear in the parameters or not). Lines where the fibre is not
+//! zero-dimensional, or where deg sqfree(E) drops, are non-generic and skipped.
+//!
+//! What this gives is only *probably* right (random lines and primes, a stable lift); the exact
+//! checks are in `user_proof`.
+
+use super::implicit::weighted_monomials;
+use super::modp::{crt_step, nullspace, rational_reconstruct, upoly_gcd, upoly_roots, upoly_trim, ModPoly, PrimeStream, SplitMix, Zp};
+use super::user_gb::{groebner, is_unit, is_zero_dimensional, min_poly_of_var, Budget, Fp, Poly, Ring};
+use crate::poly::MPoly;
+use rug::{Integer, Rational};
+
+/// The critical system of a user system: the n equations and J = det(df/dx), all in the ring
+/// (x_1..x_n, a_1..a_k).
+#[derive(Clone, Debug)]
+pub struct CriticalSystem {
+    pub n: usize,
+    pub k: usize,
+    /// f_1..f_n, then J.
+    pub polys: Vec<MPoly>,
+}
+
+/// The system restricted to the line a = a0 + t d, mod p, in the ring (x_1..x_n, t).
+pub fn line_system(fl: &Zp, sys: &[ModPoly], n: usize, k: usize, a0: &[u64], d: &[u64]) -> Result<Vec<Poly<u64>>, String> {
+    let ring = Ring::new(n + 1)?;
+    let maxe = sys.iter().flat_map(|p| p.terms.iter().flat_map(|(e, _)| e[n..].iter().copied())).max().unwrap_or(0) as usize;
+    // powers of L_j(t) = a0_j + d_j t
+    let pw: Vec<Vec<Vec<u64>>> = (0..k)
+        .map(|j| {
+            let mut t = vec![vec![1u64]];
+            for e in 1..=maxe {
+                let prev = &t[e - 1];
+                let mut next = vec![0u64; prev.len() + 1];
+                for (i, &c) in prev.iter().enumerate() {
+                    next[i] = fl.add(next[i], fl.mul(c, a0[j]));
+                    next[i + 1] = fl.add(next[i + 1], fl.mul(c, d[j]));
+                }
+                t.push(next);
+            }
+            t
+        })
+        .collect();
+    let mut out = Vec::with_capacity(sys.len());
+    for p in sys {
+        let mut terms: Vec<(u64, u64)> = Vec::new();
+        for (e, c) in &p.terms {
+            let mut u = vec![*c];
+            for j in 0..k {
+                let l = &pw[j][e[n + j] as usize];
+                if l.len() > 1 || l[0] != 1 {
+                    let mut prod = vec![0u64; u.len() + l.len() - 1];
+                    for (a, &x) in u.iter().enumerate() {
+                        for (b, &y) in l.iter().enumerate() {
+                            prod[a + b] = fl.add(prod[a + b], fl.mul(x, y));
+                        }
+                    }
+                    u = prod;
+                }
+            }
+            let mut ex: Vec<u32> = e[..n].to_vec();
+            ex.push(0);
+            for (s, &c) in u.iter().enumerate() {
+                if c != 0 {
+                    ex[n] = s as u32;
+                    terms.push((ring.encode(&ex).ok_or("degree above 255")?, c));
+                }
+            }
+        }
+        out.push(super::user_gb::from_terms(&Fp(*fl), terms));
+    }
+    Ok(out)
+}
+
+/// What one line gives: the square-free eliminant E(t) (monic, low to high; `[1]` when the line
+/// misses the projection of W), or that the fibre is not zero-dimensional.
+pub enum LineResult {
+    Eliminant(Vec<u64>),
+    NotZeroDimensional,
+}
+
+/// Groebner basis of the line system and the square-free minimal polynomial of t.
+pub fn eliminant_on_line(fl: &Zp, sys: &[ModPoly], n: usize, k: usize, a0: &[u64], d: &[u64], budget: &Budget) -> Result<(LineResult, Vec<Poly<u64>>), String> {
+    let ring = Ring::new(n + 1)?;
+    let gens = line_system(fl, sys, n, k, a0, d)?;
+    let gb = groebner(&ring, &Fp(*fl), &gens, budget)?;
+    if is_unit(&gb) {
+        return Ok((LineResult::Eliminant(vec![1]), gb));
+    }
+    if !is_zero_dimensional(&ring, &gb) {
+        return Ok((LineResult::NotZeroDimensional, gb));
+    }
+    let e = min_poly_of_var(&ring, &Fp(*fl), &gb, n, 20_000, budget)?;
+    Ok((LineResult::Eliminant(squarefree_mod_p(fl, &e)), gb))
+}
+
+/// e / gcd(e, e'), monic (char p is larger than any degree here).
+pub fn squarefree_mod_p(fl: &Zp, e: &[u64]) -> Vec<u64> {
+    let mut de: Vec<u64> = e.iter().enumerate().skip(1).map(|(i, &c)| fl.mul(c, i as u64 % fl.p)).collect();
+    upoly_trim(&mut de);
+    if de.is_empty() {
+        return monic_u(fl, e);
+    }
+    let g = upoly_gcd(fl, e, &de);
+    monic_u(fl, &super::modp::upoly_div_exact(fl, e, &g))
+}
+
+fn monic_u(fl: &Zp, e: &[u64]) -> Vec<u64> {
+    let mut e = e.to_vec();
+    upoly_trim(&mut e);
+    match e.last() {
+        Some(&l) => {
+            let inv = fl.inv(l);
+            e.iter().map(|&c| fl.mul(c, inv)).collect()
+        }
+        None => e,
+    }
+}
+
+/// The critical system mod p (None when p divides a denominator).
+pub fn reduce_system(fl: &Zp, sys: &CriticalSystem) -> Option<Vec<ModPoly>> {
+    sys.polys.iter().map(|p| ModPoly::from_mpoly(fl, p)).collect()
+}
+
+fn random_line(fl: &Zp, rng: &mut SplitMix, k: usize) -> (Vec<u64>, Vec<u64>) {
+    ((0..k).map(|_| rng.below(fl.p)).collect(), (0..k).map(|_| 1 + rng.below(fl.p - 1)).collect())
+}
+
+/// The lifted DV polynomial and what it cost.
+#[derive(Clone, Debug)]
+pub struct LineLift {
+    /// Primitive integer polynomial in the k parameters (the constant 1 when no line meets the
+    /// projection of W: no critical values, the critical part of the DV is empty).
+    pub poly: MPoly,
+    pub degree: u32,
+    pub ansatz_size: usize,
+    pub primes: usize,
+    pub lines: usize,
+    /// Random lines whose fibre was not zero-dimensional (skipped).
+    pub skipped_lines: usize,
+}
+
+/// The rows "P(a0 + t d) is proportional to E(t)" for one line: for each monomial m its
+/// restriction M_m(t) (degree <= D); the rows are sum_m c_m (M_m[j] - e_j M_m[D]) = 0, j < D.
+fn line_rows(fl: &Zp, monos: &[Vec<u32>], a0: &[u64], d: &[u64], e: &[u64], deg: usize) -> Vec<Vec<u64>> {
+    let k = a0.len();
+    let pw: Vec<Vec<Vec<u64>>> = (0..k)
+        .map(|j| {
+            let mut t = vec![vec![1u64]];
+            for s in 1..=deg {
+                let prev = &t[s - 1];
+                let mut next = vec![0u64; prev.len() + 1];
+                for (i, &c) in prev.iter().enumerate() {
+                    next[i] = fl.add(next[i], fl.mul(c, a0[j]));
+                    next[i + 1] = fl.add(next[i + 1], fl.mul(c, d[j]));
+                }
+                t.push(next);
+            }
+            t
+        })
+        .collect();
+    let cols: Vec<Vec<u64>> = monos
+        .iter()
+        .map(|m| {
+            let mut u = vec![1u64];
+            for j in 0..k {
+                let l = &pw[j][m[j] as usize];
+                let mut prod = vec![0u64; u.len() + l.len() - 1];
+                for (a, &x) in u.iter().enumerate() {
+                    for (b, &y) in l.iter().enumerate() {
+                        prod[a + b] = fl.add(prod[a + b], fl.mul(x, y));
+                    }
+                }
+                u = prod;
+            }
+            u.resize(deg + 1, 0);
+            u
+        })
+        .collect();
+    (0..deg)
+        .map(|j| cols.iter().map(|c| fl.sub(c[j], fl.mul(e[j], c[deg]))).collect())
+        .collect()
+}
+
+/// The modular lift over random lines (see the module doc). `max_degree` bounds deg P. A line
+/// with a larger eliminant degree than the first ones means those were not generic: the lift
+/// starts again with another seed (three attempts).
+pub fn lift_by_lines(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budget) -> Result<LineLift, String> {
+    let mut last_err = String::new();
+    for attempt in 0..3u64 {
+        match lift_attempt(sys, max_degree, seed.wrapping_add(attempt.wrapping_mul(0x9e37_79b9)), budget) {
+            Ok(l) => return Ok(l),
+            Err(Attempt::Retry(e)) => last_err = e,
+            Err(Attempt::Fail(e)) => return Err(e),
+        }
+    }
+    Err(last_err)
+}
+
+enum Attempt {
+    Retry(String),
+    Fail(String),
+}
+
+impl From<String> for Attempt {
+    fn from(e: String) -> Self {
+        Attempt::Fail(e)
+    }
+}
+
+impl From<&str> for Attempt {
+    fn from(e: &str) -> Self {
+        Attempt::Fail(e.to_string())
+    }
+}
+
+fn lift_attempt(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budget) -> Result<LineLift, Attempt> {
+    let (n, k) = (sys.n, sys.k);
+    let mut rng = SplitMix(seed);
+    let mut primes = PrimeStream::new();
+    let mut lines = 0usize;
+    let mut skipped = 0usize;
+    // 1. the degree: the largest square-free eliminant degree on a few lines of a first prime
+    let mut deg = 0usize;
+    let mut first = None;
+    while first.is_none() {
+        let p = primes.next().ok_or("ran out of primes")?;
+        let fl = Zp::new(p);
+        let Some(ms) = reduce_system(&fl, sys) else { continue };
+        let mut ok = 0;
+        let mut tries = 0;
+        while ok < 3 {
+            tries += 1;
+            if tries > 12 {
+                return Err(Attempt::Fail(
+                    "the system restricted to random lines of parameter space is not zero-dimensional: \
+                     the generic fibre of {f = 0, det(df/dx) = 0} over the parameters is positive-dimensional"
+                        .into(),
+                ));
+            }
+            let (a0, d) = random_line(&fl, &mut rng, k);
+            lines += 1;
+            match eliminant_on_line(&fl, &ms, n, k, &a0, &d, budget)?.0 {
+                LineResult::Eliminant(e) => {
+                    deg = deg.max(e.len() - 1);
+                    ok += 1;
+                }
+                LineResult::NotZeroDimensional => skipped += 1,
+            }
+        }
+        first = Some(p);
+    }
+    if deg == 0 {
+        return Ok(LineLift { poly: MPoly::one(k), degree: 0, ansatz_size: 1, primes: 1, lines, skipped_lines: skipped });
+    }
+    if deg as u32 > max_degree {
+        return Err(Attempt::Fail(format!("the DV has degree {deg} > {max_degree} (the limit)")));
+    }
+    let weights = vec![1u32; k];
+    let monos = weighted_monomials(&weights, deg as u32);
+    let nm = monos.len();
+    // 2. kernel per prime, lift
+    let mut primes = PrimeStream::new();
+    let mut residues: Vec<Integer> = Vec::new();
+    let mut modulus = Integer::from(1);
+    let mut j0 = usize::MAX;
+    let mut used = 0usize;
+    let mut last: Option<Vec<Rational>> = None;
+    let mut failures = 0usize;
+    for p in primes.by_ref() {
+        if used > 200 || failures > 20 {
+            break;
+        }
+        let fl = Zp::new(p);
+        let Some(ms) = reduce_system(&fl, sys) else { continue };
+        let mut rows: Vec<Vec<u64>> = Vec::new();
+        let mut attempts = 0;
+        let mut raised = None;
+        while rows.len() < nm + 8 && attempts < 4 * (nm / deg + 4) {
+            attempts += 1;
+            let (a0, d) = random_line(&fl, &mut rng, k);
+            lines += 1;
+            match eliminant_on_line(&fl, &ms, n, k, &a0, &d, budget)?.0 {
+                LineResult::Eliminant(e) if e.len() - 1 == deg => rows.extend(line_rows(&fl, &monos, &a0, &d, &e, deg)),
+                LineResult::Eliminant(e) if e.len() - 1 > deg => {
+                    raised = Some(e.len() - 1);
+                    break;
+                }
+                LineResult::Eliminant(_) => {}
+                LineResult::NotZeroDimensional => skipped += 1,
+            }
+        }
+        if let Some(dnew) = raised {
+            // the first lines were not generic: start again with the larger degree
+            return Err(Attempt::Retry(format!("eliminant degrees {deg} on the first lines, then {dnew}: no generic lines found")));
+        }
+        let ns = nullspace(&fl, rows, nm);
+        if ns.len() != 1 {
+            failures += 1;
+            continue;
+        }
+        let v = &ns[0];
+        if j0 == usize::MAX {
+            j0 = v.iter().rposition(|&x| x != 0).ok_or("zero kernel vector")?;
+            residues = vec![Integer::new(); nm];
+        }
+        if v[j0] == 0 {
+            failures += 1;
+            continue;
+        }
+        let inv = fl.inv(v[j0]);
+        for (r, &x) in residues.iter_mut().zip(v) {
+            *r = crt_step(r, &modulus, fl.mul(x, inv), p);
+        }
+        modulus *= p;
+        used += 1;
+        let rec: Option<Vec<Rational>> = residues.iter().map(|r| rational_reconstruct(r, &modulus)).collect();
+        match rec {
+            Some(rec) if last.as_ref() == Some(&rec) => {
+                let poly = MPoly::from_terms(k, monos.iter().cloned().zip(rec)).primitive_part();
+                return Ok(LineLift { poly, degree: deg as u32, ansatz_size: nm, primes: used, lines, skipped_lines: skipped });
+            }
+            Some(rec) => last = Some(rec),
+            None => last = None,
+        }
+    }
+    Err(Attempt::Fail("the modular lift over random lines did not stabilise (no one-dimensional kernel or no stable reconstruction)".into()))
+}
+
+/// Up to `max` points of W over F_p (coordinates x then a), found on random lines: an F_p root
+/// t0 of the eliminant, then the remaining coordinates one at a time (minimal polynomial of the
+/// next unknown in the quotient, an F_p root, added as a linear equation). Every point returned
+/// is checked to satisfy all equations mod p.
+pub fn points_of_w(fl: &Zp, sys: &CriticalSystem, rng: &mut SplitMix, max: usize, max_lines: usize, budget: &Budget) -> Result<Vec<Vec<u64>>, String> {
+    let (n, k) = (sys.n, sys.k);
+    let ms = reduce_system(fl, sys).ok_or("prime divides a denominator")?;
+    let ring = Ring::new(n + 1)?;
+    let f = Fp(*fl);
+    let mut out = Vec::new();
+    for _ in 0..max_lines {
+        if out.len() >= max {
+            break;
+        }
+        let (a0, d) = random_line(fl, rng, k);
+        let (res, gb) = eliminant_on_line(fl, &ms, n, k, &a0, &d, budget)?;
+        let LineResult::Eliminant(e) = res else { continue };
+        if e.len() < 2 {
+            continue;
+        }
+        for t0 in upoly_roots(fl, &e, rng) {
+            let mut gens = gb.clone();
+            gens.push(vec![(ring.var(n), 1), (0, fl.neg(t0))]);
+            let mut coords = vec![None; n];
+            if let Some(x) = solve_rest(&ring, &f, gens, &mut coords, rng, budget)? {
+                let a: Vec<u64> = (0..k).map(|j| fl.add(a0[j], fl.mul(t0, d[j]))).collect();
+                let pt: Vec<u64> = x.into_iter().chain(a).collect();
+                if ms.iter().all(|p| p.eval(fl, &pt) == 0) {
+                    out.push(pt);
+                    if out.len() >= max {
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Fixes the unknowns x_0.. one by one at F_p roots of their minimal polynomials.
+fn solve_rest(ring: &Ring, f: &Fp, gens: Vec<Poly<u64>>, coords: &mut Vec<Option<u64>>, rng: &mut SplitMix, budget: &Budget) -> Result<Option<Vec<u64>>, String> {
+    let gb = groebner(ring, f, &gens, budget)?;
+    if is_unit(&gb) || !is_zero_dimensional(ring, &gb) {
+        return Ok(None);
+    }
+    let Some(v) = coords.iter().position(|c| c.is_none()) else {
+        return Ok(Some(coords.iter().map(|c| c.unwrap_or(0)).collect()));
+    };
+    let mp = min_poly_of_var(ring, f, &gb, v, 20_000, budget)?;
+    for r in upoly_roots(&f.0, &mp, rng).into_iter().take(2) {
+        let mut g2 = gb.clone();
+        g2.push(vec![(ring.var(v), 1), (0, f.0.neg(r))]);
+        coords[v] = Some(r);
+        if let Some(x) = solve_rest(ring, f, g2, coords, rng, budget)? {
+            return Ok(Some(x));
+        }
+        coords[v] = None;
+    }
+    Ok(None)
+}

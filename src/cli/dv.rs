@@ -65,17 +65,47 @@ pub fn parse_rho(name: &str, text: &str) -> Result<rug::Rational, CliError> {
     Ok(r)
 }
 
+/// `rps3 dv --system FILE`: input problems (unreadable file, syntax, unknown symbol, not
+/// square) are usage errors (exit 2); a computation that does not finish is undecided (exit 3).
+/// The status line says "proven" only when every check of `elim::user_proof` passed, else
+/// "probabilistic".
 fn run_system(path: &str, json: bool) -> CliResult {
-    let text = std::fs::read_to_string(path).map_err(|e| CliError::usage(format!("cannot read {path}: {e}")))?;
-    let sys = crate::elim::user::parse_system(&text).map_err(|e| CliError::usage(format!("{path}: {e}")))?;
-    let dv = crate::elim::user::user_dv(&sys).map_err(|e| CliError::usage(format!("{path}: {e}")))?;
+    use crate::elim::user::{parse_system, user_dv, validate_system};
+    let one_line = |s: String| s.replace('\n', " ");
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::usage(one_line(format!("cannot read {path}: {e}"))))?;
+    let sys = parse_system(&text).map_err(|e| CliError::usage(one_line(format!("{path}: {e}"))))?;
+    validate_system(&sys).map_err(|e| CliError::usage(one_line(format!("{path}: {e}"))))?;
+    let dv = user_dv(&sys).map_err(|e| CliError::undecided(one_line(format!("{path}: DV not computed: {e}"))))?;
     let names: Vec<&str> = dv.parameters.iter().map(|s| s.as_str()).collect();
     let poly = dv.poly.to_string_with(&names);
+    let factors: Vec<String> = dv.factors.iter().map(|f| f.to_string_with(&names)).collect();
+    let status = if dv.proven { "proven" } else { "probabilistic" };
     if json {
-        println!("{}", serde_json::json!({"vars": dv.parameters, "poly": poly}));
+        let v = serde_json::json!({
+            "vars": dv.parameters,
+            "poly": poly,
+            "factors": factors,
+            "proven": dv.proven,
+            "status": status,
+            "method": dv.method,
+            "checks": dv.checks,
+            "complete": dv.complete,
+            "properness": dv.properness,
+        });
+        println!("{v}");
     } else {
         println!("DV in ({}):", names.join(", "));
         println!("{poly}");
+        println!("{} factor(s):", factors.len());
+        for f in &factors {
+            println!("  {f}");
+        }
+        println!("status: {status}{}", if dv.proven { "" } else { " (not proven: see the checks)" });
+        println!("method: {}", dv.method);
+        for c in &dv.checks {
+            println!("  {c}");
+        }
+        println!("solutions at infinity: {}", dv.properness);
     }
     Ok(super::exit::OK)
 }

@@ -21,6 +21,8 @@ pub mod preimage;
 pub mod user;
 pub mod user_gb;
 pub mod user_sample;
+pub mod user_proof;
+pub mod user_factor;
 pub mod membership;
 pub mod cusp_cert;
 

@@ -14,6 +14,10 @@
 //! infinity) is included when it is not constant, as it is part of the DV of a non-proper map.
 //! Several unknowns are not supported yet (an error says so).
 
+use super::factor::certify_irreducible;
+use super::user_gb::Budget;
+use super::user_proof::{leading_forms_proper, prove_minimality, prove_vanishing, Check};
+use super::user_sample::{lift_by_lines, CriticalSystem};
 use crate::poly::{parse_poly, MPoly};
 
 /// A parsed parametric system: unknowns first, then parameters, in one ring.
@@ -24,11 +28,41 @@ pub struct UserSystem {
     pub equations: Vec<MPoly>,
 }
 
-/// The DV of a user system, as a polynomial in the parameters.
+/// The DV of a user system, as a polynomial in the parameters, with what is proven about it.
 #[derive(Clone, Debug)]
 pub struct UserDv {
     pub parameters: Vec<String>,
+    /// Primitive, square-free, integer coefficients (the constant 1: no critical values).
     pub poly: MPoly,
+    /// Its factors (product = `poly`); each certified irreducible over Q when `irreducible`.
+    pub factors: Vec<MPoly>,
+    /// Everything below holds exactly: V(poly) = closure of the critical values, factors
+    /// irreducible (see `user_proof`). When false the result is only *probabilistic*.
+    pub proven: bool,
+    /// How it was found ("resultant", "modular implicitization over random lines ...").
+    pub method: String,
+    /// One line per check (vanishing, minimality, irreducibility), saying what was shown.
+    pub checks: Vec<String>,
+    /// Whether the parameters where solutions go to infinity are known to be empty (or
+    /// included, n = 1), and one line saying which.
+    pub complete: bool,
+    pub properness: String,
+}
+
+/// Knobs of the multi-unknown computation.
+#[derive(Clone, Debug)]
+pub struct UserDvOptions {
+    pub seed: u64,
+    /// Largest DV degree tried.
+    pub max_degree: u32,
+    /// Wall-clock budget of the exact proofs over Q (the modular sampling has none).
+    pub proof_seconds: f64,
+}
+
+impl Default for UserDvOptions {
+    fn default() -> Self {
+        UserDvOptions { seed: 0x05e7_d5ee_d000_0001, max_degree: 60, proof_seconds: 30.0 }
+    }
 }
 
 fn names_after<'a>(line: &'a str, key: &str) -> Option<Vec<String>> {
@@ -90,11 +124,62 @@ pub fn parse_system(text: &str) -> Result<UserSystem, String> {
     Ok(UserSystem { unknowns, parameters, equations })
 }
 
-/// The DV of a square system in one unknown (see the module doc).
-pub fn user_dv(sys: &UserSystem) -> Result<UserDv, String> {
-    if sys.unknowns.len() != 1 {
-        return Err(format!("systems with {} unknowns are not supported yet (one unknown only)", sys.unknowns.len()));
+/// Input problems found before any computation (the CLI's exit 2): too many unknowns, no
+/// parameters, a one-unknown equation of degree < 2.
+pub fn validate_system(sys: &UserSystem) -> Result<(), String> {
+    let (n, k) = (sys.unknowns.len(), sys.parameters.len());
+    if k == 0 {
+        return Err("no parameters: the DV of a system without parameters is not defined".into());
     }
+    if n + 1 > super::user_gb::MAX_VARS {
+        return Err(format!("at most {} unknowns are supported (the Groebner engine packs monomials in 8 variables)", super::user_gb::MAX_VARS - 1));
+    }
+    if n == 1 && sys.equations[0].degree_in(0).unwrap_or(0) < 2 {
+        return Err("the equation must have degree >= 2 in the unknown".into());
+    }
+    for (i, f) in sys.equations.iter().enumerate() {
+        if f.degree().unwrap_or(0) > 255 {
+            return Err(format!("equation {} has degree above 255", i + 1));
+        }
+    }
+    Ok(())
+}
+
+/// The DV of a square system (see the module doc), with default options.
+pub fn user_dv(sys: &UserSystem) -> Result<UserDv, String> {
+    user_dv_with(sys, &UserDvOptions::default())
+}
+
+/// The DV of a square system (see the module doc).
+pub fn user_dv_with(sys: &UserSystem, opts: &UserDvOptions) -> Result<UserDv, String> {
+    validate_system(sys)?;
+    if sys.unknowns.len() == 1 {
+        return one_unknown(sys);
+    }
+    several_unknowns(sys, opts)
+}
+
+fn factor_checks(poly: &MPoly) -> (Vec<MPoly>, bool, String) {
+    if poly.is_constant() {
+        return (Vec::new(), true, "irreducibility: no factors".into());
+    }
+    let (factors, how) = super::user_factor::factor_squarefree(poly);
+    let mut all = true;
+    let mut lines = Vec::new();
+    for f in &factors {
+        match certify_irreducible(f) {
+            Ok(_) => lines.push("irreducible".to_string()),
+            Err(_) => {
+                all = false;
+                lines.push("not certified".to_string())
+            }
+        }
+    }
+    let text = format!("irreducibility ({how}): {}", if all { "every factor certified irreducible over Q (specialisation + Rabin test)".to_string() } else { format!("per factor: {}", lines.join(", ")) });
+    (factors, all, text)
+}
+
+fn one_unknown(sys: &UserSystem) -> Result<UserDv, String> {
     let f = &sys.equations[0];
     let deg = f.degree_in(0).unwrap_or(0);
     if deg < 2 {
@@ -107,7 +192,76 @@ pub fn user_dv(sys: &UserSystem) -> Result<UserDv, String> {
     // drop the eliminated unknown (variable 0) from the ring
     let m = sys.parameters.len();
     let poly = MPoly::from_terms(m, d.terms().map(|(e, c)| (e[1..].to_vec(), c.clone()))).primitive_part();
-    Ok(UserDv { parameters: sys.parameters.clone(), poly })
+    let poly = if poly.is_constant() { MPoly::one(m) } else { poly.squarefree_part().primitive_part() };
+    let (factors, irreducible, irr) = factor_checks(&poly);
+    let lc_const = f.coeffs_in(0).last().map(|c| c.is_constant()).unwrap_or(true);
+    Ok(UserDv {
+        parameters: sys.parameters.clone(),
+        poly,
+        factors,
+        proven: irreducible,
+        method: "resultant Res_x(f, df/dx), square-free part".into(),
+        checks: vec![
+            "vanishing and minimality: exact (Res_x(f, f') vanishes exactly where f and f' have a common root or the leading coefficient in x vanishes)".into(),
+            irr,
+        ],
+        complete: true,
+        properness: if lc_const {
+            "proper (the leading coefficient in x is constant)".into()
+        } else {
+            "the zeros of the leading coefficient in x (solutions going to infinity) are included".into()
+        },
+    })
+}
+
+fn several_unknowns(sys: &UserSystem, opts: &UserDvOptions) -> Result<UserDv, String> {
+    let (n, k) = (sys.unknowns.len(), sys.parameters.len());
+    let jac: Vec<Vec<MPoly>> = sys.equations.iter().map(|f| (0..n).map(|v| f.derivative(v)).collect()).collect();
+    let j = crate::poly::det(&jac);
+    if j.is_zero() {
+        return Err("det(df/dx) is identically zero: the system is degenerate (every solution is singular)".into());
+    }
+    let mut polys = sys.equations.clone();
+    polys.push(j.clone());
+    let crit = CriticalSystem { n, k, polys };
+    let budget = Budget::default();
+    let lift = lift_by_lines(&crit, opts.max_degree, opts.seed, &budget)?;
+    let poly = lift.poly.clone();
+    let method = format!(
+        "modular implicitization over random lines of parameter space (Groebner bases mod p): degree {}, {} monomials, {} primes, {} lines",
+        lift.degree, lift.ansatz_size, lift.primes, lift.lines
+    );
+    let (factors, irreducible, irr) = factor_checks(&poly);
+    let proof_budget = Budget::with_seconds(opts.proof_seconds);
+    let vanishing = if poly.is_constant() {
+        Check { proven: false, how: "no critical values found on random lines (the critical part of the DV is probably empty); not proven".into() }
+    } else {
+        prove_vanishing(&sys.equations, &j, n, k, &poly, &proof_budget)
+    };
+    let (minimality, _w) = if poly.is_constant() {
+        (Check { proven: false, how: "minimality: nothing to show".into() }, Vec::new())
+    } else {
+        prove_minimality(&crit, &factors, opts.seed ^ 0x5a5a, &budget)
+    };
+    let proven = vanishing.proven && minimality.proven && irreducible;
+    let (complete, properness) = match leading_forms_proper(&sys.equations, n) {
+        Ok(true) => (true, "proper: the top-degree forms in the unknowns have no common zero at infinity, so no solution escapes; the DV is complete".to_string()),
+        Ok(false) => (
+            false,
+            "NOT CHECKED: the top-degree forms in the unknowns have common zeros at infinity (or involve the parameters), so solutions may escape to infinity; those parameters (the non-properness set) are NOT included in this DV".to_string(),
+        ),
+        Err(e) => (false, format!("NOT CHECKED ({e}): the non-properness set is not included")),
+    };
+    Ok(UserDv {
+        parameters: sys.parameters.clone(),
+        poly,
+        factors,
+        proven,
+        method,
+        checks: vec![format!("vanishing: {}", vanishing.how), format!("minimality: {}", minimality.how), irr],
+        complete,
+        properness,
+    })
 }
 
 #[cfg(test)]

@@ -259,11 +259,25 @@ pub fn mul<F: Field>(fl: &F, a: &Poly<F::E>, b: &Poly<F::E>) -> Result<Poly<F::E
 pub struct Budget {
     pub max_pairs: usize,
     pub max_terms: usize,
+    /// Wall-clock limit.
+    pub deadline: Option<std::time::Instant>,
 }
 
 impl Default for Budget {
     fn default() -> Self {
-        Budget { max_pairs: 20_000, max_terms: 200_000 }
+        Budget { max_pairs: 20_000, max_terms: 200_000, deadline: None }
+    }
+}
+
+impl Budget {
+    pub fn with_seconds(secs: f64) -> Budget {
+        Budget { deadline: Some(std::time::Instant::now() + std::time::Duration::from_secs_f64(secs)), ..Budget::default() }
+    }
+    fn check_time(&self) -> Result<(), String> {
+        match self.deadline {
+            Some(d) if std::time::Instant::now() > d => Err("time budget exceeded".into()),
+            _ => Ok(()),
+        }
     }
 }
 
@@ -273,6 +287,7 @@ pub fn normal_form<F: Field>(ring: &Ring, fl: &F, p: &Poly<F::E>, g: &[Poly<F::E
     let mut rem: Poly<F::E> = Vec::new();
     let mut cur: Poly<F::E> = p.clone();
     let mut start = 0usize;
+    let mut steps = 0usize;
     while start < cur.len() {
         let (m, c) = cur[start].clone();
         match g.iter().find(|gi| !gi.is_empty() && ring.divides(gi[0].0, m)) {
@@ -282,6 +297,10 @@ pub fn normal_form<F: Field>(ring: &Ring, fl: &F, p: &Poly<F::E>, g: &[Poly<F::E
                 start = 0;
                 if cur.len() > budget.max_terms {
                     return Err(format!("normal form exceeds {} terms", budget.max_terms));
+                }
+                steps += 1;
+                if steps % 256 == 0 {
+                    budget.check_time()?;
                 }
             }
             None => {
@@ -305,7 +324,9 @@ pub fn groebner<F: Field>(ring: &Ring, fl: &F, gens: &[Poly<F::E>], budget: &Bud
     let mut store: Vec<Poly<F::E>> = Vec::new();
     let mut active: Vec<usize> = Vec::new();
     let mut pairs: Vec<Pair> = Vec::new();
-    let mut inputs: Vec<Poly<F::E>> = gens.iter().filter(|p| !p.is_empty()).map(|p| monic(fl, p)).collect();
+    // inputs are re-normalised (sorted, no zero coefficients): a zero term would pass for "1"
+    let mut inputs: Vec<Poly<F::E>> =
+        gens.iter().map(|p| from_terms(fl, p.clone())).filter(|p| !p.is_empty()).map(|p| monic(fl, &p)).collect();
     inputs.sort_by(|a, b| a[0].0.cmp(&b[0].0));
     for p in inputs {
         let h = normal_form(ring, fl, &p, &active.iter().map(|&k| store[k].clone()).collect::<Vec<_>>(), budget)?;
@@ -326,6 +347,7 @@ pub fn groebner<F: Field>(ring: &Ring, fl: &F, gens: &[Poly<F::E>], budget: &Bud
         if done > budget.max_pairs {
             return Err(format!("Groebner basis: more than {} S-polynomials", budget.max_pairs));
         }
+        budget.check_time()?;
         let (a, b) = (&store[pr.i], &store[pr.j]);
         let ma = ring.quotient(pr.lcm, a[0].0);
         let mb = ring.quotient(pr.lcm, b[0].0);

@@ -360,7 +360,7 @@ pub fn points_of_w(fl: &Zp, sys: &CriticalSystem, rng: &mut SplitMix, max: usize
         }
         for t0 in upoly_roots(fl, &e, rng) {
             let mut gens = gb.clone();
-            gens.push(vec![(ring.var(n), 1), (0, fl.neg(t0))]);
+            gens.push(linear(&ring, fl, n, t0));
             let mut coords = vec![None; n];
             if let Some(x) = solve_rest(&ring, &f, gens, &mut coords, rng, budget)? {
                 let a: Vec<u64> = (0..k).map(|j| fl.add(a0[j], fl.mul(t0, d[j]))).collect();
@@ -377,6 +377,15 @@ pub fn points_of_w(fl: &Zp, sys: &CriticalSystem, rng: &mut SplitMix, max: usize
     Ok(out)
 }
 
+/// x_v - r (without a zero constant term).
+fn linear(ring: &Ring, fl: &Zp, v: usize, r: u64) -> Poly<u64> {
+    let mut p = vec![(ring.var(v), 1u64)];
+    if r != 0 {
+        p.push((0, fl.neg(r)));
+    }
+    p
+}
+
 /// Fixes the unknowns x_0.. one by one at F_p roots of their minimal polynomials.
 fn solve_rest(ring: &Ring, f: &Fp, gens: Vec<Poly<u64>>, coords: &mut Vec<Option<u64>>, rng: &mut SplitMix, budget: &Budget) -> Result<Option<Vec<u64>>, String> {
     let gb = groebner(ring, f, &gens, budget)?;
@@ -389,7 +398,7 @@ fn solve_rest(ring: &Ring, f: &Fp, gens: Vec<Poly<u64>>, coords: &mut Vec<Option
     let mp = min_poly_of_var(ring, f, &gb, v, 20_000, budget)?;
     for r in upoly_roots(&f.0, &mp, rng).into_iter().take(2) {
         let mut g2 = gb.clone();
-        g2.push(vec![(ring.var(v), 1), (0, f.0.neg(r))]);
+        g2.push(linear(ring, &f.0, v, r));
         coords[v] = Some(r);
         if let Some(x) = solve_rest(ring, f, g2, coords, rng, budget)? {
             return Ok(Some(x));

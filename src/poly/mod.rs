@@ -18,6 +18,7 @@ pub mod gcd;
 pub mod parse;
 pub mod matrix;
 pub mod upoly;
+pub mod modgcd;
 
 pub use mpoly::{MPoly, Monomial};
 pub use parse::{parse_poly, NamedPoly, ParseError};

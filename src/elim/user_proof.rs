@@ -120,7 +120,7 @@ fn prove_vanishing_inner(eqs: &[MPoly], j: &MPoly, n: usize, k: usize, p: &MPoly
             return Ok(if pg.is_zero() || pg.div_exact(&sq).is_some() {
                 Check { proven: true, how: "linear in the parameters, a = g(x): P(g(x)) is divisible by the square-free part of det(df/dx) (exact division over Q)".into() }
             } else {
-                Check { proven: false, how: "P(g(x)) is NOT divisible by the square-free part of det(df/dx): P does not vanish on W (wrong lift)".into() }
+                Check { proven: false, how: "P(g(x)) is NOT divisible by the square-free part of det(df/dx): P does not vanish on all of W (part of the projection is missing from P, or a wrong lift)".into() }
             });
         }
         let mut ideal = h.clone();
@@ -153,7 +153,13 @@ fn membership(ideal: &[MPoly], q: &MPoly, nv: usize, budget: &Budget, what: &str
     Ok(if is_unit(&gb2) {
         Check { proven: true, how: format!("{what} is in the radical of {of}: 1 is in (.., 1 - s {what}) (Groebner basis over Q)") }
     } else {
-        Check { proven: false, how: format!("{what} is NOT in the radical of {of}: P does not vanish on all of W (wrong lift)") }
+        Check {
+            proven: false,
+            how: format!(
+                "{what} is NOT in the radical of {of}: P does not vanish on all of W, so part of the projection is missing from P \
+                 (a component of W whose image is not a hypersurface, e.g. a point with a positive-dimensional fibre, or a wrong lift)"
+            ),
+        }
     })
 }
 

@@ -287,12 +287,21 @@ fn lift_attempt(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budge
         let mut rows: Vec<Vec<u64>> = Vec::new();
         let mut attempts = 0;
         let mut raised = None;
-        while rows.len() < nm + 8 && attempts < 4 * (nm / deg + 4) {
+        // At least deg + 2 lines: fewer lines lie on a curve of degree <= deg (their product
+        // times anything), which would satisfy every row. With >= deg + 1 lines, two of which
+        // meet (always, for two parameters), a solution Q has Q = c P on each line with one c
+        // (compare at the meeting points), so Q - c P vanishes on all lines and is 0.
+        let want_lines = (deg + 2).max((nm + 8).div_ceil(deg));
+        let mut good_lines = 0usize;
+        while good_lines < want_lines && attempts < 4 * want_lines + 16 {
             attempts += 1;
             let (a0, d) = random_line(&fl, &mut rng, k);
             lines += 1;
             match eliminant_on_line(&fl, &ms, n, k, &a0, &d, budget)?.0 {
-                LineResult::Eliminant(e) if e.len() - 1 == deg => rows.extend(line_rows(&fl, &monos, &a0, &d, &e, deg)),
+                LineResult::Eliminant(e) if e.len() - 1 == deg => {
+                    rows.extend(line_rows(&fl, &monos, &a0, &d, &e, deg));
+                    good_lines += 1;
+                }
                 LineResult::Eliminant(e) if e.len() - 1 > deg => {
                     raised = Some(e.len() - 1);
                     break;
@@ -305,7 +314,11 @@ fn lift_attempt(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budge
             // the first lines were not generic: start again with the larger degree
             return Err(Attempt::Retry(format!("eliminant degrees {deg} on the first lines, then {dnew}: no generic lines found")));
         }
+        let nrows = rows.len();
         let ns = nullspace(&fl, rows, nm);
+        if std::env::var("RPS3_DEBUG_LIFT").is_ok() {
+            eprintln!("lift: prime {p}: {nrows} rows, kernel dimension {}", ns.len());
+        }
         if ns.len() != 1 {
             failures += 1;
             continue;
@@ -326,6 +339,9 @@ fn lift_attempt(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budge
         modulus *= p;
         used += 1;
         let rec: Option<Vec<Rational>> = residues.iter().map(|r| rational_reconstruct(r, &modulus)).collect();
+        if std::env::var("RPS3_DEBUG_LIFT").is_ok() {
+            eprintln!("lift: {used} primes, reconstruction {}", if rec.is_some() { "found" } else { "not yet" });
+        }
         match rec {
             Some(rec) if last.as_ref() == Some(&rec) => {
                 let poly = MPoly::from_terms(k, monos.iter().cloned().zip(rec)).primitive_part();

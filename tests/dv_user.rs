@@ -120,6 +120,14 @@ fn circles_vanish_at_exact_critical_points() {
 fn incomplete_and_probabilistic_are_said() {
     let dv = user_dv(&example("arm_2r")).unwrap();
     assert!(!dv.complete && dv.properness.contains("NOT"), "{}", dv.properness);
+    // the escape set found on random lines: u v = 0 with u = px + i py, v = px - i py (hand
+    // derivation: w1 = u / (l1 + l2 w2) blows up at w2 = -l1/l2, where u v = 0)
+    assert_eq!(dv.infinity, Some(parse_poly("px^2 + py^2", &["px", "py"]).unwrap()));
+    assert!(dv.properness.contains("probabilistic"));
+    // two circles with distinct centres: x = (a - b + 1)/2, y^2 = a - x^2 stay finite
+    let circles = user_dv(&example("circles")).unwrap();
+    assert_eq!(circles.infinity, Some(MPoly::one(2)));
+    assert!(!circles.complete, "no escape found is not a proof");
     let nl = user_dv(&example("nonlinear")).unwrap();
     assert!(nl.complete, "{}", nl.properness);
     let quick = user_dv_with(&example("arm_2r"), &UserDvOptions { proof_seconds: 0.0, ..UserDvOptions::default() }).unwrap();
@@ -202,6 +210,7 @@ fn cli_multi_unknown_json_and_errors() {
     assert_eq!(v["proven"], serde_json::json!(true));
     assert_eq!(v["status"], serde_json::json!("proven"));
     assert_eq!(v["complete"], serde_json::json!(false));
+    assert_eq!(v["infinity_poly"], serde_json::json!("px^2 + py^2"));
     let text = rps3(&["dv", "--system", &file]);
     let s = String::from_utf8_lossy(&text.stdout);
     assert!(s.contains("status: proven") && s.contains("NOT"), "{s}");

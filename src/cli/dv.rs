@@ -91,6 +91,8 @@ fn run_system(path: &str, json: bool) -> CliResult {
             "checks": dv.checks,
             "complete": dv.complete,
             "properness": dv.properness,
+            "infinity_poly": dv.infinity.as_ref().map(|p| p.to_string_with(&names)),
+            "infinity_factors": dv.infinity_factors.iter().map(|f| f.to_string_with(&names)).collect::<Vec<_>>(),
         });
         println!("{v}");
     } else {

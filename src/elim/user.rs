@@ -17,7 +17,7 @@
 use super::factor::certify_irreducible;
 use super::user_gb::Budget;
 use super::user_proof::{leading_forms_proper, prove_minimality, prove_vanishing, Check};
-use super::user_sample::{lift_by_lines, CriticalSystem};
+use super::user_sample::{lift_by_lines, nonproperness_set, CriticalSystem};
 use crate::poly::{parse_poly, MPoly};
 
 /// A parsed parametric system: unknowns first, then parameters, in one ring.
@@ -47,6 +47,12 @@ pub struct UserDv {
     /// included, n = 1), and one line saying which.
     pub complete: bool,
     pub properness: String,
+    /// When the leading forms do not exclude escaping solutions: the implicit equation of the
+    /// parameters over which solutions of f = 0 go to infinity, found on random lines
+    /// (*probabilistic*, never proven; the constant 1 when none were found), and its factors.
+    /// Not a factor of `poly`: the full DV is `poly * infinity`.
+    pub infinity: Option<MPoly>,
+    pub infinity_factors: Vec<MPoly>,
 }
 
 /// Knobs of the multi-unknown computation.
@@ -57,11 +63,14 @@ pub struct UserDvOptions {
     pub max_degree: u32,
     /// Wall-clock budget of the exact proofs over Q (the modular sampling has none).
     pub proof_seconds: f64,
+    /// Wall-clock budget of the search for escaping solutions (only run when the leading forms
+    /// do not exclude them; slow for large fibres, e.g. 3-RPS's 16 solutions).
+    pub infinity_seconds: f64,
 }
 
 impl Default for UserDvOptions {
     fn default() -> Self {
-        UserDvOptions { seed: 0x05e7_d5ee_d000_0001, max_degree: 60, proof_seconds: 30.0 }
+        UserDvOptions { seed: 0x05e7_d5ee_d000_0001, max_degree: 60, proof_seconds: 30.0, infinity_seconds: 5.0 }
     }
 }
 
@@ -211,6 +220,8 @@ fn one_unknown(sys: &UserSystem) -> Result<UserDv, String> {
         } else {
             "the zeros of the leading coefficient in x (solutions going to infinity) are included".into()
         },
+        infinity: None,
+        infinity_factors: Vec::new(),
     })
 }
 
@@ -244,13 +255,32 @@ fn several_unknowns(sys: &UserSystem, opts: &UserDvOptions) -> Result<UserDv, St
         prove_minimality(&crit, &factors, opts.seed ^ 0x5a5a, &budget)
     };
     let proven = vanishing.proven && minimality.proven && irreducible;
-    let (complete, properness) = match leading_forms_proper(&sys.equations, n) {
+    let proper = leading_forms_proper(&sys.equations, n);
+    let mut infinity = None;
+    let mut infinity_factors = Vec::new();
+    let (complete, properness) = match proper {
         Ok(true) => (true, "proper: the top-degree forms in the unknowns have no common zero at infinity, so no solution escapes; the DV is complete".to_string()),
-        Ok(false) => (
-            false,
-            "NOT CHECKED: the top-degree forms in the unknowns have common zeros at infinity (or involve the parameters), so solutions may escape to infinity; those parameters (the non-properness set) are NOT included in this DV".to_string(),
-        ),
-        Err(e) => (false, format!("NOT CHECKED ({e}): the non-properness set is not included")),
+        other => {
+            let why = match other {
+                Err(e) => format!("properness not decided ({e})"),
+                _ => "the top-degree forms in the unknowns have common zeros at infinity (or involve the parameters), so solutions may escape to infinity".to_string(),
+            };
+            let nb = Budget::with_seconds(opts.infinity_seconds);
+            match nonproperness_set(&sys.equations, n, k, opts.max_degree, opts.seed ^ 0x1f, &nb) {
+                Ok(l) if l.poly.is_constant() => {
+                    infinity = Some(MPoly::one(k));
+                    (false, format!("{why}; NOT PROVEN: no escaping solutions found on {} random lines (probabilistic), so the DV is probably complete", l.lines))
+                }
+                Ok(l) => {
+                    let names: Vec<&str> = sys.parameters.iter().map(|s| s.as_str()).collect();
+                    let text = l.poly.to_string_with(&names);
+                    infinity_factors = super::user_factor::factor_squarefree(&l.poly).0;
+                    infinity = Some(l.poly);
+                    (false, format!("{why}; solutions go to infinity over {text} = 0 (probabilistic, found on random lines; NOT included in the DV polynomial: the full DV is the product)"))
+                }
+                Err(e) => (false, format!("{why}; NOT CHECKED ({e}): the parameters where solutions go to infinity are NOT included in this DV")),
+            }
+        }
     };
     Ok(UserDv {
         parameters: sys.parameters.clone(),
@@ -261,6 +291,8 @@ fn several_unknowns(sys: &UserSystem, opts: &UserDvOptions) -> Result<UserDv, St
         checks: vec![format!("vanishing: {}", vanishing.how), format!("minimality: {}", minimality.how), irr],
         complete,
         properness,
+        infinity,
+        infinity_factors,
     })
 }
 

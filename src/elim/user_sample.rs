@@ -197,9 +197,21 @@ fn line_rows(fl: &Zp, monos: &[Vec<u32>], a0: &[u64], d: &[u64], e: &[u64], deg:
 /// with a larger eliminant degree than the first ones means those were not generic: the lift
 /// starts again with another seed (three attempts).
 pub fn lift_by_lines(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budget) -> Result<LineLift, String> {
+    let f = |fl: &Zp, ms: &[ModPoly], a0: &[u64], d: &[u64]| -> Result<LineResult, String> {
+        Ok(eliminant_on_line(fl, ms, sys.n, sys.k, a0, d, budget)?.0)
+    };
+    lift_with(sys, &f, max_degree, seed)
+}
+
+/// What a line contributes: the square-free polynomial in t whose roots are the line's points
+/// on the hypersurface being implicitized.
+pub type LineFn<'a> = dyn Fn(&Zp, &[ModPoly], &[u64], &[u64]) -> Result<LineResult, String> + 'a;
+
+/// The lift of `lift_by_lines` for any per-line function (`sys.polys` are what it reads).
+pub fn lift_with(sys: &CriticalSystem, line_fn: &LineFn<'_>, max_degree: u32, seed: u64) -> Result<LineLift, String> {
     let mut last_err = String::new();
     for attempt in 0..3u64 {
-        match lift_attempt(sys, max_degree, seed.wrapping_add(attempt.wrapping_mul(0x9e37_79b9)), budget) {
+        match lift_attempt(sys, line_fn, max_degree, seed.wrapping_add(attempt.wrapping_mul(0x9e37_79b9))) {
             Ok(l) => return Ok(l),
             Err(Attempt::Retry(e)) => last_err = e,
             Err(Attempt::Fail(e)) => return Err(e),
@@ -225,8 +237,9 @@ impl From<&str> for Attempt {
     }
 }
 
-fn lift_attempt(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budget) -> Result<LineLift, Attempt> {
-    let (n, k) = (sys.n, sys.k);
+#[allow(clippy::too_many_lines)]
+fn lift_attempt(sys: &CriticalSystem, line_fn: &LineFn<'_>, max_degree: u32, seed: u64) -> Result<LineLift, Attempt> {
+    let k = sys.k;
     let mut rng = SplitMix(seed);
     let mut primes = PrimeStream::new();
     let mut lines = 0usize;
@@ -251,7 +264,7 @@ fn lift_attempt(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budge
             }
             let (a0, d) = random_line(&fl, &mut rng, k);
             lines += 1;
-            match eliminant_on_line(&fl, &ms, n, k, &a0, &d, budget)?.0 {
+            match line_fn(&fl, &ms, &a0, &d)? {
                 LineResult::Eliminant(e) => {
                     deg = deg.max(e.len() - 1);
                     ok += 1;
@@ -297,7 +310,7 @@ fn lift_attempt(sys: &CriticalSystem, max_degree: u32, seed: u64, budget: &Budge
             attempts += 1;
             let (a0, d) = random_line(&fl, &mut rng, k);
             lines += 1;
-            match eliminant_on_line(&fl, &ms, n, k, &a0, &d, budget)?.0 {
+            match line_fn(&fl, &ms, &a0, &d)? {
                 LineResult::Eliminant(e) if e.len() - 1 == deg => {
                     rows.extend(line_rows(&fl, &monos, &a0, &d, &e, deg));
                     good_lines += 1;
@@ -422,4 +435,196 @@ fn solve_rest(ring: &Ring, f: &Fp, gens: Vec<Poly<u64>>, coords: &mut Vec<Option
         coords[v] = None;
     }
     Ok(None)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Solutions escaping to infinity (the non-properness set).
+
+/// The fibre system f(x, a) mod p at a parameter point, in the ring of the n unknowns.
+pub fn fibre_system(fl: &Zp, eqs: &[ModPoly], n: usize, a: &[u64]) -> Result<Vec<Poly<u64>>, String> {
+    let ring = Ring::new(n)?;
+    eqs.iter()
+        .map(|p| {
+            let mut terms = Vec::with_capacity(p.terms.len());
+            for (e, c) in &p.terms {
+                let mut v = *c;
+                for (j, &aj) in a.iter().enumerate() {
+                    if e[n + j] > 0 {
+                        v = fl.mul(v, fl.pow(aj, e[n + j] as u64));
+                    }
+                }
+                if v != 0 {
+                    terms.push((ring.encode(&e[..n]).ok_or("degree above 255")?, v));
+                }
+            }
+            Ok(super::user_gb::from_terms(&Fp(*fl), terms))
+        })
+        .collect()
+}
+
+/// The monic minimal polynomial of the linear form sum r_i x_i on the fibre at a, or `None`
+/// when the fibre is empty or not zero-dimensional. Computed as the minimal polynomial of a new
+/// last variable s with s - l(x) added (same quotient ring).
+fn fibre_min_poly(fl: &Zp, eqs: &[ModPoly], n: usize, a: &[u64], r: &[u64], budget: &Budget) -> Result<Option<Vec<u64>>, String> {
+    let ring = Ring::new(n + 1)?;
+    let base = fibre_system(fl, eqs, n, a)?;
+    let lift = |p: &Poly<u64>| -> Result<Poly<u64>, String> {
+        let r0 = Ring::new(n)?;
+        p.iter()
+            .map(|(m, c)| {
+                let mut e = r0.decode(*m)[..n].to_vec();
+                e.push(0);
+                Ok((ring.encode(&e).ok_or("degree above 255")?, *c))
+            })
+            .collect::<Result<Vec<_>, String>>()
+            .map(|t| super::user_gb::from_terms(&Fp(*fl), t))
+    };
+    let mut gens: Vec<Poly<u64>> = base.iter().map(lift).collect::<Result<_, _>>()?;
+    let mut lin: Vec<(u64, u64)> = vec![(ring.var(n), 1)];
+    for (i, &ri) in r.iter().enumerate() {
+        lin.push((ring.var(i), fl.neg(ri)));
+    }
+    gens.push(super::user_gb::from_terms(&Fp(*fl), lin));
+    let gb = groebner(&ring, &Fp(*fl), &gens, budget)?;
+    if is_unit(&gb) || !is_zero_dimensional(&ring, &gb) {
+        return Ok(None);
+    }
+    Ok(Some(min_poly_of_var(&ring, &Fp(*fl), &gb, n, 20_000, budget)?))
+}
+
+/// Rational function num/den (den monic) with deg num + deg den < xs.len() through the points,
+/// by the extended Euclidean algorithm on (prod (t - x_i), interpolant) stopped at half degree.
+fn rational_interpolate(fl: &Zp, xs: &[u64], ys: &[u64]) -> Option<(Vec<u64>, Vec<u64>)> {
+    let n = xs.len();
+    let u = super::modp::upoly_interpolate(fl, xs, ys);
+    let mut m = vec![1u64];
+    for &x in xs {
+        m = super::modp::upoly_mul(fl, &m, &[fl.neg(x), 1]);
+    }
+    let (mut r0, mut r1) = (m, u);
+    let (mut s0, mut s1): (Vec<u64>, Vec<u64>) = (Vec::new(), vec![1]);
+    while !r1.is_empty() && 2 * (r1.len() - 1) >= n {
+        let (q, r) = divrem_u(fl, &r0, &r1);
+        let qs = super::modp::upoly_mul(fl, &q, &s1);
+        let mut s2 = s0.clone();
+        s2.resize(s2.len().max(qs.len()), 0);
+        for (i, &x) in qs.iter().enumerate() {
+            s2[i] = fl.sub(s2[i], x);
+        }
+        upoly_trim(&mut s2);
+        r0 = std::mem::replace(&mut r1, r);
+        s0 = std::mem::replace(&mut s1, s2);
+    }
+    if s1.is_empty() {
+        return None;
+    }
+    let inv = fl.inv(*s1.last()?);
+    let den: Vec<u64> = s1.iter().map(|&c| fl.mul(c, inv)).collect();
+    let num: Vec<u64> = r1.iter().map(|&c| fl.mul(c, inv)).collect();
+    if xs.iter().any(|&x| super::modp::upoly_eval(fl, &den, x) == 0) {
+        return None;
+    }
+    Some((num, den))
+}
+
+fn divrem_u(fl: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>) {
+    let mut r = a.to_vec();
+    upoly_trim(&mut r);
+    let db = b.len() - 1;
+    if r.len() <= db {
+        return (Vec::new(), r);
+    }
+    let inv = fl.inv(b[db]);
+    let mut q = vec![0u64; r.len() - db];
+    while r.len() > db {
+        let k = r.len() - 1;
+        let c = fl.mul(r[k], inv);
+        q[k - db] = c;
+        for i in 0..=db {
+            r[k - db + i] = fl.sub(r[k - db + i], fl.mul(c, b[i]));
+        }
+        upoly_trim(&mut r);
+    }
+    (q, r)
+}
+
+/// The points of the line a0 + t d over which solutions of f = 0 go to infinity, as a
+/// square-free monic polynomial in t: for a random linear form l, the coefficients of the monic
+/// minimal polynomial of l on the fibre are rational functions of t (elementary symmetric
+/// functions of the l-values of the solutions); they have a pole exactly where some solution
+/// is unbounded. They are rebuilt from fibres at random t by rational interpolation, with the
+/// number of points doubled until the result also fits fresh points. Probabilistic.
+pub fn escapes_on_line(fl: &Zp, eqs: &[ModPoly], n: usize, a0: &[u64], d: &[u64], seed: u64, budget: &Budget) -> Result<LineResult, String> {
+    let mut rng = SplitMix(seed ^ a0.first().copied().unwrap_or(0));
+    let r: Vec<u64> = (0..n).map(|_| 1 + rng.below(fl.p - 1)).collect();
+    let k = a0.len();
+    let at = |t: u64| -> Vec<u64> { (0..k).map(|j| fl.add(a0[j], fl.mul(t, d[j]))).collect() };
+    // the generic degree m of the minimal polynomial
+    let mut m = 0usize;
+    for _ in 0..3 {
+        let t = rng.below(fl.p);
+        match fibre_min_poly(fl, eqs, n, &at(t), &r, budget)? {
+            Some(mp) => m = m.max(mp.len() - 1),
+            None => return Ok(LineResult::NotZeroDimensional),
+        }
+    }
+    if m == 0 {
+        return Ok(LineResult::Eliminant(vec![1]));
+    }
+    let mut ts: Vec<u64> = Vec::new();
+    let mut vals: Vec<Vec<u64>> = vec![Vec::new(); m];
+    let mut want = 8usize;
+    while want <= 1024 {
+        while ts.len() < want + 3 {
+            let t = rng.below(fl.p);
+            if ts.contains(&t) {
+                continue;
+            }
+            if let Some(mp) = fibre_min_poly(fl, eqs, n, &at(t), &r, budget)? {
+                if mp.len() - 1 == m {
+                    ts.push(t);
+                    for j in 0..m {
+                        vals[j].push(mp[j]);
+                    }
+                }
+            }
+        }
+        // rebuild from the first `want` points, check on the last 3
+        let mut den_all = vec![1u64];
+        let mut ok = true;
+        for j in 0..m {
+            match rational_interpolate(fl, &ts[..want], &vals[j][..want]) {
+                Some((num, den)) => {
+                    for i in want..ts.len() {
+                        let (nv, dv) = (super::modp::upoly_eval(fl, &num, ts[i]), super::modp::upoly_eval(fl, &den, ts[i]));
+                        if dv == 0 || fl.mul(nv, fl.inv(dv)) != vals[j][i] {
+                            ok = false;
+                        }
+                    }
+                    // lcm of denominators
+                    let g = upoly_gcd(fl, &den_all, &den);
+                    den_all = super::modp::upoly_mul(fl, &den_all, &super::modp::upoly_div_exact(fl, &den, &g));
+                }
+                None => ok = false,
+            }
+            if !ok {
+                break;
+            }
+        }
+        if ok {
+            return Ok(LineResult::Eliminant(squarefree_mod_p(fl, &den_all)));
+        }
+        want *= 2;
+        ts.truncate(0);
+        vals.iter_mut().for_each(|v| v.clear());
+    }
+    Err("the escape points on a line were not found (rational interpolation did not stabilise)".into())
+}
+
+/// The non-properness set: the implicit equation of the parameters over which solutions of
+/// f = 0 go to infinity (the constant 1 when none are found on random lines). Probabilistic.
+pub fn nonproperness_set(eqs: &[MPoly], n: usize, k: usize, max_degree: u32, seed: u64, budget: &Budget) -> Result<LineLift, String> {
+    let sys = CriticalSystem { n, k, polys: eqs.to_vec() };
+    let f = |fl: &Zp, ms: &[ModPoly], a0: &[u64], d: &[u64]| -> Result<LineResult, String> { escapes_on_line(fl, ms, n, a0, d, seed, budget) };
+    lift_with(&sys, &f, max_degree, seed)
 }

@@ -8,11 +8,21 @@
 //! x^3 - a*x + b
 //! ```
 //!
-//! The DV is the projection onto parameter space of {f = 0, det(df/dx) = 0}. With one unknown
-//! this is exact: the resultant Res_x(f, df/dx) (the discriminant times the leading coefficient
-//! in x), made primitive over Z; the leading coefficient's zero set (solutions going to
-//! infinity) is included when it is not constant, as it is part of the DV of a non-proper map.
-//! Several unknowns are not supported yet (an error says so).
+//! The DV is the closure of the projection onto parameter space of the critical variety
+//! W = {f = 0, det(df/dx) = 0}, plus the parameters where solutions go to infinity.
+//!
+//! - One unknown: exact, the resultant Res_x(f, df/dx) (discriminant times leading coefficient
+//!   in x), square-free part over Z; the zeros of the leading coefficient (solutions going to
+//!   infinity) are included.
+//! - Several unknowns (n equations, n unknowns, k parameters, n + 1 <= 8): modular
+//!   implicitization over random lines of parameter space (`user_sample`: a Groebner basis mod p
+//!   of the system on the line, the minimal polynomial of the line parameter, CRT + rational
+//!   reconstruction), factorization (`user_factor`), then the exact checks of `user_proof`
+//!   (vanishing on W over Q, a Hensel-liftable witness per factor, irreducibility). `proven` is
+//!   true only when all pass; otherwise the result is *probabilistic* and says so.
+//!   Solutions at infinity: excluded exactly when the leading forms in x allow it; otherwise the
+//!   escape set is searched on random lines (probabilistic) and reported apart (`infinity`).
+//! See docs/dv.md ("A user's own system").
 
 use super::factor::certify_irreducible;
 use super::user_gb::Budget;

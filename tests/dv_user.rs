@@ -152,13 +152,13 @@ fn a_missing_lower_dimensional_part_is_not_proven() {
     assert!(dv.checks[0].contains("NOT in the radical"), "{:?}", dv.checks);
 }
 
-/// The 3-RPS OM2 system as a user file gives the built-in (proven) DV with C = c^2.
-#[test]
-fn rps3_om2_as_a_user_file_equals_the_builtin_dv() {
-    use rps3::robot::{dkp_system, Design, Om};
-    let sys = example("rps3_om2");
+/// The 3-RPS system of one OM as a user file gives the built-in (proven) DV with C = c^2.
+fn rps3_as_a_user_file(om: rps3::robot::Om, file: &str) {
+    use rps3::robot::{dkp_system, Design};
+    let sys = example(file);
     // the file is the model's system (not a stale copy)
-    let model = dkp_system(&Design::unit(), Om::Two);
+    let model = dkp_system(&Design::unit(), om);
+    assert_eq!(sys.unknowns, model.om.unknowns().iter().map(|s| s.to_string()).collect::<Vec<_>>());
     let (a, b, c) = (MPoly::var(7, 4), MPoly::var(7, 5), MPoly::var(7, 6));
     let lift = |p: &MPoly| p.remap(7, &[0, 1, 2, 3]);
     assert_eq!(sys.equations[0], &lift(&model.f[0]) - &a);
@@ -167,15 +167,28 @@ fn rps3_om2_as_a_user_file_equals_the_builtin_dv() {
     assert_eq!(sys.equations[3], lift(&model.n));
     let t = std::time::Instant::now();
     let dv = user_dv(&sys).unwrap();
-    eprintln!("OM2 as a user file: {:.2} s, {}", t.elapsed().as_secs_f64(), dv.method);
-    let builtin = rps3::elim::discriminant_variety(Om::Two).unwrap();
+    eprintln!("{file} as a user file: {:.2} s, {}", t.elapsed().as_secs_f64(), dv.method);
+    let builtin = rps3::elim::discriminant_variety(om).unwrap();
     let v3 = |i| MPoly::var(3, i);
     let expect = builtin.poly_abc.compose(&[v3(0), v3(1), &v3(2) * &v3(2)]).primitive_part();
     assert_eq!(dv.poly, expect);
     assert_eq!(dv.factors.len(), builtin.factors.len());
     assert!(dv.proven, "{:?}", dv.checks);
+}
+
+#[test]
+fn rps3_om2_as_a_user_file_equals_the_builtin_dv() {
+    rps3_as_a_user_file(rps3::robot::Om::Two, "rps3_om2");
+    let dv = user_dv(&example("rps3_om2")).unwrap();
     let (gens, _) = singular("rps3_om2", &["a", "b", "c"]);
-    assert_eq!(gens, vec![dv.poly.clone()]);
+    assert_eq!(gens, vec![dv.poly.clone()], "Singular");
+}
+
+/// About 25 s (degree 12, 455 monomials, 120 lines, exact proof): run with --ignored.
+#[test]
+#[ignore]
+fn rps3_om1_as_a_user_file_equals_the_builtin_dv() {
+    rps3_as_a_user_file(rps3::robot::Om::One, "rps3_om1");
 }
 
 fn rps3(args: &[&str]) -> std::process::Output {

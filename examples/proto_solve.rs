@@ -17,6 +17,7 @@ fn main() {
         if let Some(v) = envf("KW") { opts.limits.krawczyk_width = v; }
         if let Some(v) = envf("NW") { opts.limits.newton_width = v; }
         if let Some(v) = envf("KR") { opts.limits.krawczyk_radius = v; }
+        if let Some(v) = envf("CW") { opts.limits.centred_width = v; }
         let reps: usize = std::env::var("REPS").ok().and_then(|v| v.parse().ok()).unwrap_or(50);
         let t = std::time::Instant::now();
         let mut o = solve_with_system(&sys, &rho, &opts);

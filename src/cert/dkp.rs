@@ -1,4 +1,5 @@
-//! The DKP certificate (schema `rps3/dkp/2`; `rps3/dkp/1` is the same without the narrowed leaves).
+//! The DKP certificate (schema `rps3/dkp/3`; `rps3/dkp/2` is the same without the narrowed centred
+//! leaves `q`, `rps3/dkp/1` also without the narrowed leaves).
 //!
 //! Claim: for the robot (g, h) at joint lengths rho, in operation mode `om`, the rational-form
 //! system F1 = a, F2 = b, F3 = c, N = 0 has exactly `claim.real_solutions` real solutions
@@ -16,7 +17,9 @@
 
 use serde::{Deserialize, Serialize};
 
-pub const DKP_SCHEMA: &str = "rps3/dkp/2";
+pub const DKP_SCHEMA: &str = "rps3/dkp/3";
+/// The second schema: narrowed leaves (`me`, `m`, `l`, `p`) but no narrowed centred form (`q`).
+pub const DKP_SCHEMA_V2: &str = "rps3/dkp/2";
 /// The first schema: the same certificate without the narrowed leaf kinds (`me`, `m`, `l`, `p`).
 pub const DKP_SCHEMA_V1: &str = "rps3/dkp/1";
 
@@ -102,6 +105,10 @@ pub enum TreeToken {
     /// narrowed box, with center y (a point of the narrowed box) and preconditioner row Y_i,
     /// misses the narrowed box's coordinate i.
     NarrowKrawczyk(usize, Vec<String>),
+    /// `q<e>:<m1>,..,<m4>` (schema 3): the centred form of equation e at the point m,
+    /// e(m) + sum_i de/dx_i(H) (X_i - m_i) with X the narrowed box and H the hull of X and m,
+    /// misses 0.
+    NarrowCentred(usize, Vec<String>),
 }
 
 impl TreeToken {
@@ -116,6 +123,7 @@ impl TreeToken {
             TreeToken::NarrowExcluded(e) => format!("m{e}"),
             TreeToken::NarrowCovered(j) => format!("l{j}"),
             TreeToken::NarrowKrawczyk(i, v) => format!("p{i}:{}", v.join(",")),
+            TreeToken::NarrowCentred(e, m) => format!("q{e}:{}", m.join(",")),
         }
     }
     pub fn decode(s: &str) -> Result<TreeToken, String> {
@@ -140,6 +148,14 @@ impl TreeToken {
                     return Err(bad());
                 }
                 Ok(TreeToken::NarrowKrawczyk(num(i)?, v))
+            }
+            "q" => {
+                let (e, body) = rest.split_once(':').ok_or_else(bad)?;
+                let m: Vec<String> = body.split(',').map(str::to_string).collect();
+                if m.len() != 4 {
+                    return Err(bad());
+                }
+                Ok(TreeToken::NarrowCentred(num(e)?, m))
             }
             "n" => {
                 let body = rest.strip_prefix(':').ok_or_else(bad)?;

@@ -145,8 +145,10 @@ pub fn reproduce_table1(out: Option<&Path>) -> Result<Vec<Table1Om>, String> {
     Ok(res)
 }
 
+/// Six decimals; a value that rounds to zero prints as 0.000000 (never "-0.000000").
 fn f6(x: f64) -> String {
-    format!("{x:.6}")
+    let s = format!("{x:.6}");
+    if s == "-0.000000" { "0.000000".to_string() } else { s }
 }
 
 fn sign_text(s: Option<i8>) -> &'static str {

@@ -7,7 +7,7 @@
 //! mirror image, leaf for leaf.
 
 use super::compiled::{Box4, PowerTable, NV};
-use super::krawczyk::{interval_jacobian, krawczyk_classify_with_center, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
+use super::krawczyk::{self, interval_jacobian, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
 use super::narrow::{narrow, short_point_inside};
 use super::system::{SearchSystem, EQ_G1, EQ_G3};
 use crate::interval::F64I;
@@ -36,6 +36,9 @@ pub enum Node {
     /// Row `row` of the Krawczyk operator over the narrowed box, with this center (a point of the
     /// narrowed box) and this preconditioner row, misses the narrowed box.
     NarrowKrawczyk { row: u8, center: [f64; NV], y: [f64; NV] },
+    /// The centred form of equation `eq` at `center` (a point of the narrowed box) over the
+    /// narrowed box misses 0.
+    NarrowCentred { eq: u8, center: [f64; NV] },
     /// Neither could be shown before the width or budget limit.
     Unresolved,
     /// Unresolved at f64, tiled by the high-precision subtree `SearchResult::highprec[k]`.
@@ -52,6 +55,9 @@ pub struct SolutionBox {
     /// The exact box, center and preconditioner of a solution found at high precision (what
     /// its certificate records).
     pub exact: Option<Box<super::highprec::HpSolution>>,
+    /// A Newton-refined point of the box (plain f64, for reports: the certified object is the
+    /// box; the Krawczyk center is a short dyadic and can be far from the solution).
+    pub approx: [f64; NV],
 }
 
 impl SolutionBox {
@@ -82,7 +88,7 @@ pub struct SearchLimits {
     pub max_boxes: usize,
     /// Newton and Krawczyk are tried on boxes at most this wide.
     pub newton_width: f64,
-    /// The centred form is tried on boxes at most this wide.
+    /// The centred form is tried on (narrowed) boxes at most this wide.
     pub centred_width: f64,
     /// The Krawczyk classification is tried on boxes at most this wide.
     pub krawczyk_width: f64,
@@ -98,7 +104,7 @@ pub struct SearchLimits {
 
 impl Default for SearchLimits {
     fn default() -> Self {
-        SearchLimits { min_width: 1e-7, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.25, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true, max_highprec_boxes: 400, highprec_box_budget: 3_000 }
+        SearchLimits { min_width: 1e-7, max_boxes: 400_000, newton_width: 0.03, centred_width: 0.5, krawczyk_width: 0.12, krawczyk_radius: 0.1, smear: true, max_highprec_boxes: 400, highprec_box_budget: 3_000 }
     }
 }
 
@@ -178,14 +184,29 @@ impl<'a> Search<'a> {
         }
         let widths = [nb[0].width(), nb[1].width(), nb[2].width(), nb[3].width()];
         let wmax = widths.iter().cloned().fold(0.0, f64::max);
-        // 4. The Krawczyk operator over the narrowed box: one row missing the box excludes it
-        //    (near, but not at, solutions of the whole system); contraction proves a unique
-        //    solution, which becomes a solution box.
-        let jx = if wmax <= self.lim.krawczyk_width { Some(interval_jacobian(self.sys, &pt)) } else { None };
-        if let Some(jx) = &jx {
-            if let Some(center) = short_center(&nb) {
+        // 3b. The centred form (second order in the width) where the natural extension is too
+        //     wide, at a short point m of the narrowed box, with the gradient over the box; then
+        // 4. the Krawczyk operator over the narrowed box, with center m: one row missing the box
+        //    excludes it (near, but not at, solutions of the whole system); contraction proves a
+        //    unique solution, which becomes a solution box. Both share J(X) and f(m).
+        let jx = if wmax <= self.lim.centred_width.max(self.lim.krawczyk_width) { Some(interval_jacobian(self.sys, &pt)) } else { None };
+        if let (Some(jx), Some(m)) = (&jx, short_center(&nb)) {
+            let fm = krawczyk::values_at(self.sys, &m);
+            if wmax <= self.lim.centred_width {
+                // rows of the Krawczyk system (G1 - a, E, G3 - c, N): G3 is row 2, G1 row 0
+                for (row, e) in [(2usize, EQ_G3), (0, EQ_G1)] {
+                    let mut v = fm[row];
+                    for d in 0..NV {
+                        v = v.add(jx[row][d].mul(nb[d].sub(F64I::point(m[d]))));
+                    }
+                    if !v.contains_zero() {
+                        return self.leaf(Node::NarrowCentred { eq: e as u8, center: m });
+                    }
+                }
+            }
+            if wmax <= self.lim.krawczyk_width {
                 self.stats.krawczyk_classifications += 1;
-                if let Some((data, verdict)) = krawczyk_classify_with_center(self.sys, &nb, jx, center) {
+                if let Some((data, verdict)) = krawczyk::classify_at(&nb, jx, m, &fm) {
                     match verdict {
                         KrawczykVerdict::Empty { row } => {
                             return self.leaf(Node::NarrowKrawczyk { row: row as u8, center: data.center, y: data.precond[row] });
@@ -246,8 +267,10 @@ impl<'a> Search<'a> {
         let mir = mirror_box(&bx);
         let Some(mdata) = krawczyk_test(self.sys, &mir) else { return false };
         let j = self.sols.len();
-        self.sols.push(SolutionBox { bx, data, mirror: j + 1, exact: None });
-        self.sols.push(SolutionBox { bx: mir, data: mdata, mirror: j, exact: None });
+        let approx = refined_point(self.sys, &bx, data.center);
+        let mapprox = [approx[0], -approx[1], -approx[2], -approx[3]];
+        self.sols.push(SolutionBox { bx, data, mirror: j + 1, exact: None, approx });
+        self.sols.push(SolutionBox { bx: mir, data: mdata, mirror: j, exact: None, approx: mapprox });
         true
     }
 
@@ -284,7 +307,7 @@ impl<'a> Search<'a> {
             let hb: Box4 = std::array::from_fn(|d| f(&h.bx[d].0, &h.bx[d].1));
             let center = std::array::from_fn(|d| h.center[d].to_f64());
             let precond = std::array::from_fn(|a| std::array::from_fn(|b| h.precond[a][b].to_f64()));
-            self.sols.push(SolutionBox { bx: hb, data: KrawczykData { center, precond }, mirror: first + (i ^ 1), exact: Some(Box::new(h.clone())) });
+            self.sols.push(SolutionBox { bx: hb, data: KrawczykData { center, precond }, mirror: first + (i ^ 1), exact: Some(Box::new(h.clone())), approx: center });
         }
         self.stats.boxes += r.boxes;
         let k = self.highprec.len() as u32;
@@ -363,6 +386,14 @@ impl<'a> Search<'a> {
             }
         }
         false
+    }
+}
+
+/// Newton from `start` (plain f64): the end point when it converges inside `bx`, else `start`.
+fn refined_point(sys: &SearchSystem, bx: &Box4, start: [f64; NV]) -> [f64; NV] {
+    match newton(sys, start, 20) {
+        Some(x) if (0..NV).all(|d| bx[d].contains(x[d])) => x,
+        _ => start,
     }
 }
 

@@ -18,7 +18,26 @@ const MAXDEG: usize = 12;
 #[derive(Clone, Debug)]
 struct Term {
     coef: F64I,
+    /// Midpoint of `coef` (plain f64 evaluation).
+    coef_mid: f64,
     exps: [u8; NV],
+    /// The nonzero exponents as (variable, exponent), `nf` of them: the hot loop skips the rest.
+    factors: [(u8, u8); NV],
+    nf: u8,
+}
+
+impl Term {
+    fn new(coef: F64I, exps: [u8; NV]) -> Term {
+        let mut factors = [(0u8, 0u8); NV];
+        let mut nf = 0;
+        for i in 0..NV {
+            if exps[i] > 0 {
+                factors[nf] = (i as u8, exps[i]);
+                nf += 1;
+            }
+        }
+        Term { coef, coef_mid: coef.mid(), exps, factors, nf: nf as u8 }
+    }
 }
 
 /// A compiled polynomial: terms plus the constant subtracted from it as an interval
@@ -67,10 +86,10 @@ impl CompiledPoly {
                 exps[i] = e[i] as u8;
                 maxdeg[i] = maxdeg[i].max(e[i] as usize);
             }
-            terms.push(Term { coef, exps });
+            terms.push(Term::new(coef, exps));
         }
         let constant = constant.sub(minus);
-        terms.push(Term { coef: constant, exps: [0; NV] });
+        terms.push(Term::new(constant, [0; NV]));
         CompiledPoly { terms, maxdeg }
     }
     pub fn maxdeg(&self) -> [usize; NV] {
@@ -82,11 +101,8 @@ impl CompiledPoly {
         let mut acc = F64I::ZERO;
         for t in &self.terms {
             let mut v = t.coef;
-            for i in 0..NV {
-                let k = t.exps[i] as usize;
-                if k > 0 {
-                    v = v.mul(pt.pw[i][k]);
-                }
+            for &(i, k) in &t.factors[..t.nf as usize] {
+                v = v.mul(pt.pw[i as usize][k as usize]);
             }
             acc = acc.add(v);
         }
@@ -110,15 +126,37 @@ impl CompiledPoly {
     }
     /// Plain f64 value at a point (no rounding control: only guides Newton, never decides).
     pub fn eval_f64(&self, x: &[f64; NV]) -> f64 {
+        self.eval_f64_with(&PointPowers::new(x))
+    }
+    /// Plain f64 value with the point's powers precomputed (several polynomials, one point).
+    #[inline]
+    pub fn eval_f64_with(&self, pp: &PointPowers) -> f64 {
         let mut acc = 0.0;
         for t in &self.terms {
-            let mut v = t.coef.mid();
-            for i in 0..NV {
-                v *= x[i].powi(t.exps[i] as i32);
+            let mut v = t.coef_mid;
+            for &(i, k) in &t.factors[..t.nf as usize] {
+                v *= pp.pw[i as usize][k as usize];
             }
             acc += v;
         }
         acc
+    }
+}
+
+/// Powers x_i^k (plain f64) of one point, for guiding computations (Newton, preconditioners).
+pub struct PointPowers {
+    pw: [[f64; MAXDEG + 1]; NV],
+}
+
+impl PointPowers {
+    pub fn new(x: &[f64; NV]) -> PointPowers {
+        let mut pw = [[1.0; MAXDEG + 1]; NV];
+        for i in 0..NV {
+            for k in 1..=MAXDEG {
+                pw[i][k] = pw[i][k - 1] * x[i];
+            }
+        }
+        PointPowers { pw }
     }
 }
 
@@ -149,10 +187,10 @@ impl CompiledPoly {
             for i in 0..NV {
                 maxdeg[i] = maxdeg[i].max(exps[i] as usize);
             }
-            terms.push(Term { coef: t.coef.scale(k as f64), exps });
+            terms.push(Term::new(t.coef.scale(k as f64), exps));
         }
         if terms.is_empty() {
-            terms.push(Term { coef: F64I::ZERO, exps: [0; NV] });
+            terms.push(Term::new(F64I::ZERO, [0; NV]));
         }
         CompiledPoly { terms, maxdeg }
     }

@@ -35,7 +35,7 @@ impl Eq {
     }
 }
 
-/// The instance at one precision: the square system (F1 - a, F2 - b, F3 - c, N), its Jacobian,
+/// The instance at one precision: the square system (G1 - a, E, G3 - c, N), its Jacobian,
 /// G1 - a and G3 - c for exclusion, and Q(q) - (a + 2b) for the narrowing of z.
 pub struct HpSystem {
     prec: u32,
@@ -62,8 +62,13 @@ impl HpSystem {
     pub fn new(s: &HpSpec, prec: u32) -> HpSystem {
         let zero = Rational::new();
         let ab2 = Rational::from(s.a + Rational::from(s.b * 2u32));
-        let params: [(&Rational, &Rational); 4] = [(s.a, s.a), (s.b, s.b), (s.c_lo, s.c_hi), (&zero, &zero)];
-        let polys = [s.f[0], s.f[1], s.f[2], s.n];
+        // the Krawczyk system of certificate schema 3: (G1 - a, E, G3 - c, N)
+        let mut e = s.sum_q.clone();
+        let mut z2 = vec![0u32; NV];
+        z2[0] = 2;
+        e.add_term(z2, Rational::from(3));
+        let params: [(&Rational, &Rational); 4] = [(s.a, s.a), (&ab2, &ab2), (s.c_lo, s.c_hi), (&zero, &zero)];
+        let polys = [s.g[0], &e, s.g[2], s.n];
         let square: Vec<Eq> = (0..4).map(|i| Eq::new(polys[i], params[i].0, params[i].1, prec)).collect();
         let jac = (0..4)
             .map(|i| {

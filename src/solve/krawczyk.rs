@@ -5,7 +5,7 @@
 //! 1969, Moore 1977; uniqueness needs the interior inclusion, which also makes every J in J(X)
 //! nonsingular). Y and y are plain floats: only the interval evaluation decides.
 
-use super::compiled::{Box4, PowerTable, NV};
+use super::compiled::{Box4, PointPowers, PowerTable, NV};
 use super::linalg::{inverse, Mat4};
 use super::system::SearchSystem;
 use crate::interval::F64I;
@@ -19,10 +19,11 @@ pub struct KrawczykData {
 
 /// The f64 Jacobian of the square system at a point.
 pub fn jacobian_at(sys: &SearchSystem, x: &[f64; NV]) -> Mat4 {
+    let pp = PointPowers::new(x);
     let mut m = [[0.0; NV]; NV];
     for i in 0..NV {
         for j in 0..NV {
-            m[i][j] = sys.jac[i][j].eval_f64(x);
+            m[i][j] = sys.jac[sys.kraw[i]][j].eval_f64_with(&pp);
         }
     }
     m
@@ -30,9 +31,10 @@ pub fn jacobian_at(sys: &SearchSystem, x: &[f64; NV]) -> Mat4 {
 
 /// The f64 residual of the square system at a point.
 pub fn residual_at(sys: &SearchSystem, x: &[f64; NV]) -> [f64; NV] {
+    let pp = PointPowers::new(x);
     let mut r = [0.0; NV];
     for i in 0..NV {
-        r[i] = sys.eqs[i].eval_f64(x);
+        r[i] = sys.eqs[sys.kraw[i]].eval_f64_with(&pp);
     }
     r
 }
@@ -48,7 +50,7 @@ pub fn interval_jacobian(sys: &SearchSystem, pt: &PowerTable) -> [[F64I; NV]; NV
     let mut jx = [[F64I::ZERO; NV]; NV];
     for i in 0..NV {
         for j in 0..NV {
-            jx[i][j] = sys.jac[i][j].eval(pt);
+            jx[i][j] = sys.jac[sys.kraw[i]][j].eval(pt);
         }
     }
     jx
@@ -56,13 +58,12 @@ pub fn interval_jacobian(sys: &SearchSystem, pt: &PowerTable) -> [[F64I; NV]; NV
 
 /// K(X) given the interval Jacobian J(X).
 pub fn krawczyk_image_with(sys: &SearchSystem, bx: &Box4, data: &KrawczykData, jx: &[[F64I; NV]; NV]) -> Box4 {
+    image_from(bx, data, jx, &values_at(sys, &data.center))
+}
+
+/// K(X) = y - Y f(y) + (I - Y J(X)) (X - y) from f(y) and J(X).
+fn image_from(bx: &Box4, data: &KrawczykData, jx: &[[F64I; NV]; NV], fy: &[F64I; NV]) -> Box4 {
     let y = data.center;
-    let ybox: Box4 = [F64I::point(y[0]), F64I::point(y[1]), F64I::point(y[2]), F64I::point(y[3])];
-    let pt_y = PowerTable::new(&ybox, &sys.maxdeg);
-    let mut fy = [F64I::ZERO; NV];
-    for i in 0..NV {
-        fy[i] = sys.eqs[i].eval(&pt_y);
-    }
     let yy = &data.precond;
     let mut k = [F64I::ZERO; NV];
     for i in 0..NV {
@@ -117,6 +118,30 @@ pub fn krawczyk_classify_with_center(sys: &SearchSystem, bx: &Box4, jx: &[[F64I;
     let precond = short_preconditioner(&inverse(&jacobian_at(sys, &center))?);
     let data = KrawczykData { center, precond };
     let k = krawczyk_image_with(sys, bx, &data, jx);
+    let verdict = if (0..NV).all(|i| k[i].interior_of(bx[i])) {
+        KrawczykVerdict::Unique
+    } else if let Some(row) = (0..NV).find(|&i| k[i].hi < bx[i].lo || k[i].lo > bx[i].hi) {
+        KrawczykVerdict::Empty { row }
+    } else {
+        KrawczykVerdict::Unknown
+    };
+    Some((data, verdict))
+}
+
+/// The values of the Krawczyk system at a point, as thin intervals (outward rounded).
+pub fn values_at(sys: &SearchSystem, y: &[f64; NV]) -> [F64I; NV] {
+    let ybox: Box4 = std::array::from_fn(|d| F64I::point(y[d]));
+    let pt_y = PowerTable::new(&ybox, &sys.maxdeg);
+    std::array::from_fn(|i| sys.eqs[sys.kraw[i]].eval(&pt_y))
+}
+
+/// Classifies `bx` with center y (a point of the box), f(y) enclosed by `fy`, J(X) = `jx`, and
+/// Y = mid(J(X))^-1 rounded to 12 bits (the midpoint-radius choice: no point Jacobian needed).
+pub fn classify_at(bx: &Box4, jx: &[[F64I; NV]; NV], center: [f64; NV], fy: &[F64I; NV]) -> Option<(KrawczykData, KrawczykVerdict)> {
+    let mid: Mat4 = std::array::from_fn(|i| std::array::from_fn(|j| jx[i][j].mid()));
+    let precond = short_preconditioner(&inverse(&mid)?);
+    let data = KrawczykData { center, precond };
+    let k = image_from(bx, &data, jx, fy);
     let verdict = if (0..NV).all(|i| k[i].interior_of(bx[i])) {
         KrawczykVerdict::Unique
     } else if let Some(row) = (0..NV).find(|&i| k[i].hi < bx[i].lo || k[i].lo > bx[i].hi) {

@@ -161,7 +161,7 @@ fn report_poses(sys: &DkpSystem, res: &SearchResult) -> Vec<PoseSolution> {
     let ord = crate::robot::chart_order(sys.om);
     let mut out = Vec::new();
     for s in &res.solutions {
-        let c = s.data.center;
+        let c = s.approx;
         // Keep the member of the pair that is the chart representative (orientation +1).
         let Some(orient) = chart_orientation(sys.om, &c) else { continue };
         if orient < 0 {
@@ -424,6 +424,20 @@ fn encode_tree(ctx: &EncodeCtx, i: usize, mirrored: bool, out: &mut Vec<String>)
             for v in y.iter() {
                 t.push(',');
                 exact_into(&mut t, row_sign * *v);
+            }
+            out.push(t)
+        }
+        Node::NarrowCentred { eq, center } => {
+            // mirror: the center's quaternion coordinates change sign (the G_k are even in q)
+            let mut t = String::with_capacity(64);
+            t.push('q');
+            push_u128(&mut t, *eq as u128);
+            t.push(':');
+            for (d, v) in center.iter().enumerate() {
+                if d > 0 {
+                    t.push(',');
+                }
+                exact_into(&mut t, if mirrored && d > 0 { -*v } else { *v });
             }
             out.push(t)
         }

@@ -21,6 +21,8 @@ pub const EQ_G1: usize = 5;
 pub const EQ_G2: usize = 6;
 pub const EQ_G3: usize = 7;
 pub const NUM_EQS: usize = 8;
+/// The square system of the Krawczyk tests (certificate schema 3): G1 - a, E, G3 - c, N.
+pub const KRAWCZYK_SYSTEM: [usize; NV] = [EQ_G1, EQ_SUM, EQ_G3, EQ_N];
 
 /// The polynomials a DKP instance is made of (rational form, unknowns z first).
 pub struct SystemSpec<'a> {
@@ -89,6 +91,9 @@ pub struct SearchSystem {
     pub sum_rest: CompiledPoly,
     /// G1, G2, G3 as exact polynomials (for the high-precision stage).
     pub g_polys: Vec<MPoly>,
+    /// The equations (indices into `eqs`) of the square system the Krawczyk test uses
+    /// (`KRAWCZYK_SYSTEM`).
+    pub kraw: [usize; NV],
 }
 
 fn enclose(r: &Rational) -> F64I {
@@ -121,6 +126,9 @@ impl SearchSystem {
         // A short dyadic bound (a multiple of 1/16) keeps every split point short in certificates.
         let zb = (enclose(z_bound).hi * 16.0).ceil() / 16.0;
         let domain = [F64I::new(-zb, zb), F64I::new(-1.0, 1.0), F64I::new(-1.0, 1.0), F64I::new(-1.0, 1.0)];
-        SearchSystem { eqs, jac, maxdeg, domain, sum_rest, g_polys: g }
+        // Schema 3: the Krawczyk system is (G1 - a, E, G3 - c, N), which has the same real (and
+        // complex) zeros as (F1 - a, F2 - b, F3 - c, N) and a far cheaper Jacobian.
+        let kraw = KRAWCZYK_SYSTEM;
+        SearchSystem { eqs, jac, maxdeg, domain, sum_rest, g_polys: g, kraw }
     }
 }

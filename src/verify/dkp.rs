@@ -1,4 +1,4 @@
-//! Independent verification of DKP certificates (schemas `rps3/dkp/1` and `rps3/dkp/2`, see
+//! Independent verification of DKP certificates (schemas `rps3/dkp/1`, `/2` and `/3`, see
 //! `crate::cert::dkp` and docs/certificates.md).
 //!
 //! The checker rebuilds the equations from (g, h, rho) with `crate::robot`, proves the leg-sum
@@ -9,7 +9,7 @@
 
 use super::exact::{from_rug, parse_q, sqrt3_enclosure, sqrt_bounds_bits, to_rug, QI};
 use super::VerifyError;
-use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA, DKP_SCHEMA_V1};
+use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA, DKP_SCHEMA_V1, DKP_SCHEMA_V2};
 use crate::interval::F64I;
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, parse_positive_rational, Design, Om};
@@ -95,6 +95,10 @@ impl Equation {
 /// The rebuilt instance: five equations and the Jacobian rows of the first four.
 struct Instance {
     eqs: Vec<Equation>,
+    /// The square system of the Krawczyk tests, as indices into `eqs`: (F1 - a, F2 - b, F3 - c, N)
+    /// in schemas 1 and 2, (G1 - a, E, G3 - c, N) in schema 3 (the same zeros: on N = E = 0 the
+    /// substitutions that make G_k from F_k are identities, and E = F1 + 2 F2 - (a + 2b) mod N).
+    kraw: [usize; NV],
     grads: Vec<Vec<Equation>>,
     /// Q(q) - (a + 2b): E = 3 z^2 + qrest, so 3 z^2 = -qrest on solutions (narrowing of z).
     qrest: Equation,
@@ -104,7 +108,7 @@ fn parse_pos(s: &str, what: &str) -> Result<rug::Rational, VerifyError> {
     parse_positive_rational(s).map_err(|e| malformed(format!("{what}: {e}")))
 }
 
-fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3]) -> Result<Instance, VerifyError> {
+fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3], kraw: [usize; NV]) -> Result<Instance, VerifyError> {
     let sys = dkp_system(design, om);
     // The leg-sum identity: F1 + 2 F2 - 3 z^2 - Q(q) is 0 modulo N (exact reduction).
     let mut z2 = MPoly::zero(NV);
@@ -144,7 +148,7 @@ fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3]) -> Result<I
     ];
     let grads = eqs.iter().map(|q| (0..NV).map(|j| q.derivative(j)).collect()).collect();
     let qrest = Equation::new(&sys.sum_q, QI::point(ab2.clone()));
-    Ok(Instance { eqs, grads, qrest })
+    Ok(Instance { eqs, kraw, grads, qrest })
 }
 
 /// A box with both exact and f64 (outward) forms.
@@ -295,12 +299,12 @@ fn krawczyk_row_misses_f64(inst: &Instance, bf: &[F64I; NV], y: &[BigRational; N
     let rf: Vec<F64I> = row.iter().map(f64_of).collect();
     let mut acc = yq[i];
     for k in 0..NV {
-        acc = acc.sub(rf[k].mul(inst.eqs[k].eval_f64(&yb)));
+        acc = acc.sub(rf[k].mul(inst.eqs[inst.kraw[k]].eval_f64(&yb)));
     }
     for j in 0..NV {
         let mut m = if i == j { F64I::ONE } else { F64I::ZERO };
         for k in 0..NV {
-            m = m.sub(rf[k].mul(inst.grads[k][j].eval_f64(bf)));
+            m = m.sub(rf[k].mul(inst.grads[inst.kraw[k]][j].eval_f64(bf)));
         }
         acc = acc.add(m.mul(bf[j].sub(yq[j])));
     }
@@ -315,16 +319,43 @@ fn krawczyk_row_misses_exact(inst: &Instance, bq: &[QI; NV], y: &[BigRational; N
     let yq: [QI; NV] = std::array::from_fn(|d| QI::point(y[d].clone()));
     let mut acc = yq[i].clone();
     for k in 0..NV {
-        acc = acc.sub(&inst.eqs[k].eval_exact(&yq).scale(&row[k]));
+        acc = acc.sub(&inst.eqs[inst.kraw[k]].eval_exact(&yq).scale(&row[k]));
     }
     for j in 0..NV {
         let mut m = QI::point(if i == j { BigRational::one() } else { BigRational::zero() });
         for k in 0..NV {
-            m = m.sub(&inst.grads[k][j].eval_exact(bq).scale(&row[k]));
+            m = m.sub(&inst.grads[inst.kraw[k]][j].eval_exact(bq).scale(&row[k]));
         }
         acc = acc.add(&m.mul(&bq[j].sub(&yq[j])));
     }
     acc.hi < bq[i].lo || acc.lo > bq[i].hi
+}
+
+/// The centred form e(m) + sum_i de/dx_i(H) (X_i - m_i), H the hull of X and m (the mean value
+/// theorem holds on H, which holds every segment from m to a point of X), misses 0 (f64 outward).
+fn centred_misses_f64(eq: &Equation, grads: &[Equation], x: &[F64I; NV], m: &[BigRational; NV]) -> bool {
+    let mf: [F64I; NV] = std::array::from_fn(|d| f64_of(&m[d]));
+    let h: [F64I; NV] = std::array::from_fn(|d| x[d].hull(mf[d]));
+    let mut acc = eq.eval_f64(&mf);
+    for d in 0..NV {
+        acc = acc.add(grads[d].eval_f64(&h).mul(x[d].sub(mf[d])));
+    }
+    !acc.contains_zero()
+}
+
+/// The same in exact arithmetic.
+fn centred_misses_exact(eq: &Equation, grads: &[Equation], x: &[QI; NV], m: &[BigRational; NV]) -> bool {
+    let mq: [QI; NV] = std::array::from_fn(|d| QI::point(m[d].clone()));
+    let h: [QI; NV] = std::array::from_fn(|d| {
+        let lo = if m[d] < x[d].lo { m[d].clone() } else { x[d].lo.clone() };
+        let hi = if m[d] > x[d].hi { m[d].clone() } else { x[d].hi.clone() };
+        QI::new(lo, hi)
+    });
+    let mut acc = eq.eval_exact(&mq);
+    for d in 0..NV {
+        acc = acc.add(&grads[d].eval_exact(&h).mul(&x[d].sub(&mq[d])));
+    }
+    !acc.contains_zero()
 }
 
 /// Natural extension misses 0 (fast path, then exact).
@@ -366,8 +397,8 @@ fn krawczyk_excludes(inst: &Instance, b: &VBox, yy: &[[BigRational; NV]; NV]) ->
 fn krawczyk_image_f64(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> Vec<F64I> {
     let yf: [F64I; NV] = std::array::from_fn(|i| f64_of(&y[i]));
     let yyf: [[F64I; NV]; NV] = std::array::from_fn(|i| std::array::from_fn(|j| f64_of(&yy[i][j])));
-    let fy: Vec<F64I> = (0..NV).map(|k| inst.eqs[k].eval_f64(&yf)).collect();
-    let jx: Vec<Vec<F64I>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[k][j].eval_f64(&b.f)).collect()).collect();
+    let fy: Vec<F64I> = (0..NV).map(|k| inst.eqs[inst.kraw[k]].eval_f64(&yf)).collect();
+    let jx: Vec<Vec<F64I>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[inst.kraw[k]][j].eval_f64(&b.f)).collect()).collect();
     (0..NV)
         .map(|i| {
             let mut acc = yf[i];
@@ -388,8 +419,8 @@ fn krawczyk_image_f64(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[B
 
 fn krawczyk_image_exact(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> Vec<QI> {
     let yq: [QI; NV] = std::array::from_fn(|i| QI::point(y[i].clone()));
-    let fy: Vec<QI> = (0..NV).map(|k| inst.eqs[k].eval_exact(&yq)).collect();
-    let jx: Vec<Vec<QI>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[k][j].eval_exact(&b.q)).collect()).collect();
+    let fy: Vec<QI> = (0..NV).map(|k| inst.eqs[inst.kraw[k]].eval_exact(&yq)).collect();
+    let jx: Vec<Vec<QI>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[inst.kraw[k]][j].eval_exact(&b.q)).collect()).collect();
     (0..NV)
         .map(|i| {
             let mut acc = yq[i].clone();
@@ -431,9 +462,10 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
 
 /// Checks a parsed DKP certificate.
 pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> {
-    let schema2 = cert.schema == DKP_SCHEMA;
+    let schema3 = cert.schema == DKP_SCHEMA;
+    let schema2 = schema3 || cert.schema == DKP_SCHEMA_V2;
     if !schema2 && cert.schema != DKP_SCHEMA_V1 {
-        return Err(malformed(format!("schema {:?} is neither {DKP_SCHEMA:?} nor {DKP_SCHEMA_V1:?}", cert.schema)));
+        return Err(malformed(format!("schema {:?} is none of {DKP_SCHEMA:?}, {DKP_SCHEMA_V2:?}, {DKP_SCHEMA_V1:?}", cert.schema)));
     }
     let g = parse_pos(&cert.g, "g")?;
     let h = parse_pos(&cert.h, "h")?;
@@ -443,7 +475,7 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
     if cert.unknowns.iter().map(String::as_str).ne(om.unknowns().iter().copied()) {
         return Err(invalid(format!("unknowns {:?} are not those of OM{}", cert.unknowns, cert.om)));
     }
-    let inst = build_instance(&design, om, &rho)?;
+    let inst = build_instance(&design, om, &rho, if schema3 { [5, 4, 7, 3] } else { [0, 1, 2, 3] })?;
 
     // 1. The domain holds every real solution: |z| <= min rho_i + h, |q_i| <= 1.
     let domain: Vec<QI> = (0..NV).map(|i| parse_pair(&cert.domain[i], "domain")).collect::<Result<_, _>>()?;
@@ -552,9 +584,12 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
                 }
                 leaves += 1;
             }
-            t @ (TreeToken::NarrowEmpty | TreeToken::NarrowExcluded(_) | TreeToken::NarrowCovered(_) | TreeToken::NarrowKrawczyk(..)) => {
+            t @ (TreeToken::NarrowEmpty | TreeToken::NarrowExcluded(_) | TreeToken::NarrowCovered(_) | TreeToken::NarrowKrawczyk(..) | TreeToken::NarrowCentred(..)) => {
                 if !schema2 {
-                    return Err(malformed(format!("leaf {pos}: narrowed leaves need schema {DKP_SCHEMA}")));
+                    return Err(malformed(format!("leaf {pos}: narrowed leaves need schema {DKP_SCHEMA_V2} or later")));
+                }
+                if matches!(t, TreeToken::NarrowCentred(..)) && !schema3 {
+                    return Err(malformed(format!("leaf {pos}: narrowed centred leaves need schema {DKP_SCHEMA}")));
                 }
                 let ok = match t {
                     TreeToken::NarrowEmpty => narrowed_leaf_holds(&inst, &b, |_| false, |_| false),
@@ -585,6 +620,13 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
                             |nf| krawczyk_row_misses_f64(&inst, nf, &y, &row, *i),
                             |nq| krawczyk_row_misses_exact(&inst, nq, &y, &row, *i),
                         )
+                    }
+                    TreeToken::NarrowCentred(e, m) => {
+                        let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
+                        let grads = &inst.grads[*e];
+                        let m: Vec<BigRational> = m.iter().map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
+                        let m: [BigRational; NV] = std::array::from_fn(|d| m[d].clone());
+                        narrowed_leaf_holds(&inst, &b, |nf| centred_misses_f64(eq, grads, nf, &m), |nq| centred_misses_exact(eq, grads, nq, &m))
                     }
                     _ => false,
                 };

@@ -122,6 +122,54 @@ fn schema1_certificate_still_verifies_and_rejects_narrowed_leaves() {
 }
 
 #[test]
+fn schema2_certificate_still_verifies_and_rejects_centred_leaves() {
+    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/dkp_table1_om1_schema2.json");
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
+    assert_eq!(v["schema"], "rps3/dkp/2");
+    assert!(verify_value(&v).is_ok());
+    // a schema-3 certificate relabelled as schema 2: its q leaves (and its Krawczyk data, made
+    // for the G system) must not pass
+    let mut w = table1_om1();
+    assert!(w["tree"].as_array().unwrap().iter().any(|t| t.as_str().unwrap().starts_with('q')));
+    w["schema"] = Value::String("rps3/dkp/2".into());
+    assert_invalid(&w, "centred leaves under schema 2");
+}
+
+#[test]
+fn tampered_centred_leaves_are_rejected() {
+    let v = table1_om1();
+    let idx: Vec<usize> =
+        v["tree"].as_array().unwrap().iter().enumerate().filter(|(_, t)| t.as_str().unwrap().starts_with('q')).map(|(i, _)| i).collect();
+    assert!(idx.len() > 10, "the Table 1 certificate has centred leaves");
+    // the centre moved far outside the box: the form no longer excludes
+    let caught_center = idx.iter().take(40).any(|&i| {
+        let mut w = v.clone();
+        let t = w["tree"][i].as_str().unwrap().to_string();
+        let (head, _) = t.split_once(':').unwrap();
+        w["tree"][i] = Value::String(format!("{head}:0,1,1,1"));
+        verify_value(&w).is_err()
+    });
+    assert!(caught_center, "no moved centre was caught");
+    // another equation (G1 <-> G3) that does not exclude the box
+    let caught_eq = idx.iter().take(40).any(|&i| {
+        let mut w = v.clone();
+        let t = w["tree"][i].as_str().unwrap().to_string();
+        let swapped = if t.starts_with("q7") { t.replacen("q7", "q5", 1) } else { t.replacen("q5", "q7", 1) };
+        w["tree"][i] = Value::String(swapped);
+        verify_value(&w).is_err()
+    });
+    assert!(caught_eq, "no swapped equation was caught");
+    // an equation index that does not exist, and a malformed centre
+    let mut w = v.clone();
+    let t = w["tree"][idx[0]].as_str().unwrap().to_string();
+    w["tree"][idx[0]] = Value::String(format!("q9:{}", t.split_once(':').unwrap().1));
+    assert!(matches!(verify_value(&w), Err(VerifyError::Malformed(_))));
+    let mut w = v.clone();
+    w["tree"][idx[0]] = Value::String("q5:1,2,3".into());
+    assert!(matches!(verify_value(&w), Err(VerifyError::Malformed(_))));
+}
+
+#[test]
 fn shrunk_domain_is_rejected() {
     let mut v = table1_om1();
     v["domain"][0][1] = Value::String("3".into());

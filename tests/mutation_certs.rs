@@ -89,7 +89,8 @@ fn number_mutants(out: &mut Vec<(String, Mutate)>, name: String, path: Vec<PathS
 
 fn header_mutants(orig: &Value) -> Vec<(String, Mutate)> {
     let mut out: Vec<(String, Mutate)> = Vec::new();
-    out.push(("schema version 3".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/3"))));
+    out.push(("schema version 4".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/4"))));
+    out.push(("schema version 2 with centred leaves and G-system Krawczyk data".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/2"))));
     let old_schema_kills = orig["tree"].as_array().unwrap().iter().any(|t| {
         let t = t.as_str().unwrap();
         t.starts_with('m') || t.starts_with('l') || t.starts_with('p')
@@ -288,6 +289,18 @@ fn tree_mutants(orig: &Value, sample: usize) -> Vec<(String, Mutate)> {
                 set(format!("tree[{i}] p row out of range"), format!("p4:{body}"), &mut out);
                 set(format!("tree[{i}] p entry dropped"), format!("p{row}:{}", entries[1..].join(",")), &mut out);
                 set(format!("tree[{i}] p -> me"), "me".into(), &mut out);
+            }
+            b'q' => {
+                let (e, body) = t[1..].split_once(':').unwrap();
+                let entries: Vec<&str> = body.split(',').collect();
+                let other = if e == "5" { "7" } else { "5" };
+                set(format!("tree[{i}] q equation changed"), format!("q{other}:{body}"), &mut out);
+                set(format!("tree[{i}] q equation out of range"), format!("q8:{body}"), &mut out);
+                let mut moved: Vec<String> = entries.iter().map(|s| s.to_string()).collect();
+                moved[1] = qs(&(q(entries[1]) + BigRational::from_integer(3.into())));
+                set(format!("tree[{i}] q center moved outside"), format!("q{e}:{}", moved.join(",")), &mut out);
+                set(format!("tree[{i}] q entry dropped"), format!("q{e}:{}", entries[1..].join(",")), &mut out);
+                set(format!("tree[{i}] q -> me"), "me".into(), &mut out);
             }
             _ => panic!("unknown token {t}"),
         }

@@ -13,6 +13,14 @@ pub type Box4 = [F64I; NV];
 
 /// Highest exponent per variable supported by the power tables.
 const MAXDEG: usize = 12;
+/// Relative bound on the rounding errors of one evaluation (see `CompiledPoly::eval`): 2^-44.
+const ROUNDING_GAMMA: f64 = 5.684341886080802e-14;
+/// Relative bound on the rounding of a power chain (see `PowerTable::new`): 2^-48.
+const POWER_GAMMA: f64 = 3.552713678800501e-15;
+/// Absolute allowance for underflow in the products (each costs at most 2^-1074).
+const UNDERFLOW_ALLOWANCE: f64 = 1e-300;
+/// Most terms a compiled polynomial may have (keeps the rounding count per endpoint below 60).
+const MAX_TERMS: usize = 48;
 
 /// One term: an enclosure of the coefficient and the exponents.
 #[derive(Clone, Debug)]
@@ -54,16 +62,47 @@ pub struct PowerTable {
 }
 
 impl PowerTable {
+    /// Tight powers (even powers of an interval around 0 start at 0), from chains of plain
+    /// products of the endpoint magnitudes widened by a relative 2^-48 (k <= 12 roundings cost
+    /// at most (1 + 2^-53)^12 - 1 < 2^-49) and an underflow allowance.
     pub fn new(bx: &Box4, maxdeg: &[usize; NV]) -> PowerTable {
         let mut pw = [[F64I::ONE; MAXDEG + 1]; NV];
         for i in 0..NV {
-            pw[i][1] = bx[i];
+            let x = bx[i];
+            pw[i][1] = x;
+            let (a, b) = (x.lo.abs(), x.hi.abs());
+            let (mut pa, mut pb) = (a, b);
             for k in 2..=maxdeg[i] {
-                pw[i][k] = bx[i].powi(k as u32);
+                pa *= a;
+                pb *= b;
+                let (la, ua) = (down_rel(pa), up_rel(pa));
+                let (lb, ub) = (down_rel(pb), up_rel(pb));
+                let even = k % 2 == 0;
+                pw[i][k] = if x.lo >= 0.0 {
+                    F64I::new(la, ub)
+                } else if x.hi <= 0.0 {
+                    if even { F64I::new(lb, ua) } else { F64I::new(-ua, -lb) }
+                } else if even {
+                    F64I::new(0.0, ua.max(ub))
+                } else {
+                    F64I::new(-ua, ub)
+                };
             }
         }
         PowerTable { pw }
     }
+}
+
+/// Lower bound of a nonnegative product chain of at most 12 roundings (see `PowerTable::new`).
+#[inline(always)]
+fn down_rel(p: f64) -> f64 {
+    (p - p * POWER_GAMMA - UNDERFLOW_ALLOWANCE).max(0.0)
+}
+
+/// Upper bound of the same.
+#[inline(always)]
+fn up_rel(p: f64) -> f64 {
+    p + p * POWER_GAMMA + UNDERFLOW_ALLOWANCE
 }
 
 impl CompiledPoly {
@@ -90,23 +129,40 @@ impl CompiledPoly {
         }
         let constant = constant.sub(minus);
         terms.push(Term::new(constant, [0; NV]));
+        assert!(terms.len() <= MAX_TERMS, "too many terms for the compiled form's rounding bound");
         CompiledPoly { terms, maxdeg }
     }
     pub fn maxdeg(&self) -> [usize; NV] {
         self.maxdeg
     }
     /// Natural interval extension over the box whose powers are in `pt`.
+    ///
+    /// Hand-written because no interval crate does this cheaply: the endpoint products and sums
+    /// run in plain round-to-nearest, and the result is widened once by a bound on all their
+    /// rounding errors, gamma * sum_t |term_t| with gamma = 2^-44 (far above the (k + 1) u,
+    /// u = 2^-53, that k <= 60 roundings per endpoint can cost; `new` keeps k small), plus an
+    /// underflow allowance. That encloses the exact value of the canonical form over the
+    /// enclosures in `pt` (the coefficients and powers are themselves outward enclosures), at a
+    /// third of the cost of rounding every operation outward. Non-finite results widen to the
+    /// whole line.
     #[inline]
     pub fn eval(&self, pt: &PowerTable) -> F64I {
-        let mut acc = F64I::ZERO;
+        let (mut lo, mut hi, mut mag) = (0.0f64, 0.0f64, 0.0f64);
         for t in &self.terms {
-            let mut v = t.coef;
+            let (mut a, mut b) = (t.coef.lo, t.coef.hi);
             for &(i, k) in &t.factors[..t.nf as usize] {
-                v = v.mul(pt.pw[i as usize][k as usize]);
+                let p = pt.pw[i as usize][k as usize];
+                let (w, x, y, z) = (a * p.lo, a * p.hi, b * p.lo, b * p.hi);
+                a = w.min(x).min(y.min(z));
+                b = w.max(x).max(y.max(z));
             }
-            acc = acc.add(v);
+            lo += a;
+            hi += b;
+            mag += a.abs().max(b.abs());
         }
-        acc
+        let err = mag * ROUNDING_GAMMA + UNDERFLOW_ALLOWANCE;
+        let (lo, hi) = (lo - err, hi + err);
+        if lo.is_finite() && hi.is_finite() { F64I::new(lo, hi) } else { F64I::ENTIRE }
     }
     /// Natural interval extension computing each power on the fly: cheaper than a power table
     /// for polynomials with few terms (the leg-sum remainder used by the narrowing).

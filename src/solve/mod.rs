@@ -195,7 +195,30 @@ pub fn exact(x: f64) -> String {
 }
 
 /// Appends the decimal digits of `v`.
-fn push_u128(out: &mut String, mut v: u128) {
+fn push_u128(out: &mut String, v: u128) {
+    // u128 division is a library call per digit: most values fit in 64 bits
+    if let Ok(v) = u64::try_from(v) {
+        return push_u64(out, v);
+    }
+    push_u128_slow(out, v)
+}
+
+/// Appends the decimal digits of `v`.
+fn push_u64(out: &mut String, mut v: u64) {
+    let mut buf = [0u8; 20];
+    let mut i = buf.len();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    out.extend(buf[i..].iter().map(|&d| d as char));
+}
+
+fn push_u128_slow(out: &mut String, mut v: u128) {
     let mut buf = [0u8; 40];
     let mut i = buf.len();
     loop {

@@ -161,7 +161,7 @@ fn report_poses(sys: &DkpSystem, res: &SearchResult) -> Vec<PoseSolution> {
     let ord = crate::robot::chart_order(sys.om);
     let mut out = Vec::new();
     for s in &res.solutions {
-        let c = s.data.center;
+        let c = s.approx;
         // Keep the member of the pair that is the chart representative (orientation +1).
         let Some(orient) = chart_orientation(sys.om, &c) else { continue };
         if orient < 0 {
@@ -195,7 +195,30 @@ pub fn exact(x: f64) -> String {
 }
 
 /// Appends the decimal digits of `v`.
-fn push_u128(out: &mut String, mut v: u128) {
+fn push_u128(out: &mut String, v: u128) {
+    // u128 division is a library call per digit: most values fit in 64 bits
+    if let Ok(v) = u64::try_from(v) {
+        return push_u64(out, v);
+    }
+    push_u128_slow(out, v)
+}
+
+/// Appends the decimal digits of `v`.
+fn push_u64(out: &mut String, mut v: u64) {
+    let mut buf = [0u8; 20];
+    let mut i = buf.len();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    out.extend(buf[i..].iter().map(|&d| d as char));
+}
+
+fn push_u128_slow(out: &mut String, mut v: u128) {
     let mut buf = [0u8; 40];
     let mut i = buf.len();
     loop {
@@ -424,6 +447,20 @@ fn encode_tree(ctx: &EncodeCtx, i: usize, mirrored: bool, out: &mut Vec<String>)
             for v in y.iter() {
                 t.push(',');
                 exact_into(&mut t, row_sign * *v);
+            }
+            out.push(t)
+        }
+        Node::NarrowCentred { eq, center } => {
+            // mirror: the center's quaternion coordinates change sign (the G_k are even in q)
+            let mut t = String::with_capacity(64);
+            t.push('q');
+            push_u128(&mut t, *eq as u128);
+            t.push(':');
+            for (d, v) in center.iter().enumerate() {
+                if d > 0 {
+                    t.push(',');
+                }
+                exact_into(&mut t, if mirrored && d > 0 { -*v } else { *v });
             }
             out.push(t)
         }

@@ -22,6 +22,7 @@
 //!   true only when all pass; otherwise the result is *probabilistic* and says so.
 //!   Solutions at infinity: excluded exactly when the leading forms in x allow it; otherwise the
 //!   escape set is searched on random lines (probabilistic) and reported apart (`infinity`).
+//!
 //! See docs/dv.md ("A user's own system").
 
 use super::factor::certify_irreducible;
@@ -84,7 +85,7 @@ impl Default for UserDvOptions {
     }
 }
 
-fn names_after<'a>(line: &'a str, key: &str) -> Option<Vec<String>> {
+fn names_after(line: &str, key: &str) -> Option<Vec<String>> {
     let rest = line.strip_prefix(key)?.trim_start().strip_prefix(':')?;
     Some(rest.split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect())
 }

@@ -12,6 +12,7 @@
 //! 3. lift the univariate factors in y, degree by degree up to deg P (the Diophantine equations
 //!    solved by partial fractions over Q), then recombine lifted factors by exact trial division
 //!    of Q. Whatever is found is multiplied back and compared with P exactly.
+//!
 //! If a step fails (no good prime, too many modular factors to recombine) the polynomial is
 //! returned as one factor and the caller's irreducibility certificate decides.
 
@@ -358,8 +359,8 @@ pub fn factor_univariate_z(c: &[Integer]) -> Result<Vec<Vec<Integer>>, String> {
         return Ok(vec![f]);
     }
     // Mignotte-style bound on the coefficients of lc * (any factor): 2^d |lc| ||f||_2 (crude)
-    let norm2 = f.iter().fold(Integer::new(), |acc, x| acc + Integer::from(x * x)).sqrt() + 1u32;
-    let bound = Integer::from(Integer::from(1) << d as u32) * Integer::from(lc.abs_ref()) * norm2 * 2u32;
+    let norm2 = f.iter().fold(Integer::new(), |acc, x| acc + Integer::from(x * x)).sqrt() + Integer::from(1);
+    let bound = (Integer::from(1) << d as u32) * Integer::from(lc.abs_ref()) * norm2 * 2u32;
     let p = Integer::from(fl.p);
     let mut modulus = p.clone();
     let mut lifted: Vec<Vec<Integer>> = mods.iter().map(|g| g.iter().map(|&x| Integer::from(x)).collect()).collect();
@@ -376,8 +377,8 @@ pub fn factor_univariate_z(c: &[Integer]) -> Result<Vec<Vec<Integer>>, String> {
         // e = (f - lc prod g_j) / modulus mod p
         let prod = lifted.iter().fold(vec![lc.clone()], |acc, g| z_mul(&acc, g));
         let mut e = vec![0u64; d + 1];
-        for i in 0..=d {
-            let diff = Integer::from(&f[i] - prod.get(i).cloned().unwrap_or_default());
+        for (i, fi) in f.iter().enumerate() {
+            let diff: Integer = fi - prod.get(i).cloned().unwrap_or_default();
             let (q, rem) = diff.div_rem_floor(modulus.clone());
             if rem != 0 {
                 return Err("Hensel lifting inconsistency".into());
@@ -541,7 +542,7 @@ fn factor_mod_p(fl: &Zp, f: &[u64], rng: &mut SplitMix) -> Vec<Vec<u64>> {
     let mut out = Vec::new();
     let mut h = vec![0u64, 1];
     let mut i = 0usize;
-    while g.len() - 1 >= 2 * (i + 1) {
+    while g.len() > 2 * (i + 1) {
         i += 1;
         h = upoly_powmod(fl, &h, fl.p, &g);
         let mut hx = h.clone();

@@ -225,7 +225,7 @@ pub fn monic<F: Field>(fl: &F, p: &Poly<F::E>) -> Poly<F::E> {
 
 /// Builds a polynomial from unsorted terms (adds equal monomials).
 pub fn from_terms<F: Field>(fl: &F, mut terms: Vec<(u64, F::E)>) -> Poly<F::E> {
-    terms.sort_by(|a, b| b.0.cmp(&a.0));
+    terms.sort_by_key(|t| std::cmp::Reverse(t.0));
     let mut out: Poly<F::E> = Vec::with_capacity(terms.len());
     for (m, c) in terms {
         match out.last_mut() {
@@ -299,7 +299,7 @@ pub fn normal_form<F: Field>(ring: &Ring, fl: &F, p: &Poly<F::E>, g: &[Poly<F::E
                     return Err(format!("normal form exceeds {} terms", budget.max_terms));
                 }
                 steps += 1;
-                if steps % 256 == 0 {
+                if steps.is_multiple_of(256) {
                     budget.check_time()?;
                 }
             }
@@ -440,7 +440,8 @@ pub fn is_unit<E>(g: &[Poly<E>]) -> bool {
 /// coordinates of the solutions over the algebraic closure. `max_degree` caps the search.
 pub fn min_poly_of_var<F: Field>(ring: &Ring, fl: &F, g: &[Poly<F::E>], v: usize, max_degree: usize, budget: &Budget) -> Result<Vec<F::E>, String> {
     // echelon rows: (reduced vector with leading coefficient 1, its combination of powers)
-    let mut rows: Vec<(Poly<F::E>, Vec<F::E>)> = Vec::new();
+    type Row<E> = (Poly<E>, Vec<E>);
+    let mut rows: Vec<Row<F::E>> = Vec::new();
     let xv = ring.var(v);
     let mut power = normal_form(ring, fl, &vec![(0u64, fl.one())], g, budget)?;
     for j in 0..=max_degree {

@@ -11,8 +11,10 @@
 //!      reduces to 0 modulo a Groebner basis of (h, J) over Q, or else 1 is in
 //!      (h, J, 1 - s P(g(x))) (Rabinowitsch: P(g) is in the radical).
 //!    - otherwise the same two tests for P itself modulo (f, J) in all n + k variables.
-//!    A proper Rabinowitsch ideal proves that P does *not* vanish on W (the lift is wrong).
-//!    Exceeding the budget leaves vanishing unproven.
+//!
+//!    A proper Rabinowitsch ideal proves that P does *not* vanish on W (part of the projection
+//!    is missing, e.g. a lower-dimensional piece, or the lift is wrong). Exceeding the budget
+//!    leaves vanishing unproven.
 //! 2. **Minimality**, per factor f_i: a point w of W over F_p (p not dividing a denominator) where
 //!    the (n+1) x (n+k) Jacobian of (f, J) has rank n + 1, its x-columns rank n, and
 //!    (P / f_i)(pi(w)) != 0 mod p. By Hensel's lemma w lifts to a point of W over Z_p, where W is
@@ -22,6 +24,7 @@
 //!    algebraically closed fields of characteristic 0) over C; closure of pi(W) is defined over
 //!    Q, so it contains V(f_i) with all its Galois conjugate components.
 //! 3. **Irreducibility** of each factor: `factor::certify_irreducible`.
+//!
 //! All three together prove the claim. Anything less is reported as probabilistic.
 //!
 //! **Properness** (solutions escaping to infinity, which add the non-properness set to the DV):
@@ -73,9 +76,9 @@ pub fn solve_linear_parameters(eqs: &[MPoly], n: usize, k: usize) -> Option<(Vec
         rows.push((c, b));
     }
     // Gauss-Jordan on the parameter columns
-    let mut pivots = Vec::new();
-    let mut r = 0;
+    // rank k is required, so column col gets its pivot in row col
     for col in 0..k {
+        let r = col;
         let pr = (r..rows.len()).find(|&i| rows[i].0[col] != 0)?;
         rows.swap(r, pr);
         let inv = rows[r].0[col].clone().recip();
@@ -91,8 +94,6 @@ pub fn solve_linear_parameters(eqs: &[MPoly], n: usize, k: usize) -> Option<(Vec
                 rows[i].1 = &rows[i].1 - &pb.scale(&m);
             }
         }
-        pivots.push(col);
-        r += 1;
     }
     // row i < k: a_i + b_i(x) = 0
     let g: Vec<MPoly> = (0..k).map(|i| -&rows[i].1).collect();

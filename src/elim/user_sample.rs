@@ -592,12 +592,12 @@ pub fn escapes_on_line(fl: &Zp, eqs: &[ModPoly], n: usize, a0: &[u64], d: &[u64]
         // rebuild from the first `want` points, check on the last 3
         let mut den_all = vec![1u64];
         let mut ok = true;
-        for j in 0..m {
-            match rational_interpolate(fl, &ts[..want], &vals[j][..want]) {
+        for vj in vals.iter() {
+            match rational_interpolate(fl, &ts[..want], &vj[..want]) {
                 Some((num, den)) => {
                     for i in want..ts.len() {
                         let (nv, dv) = (super::modp::upoly_eval(fl, &num, ts[i]), super::modp::upoly_eval(fl, &den, ts[i]));
-                        if dv == 0 || fl.mul(nv, fl.inv(dv)) != vals[j][i] {
+                        if dv == 0 || fl.mul(nv, fl.inv(dv)) != vj[i] {
                             ok = false;
                         }
                     }

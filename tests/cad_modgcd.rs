@@ -132,3 +132,32 @@ fn timing_both() {
         println!("{i}: gcd modular {tm:.3} s, subresultant {tr:.3} s, equal {}, sqfree modular {ts:.3} s, terms {}", m == r, sm.num_terms());
     }
 }
+
+mod resultants {
+    use super::*;
+    use rps3::cad::modres::{discriminant_modular, resultant_modular};
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 48, .. ProptestConfig::default() })]
+
+        /// Same polynomial as the subresultant PRS (`MPoly::resultant`), every variable as main.
+        #[test]
+        fn resultant_agrees(p in arb_nonconst(), q in arb_nonconst(), var in 0usize..3) {
+            prop_assert_eq!(resultant_modular(&p, &q, var), p.resultant(&q, var));
+            prop_assert_eq!(discriminant_modular(&p, var), p.discriminant(var));
+        }
+    }
+
+    #[test]
+    fn known_resultants() {
+        let v = ["x", "a", "b", "c"];
+        let p = |s: &str| parse_poly(s, &v).unwrap();
+        assert_eq!(discriminant_modular(&p("a*x^2 + b*x + c"), 0), p("b^2 - 4*a*c"));
+        assert_eq!(discriminant_modular(&p("x^3 + b*x + c"), 0), p("-4*b^3 - 27*c^2"));
+        // a leading coefficient vanishing at many grid points: a = 0 on the grid's first points
+        // does not matter (formal-degree Sylvester determinant there)
+        let q = p("(a - 1)*(a - 2)*x^2 + b*x - c");
+        assert_eq!(resultant_modular(&q, &p("x - b"), 0), q.resultant(&p("x - b"), 0));
+        assert_eq!(discriminant_modular(&q, 0), q.discriminant(0));
+    }
+}

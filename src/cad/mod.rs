@@ -13,6 +13,7 @@ pub mod locate;
 pub use slice::{decompose, SliceCad, SliceSpec};
 pub mod bivariate;
 pub mod project3d;
+pub mod modres;
 pub mod cad3d;
 pub mod doc3d;
 pub mod cusps;

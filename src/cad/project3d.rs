@@ -21,7 +21,8 @@
 //! therefore bounded by a time budget checked between steps, and the steps and their times are
 //! reported either way (docs/cad.md has the measurements).
 
-use super::bivariate;
+use super::modres::{discriminant_modular, resultant_modular};
+use crate::poly::modgcd::squarefree_part_modular;
 use super::slice::roots_inside;
 use crate::poly::upoly::UPoly;
 use crate::poly::MPoly;
@@ -122,7 +123,7 @@ pub fn project3d_logged(factors: &[MPoly], ubox: &[Rational; 6], budget: Duratio
         let c = f.coeffs_in(2);
         raw2.push((format!("lc_u3 F{i}"), c[c.len() - 1].truncate_vars(2)));
         if d >= 2 {
-            let disc = b.step(format!("disc_u3 F{i}"), || f.discriminant(2))?;
+            let disc = b.step(format!("disc_u3 F{i}"), || discriminant_modular(f, 2))?;
             let label = format!("disc_u3 F{i}: {}", terms_and_degree(&disc));
             b.steps.push((label, 0.0));
             raw2.push((format!("disc_u3 F{i}"), disc.truncate_vars(2)));
@@ -131,7 +132,7 @@ pub fn project3d_logged(factors: &[MPoly], ubox: &[Rational; 6], budget: Duratio
         raw2.push((format!("F{i}(u3 = hi)"), f.eval_var(2, &yh).truncate_vars(2)));
         for (j, g) in factors.iter().enumerate().skip(i + 1) {
             if g.degree_in(2).unwrap_or(0) > 0 {
-                let r = b.step(format!("res_u3(F{i}, F{j})"), || f.resultant(g, 2))?;
+                let r = b.step(format!("res_u3(F{i}, F{j})"), || resultant_modular(f, g, 2))?;
                 raw2.push((format!("res_u3(F{i}, F{j})"), r.truncate_vars(2)));
             }
         }
@@ -141,7 +142,7 @@ pub fn project3d_logged(factors: &[MPoly], ubox: &[Rational; 6], budget: Duratio
         if p.is_zero() || p.is_constant() {
             continue;
         }
-        let sq = b.step(format!("square-free part of {name} ({})", terms_and_degree(&p)), || p.squarefree_part())?;
+        let sq = b.step(format!("square-free part of {name} ({})", terms_and_degree(&p)), || squarefree_part_modular(&p))?;
         push_distinct_m(&mut level2, sq.primitive_part());
     }
     // level 1: eliminate u2 (variable 1)
@@ -156,14 +157,14 @@ pub fn project3d_logged(factors: &[MPoly], ubox: &[Rational; 6], budget: Duratio
         let c = g.coeffs_in(1);
         push_distinct_u(&mut level1, as_u1(&c[c.len() - 1]));
         if d >= 2 {
-            let disc = b.step(format!("disc_u2 g{k} ({})", terms_and_degree(g)), || bivariate::discriminant(g, 1))?;
+            let disc = b.step(format!("disc_u2 g{k} ({})", terms_and_degree(g)), || as_u1(&discriminant_modular(g, 1)))?;
             push_distinct_u(&mut level1, disc);
         }
         push_distinct_u(&mut level1, as_u1(&g.eval_var(1, &xl)));
         push_distinct_u(&mut level1, as_u1(&g.eval_var(1, &xh)));
         for (l, h) in level2.iter().enumerate().skip(k + 1) {
             if h.degree_in(1).unwrap_or(0) > 0 {
-                let r = b.step(format!("res_u2(g{k}, g{l})"), || bivariate::resultant(g, h, 1))?;
+                let r = b.step(format!("res_u2(g{k}, g{l})"), || as_u1(&resultant_modular(g, h, 1)))?;
                 push_distinct_u(&mut level1, r);
             }
         }

@@ -1,7 +1,9 @@
-//! `rps3 locate`: the cell of a joint position in a stored slice decomposition and its count,
-//! without solving, with the exact facts that place the point in the cell.
+//! `rps3 locate`: the cell of a joint position in a stored decomposition and its count, without
+//! solving, with the exact facts that place the point in the cell. Reads slice documents
+//! (`rps3/slice/1`, from `rps3 slice --out`) and 3D decompositions (`rps3/cad/2`, from
+//! `rps3 cad --out`).
 use super::{CliError, CliResult};
-use crate::cad::locate::{locate, parse_rho3, Location};
+use crate::cad::locate::{locate, locate3, parse_rho3, Location, Location3};
 use crate::cad::slice::SliceSpec;
 use serde_json::json;
 
@@ -13,8 +15,8 @@ pub struct LocateArgs {
     /// The joint position R1,R2,R3.
     #[arg(long)]
     pub rho: String,
-    /// A decomposition written by `rps3 slice --out` (default: compute the slice rho1 = R1 in the
-    /// default box; that solves at the cell samples, never at the point).
+    /// A decomposition written by `rps3 slice --out` or `rps3 cad --out` (default: compute the
+    /// slice rho1 = R1 in the default box; that solves at the cell samples, never at the point).
     #[arg(long)]
     pub decomposition: Option<std::path::PathBuf>,
     #[arg(long)]
@@ -38,6 +40,9 @@ pub fn run(a: &LocateArgs) -> CliResult {
     if doc.get("om").and_then(|o| o.as_u64()) != Some(u64::from(a.om)) {
         return Err(CliError::usage(format!("the decomposition is not for OM{}", a.om)));
     }
+    if doc.get("schema").and_then(|s| s.as_str()) == Some(crate::cad::doc3d::CAD3_SCHEMA) {
+        return run3(a, &doc, &rho);
+    }
     let located = locate(&doc, &rho).map_err(CliError::usage)?;
     let (what, code) = match &located.location {
         Location::Cell { cell, column, index, count, region } => (
@@ -59,6 +64,39 @@ pub fn run(a: &LocateArgs) -> CliResult {
             Location::CriticalLine { critical } => println!("on critical line {critical}: not an open cell, no count"),
             Location::OnCurve { .. } => println!("on the DV slice curve: no count (a singular DKP)"),
             Location::OutsideBox => println!("outside the decomposed box"),
+        }
+        for p in &located.proof {
+            println!("  {p}");
+        }
+    }
+    Ok(code)
+}
+
+/// Location in a 3D decomposition (`rps3/cad/2`).
+fn run3(a: &LocateArgs, doc: &serde_json::Value, rho: &[rug::Rational; 3]) -> CliResult {
+    let located = locate3(doc, rho).map_err(CliError::usage)?;
+    let (what, code) = match &located.location {
+        Location3::Cell { cell, sector, slice_cell, count, region } => (
+            json!({"cell": cell, "sector": sector, "slice_cell": slice_cell, "count": count, "region": region}),
+            if count.is_some() { super::exit::OK } else { super::exit::UNDECIDED },
+        ),
+        Location3::SectionPlane { critical } => (json!({"section_plane": critical}), super::exit::UNDECIDED),
+        Location3::CriticalLine => (json!({"critical_line": true}), super::exit::UNDECIDED),
+        Location3::OnDv => (json!({"on_dv": true}), super::exit::UNDECIDED),
+        Location3::OutsideBox => (json!({"outside_box": true}), super::exit::UNDECIDED),
+    };
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&json!({"location": what, "proof": located.proof})).unwrap_or_default());
+    } else {
+        match &located.location {
+            Location3::Cell { cell, sector, count, region, .. } => {
+                let c = count.map_or("undecided".to_string(), |n| format!("{n} poses"));
+                println!("3D cell {cell} (rho1-interval {sector}, region {}): {c}", region.map_or("-".into(), |r| r.to_string()));
+            }
+            Location3::SectionPlane { critical } => println!("on the section plane of critical value {critical}: not a counted cell"),
+            Location3::CriticalLine => println!("on a critical line of its rho1 slice: not an open cell, no count"),
+            Location3::OnDv => println!("on the DV: no count (a singular DKP)"),
+            Location3::OutsideBox => println!("outside the decomposed box"),
         }
         for p in &located.proof {
             println!("  {p}");

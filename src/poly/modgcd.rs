@@ -42,14 +42,16 @@ use std::collections::BTreeMap;
 // F_p for primes below 2^62
 // ------------------------------------------------------------------------------------------
 
+/// The field F_p (p < 2^62, so sums stay below 2^63); public as a building block of other
+/// modular algorithms (`cad::modres`).
 #[derive(Clone, Copy, Debug)]
-struct Fp {
-    p: u64,
+pub struct Fp {
+    pub p: u64,
 }
 
 impl Fp {
     #[inline]
-    fn add(self, a: u64, b: u64) -> u64 {
+    pub fn add(self, a: u64, b: u64) -> u64 {
         let s = a + b;
         if s >= self.p {
             s - self.p
@@ -58,7 +60,7 @@ impl Fp {
         }
     }
     #[inline]
-    fn sub(self, a: u64, b: u64) -> u64 {
+    pub fn sub(self, a: u64, b: u64) -> u64 {
         if a >= b {
             a - b
         } else {
@@ -66,10 +68,10 @@ impl Fp {
         }
     }
     #[inline]
-    fn mul(self, a: u64, b: u64) -> u64 {
+    pub fn mul(self, a: u64, b: u64) -> u64 {
         ((a as u128 * b as u128) % self.p as u128) as u64
     }
-    fn pow(self, mut a: u64, mut e: u64) -> u64 {
+    pub fn pow(self, mut a: u64, mut e: u64) -> u64 {
         let mut r = 1;
         while e > 0 {
             if e & 1 == 1 {
@@ -80,11 +82,12 @@ impl Fp {
         }
         r
     }
-    fn inv(self, a: u64) -> u64 {
+    pub fn inv(self, a: u64) -> u64 {
         debug_assert!(a != 0);
         self.pow(a, self.p - 2)
     }
-    fn of(self, n: &Integer) -> u64 {
+    /// n mod p in [0, p).
+    pub fn of(self, n: &Integer) -> u64 {
         if let Some(v) = n.to_i64() {
             return v.rem_euclid(self.p as i64) as u64;
         }
@@ -131,15 +134,15 @@ fn is_prime_u64(n: u64) -> bool {
 }
 
 /// Primes below 2^62, descending (deterministic Miller-Rabin, exact for 64-bit numbers).
-struct Primes {
+pub struct Primes {
     next: u64,
 }
 
 impl Primes {
-    fn new() -> Self {
+    pub fn new() -> Self {
         Primes { next: (1u64 << 62) - 1 }
     }
-    fn next_prime(&mut self) -> u64 {
+    pub fn next_prime(&mut self) -> u64 {
         loop {
             let n = self.next;
             self.next -= 2;
@@ -154,10 +157,11 @@ impl Primes {
 // Sparse polynomials over F_p (exponent vectors of the full ring)
 // ------------------------------------------------------------------------------------------
 
-type Pp = BTreeMap<Monomial, u64>;
+/// A sparse polynomial over F_p (exponent vectors of the full ring, no zero stored).
+pub type Pp = BTreeMap<Monomial, u64>;
 
 /// Integer coefficients (the numerators: callers pass primitive polynomials) modulo p.
-fn reduce(a: &MPoly, f: Fp) -> Pp {
+pub fn reduce(a: &MPoly, f: Fp) -> Pp {
     let mut out = Pp::new();
     for (e, c) in a.terms() {
         let r = f.of(c.numer());
@@ -168,12 +172,12 @@ fn reduce(a: &MPoly, f: Fp) -> Pp {
     out
 }
 
-fn deg_in(a: &Pp, v: usize) -> Option<u32> {
+pub fn deg_in(a: &Pp, v: usize) -> Option<u32> {
     a.keys().map(|e| e[v]).max()
 }
 
 /// Fixes variable v to alpha (the exponent becomes 0).
-fn eval_var(a: &Pp, v: usize, alpha: u64, f: Fp) -> Pp {
+pub fn eval_var(a: &Pp, v: usize, alpha: u64, f: Fp) -> Pp {
     let d = deg_in(a, v).unwrap_or(0) as usize;
     let mut pw = vec![1u64; d + 1];
     for k in 1..=d {
@@ -308,16 +312,45 @@ fn brown_p(a: &Pp, b: &Pp, gamma: &Pp, x: usize, ys: &[usize], f: Fp) -> Option<
     Some((interpolate(&pts, &imgs, y, f), dcur))
 }
 
+/// The inverses of pts[i] - pts[i - j] (row j = 1..k-1, entry i - j) used by Newton's divided
+/// differences, by batch inversion (one field inversion in all).
+pub fn newton_inverses(pts: &[u64], f: Fp) -> Vec<Vec<u64>> {
+    let k = pts.len();
+    let mut diffs: Vec<u64> = Vec::with_capacity(k * k / 2);
+    for j in 1..k {
+        diffs.extend((j..k).map(|i| f.sub(pts[i], pts[i - j])));
+    }
+    // prefix products, one inversion, then back
+    let mut pre = Vec::with_capacity(diffs.len());
+    let mut acc = 1u64;
+    for &d in &diffs {
+        pre.push(acc);
+        acc = f.mul(acc, d);
+    }
+    let mut inv = if diffs.is_empty() { 1 } else { f.inv(acc) };
+    let mut invs_flat = vec![0u64; diffs.len()];
+    for t in (0..diffs.len()).rev() {
+        invs_flat[t] = f.mul(inv, pre[t]);
+        inv = f.mul(inv, diffs[t]);
+    }
+    let mut out = vec![Vec::new()];
+    let mut at = 0;
+    for j in 1..k {
+        out.push(invs_flat[at..at + (k - j)].to_vec());
+        at += k - j;
+    }
+    out
+}
+
 /// Newton interpolation in variable y: the polynomial of y-degree < pts.len() whose value at
 /// y = pts[i] is imgs[i] (all free of y).
-fn interpolate(pts: &[u64], imgs: &[Pp], y: usize, f: Fp) -> Pp {
+pub fn interpolate(pts: &[u64], imgs: &[Pp], y: usize, f: Fp) -> Pp {
+    interpolate_with(pts, &newton_inverses(pts, f), imgs, y, f)
+}
+
+/// [`interpolate`] with the table of [`newton_inverses`] (reused when the points repeat).
+pub fn interpolate_with(pts: &[u64], invs: &[Vec<u64>], imgs: &[Pp], y: usize, f: Fp) -> Pp {
     let k = pts.len();
-    // inverses of (pts[i] - pts[i - j]), j = 1..k-1, i = j..k-1
-    let mut invs: Vec<Vec<u64>> = Vec::with_capacity(k);
-    invs.push(Vec::new());
-    for j in 1..k {
-        invs.push((j..k).map(|i| f.inv(f.sub(pts[i], pts[i - j]))).collect());
-    }
     let mut monos: Vec<&Monomial> = imgs.iter().flat_map(|m| m.keys()).collect();
     monos.sort();
     monos.dedup();

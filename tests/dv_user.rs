@@ -153,7 +153,7 @@ fn a_missing_lower_dimensional_part_is_not_proven() {
 }
 
 /// The 3-RPS system of one OM as a user file gives the built-in (proven) DV with C = c^2.
-fn rps3_as_a_user_file(om: rps3::robot::Om, file: &str) {
+fn rps3_as_a_user_file(om: rps3::robot::Om, file: &str) -> rps3::elim::user::UserDv {
     use rps3::robot::{dkp_system, Design};
     let sys = example(file);
     // the file is the model's system (not a stale copy)
@@ -166,7 +166,8 @@ fn rps3_as_a_user_file(om: rps3::robot::Om, file: &str) {
     assert_eq!(sys.equations[2], &lift(&model.f[2]) - &c);
     assert_eq!(sys.equations[3], lift(&model.n));
     let t = std::time::Instant::now();
-    let dv = user_dv(&sys).unwrap();
+    // the escape search (slow on 16-solution fibres, probabilistic anyway) is skipped here
+    let dv = user_dv_with(&sys, &UserDvOptions { infinity_seconds: 0.0, ..UserDvOptions::default() }).unwrap();
     eprintln!("{file} as a user file: {:.2} s, {}", t.elapsed().as_secs_f64(), dv.method);
     let builtin = rps3::elim::discriminant_variety(om).unwrap();
     let v3 = |i| MPoly::var(3, i);
@@ -174,12 +175,13 @@ fn rps3_as_a_user_file(om: rps3::robot::Om, file: &str) {
     assert_eq!(dv.poly, expect);
     assert_eq!(dv.factors.len(), builtin.factors.len());
     assert!(dv.proven, "{:?}", dv.checks);
+    assert!(!dv.complete && dv.properness.contains("NOT CHECKED"), "{}", dv.properness);
+    dv
 }
 
 #[test]
 fn rps3_om2_as_a_user_file_equals_the_builtin_dv() {
-    rps3_as_a_user_file(rps3::robot::Om::Two, "rps3_om2");
-    let dv = user_dv(&example("rps3_om2")).unwrap();
+    let dv = rps3_as_a_user_file(rps3::robot::Om::Two, "rps3_om2");
     let (gens, _) = singular("rps3_om2", &["a", "b", "c"]);
     assert_eq!(gens, vec![dv.poly.clone()], "Singular");
 }

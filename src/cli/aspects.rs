@@ -30,6 +30,59 @@ pub struct AspectsArgs {
     /// samples (0: no joining).
     #[arg(long, default_value_t = 0)]
     pub join: usize,
+    /// Build an `rps3/aspects/1` certificate (an upper bound on the number of components, see
+    /// docs/workspace.md) and write it to FILE; the grid options above are then not used.
+    #[arg(long, value_name = "FILE")]
+    pub certify: Option<std::path::PathBuf>,
+    /// With --certify: `pose` (z in R, q ~ -q) or `chart` (the paper's open hemisphere).
+    #[arg(long, default_value = "pose")]
+    pub space: String,
+    /// With --certify: deepest subdivision level of the trees.
+    #[arg(long, default_value_t = 22)]
+    pub max_depth: usize,
+}
+
+fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
+    use crate::workspace::aspect_cover::{aspect_certificate, CoverParams};
+    let chart_space = match a.space.as_str() {
+        "pose" => false,
+        "chart" => true,
+        _ => return Err(CliError::usage("--space must be pose or chart")),
+    };
+    if !(4..=30).contains(&a.max_depth) {
+        return Err(CliError::usage("--max-depth must be in 4..=30"));
+    }
+    let p = CoverParams { max_depth: a.max_depth, chart_space, ..CoverParams::default() };
+    let t0 = std::time::Instant::now();
+    let res = aspect_certificate(&Design::unit(), "1", "1", om, &p).map_err(CliError::invalid)?;
+    let secs = t0.elapsed().as_secs_f64();
+    let Some(cert) = res.certificate else {
+        let first: Vec<String> = res.undecided.iter().take(5).map(|(c, l, h)| format!("tree {c} [{l:?}, {h:?}]")).collect();
+        eprintln!("OM{}: {} box(es) undecided at depth {} ({} leaves, {secs:.1} s); first: {}", om.number(), res.undecided.len(), a.max_depth, res.leaves.iter().sum::<usize>(), first.join("; "));
+        if let Ok(path) = std::env::var("RPS3_ASPECTS_UNDECIDED") {
+            let rows: Vec<String> = res.undecided.iter().map(|(c, l, h)| format!("{c} {} {} {} {} {} {}", l[0], l[1], l[2], h[0], h[1], h[2])).collect();
+            let _ = std::fs::write(path, rows.join("\n"));
+        }
+        return Ok(super::exit::UNDECIDED);
+    };
+    let text = serde_json::to_string(&cert).map_err(|e| CliError::invalid(e.to_string()))?;
+    std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
+    if let Some(rep) = &res.report {
+        println!(
+            "OM{} ({}): at most {} components; leaves {:?} (O, P/N, monotone, C, A = {:?}), {} pieces, {} joins, {secs:.1} s",
+            om.number(),
+            a.space,
+            rep.classes.len(),
+            rep.leaves,
+            rep.kinds,
+            rep.pieces,
+            rep.joins
+        );
+        for c in &rep.classes {
+            println!("  class: sign {} in the chart, {} pieces, sample (z, A, B) = ({:.4}, {:.4}, {:.4})", c.sign, c.pieces, c.sample_zab[0], c.sample_zab[1], c.sample_zab[2]);
+        }
+    }
+    Ok(super::exit::OK)
 }
 
 #[derive(serde::Serialize)]
@@ -101,6 +154,9 @@ struct AspectsJson {
 
 pub fn run(a: &AspectsArgs) -> CliResult {
     let om = Om::from_number(a.om).ok_or_else(|| CliError::usage("--om must be 1 or 2"))?;
+    if let Some(file) = &a.certify {
+        return run_certify(a, om, file);
+    }
     if !(a.rho_max.is_finite() && a.rho_max > 0.0 && a.rho_max <= 100.0) {
         return Err(CliError::usage("--rho-max must be in (0, 100]"));
     }

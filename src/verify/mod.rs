@@ -2,6 +2,7 @@
 //! never `solve`, `elim` or `cad`: a bug in a producer must not be able to vouch for itself.
 //! Each certificate kind has its own file; [`verify_value`] dispatches on the `schema` field.
 
+pub mod aspects;
 pub mod cad;
 pub mod dkp;
 pub mod dv;
@@ -37,6 +38,7 @@ pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
         .ok_or_else(|| VerifyError::Malformed("no \"schema\" field".into()))?;
     match schema.split('/').nth(1) {
         Some("dkp") => dkp::verify(v),
+        Some("aspects") => aspects::verify(v),
         Some("path") => path::verify(v),
         Some("dv") => dv::verify(v),
         Some("cad") | Some("slice") => cad::verify(v),

@@ -161,3 +161,25 @@ mod resultants {
         assert_eq!(discriminant_modular(&q, 0), q.discriminant(0));
     }
 }
+
+/// Barrett products against the obvious u128 remainder, for large and small moduli.
+#[test]
+fn barrett_products() {
+    use rps3::poly::modgcd::Fp;
+    let mut s = 88172645463325252u64;
+    for p in [(1u64 << 62) - 57, (1u64 << 61) + 15, 1_000_000_007, 65537, 3] {
+        let f = Fp::new(p);
+        for _ in 0..20000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let a = s % p;
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let b = if s % 7 == 0 { p - 1 } else { s % p };
+            assert_eq!(f.mul(a, b), ((a as u128 * b as u128) % p as u128) as u64, "p = {p}, a = {a}, b = {b}");
+        }
+        assert_eq!(f.mul(p - 1, p - 1), 1 % p);
+    }
+}

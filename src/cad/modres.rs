@@ -162,7 +162,7 @@ pub fn resultant_modular(p: &MPoly, q: &MPoly, var: usize) -> MPoly {
     let mut vals: std::collections::BTreeMap<Vec<u32>, Integer> = Default::default();
     let mut modulus = Integer::from(1);
     while modulus <= need {
-        let f = Fp { p: primes.next_prime() };
+        let f = Fp::new(primes.next_prime());
         let grids: Vec<Grid> = bounds
             .iter()
             .map(|&d| {
@@ -226,7 +226,7 @@ mod tests {
 
     #[test]
     fn sylvester_and_euclid_agree() {
-        let f = Fp { p: 1_000_000_007 };
+        let f = Fp::new(1_000_000_007);
         let a = vec![3, 0, 5, 2];
         let b = vec![7, 1, 4];
         assert_eq!(res_euclid(a.clone(), b.clone(), f), res_sylvester(&a, &b, f));

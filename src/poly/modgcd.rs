@@ -43,13 +43,24 @@ use std::collections::BTreeMap;
 // ------------------------------------------------------------------------------------------
 
 /// The field F_p (p < 2^62, so sums stay below 2^63); public as a building block of other
-/// modular algorithms (`cad::modres`).
+/// modular algorithms (`cad::modres`). Products are reduced by Barrett's method with a
+/// precomputed reciprocal (the generic `u128 %` was more than half of the run time).
 #[derive(Clone, Copy, Debug)]
 pub struct Fp {
     pub p: u64,
+    /// floor(2^(2k) / p) with k the bit length of p.
+    m: u64,
+    k: u32,
 }
 
 impl Fp {
+    /// F_p for 2 <= p < 2^62 (p prime for `inv` to be an inverse).
+    pub fn new(p: u64) -> Fp {
+        assert!((2..1u64 << 62).contains(&p), "Fp: modulus out of range");
+        let k = 64 - p.leading_zeros();
+        let m = ((1u128 << (2 * k)) / p as u128) as u64;
+        Fp { p, m, k }
+    }
     #[inline]
     pub fn add(self, a: u64, b: u64) -> u64 {
         let s = a + b;
@@ -67,9 +78,20 @@ impl Fp {
             a + self.p - b
         }
     }
+    /// a b mod p for a, b < p: Barrett, x = ab < 2^(2k), q = ((x >> (k-1)) m) >> (k+1) is at
+    /// most 2 below floor(x / p), so x - q p < 3p needs at most two subtractions.
     #[inline]
     pub fn mul(self, a: u64, b: u64) -> u64 {
-        ((a as u128 * b as u128) % self.p as u128) as u64
+        let x = a as u128 * b as u128;
+        let q = (((x >> (self.k - 1)) * self.m as u128) >> (self.k + 1)) as u64;
+        let mut r = (x as u64).wrapping_sub(q.wrapping_mul(self.p));
+        if r >= self.p {
+            r -= self.p;
+        }
+        if r >= self.p {
+            r -= self.p;
+        }
+        r
     }
     pub fn pow(self, mut a: u64, mut e: u64) -> u64 {
         let mut r = 1;
@@ -110,7 +132,18 @@ fn is_prime_u64(n: u64) -> bool {
             return n == p;
         }
     }
-    let f = Fp { p: n };
+    let mulmod = |a: u64, b: u64| ((a as u128 * b as u128) % n as u128) as u64;
+    let powmod = |mut a: u64, mut e: u64| {
+        let mut r = 1u64;
+        while e > 0 {
+            if e & 1 == 1 {
+                r = mulmod(r, a);
+            }
+            a = mulmod(a, a);
+            e >>= 1;
+        }
+        r
+    };
     let mut d = n - 1;
     let mut s = 0;
     while d % 2 == 0 {
@@ -118,12 +151,12 @@ fn is_prime_u64(n: u64) -> bool {
         s += 1;
     }
     'outer: for a in BASES {
-        let mut x = f.pow(a, d);
+        let mut x = powmod(a, d);
         if x == 1 || x == n - 1 {
             continue;
         }
         for _ in 1..s {
-            x = f.mul(x, x);
+            x = mulmod(x, x);
             if x == n - 1 {
                 continue 'outer;
             }
@@ -493,7 +526,7 @@ pub fn divide_exact_modular(a: &MPoly, h: &MPoly) -> Option<MPoly> {
     let mut crt: Option<(Vec<Integer>, Integer)> = None;
     for _ in 0..4000 {
         let p = primes.next_prime();
-        let f = Fp { p };
+        let f = Fp::new(p);
         if f.of(&lch) == 0 {
             continue;
         }
@@ -648,7 +681,7 @@ fn gcd_primitive(pa: &MPoly, pb: &MPoly, x: usize) -> MPoly {
         let mut crt: Option<(Crt, u32)> = None;
         let mut failures = 0;
         for _ in 0..400 {
-            let f = Fp { p: primes.next_prime() };
+            let f = Fp::new(primes.next_prime());
             let (ap, bp) = (reduce(pa, f), reduce(pb, f));
             if deg_in(&ap, x) != dxa || deg_in(&bp, x) != dxb {
                 continue;
@@ -804,7 +837,7 @@ mod tests {
 
     #[test]
     fn interpolation_recovers_a_polynomial() {
-        let f = Fp { p: 1_000_000_007 };
+        let f = Fp::new(1_000_000_007);
         // h(y) = 3 + 5 y + 7 y^2 as coefficient of monomial x^1 (n = 2, y = var 1)
         let pts = [2u64, 9, 11];
         let imgs: Vec<Pp> = pts

@@ -1,0 +1,33 @@
+//! Measurement (ignored by default; `--ignored --nocapture`): the exact 3D projection of the OM1
+//! DV over the default box, with the size of every level-1 polynomial and the time to isolate
+//! its real roots in the u1-range separately (the product of all of them is what
+//! `Projection3d::critical` isolates).
+use rps3::cad::cad3d::ubox;
+use rps3::cad::dvcache::dv_poly;
+use rps3::cad::project3d::project3d_logged;
+use rps3::cad::slice::roots_inside;
+use rps3::robot::Om;
+use rug::Rational;
+use std::time::{Duration, Instant};
+
+#[test]
+#[ignore]
+fn om1_projection_sizes_and_isolation_times() {
+    let dv = dv_poly(Om::One).unwrap();
+    let b: [Rational; 6] = ["1", "5", "1/100", "6", "1/100", "6"].map(|s| s.parse::<Rational>().unwrap());
+    let u = ubox(&b);
+    let t = Instant::now();
+    let proj = project3d_logged(&dv.factors, &u, Duration::from_secs(3000), true).expect("projection");
+    println!("projection: {:.1} s wall; {} level-2, {} level-1; combined degree {:?}, {} bits", t.elapsed().as_secs_f64(), proj.level2.len(), proj.level1.len(), proj.combined.degree(), proj.combined.max_coeff_bits());
+    for (k, g) in proj.level2.iter().enumerate() {
+        println!("level2 g{k}: {} terms, degree {:?}, deg_u2 {:?}", g.num_terms(), g.degree(), g.degree_in(1));
+    }
+    let mut total = 0usize;
+    for (k, p) in proj.level1.iter().enumerate() {
+        let t = Instant::now();
+        let r = roots_inside(p, &u[0], &u[1]);
+        total += r.len();
+        println!("level1 {k}: degree {:?}, {} bits, {} roots in the u1-range, isolated in {:.2} s", p.degree(), p.max_coeff_bits(), r.len(), t.elapsed().as_secs_f64());
+    }
+    println!("sum of per-polynomial root counts: {total} (common roots counted once per polynomial)");
+}

@@ -44,7 +44,8 @@ pub fn narrow(sys: &SearchSystem, bx: &Box4) -> Option<Narrowed> {
     let mut gap = [false; NV];
     for _ in 0..NARROW_PASSES {
         // z by E: 3 z^2 = -(Q(q) - (a + 2b)).
-        let t = sys.sum_rest.eval(&super::compiled::PowerTable::new(&b, &sys.maxdeg)).neg().div_pos(3.0);
+        // powers of the one or two unknowns Q depends on only
+        let t = sys.sum_rest.eval(&super::compiled::PowerTable::new(&b, &sys.sum_rest.maxdeg())).neg().div_pos(3.0);
         let (z, g) = intersect_signed_sqrt(b[0], t)?;
         b[0] = z;
         gap[0] = g;

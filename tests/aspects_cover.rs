@@ -189,3 +189,25 @@ fn tree_parse_and_locate_agree_with_the_boxes() {
     assert_ne!(t.locate(&[0.0, 0.5, 0.5], &[1, 0, 0]), Some(0));
     assert_eq!(t.locate(&[8.5, 0.0, 0.0], &[0, 0, 0]), None);
 }
+
+#[test]
+fn certify_cli_reports_undecided_boxes_and_rejects_bad_options() {
+    use std::process::Command;
+    let bin = env!("CARGO_BIN_EXE_rps3");
+    let dir = std::env::temp_dir().join(format!("rps3_aspects_cli_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("a.json");
+    let f = file.to_str().unwrap();
+    // Depth 4 is far too shallow: undecided (exit 3), and no certificate is written.
+    let out = Command::new(bin).args(["aspects", "--om", "2", "--certify", f, "--max-depth", "4"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(3), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("undecided"));
+    assert!(!file.exists());
+    for bad in [vec!["--space", "sphere"], vec!["--max-depth", "2"]] {
+        let mut args = vec!["aspects", "--om", "1", "--certify", f];
+        args.extend(bad.iter());
+        let out = Command::new(bin).args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -135,6 +135,15 @@ impl CompiledPoly {
     pub fn maxdeg(&self) -> [usize; NV] {
         self.maxdeg
     }
+    /// The same polynomial minus a further interval constant (the constant term is the last).
+    pub fn minus_constant(&self, minus: F64I) -> CompiledPoly {
+        let mut c = self.clone();
+        if let Some(t) = c.terms.last_mut() {
+            debug_assert!(t.nf == 0);
+            *t = Term::new(t.coef.sub(minus), [0; NV]);
+        }
+        c
+    }
     /// Natural interval extension over the box whose powers are in `pt`.
     ///
     /// Hand-written because no interval crate does this cheaply: the endpoint products and sums

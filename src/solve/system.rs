@@ -100,35 +100,119 @@ fn enclose(r: &Rational) -> F64I {
     F64I::from_rational(r)
 }
 
+/// The parts of a search system that do not depend on the joint lengths, derived once per
+/// (design, OM): the equations without their parameter, their Jacobian, and the G polynomials at
+/// a + 2b = 0 (a + 2b enters G_k only through the constant d_k (a + 2b), d_k = 1/3 times the
+/// z^2 coefficient of F_k, which `template` checks is a constant).
+struct Template {
+    om: crate::robot::Om,
+    key: [MPoly; 5],
+    eqs: Vec<CompiledPoly>,
+    jac: Vec<Vec<CompiledPoly>>,
+    maxdeg: [usize; NV],
+    sum_q: CompiledPoly,
+    g_free: Vec<MPoly>,
+    d: [Rational; 3],
+}
+
+/// Templates of recent systems, matched by exact equality of the polynomials (a batch solves
+/// thousands of joint positions of one or two systems; the derivation costs about as much as
+/// five percent of a solve).
+static TEMPLATES: std::sync::Mutex<Vec<std::sync::Arc<Template>>> = std::sync::Mutex::new(Vec::new());
+
+fn template(spec: &SystemSpec) -> std::sync::Arc<Template> {
+    let key = [spec.f[0].clone(), spec.f[1].clone(), spec.f[2].clone(), spec.n.clone(), spec.sum_q.clone()];
+    if let Ok(list) = TEMPLATES.lock() {
+        if let Some(t) = list.iter().find(|t| t.om == spec.om && t.key == key) {
+            return t.clone();
+        }
+    }
+    let zero = Rational::new();
+    let three = Rational::from(3);
+    let g_free: Vec<MPoly> = spec.f.iter().map(|f| reduce_mod_n_and_e(f, spec.om, spec.sum_q, &zero)).collect();
+    let g_three: Vec<MPoly> = spec.f.iter().map(|f| reduce_mod_n_and_e(f, spec.om, spec.sum_q, &three)).collect();
+    // d_k: G_k(a + 2b = 3) - G_k(0) = 3 d_k must be a constant
+    let d: [Rational; 3] = std::array::from_fn(|k| {
+        let diff = crate::robot::algebra::sub(&g_three[k], &g_free[k]);
+        let c = diff.as_constant().unwrap_or_else(|| if diff.is_zero() { Rational::new() } else { panic!("a + 2b enters G_{} beyond its constant term", k + 1) });
+        c / 3u32
+    });
+    let mut e = spec.sum_q.clone();
+    let mut z2 = vec![0u32; NV];
+    z2[0] = 2;
+    e.add_term(z2, Rational::from(3));
+    let polys: [&MPoly; NUM_EQS] = [spec.f[0], spec.f[1], spec.f[2], spec.n, &e, &g_free[0], &g_free[1], &g_free[2]];
+    let eqs: Vec<CompiledPoly> = polys.iter().map(|p| CompiledPoly::new(p, F64I::ZERO)).collect();
+    let jac = (0..NUM_EQS).map(|i| (0..NV).map(|j| eqs[i].derivative(j)).collect()).collect();
+    let maxdeg = max_degrees(eqs.iter());
+    let t = std::sync::Arc::new(Template { om: spec.om, key, eqs, jac, maxdeg, sum_q: CompiledPoly::new(spec.sum_q, F64I::ZERO), g_free, d });
+    if let Ok(mut list) = TEMPLATES.lock() {
+        if list.len() >= 8 {
+            list.remove(0);
+        }
+        list.push(t.clone());
+    }
+    t
+}
+
 impl SearchSystem {
     /// `z_bound` is a rational upper bound of |z| on every real solution (min rho_i + h).
     pub fn new(spec: &SystemSpec, p: &ParamEnclosure, z_bound: &Rational) -> SearchSystem {
-        let c = enclose(&p.c_lo).hull(enclose(&p.c_hi));
-        let sum_rest = CompiledPoly::new(spec.sum_q, enclose(&Rational::from(&p.a + Rational::from(&p.b * 2u32))));
-        let mut e = spec.sum_q.clone();
-        let mut z2 = vec![0u32; NV];
-        z2[0] = 2;
-        e.add_term(z2, Rational::from(3));
+        let t = template(spec);
         let ab2 = Rational::from(&p.a + Rational::from(&p.b * 2u32));
-        let g: Vec<MPoly> = spec.f.iter().map(|f| reduce_mod_n_and_e(f, spec.om, spec.sum_q, &ab2)).collect();
-        let eqs = vec![
-            CompiledPoly::new(spec.f[0], enclose(&p.a)),
-            CompiledPoly::new(spec.f[1], enclose(&p.b)),
-            CompiledPoly::new(spec.f[2], c),
-            CompiledPoly::new(spec.n, F64I::ZERO),
-            CompiledPoly::new(&e, enclose(&ab2)),
-            CompiledPoly::new(&g[0], enclose(&p.a)),
-            CompiledPoly::new(&g[1], enclose(&p.b)),
-            CompiledPoly::new(&g[2], c),
+        // G_k - p_k = G_k(0) - (p_k - d_k (a + 2b)), with p_3 = c an interval
+        let shift = |k: usize| Rational::from(&t.d[k] * &ab2);
+        let minus_g = |k: usize, lo: &Rational, hi: &Rational| {
+            let s = shift(k);
+            enclose(&Rational::from(lo - &s)).hull(enclose(&Rational::from(hi - &s)))
+        };
+        let c = enclose(&p.c_lo).hull(enclose(&p.c_hi));
+        let minus = [
+            enclose(&p.a),
+            enclose(&p.b),
+            c,
+            F64I::ZERO,
+            enclose(&ab2),
+            minus_g(0, &p.a, &p.a),
+            minus_g(1, &p.b, &p.b),
+            minus_g(2, &p.c_lo, &p.c_hi),
         ];
-        let jac = (0..NUM_EQS).map(|i| (0..NV).map(|j| eqs[i].derivative(j)).collect()).collect();
-        let maxdeg = max_degrees(eqs.iter());
+        let eqs: Vec<CompiledPoly> = (0..NUM_EQS).map(|i| t.eqs[i].minus_constant(minus[i])).collect();
+        let sum_rest = t.sum_q.minus_constant(enclose(&ab2));
+        let g: Vec<MPoly> = (0..3)
+            .map(|k| {
+                let mut g = t.g_free[k].clone();
+                g.add_term(vec![0u32; NV], shift(k));
+                g
+            })
+            .collect();
         // A short dyadic bound (a multiple of 1/16) keeps every split point short in certificates.
         let zb = (enclose(z_bound).hi * 16.0).ceil() / 16.0;
         let domain = [F64I::new(-zb, zb), F64I::new(-1.0, 1.0), F64I::new(-1.0, 1.0), F64I::new(-1.0, 1.0)];
         // Schema 3: the Krawczyk system is (G1 - a, E, G3 - c, N), which has the same real (and
         // complex) zeros as (F1 - a, F2 - b, F3 - c, N) and a far cheaper Jacobian.
         let kraw = KRAWCZYK_SYSTEM;
-        SearchSystem { eqs, jac, maxdeg, domain, sum_rest, g_polys: g, kraw }
+        SearchSystem { eqs, jac: t.jac.clone(), maxdeg: t.maxdeg, domain, sum_rest, g_polys: g, kraw }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::{dkp_system, Design, Om};
+
+    /// The template path gives the G polynomials of the direct reduction at the joint lengths.
+    #[test]
+    fn g_polynomials_from_the_template_equal_the_direct_reduction() {
+        for om in [Om::One, Om::Two] {
+            let sys = dkp_system(&Design::new(Rational::from((3, 2)), Rational::from((2, 3))).unwrap(), om);
+            let rho: [Rational; 3] = [Rational::from((39, 10)), Rational::from((7, 2)), Rational::from((31, 10))];
+            let ss = crate::solve::search_system(&sys, &rho);
+            let p = ParamEnclosure::from_rho(&rho);
+            let ab2 = Rational::from(&p.a + Rational::from(&p.b * 2u32));
+            for k in 0..3 {
+                assert_eq!(ss.g_polys[k], reduce_mod_n_and_e(&sys.f[k], om, &sys.sum_q, &ab2), "OM{} G{}", om.number(), k + 1);
+            }
+        }
     }
 }

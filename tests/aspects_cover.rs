@@ -211,3 +211,33 @@ fn certify_cli_reports_undecided_boxes_and_rejects_bad_options() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn pieces_join_exactly_where_e_has_their_sign() {
+    // Leaves as claimed (not checked): slab split at z = 0 into a P half (z < 0) and an N half;
+    // both tails P. E > 0 somewhere on z = -8 (so the tail z = -1/tau joins the lower half), and
+    // an N leaf never joins a P leaf: three classes. With the lower half monotone instead (two
+    // pieces), its + piece joins the lower tail and its - piece the upper N half through z = 0
+    // where E < 0: three classes in the chart; in the pose space a point with m > 1 and its
+    // antipode (opposite signs, both in the lower half) join its two pieces: two classes.
+    let cp = ChartPolys::new(&Design::unit(), Om::One).unwrap();
+    let roots = [chart_root(0), chart_root(1), chart_root(2)];
+    let mk = |codes: [&str; 3]| -> [Tree; 3] { std::array::from_fn(|c| Tree::parse(codes[c], roots[c].0, roots[c].1).unwrap()) };
+    // Is there a sample with E > 0 on z = -8 and one with E < 0 on z = 0 (the test's premises)?
+    let pos_at = |z: f64, s: i32| {
+        [0.25, 0.5, 0.75].iter().any(|a| {
+            [0.25, 0.5, 0.75].iter().any(|b| {
+                let p = [q(z), q(-1.0 + 2.0 * a), q(-1.0 + 2.0 * b)];
+                cp.e.eval(&p).cmp0() as i32 == s
+            })
+        })
+    };
+    assert!(pos_at(-8.0, 1) && pos_at(0.0, -1) && pos_at(0.0, 1));
+    let rep = join_pieces(&cp, &mk(["ZPN", "P", "P"]), false).unwrap();
+    assert_eq!(rep.classes.len(), 3);
+    assert_eq!(join_pieces(&cp, &mk(["ZPN", "P", "P"]), true).unwrap().classes.len(), 3);
+    assert_eq!(join_pieces(&cp, &mk(["Zm00N", "P", "P"]), true).unwrap().classes.len(), 3);
+    assert_eq!(join_pieces(&cp, &mk(["Zm00N", "P", "P"]), false).unwrap().classes.len(), 2);
+    // The claimed leaves are not true: the checked path rejects them.
+    assert!(check_cover(&cp, &mk(["ZPN", "P", "P"]), false).is_err());
+}

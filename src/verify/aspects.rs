@@ -714,6 +714,18 @@ pub fn to_zab(chart: usize, p: &[f64; 3]) -> [f64; 3] {
 
 /// Checks all leaves of the three trees and computes the classes.
 pub fn check_cover(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Result<CoverReport, String> {
+    for (ch, t) in trees.iter().enumerate() {
+        for (i, (lo, hi, kind)) in t.leaves.iter().enumerate() {
+            check_leaf(cp, ch, lo, hi, *kind, chart_space).map_err(|m| format!("tree {ch} leaf {i} [{lo:?}, {hi:?}]: {m}"))?;
+        }
+    }
+    join_pieces(cp, trees, chart_space)
+}
+
+/// The classes of joined pieces of the leaves *as claimed* (the leaf checks are
+/// [`check_cover`]'s first step): pieces per leaf kind, joined through face samples (and
+/// antipodes in the pose space) where E has the pieces' sign.
+pub fn join_pieces(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Result<CoverReport, String> {
     let mut kinds = [0usize; 5];
     // Pieces: per (chart, leaf) its piece ids for sign -1 and +1.
     let mut piece_of: Vec<Vec<[Option<usize>; 2]>> = Vec::new();
@@ -721,8 +733,7 @@ pub fn check_cover(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Res
     let mut piece_sample: Vec<(usize, [f64; 3], i8)> = Vec::new();
     for (ch, t) in trees.iter().enumerate() {
         let mut v = Vec::with_capacity(t.leaves.len());
-        for (i, (lo, hi, kind)) in t.leaves.iter().enumerate() {
-            check_leaf(cp, ch, lo, hi, *kind, chart_space).map_err(|m| format!("tree {ch} leaf {i} [{lo:?}, {hi:?}]: {m}"))?;
+        for (lo, hi, kind) in t.leaves.iter() {
             let centre: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
             let mut slots = [None, None];
             match kind {

@@ -270,7 +270,8 @@ fn exact_pair(i: F64I) -> [String; 2] {
 }
 
 fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpCertificate {
-    let mut tree = vec![TreeToken::Split(compiled::NV - 1, "0".into()).encode()];
+    let mut tree = Vec::with_capacity(2 * res.upper_tree.len() + 1);
+    tree.push(TreeToken::Split(compiled::NV - 1, "0".into()).encode());
     let ends = subtree_ends(&res.upper_tree);
     if !res.upper_tree.is_empty() {
         let hp: Vec<(usize, &[highprec::HpNode], Vec<usize>)> =

@@ -49,16 +49,22 @@ pub fn narrow(sys: &SearchSystem, bx: &Box4) -> Option<Narrowed> {
         let (z, g) = intersect_signed_sqrt(b[0], t)?;
         b[0] = z;
         gap[0] = g;
-        // each quaternion coordinate by N.
+        // each quaternion coordinate by N (squares kept up to date: the same values as
+        // squaring again, computed once per coordinate change).
+        let mut sq = [F64I::ZERO; NV];
+        for j in 1..NV {
+            sq[j] = b[j].sqr();
+        }
         for i in 1..NV {
             let mut t = F64I::ONE;
             for j in 1..NV {
                 if j != i {
-                    t = t.sub(b[j].sqr());
+                    t = t.sub(sq[j]);
                 }
             }
             let (q, g) = intersect_signed_sqrt(b[i], t)?;
             b[i] = q;
+            sq[i] = q.sqr();
             gap[i] = g;
         }
     }

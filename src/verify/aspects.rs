@@ -156,11 +156,6 @@ fn sign_of(v: F64I) -> Option<i8> {
     }
 }
 
-/// Certified sign of a compiled polynomial on a box (natural form intersected with centred).
-pub fn box_sign(c: &CompiledWithGradient<F64I>, lo: &[f64; 3], hi: &[f64; 3]) -> Option<i8> {
-    sign_of(c.eval_best(&ibox(lo, hi)))
-}
-
 /// Exact-centre Taylor enclosures of a 3-variate polynomial: p(c + h) is re-expanded at the box
 /// centre c (dense Taylor shift in outward-rounded f64 intervals from the exact coefficients), and
 /// its range over h in [-r, r]^3 bounded term by term. Unlike the natural or centred forms of the
@@ -371,7 +366,7 @@ fn no_extremum(g: &[CompiledWithGradient<F64I>], h: &[Vec<CompiledPoly<F64I>>], 
             return false;
         }
         let bx = ibox(&l, &u);
-        if g.iter().any(|gi| gi.eval_best(&bx).contains_zero() == false) {
+        if g.iter().any(|gi| !gi.eval_best(&bx).contains_zero()) {
             continue;
         }
         let hm: [[F64I; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| h[i][j].eval(&bx)));

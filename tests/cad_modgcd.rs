@@ -183,3 +183,44 @@ fn barrett_products() {
         assert_eq!(f.mul(p - 1, p - 1), 1 % p);
     }
 }
+
+/// The critical values of a projection isolated through a coprime basis of its level-1
+/// polynomials agree with isolating their square-free product directly (the obvious method).
+#[test]
+fn critical_values_through_a_coprime_basis() {
+    use rps3::cad::project3d::{coprime_basis, Projection3d};
+    use rps3::cad::slice::roots_inside;
+    use rps3::poly::upoly::UPoly;
+    let l1 = vec![
+        UPoly::from_integer_roots(&[1, 2]),
+        UPoly::from_integer_roots(&[2, 3]),
+        &UPoly::from_integer_roots(&[0, 2]) * &UPoly::from_i64s(&[-2, 0, 1]), // x (x-2) (x^2-2)
+        UPoly::from_i64s(&[-3, 0, 1]),                                     // x^2 - 3
+        &UPoly::from_i64s(&[-2, 0, 1]) * &UPoly::from_integer_roots(&[5]),
+    ];
+    let basis = coprime_basis(&l1);
+    for i in 0..basis.len() {
+        for j in 0..i {
+            assert!(basis[i].gcd(&basis[j]).is_constant(), "basis not coprime");
+        }
+    }
+    let mut prod = UPoly::one();
+    for p in &l1 {
+        prod = &prod * p;
+    }
+    let combined = prod.square_free_part().primitive_part();
+    let proj = Projection3d { level2: vec![], level1: l1, combined: combined.clone(), steps: vec![] };
+    let (lo, hi) = (Rational::from(-1), Rational::from(4));
+    let got = proj.critical(&lo, &hi, 30);
+    let want = roots_inside(&combined, &lo, &hi);
+    let f = |v: &[rps3::roots::AlgebraicReal]| v.iter().map(|a| a.to_f64()).collect::<Vec<_>>();
+    assert_eq!(got.len(), want.len(), "{:?} vs {:?}", f(&got), f(&want));
+    assert_eq!(got.len(), 6); // 0, 1, sqrt2, sqrt3, 2, 3
+    for (mut a, b) in got.into_iter().zip(want) {
+        let (blo, bhi) = b.enclosure();
+        let (alo, ahi) = a.enclosure();
+        assert!(a.cmp_rational(&Rational::from(&blo - Rational::from(1))) == std::cmp::Ordering::Greater && alo <= bhi && blo <= ahi, "different roots");
+        // each enclosure isolates exactly one root of the combined polynomial
+        assert_eq!(roots_inside(&combined, &alo, &ahi).len() + usize::from(alo == ahi), 1);
+    }
+}

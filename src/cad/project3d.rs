@@ -15,11 +15,13 @@
 //! (McCallum's degree-invariance argument applies on the open cells, where lc != 0); it is
 //! used for the open cells only, never for cells over the critical values.
 //!
-//! Cost is the issue: for OM1 (P irreducible of total degree 12, degree 8 in u3) the u3
-//! discriminant alone has degree 112 and thousands of terms, and its square-free part needs a
-//! gcd the sparse subresultant gcd of `crate::poly` cannot do in reasonable time; the work is
-//! therefore bounded by a time budget checked between steps, and the steps and their times are
-//! reported either way (docs/cad.md has the measurements).
+//! Cost: resultants and discriminants are modular (`cad::modres`), square-free parts use the
+//! modular gcd (`poly::modgcd`), both exact. For OM1 (P irreducible of total degree 12, degree
+//! 8 in u3) the whole projection now finishes (about 200 s wall under load; it did not finish
+//! in 20 min with the subresultant gcd), but its critical polynomial has degree 1558 and
+//! ~10700-bit coefficients, and isolating it as one product is the new wall (docs/cad.md). The
+//! work is bounded by a time budget checked between steps, and the steps and their times are
+//! reported either way.
 
 use super::modres::{discriminant_modular, resultant_modular};
 use crate::poly::modgcd::squarefree_part_modular;
@@ -179,10 +181,66 @@ pub fn project3d_logged(factors: &[MPoly], ubox: &[Rational; 6], budget: Duratio
     Ok(Projection3d { level2, level1, combined, steps: b.steps })
 }
 
+/// Pairwise coprime, square-free, primitive, nonconstant polynomials whose product has the same
+/// roots as the product of `ps` (a gcd-free basis, by splitting off common gcds).
+pub fn coprime_basis(ps: &[UPoly]) -> Vec<UPoly> {
+    let mut basis: Vec<UPoly> = Vec::new();
+    for p in ps {
+        if p.is_zero() || p.is_constant() {
+            continue;
+        }
+        let mut p = p.square_free_part().primitive_part();
+        let mut next = Vec::with_capacity(basis.len() + 2);
+        for b in basis.drain(..) {
+            if p.is_constant() {
+                next.push(b);
+                continue;
+            }
+            let g = p.gcd(&b).primitive_part();
+            if g.is_constant() {
+                next.push(b);
+                continue;
+            }
+            let rest = b.div_exact(&g).expect("a gcd divides (bug)").primitive_part();
+            p = p.div_exact(&g).expect("a gcd divides (bug)").primitive_part();
+            next.push(g);
+            if !rest.is_constant() {
+                next.push(rest);
+            }
+        }
+        if !p.is_constant() {
+            next.push(p);
+        }
+        basis = next;
+    }
+    basis
+}
+
 impl Projection3d {
     /// The critical u1 values in the open range (l1, h1), sorted, refined to `bits` relative bits.
+    ///
+    /// The roots of `combined` are isolated through a coprime basis of `level1`, one basis
+    /// polynomial at a time (for OM1 the product has degree 1558 and does not isolate in 24
+    /// min; its factors take ~25 s): basis elements have no common root, so the enclosures
+    /// are refined until pairwise disjoint, after which each holds exactly one root of
+    /// `combined` (what `cad::locate` relies on) and their order is the order of the roots.
     pub fn critical(&self, l1: &Rational, h1: &Rational, bits: u32) -> Vec<AlgebraicReal> {
-        let mut c = roots_inside(&self.combined, l1, h1);
+        let basis = coprime_basis(&self.level1);
+        let mut c: Vec<AlgebraicReal> = basis.iter().flat_map(|b| roots_inside(b, l1, h1)).collect();
+        loop {
+            c.sort_by(|a, b| a.enclosure().0.cmp(&b.enclosure().0));
+            let mut overlapping = false;
+            for i in 1..c.len() {
+                if c[i - 1].enclosure().1 >= c[i].enclosure().0 {
+                    c[i - 1].refine();
+                    c[i].refine();
+                    overlapping = true;
+                }
+            }
+            if !overlapping {
+                break;
+            }
+        }
         let w = Rational::from(Rational::from(h1 - l1) >> bits);
         for a in c.iter_mut() {
             a.refine_to_width(&w);

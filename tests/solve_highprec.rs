@@ -20,7 +20,7 @@ fn check(r: [&str; 3], om: Om, coarse: f64) {
     let f64_only = search(&search_system(&sys, &rho), &lim);
     assert!(!f64_only.unresolved.is_empty(), "{r:?} {om}: f64 alone finished; the test would not exercise the MPFR stage");
     // ... the MPFR stage does, with the default solve's count
-    let opts = SolveOptions { limits: lim };
+    let opts = SolveOptions { limits: lim, ..SolveOptions::default() };
     let o = solve_with_system(&sys, &rho, &opts);
     assert_eq!(o.status, Status::Certified, "{r:?} {om}");
     let reference = solve_with_system(&sys, &rho, &SolveOptions::default());

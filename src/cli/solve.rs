@@ -100,7 +100,7 @@ pub fn run(a: &SolveArgs) -> CliResult {
     let rho = parse_rho(&a.rho)?;
     let oms = parse_oms(&a.om)?;
     let design = parse_design(&a.g, &a.h)?;
-    let opts = SolveOptions::default();
+    let opts = SolveOptions { skip_certificate: a.cert.is_none(), ..SolveOptions::default() };
     let outcomes: Vec<OmOutcome> = oms.iter().map(|&om| solve_om(&design, om, &rho, &opts)).collect();
     let undecided = outcomes.iter().any(|o| o.status != Status::Certified);
     if let Some(base) = &a.cert {

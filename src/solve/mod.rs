@@ -60,6 +60,10 @@ pub struct OmOutcome {
 #[derive(Clone, Debug, Default)]
 pub struct SolveOptions {
     pub limits: SearchLimits,
+    /// Do not write the certificate's tokens when nobody asked for them (`rps3 solve` without
+    /// `--cert`). The count is proven by the same search either way; the MPFR stage's
+    /// self-check still builds and checks one.
+    pub skip_certificate: bool,
 }
 
 /// The search system of `sys` at joint lengths `rho`.
@@ -85,7 +89,7 @@ pub fn solve_with_system(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptio
         c_hi: &p.c_hi,
     };
     let res = bnb::search_with_highprec(&ss, &opts.limits, Some(&spec));
-    outcome(sys, rho, &res)
+    outcome(sys, rho, &res, opts.skip_certificate)
 }
 
 /// Certified DKP of one operation mode.
@@ -93,7 +97,7 @@ pub fn solve_om(design: &Design, om: Om, rho: &[Rational; 3], opts: &SolveOption
     solve_with_system(&dkp_system(design, om), rho, opts)
 }
 
-fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> OmOutcome {
+fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult, skip_certificate: bool) -> OmOutcome {
     if !res.unresolved.is_empty() {
         let lim = SearchLimits::default();
         let budget = res.stats.boxes > lim.max_boxes;
@@ -126,6 +130,17 @@ fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> OmOutcom
         };
     }
     let poses = report_poses(sys, res);
+    if skip_certificate && res.highprec.is_empty() {
+        return OmOutcome {
+            om: sys.om,
+            status: Status::Certified,
+            real_solutions: res.solutions.len(),
+            poses,
+            certificate: None,
+            unresolved: Vec::new(),
+            stats: res.stats.clone(),
+        };
+    }
     let cert = certificate(sys, rho, res);
     // The MPFR stage is young: whenever it contributed, the independent checker must accept the
     // certificate before the count is called certified (otherwise: undecided, never a guess).

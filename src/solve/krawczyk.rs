@@ -112,22 +112,6 @@ fn round_bits(x: f64, bits: i32) -> f64 {
     (x * scale).round() / scale
 }
 
-/// Classifies `bx` with the given center y (a point of the box) and Y = J(y)^-1 rounded to
-/// 12 bits; `jx` is J(X).
-pub fn krawczyk_classify_with_center(sys: &SearchSystem, bx: &Box4, jx: &[[F64I; NV]; NV], center: [f64; NV]) -> Option<(KrawczykData, KrawczykVerdict)> {
-    let precond = short_preconditioner(&inverse(&jacobian_at(sys, &center))?);
-    let data = KrawczykData { center, precond };
-    let k = krawczyk_image_with(sys, bx, &data, jx);
-    let verdict = if (0..NV).all(|i| k[i].interior_of(bx[i])) {
-        KrawczykVerdict::Unique
-    } else if let Some(row) = (0..NV).find(|&i| k[i].hi < bx[i].lo || k[i].lo > bx[i].hi) {
-        KrawczykVerdict::Empty { row }
-    } else {
-        KrawczykVerdict::Unknown
-    };
-    Some((data, verdict))
-}
-
 /// The values of the Krawczyk system at a point, as thin intervals (outward rounded).
 pub fn values_at(sys: &SearchSystem, y: &[f64; NV]) -> [F64I; NV] {
     let ybox: Box4 = std::array::from_fn(|d| F64I::point(y[d]));

@@ -233,18 +233,15 @@ fn push_u64(out: &mut String, mut v: u64) {
     out.extend(buf[i..].iter().map(|&d| d as char));
 }
 
-fn push_u128_slow(out: &mut String, mut v: u128) {
-    let mut buf = [0u8; 40];
-    let mut i = buf.len();
-    loop {
-        i -= 1;
-        buf[i] = b'0' + (v % 10) as u8;
-        v /= 10;
-        if v == 0 {
-            break;
-        }
-    }
-    out.push_str(std::str::from_utf8(&buf[i..]).unwrap_or("0"));
+/// Above 64 bits: the high part, then the low 19 digits zero-padded (10^19 < 2^64).
+fn push_u128_slow(out: &mut String, v: u128) {
+    const TEN19: u128 = 10_000_000_000_000_000_000;
+    let (hi, lo) = (v / TEN19, (v % TEN19) as u64);
+    push_u128(out, hi);
+    let start = out.len();
+    push_u64(out, lo);
+    let pad = 19 - (out.len() - start);
+    out.insert_str(start, &"0".repeat(pad));
 }
 
 /// Appends `exact(x)` to `out`.
@@ -491,7 +488,7 @@ mod tests {
     use rug::Rational;
     #[test]
     fn exact_formatting_agrees_with_rug() {
-        let xs = [1.0, -1.0, 0.5, -0.375, 3.011376889728769, 1e-30, 5e-324, 1e300, 17.0 / 4.0, -0.055115910282295344, 2f64.powi(60), 2f64.powi(61)];
+        let xs = [1.0, -1.0, 0.5, -0.375, 3.011376889728769, 1e-30, 5e-324, 1e300, 17.0 / 4.0, -0.055115910282295344, 2f64.powi(60), 2f64.powi(61), 3.0 * 2f64.powi(-100), -2f64.powi(-126), 2f64.powi(60) * 11.0, 0.1 * 2f64.powi(-70)];
         for &x in &xs {
             let r: Rational = exact(x).parse().unwrap();
             assert_eq!(r, Rational::from_f64(x).unwrap(), "{x}");

@@ -37,21 +37,7 @@ pub fn line_system(fl: &Zp, sys: &[ModPoly], n: usize, k: usize, a0: &[u64], d: 
     let ring = Ring::new(n + 1)?;
     let maxe = sys.iter().flat_map(|p| p.terms.iter().flat_map(|(e, _)| e[n..].iter().copied())).max().unwrap_or(0) as usize;
     // powers of L_j(t) = a0_j + d_j t
-    let pw: Vec<Vec<Vec<u64>>> = (0..k)
-        .map(|j| {
-            let mut t = vec![vec![1u64]];
-            for e in 1..=maxe {
-                let prev = &t[e - 1];
-                let mut next = vec![0u64; prev.len() + 1];
-                for (i, &c) in prev.iter().enumerate() {
-                    next[i] = fl.add(next[i], fl.mul(c, a0[j]));
-                    next[i + 1] = fl.add(next[i + 1], fl.mul(c, d[j]));
-                }
-                t.push(next);
-            }
-            t
-        })
-        .collect();
+    let pw = line_powers(fl, &a0[..k], &d[..k], maxe);
     let mut out = Vec::with_capacity(sys.len());
     for p in sys {
         let mut terms: Vec<(u64, u64)> = Vec::new();
@@ -151,25 +137,31 @@ pub struct LineLift {
     pub skipped_lines: usize,
 }
 
-/// The rows "P(a0 + t d) is proportional to E(t)" for one line: for each monomial m its
-/// restriction M_m(t) (degree <= D); the rows are sum_m c_m (M_m[j] - e_j M_m[D]) = 0, j < D.
-fn line_rows(fl: &Zp, monos: &[Vec<u32>], a0: &[u64], d: &[u64], e: &[u64], deg: usize) -> Vec<Vec<u64>> {
-    let k = a0.len();
-    let pw: Vec<Vec<Vec<u64>>> = (0..k)
-        .map(|j| {
+/// pw[j][e] = the coefficients in t of (a0_j + d_j t)^e mod p, for e <= maxe.
+fn line_powers(fl: &Zp, a0: &[u64], d: &[u64], maxe: usize) -> Vec<Vec<Vec<u64>>> {
+    a0.iter()
+        .zip(d)
+        .map(|(&a, &dj)| {
             let mut t = vec![vec![1u64]];
-            for s in 1..=deg {
-                let prev = &t[s - 1];
+            for e in 1..=maxe {
+                let prev = &t[e - 1];
                 let mut next = vec![0u64; prev.len() + 1];
                 for (i, &c) in prev.iter().enumerate() {
-                    next[i] = fl.add(next[i], fl.mul(c, a0[j]));
-                    next[i + 1] = fl.add(next[i + 1], fl.mul(c, d[j]));
+                    next[i] = fl.add(next[i], fl.mul(c, a));
+                    next[i + 1] = fl.add(next[i + 1], fl.mul(c, dj));
                 }
                 t.push(next);
             }
             t
         })
-        .collect();
+        .collect()
+}
+
+/// The rows "P(a0 + t d) is proportional to E(t)" for one line: for each monomial m its
+/// restriction M_m(t) (degree <= D); the rows are sum_m c_m (M_m[j] - e_j M_m[D]) = 0, j < D.
+fn line_rows(fl: &Zp, monos: &[Vec<u32>], a0: &[u64], d: &[u64], e: &[u64], deg: usize) -> Vec<Vec<u64>> {
+    let k = a0.len();
+    let pw = line_powers(fl, a0, d, deg);
     let cols: Vec<Vec<u64>> = monos
         .iter()
         .map(|m| {

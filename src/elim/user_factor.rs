@@ -513,24 +513,7 @@ fn inverse_mod_p(fl: &Zp, a: &[u64], m: &[u64]) -> Option<Vec<u64>> {
 
 /// Quotient of a by b (b nonzero).
 fn upoly_div_quot(fl: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
-    let mut r = a.to_vec();
-    upoly_trim(&mut r);
-    let db = b.len() - 1;
-    if r.len() <= db {
-        return Vec::new();
-    }
-    let inv = fl.inv(b[db]);
-    let mut q = vec![0u64; r.len() - db];
-    while r.len() > db {
-        let k = r.len() - 1;
-        let c = fl.mul(r[k], inv);
-        q[k - db] = c;
-        for i in 0..=db {
-            r[k - db + i] = fl.sub(r[k - db + i], fl.mul(c, b[i]));
-        }
-        upoly_trim(&mut r);
-    }
-    q
+    super::user_sample::divrem_u(fl, a, b).0
 }
 
 /// Monic irreducible factors mod p of a square-free polynomial (distinct-degree, then

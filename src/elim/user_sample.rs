@@ -519,7 +519,8 @@ fn rational_interpolate(fl: &Zp, xs: &[u64], ys: &[u64]) -> Option<(Vec<u64>, Ve
     Some((num, den))
 }
 
-fn divrem_u(fl: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>) {
+/// Quotient and remainder of a by b (b nonzero) over F_p.
+pub(super) fn divrem_u(fl: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>) {
     let mut r = a.to_vec();
     upoly_trim(&mut r);
     let db = b.len() - 1;

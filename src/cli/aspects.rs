@@ -52,6 +52,9 @@ fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     if !(4..=30).contains(&a.max_depth) {
         return Err(CliError::usage("--max-depth must be in 4..=30"));
     }
+    if chart_space {
+        return run_certify_cube(a, om, file);
+    }
     let p = CoverParams { max_depth: a.max_depth, chart_space, ..CoverParams::default() };
     let t0 = std::time::Instant::now();
     let res = aspect_certificate(&Design::unit(), "1", "1", om, &p).map_err(CliError::invalid)?;
@@ -80,6 +83,42 @@ fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
         );
         for c in &rep.classes {
             println!("  class: sign {} in the chart, {} pieces, sample (z, A, B) = ({:.4}, {:.4}, {:.4})", c.sign, c.pieces, c.sample_zab[0], c.sample_zab[1], c.sample_zab[2]);
+        }
+    }
+    Ok(super::exit::OK)
+}
+
+/// `--space chart`: the cube-chart certificate (schema rps3/aspects/2).
+fn run_certify_cube(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
+    use crate::workspace::aspect_cover::{cube_certificate, CubeParams};
+    let p = CubeParams { max_depth: a.max_depth, ..CubeParams::default() };
+    let t0 = std::time::Instant::now();
+    let res = cube_certificate(&Design::unit(), "1", "1", om, &p).map_err(CliError::invalid)?;
+    let secs = t0.elapsed().as_secs_f64();
+    eprintln!("OM{} (chart, cube charts): boxes examined per depth {:?}", om.number(), res.per_depth);
+    let Some(cert) = res.certificate else {
+        let first: Vec<String> = res.undecided.iter().take(5).map(|(c, l, h)| format!("tree {c} [{l:?}, {h:?}]")).collect();
+        eprintln!("OM{}: {} box(es) undecided at depth {} ({} leaves, {secs:.1} s); first: {}", om.number(), res.undecided.len(), a.max_depth, res.leaves, first.join("; "));
+        if let Ok(path) = std::env::var("RPS3_ASPECTS_UNDECIDED") {
+            let rows: Vec<String> = res.undecided.iter().map(|(c, l, h)| format!("{c} {} {} {} {} {} {}", l[0], l[1], l[2], h[0], h[1], h[2])).collect();
+            let _ = std::fs::write(path, rows.join("\n"));
+        }
+        return Ok(super::exit::UNDECIDED);
+    };
+    let text = serde_json::to_string(&cert).map_err(|e| CliError::invalid(e.to_string()))?;
+    std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
+    if let Some(rep) = &res.report {
+        println!(
+            "OM{} (chart): at most {} components; {} leaves (P/N, monotone, C, A = {:?}), {} pieces, {} joins, {secs:.1} s",
+            om.number(),
+            rep.classes.len(),
+            rep.leaves,
+            rep.kinds,
+            rep.pieces,
+            rep.joins
+        );
+        for c in &rep.classes {
+            println!("  class: sign {}, {} pieces, sample (z, qa, qb, w) = ({:.4}, {:.4}, {:.4}, {:.4})", c.sign, c.pieces, c.sample[0], c.sample[1], c.sample[2], c.sample[3]);
         }
     }
     Ok(super::exit::OK)

@@ -466,6 +466,15 @@ pub fn split_axes(code: u8) -> Option<&'static [usize]> {
     }
 }
 
+/// Split codes of cube-chart trees: those of [`split_axes`] and `U` (axis 1), `V` (axis 2).
+pub fn split_axes_cube(code: u8) -> Option<&'static [usize]> {
+    match code {
+        b'U' => Some(&[1]),
+        b'V' => Some(&[2]),
+        _ => split_axes(code),
+    }
+}
+
 #[derive(Clone, Debug)]
 enum Node {
     Split { axes: &'static [usize], first: usize },
@@ -480,6 +489,16 @@ pub struct Tree {
 
 impl Tree {
     pub fn parse(code: &str, lo: [f64; 3], hi: [f64; 3]) -> Result<Tree, String> {
+        Tree::parse_with(code, lo, hi, false)
+    }
+
+    /// A cube-chart tree (schema 2): split codes also `U` (axis 1) and `V` (axis 2), no `O`.
+    pub fn parse_cube(code: &str, lo: [f64; 3], hi: [f64; 3]) -> Result<Tree, String> {
+        Tree::parse_with(code, lo, hi, true)
+    }
+
+    fn parse_with(code: &str, lo: [f64; 3], hi: [f64; 3], cube: bool) -> Result<Tree, String> {
+        let splits = if cube { split_axes_cube } else { split_axes };
         if code.len() > MAX_TREE {
             return Err("tree too large".into());
         }
@@ -496,7 +515,7 @@ impl Tree {
             let c = *b.get(pos).ok_or("tree string ends early")?;
             pos += 1;
             let (l, h) = (t.nodes[ni].1, t.nodes[ni].2);
-            if let Some(axes) = split_axes(c) {
+            if let Some(axes) = splits(c) {
                 let first = t.nodes.len();
                 let n = 1usize << axes.len();
                 for ch in 0..n {
@@ -518,7 +537,7 @@ impl Tree {
                 continue;
             }
             let kind = match c {
-                b'O' => LeafKind::Outside,
+                b'O' if !cube => LeafKind::Outside,
                 b'P' => LeafKind::Sign(1),
                 b'N' => LeafKind::Sign(-1),
                 b'C' => LeafKind::CriticalFree,
@@ -872,6 +891,9 @@ fn field<'a>(v: &'a Value, k: &str) -> Result<&'a Value, VerifyError> {
 
 /// Checks a `rps3/aspects/1` certificate; Ok carries a one-line summary.
 pub fn verify(v: &Value) -> Result<String, VerifyError> {
+    if v.get("schema").and_then(|s| s.as_str()) == Some(SCHEMA2) {
+        return verify_cube_report(v).map(|(text, _)| text);
+    }
     let (text, _) = verify_report(v)?;
     Ok(text)
 }
@@ -918,6 +940,806 @@ pub fn verify_report(v: &Value) -> Result<(String, CoverReport), VerifyError> {
         rep.leaves[0],
         rep.leaves[1],
         rep.leaves[2],
+        rep.pieces,
+        rep.joins
+    );
+    Ok((text, rep))
+}
+
+// ======================================================================================
+// rps3/aspects/2: the paper's chart (z in R, open hemisphere w > 0) in cube charts.
+// ======================================================================================
+//
+// Why a second schema: the stereographic E of schema 1 has degree 21 (large cancelling
+// coefficients), its chart boundary m = 1 is curved (monotone leaves along A or B cannot touch
+// it), and its C/A leaves use |E|, which is not the same function in two charts, so they must
+// stay away from every chart seam, while OM2's singular circle crosses the equator. Here:
+// - D is homogenised in q (D is odd in q: every term has odd degree, checked) to D_h, positively
+//   homogeneous of degree dq (9) in q. On the cube face q_c = s (|other coordinates| <= 1) the
+//   chart polynomial F(z, u, v) = D_h(z, q(u, v)) has the sign of D at the pose q/|q|: degree
+//   dq in (u, v), 3 in z, no cancellation blow-up.
+// - Faces: top (w = 1, (u, v) = (qa, qb) in [-1, 1]^2) and the four sides q_c = s, c in {qa, qb},
+//   (u, v) = (the other of qa, qb, w) in [-1, 1] x [0, 1]: the chart boundary w = 0 is the plane
+//   v = 0 of a side face. Each face has the slab |z| <= 8 and the tails z = +-1/tau, tau in
+//   (0, 1/8], T = tau^3 F(+-1/tau, u, v): 15 trees.
+// - C and A leaves test the chart-independent function g = D on the pose manifold, in chart
+//   coordinates g = F / P^(dq/2), P = 1 + u^2 + v^2 = |q|^2: V = 2 P grad F - dq F grad P is a
+//   positive multiple (2 P^(dq/2+1)) of grad g and W = 4 P^2 Hess F - 2 dq P (grad F grad P^T +
+//   grad P grad F^T) - 2 dq F P Hess P + dq (dq + 2) F grad P grad P^T one (4 P^(dq/2+2)) of
+//   Hess g, everywhere. So the C/A checks exclude local extrema of D itself, in any chart.
+
+/// Schema of the cube-chart certificate (chart space).
+pub const SCHEMA2: &str = "rps3/aspects/2";
+/// The five faces of the cube chart of the open hemisphere: (fixed coordinate in (qa, qb, w),
+/// its value). Face 0 is the top w = 1; faces 1..=4 are the sides, with v = w >= 0.
+pub const CUBE_FACES: [(usize, i8); 5] = [(2, 1), (0, 1), (0, -1), (1, 1), (1, -1)];
+/// Number of trees: 5 faces x (slab, tail z = +1/tau, tail z = -1/tau); tree = 3 face + part.
+pub const CUBE_TREES: usize = 15;
+/// Relative error bound of one Taylor shift or face restriction (>= gamma_K for the at most
+/// 2 (n0 + n1 + n2) + 2 <= 80 roundings along any path of the triangular schemes used, n <= 13).
+const REL: f64 = 1e-13;
+/// Relative slack for the sums of a range bound (<= 2000 terms: gamma_2000 < 2.3e-13).
+const REL_SUM: f64 = 1e-12;
+/// Absolute slack per coefficient (underflow: every rounding adds at most 2^-1074).
+const TINY: f64 = 1e-280;
+
+/// q = (qa, qb, w) of the point (u, v) of a face.
+pub fn face_point(face: usize, u: f64, v: f64) -> [f64; 3] {
+    let (c, s) = CUBE_FACES[face];
+    match c {
+        2 => [u, v, 1.0],
+        0 => [s as f64, u, v],
+        _ => [u, s as f64, v],
+    }
+}
+
+/// Root box of tree t (coordinates (x0, u, v), x0 = z on the slab, tau on the tails).
+pub fn cube_root(t: usize) -> ([f64; 3], [f64; 3]) {
+    let (face, part) = (t / 3, t % 3);
+    let vlo = if face == 0 { -1.0 } else { 0.0 };
+    if part == 0 {
+        ([-Z_SLAB, -1.0, vlo], [Z_SLAB, 1.0, 1.0])
+    } else {
+        ([0.0, -1.0, vlo], [1.0 / Z_SLAB, 1.0, 1.0])
+    }
+}
+
+/// A polynomial in 3 variables with dense f64 coefficients, each known up to an error bound:
+/// the exact coefficient lies in [val - err, val + err].
+#[derive(Clone, Debug)]
+pub struct Poly3 {
+    pub n: [usize; 3],
+    pub val: Vec<f64>,
+    pub err: Vec<f64>,
+}
+
+impl Poly3 {
+    pub fn from_mpoly(p: &MPoly) -> Poly3 {
+        let n: [usize; 3] = std::array::from_fn(|k| p.degree_in(k).unwrap_or(0) as usize + 1);
+        let mut val = vec![0.0; n[0] * n[1] * n[2]];
+        let mut err = vec![0.0; val.len()];
+        for (e, c) in p.terms() {
+            let i = (e[0] as usize * n[1] + e[1] as usize) * n[2] + e[2] as usize;
+            let iv = F64I::from_rational(c);
+            val[i] = iv.lo;
+            err[i] = (iv.hi - iv.lo).next_up();
+        }
+        Poly3 { n, val, err }
+    }
+    #[inline(always)]
+    fn at(&self, i: usize, j: usize, k: usize) -> usize {
+        (i * self.n[1] + j) * self.n[2] + k
+    }
+    /// Coefficients of p(c + h) in h (Taylor shift by repeated synthetic division along each
+    /// axis). Error: every computed coefficient is the exact sum of its elementary terms, each
+    /// perturbed by a factor (1 + theta), |theta| <= gamma_K; so its error is at most REL times
+    /// the same scheme run on |coefficients| and |c| (computed alongside, all terms >= 0), plus
+    /// the input errors carried through that positive scheme.
+    pub fn shift(&self, c: &[f64; 3]) -> Poly3 {
+        let n = self.n;
+        let mut a = self.val.clone();
+        let mut m: Vec<f64> = a.iter().map(|x| x.abs()).collect();
+        let mut e = self.err.clone();
+        let mut moved = false;
+        let stride = [n[1] * n[2], n[2], 1];
+        for ax in 0..3 {
+            if c[ax] == 0.0 || n[ax] < 2 {
+                continue;
+            }
+            moved = true;
+            let (cv, ca) = (c[ax], c[ax].abs());
+            let (o1, o2) = ((ax + 1) % 3, (ax + 2) % 3);
+            let len = n[ax];
+            let st = stride[ax];
+            for p1 in 0..n[o1] {
+                for p2 in 0..n[o2] {
+                    let base = p1 * stride[o1] + p2 * stride[o2];
+                    for i in 0..len - 1 {
+                        for j in (i..len - 1).rev() {
+                            let (x, y) = (base + j * st, base + (j + 1) * st);
+                            a[x] += cv * a[y];
+                            m[x] += ca * m[y];
+                            e[x] += ca * e[y];
+                        }
+                    }
+                }
+            }
+        }
+        if moved {
+            for i in 0..a.len() {
+                e[i] = (e[i] * (1.0 + REL_SUM) + REL * m[i] + TINY).next_up();
+            }
+        }
+        Poly3 { n, val: a, err: e }
+    }
+    /// The polynomial with h_k fixed to t (degree 0 in axis k afterwards).
+    pub fn face(&self, k: usize, t: f64) -> Poly3 {
+        let n = self.n;
+        let mut nn = n;
+        nn[k] = 1;
+        let pw: Vec<f64> = (0..n[k]).map(|i| t.powi(i as i32)).collect();
+        let mut out = Poly3 { n: nn, val: vec![0.0; nn[0] * nn[1] * nn[2]], err: vec![0.0; nn[0] * nn[1] * nn[2]] };
+        for i in 0..n[0] {
+            for j in 0..n[1] {
+                for l in 0..n[2] {
+                    let src = self.at(i, j, l);
+                    let ijk = [i, j, l];
+                    let mut d = ijk;
+                    d[k] = 0;
+                    let dst = out.at(d[0], d[1], d[2]);
+                    let p = pw[ijk[k]];
+                    out.val[dst] += self.val[src] * p;
+                    // |p| error <= REL relative; the magnitude term covers the sums' rounding.
+                    out.err[dst] += self.err[src] * p.abs() + REL * (self.val[src] * p).abs();
+                }
+            }
+        }
+        for x in out.err.iter_mut() {
+            *x = (*x * (1.0 + REL_SUM) + TINY).next_up();
+        }
+        out
+    }
+    /// Range of the partial derivative of order `der` of the polynomial over h in [-r, r]
+    /// (componentwise, r >= 0). Each term s_alpha d^der h^alpha is bounded by |s| ff r^(alpha -
+    /// der), with sign information when every exponent of alpha - der is even; rounding of the
+    /// sums and products is covered by REL_SUM relative slack.
+    pub fn range(&self, r: &[f64; 3], der: [usize; 3]) -> F64I {
+        let n = self.n;
+        if (0..3).any(|k| der[k] >= n[k]) {
+            return F64I::ZERO;
+        }
+        let pw: Vec<Vec<f64>> = (0..3).map(|k| (0..n[k]).map(|t| r[k].powi(t as i32)).collect()).collect();
+        let ff = |a: usize, d: usize| -> f64 { (0..d).map(|t| (a - t) as f64).product() };
+        let (mut lo, mut hi, mut er, mut mag) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let mut centre = 0.0;
+        for i in der[0]..n[0] {
+            let (ei, fi) = (i - der[0], ff(i, der[0]));
+            for j in der[1]..n[1] {
+                let (ej, fj) = (j - der[1], ff(j, der[1]));
+                let pij = pw[0][ei] * pw[1][ej] * fi * fj;
+                if pij == 0.0 {
+                    continue;
+                }
+                for k in der[2]..n[2] {
+                    let ek = k - der[2];
+                    let idx = self.at(i, j, k);
+                    let (s, se) = (self.val[idx], self.err[idx]);
+                    if s == 0.0 && se == 0.0 {
+                        continue;
+                    }
+                    let p = pij * pw[2][ek] * ff(k, der[2]);
+                    if p == 0.0 {
+                        continue;
+                    }
+                    er += se * p;
+                    let t = s * p;
+                    if ei == 0 && ej == 0 && ek == 0 {
+                        centre = t;
+                    } else if ei % 2 == 0 && ej % 2 == 0 && ek % 2 == 0 {
+                        if t > 0.0 {
+                            hi += t;
+                        } else {
+                            lo += t;
+                        }
+                    } else {
+                        lo -= t.abs();
+                        hi += t.abs();
+                    }
+                    mag += t.abs();
+                }
+            }
+        }
+        let slack = ((er + REL_SUM * mag) * (1.0 + REL_SUM) + TINY).next_up();
+        F64I::point(centre).add(F64I::new(lo.next_down(), hi.next_up())).add(F64I::new(-slack, slack))
+    }
+}
+
+/// Centre and half-widths of a box, both exact (None if the f64 midpoint is not exact, which
+/// never happens for the dyadic boxes of the trees).
+fn exact_centre(lo: &[f64; 3], hi: &[f64; 3]) -> Option<([f64; 3], [f64; 3])> {
+    let c: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+    let r: [f64; 3] = std::array::from_fn(|k| 0.5 * (hi[k] - lo[k]));
+    if (0..3).all(|k| c[k] - r[k] == lo[k] && c[k] + r[k] == hi[k] && r[k] >= 0.0) {
+        Some((c, r))
+    } else {
+        None
+    }
+}
+
+/// Whether the polynomial `s` (expanded at the centre of a box of half-widths r) has sign `want`
+/// on the whole closed box: its range, or certified monotonicity along an axis and the sign on
+/// both end faces, or both halves of a bisection (the halves re-expanded from s).
+pub fn sign_shifted(s: &Poly3, r: &[f64; 3], want: i8, depth: u32) -> bool {
+    if sign_of(s.range(r, [0, 0, 0])) == Some(want) {
+        return true;
+    }
+    if depth == 0 {
+        return false;
+    }
+    for k in 0..3 {
+        if r[k] == 0.0 || s.n[k] < 2 {
+            continue;
+        }
+        let mut d = [0usize; 3];
+        d[k] = 1;
+        if sign_of(s.range(r, d)).is_some() {
+            let mut rf = *r;
+            rf[k] = 0.0;
+            return sign_shifted(&s.face(k, r[k]), &rf, want, depth - 1) && sign_shifted(&s.face(k, -r[k]), &rf, want, depth - 1);
+        }
+    }
+    let k = (0..3).filter(|&k| s.n[k] > 1).max_by(|&a, &b| r[a].partial_cmp(&r[b]).unwrap_or(std::cmp::Ordering::Equal));
+    let Some(k) = k else { return false };
+    if r[k] == 0.0 {
+        return false;
+    }
+    let mut rh = *r;
+    rh[k] = 0.5 * r[k];
+    [-1.0, 1.0].iter().all(|&sg| {
+        let mut c = [0.0; 3];
+        c[k] = sg * rh[k];
+        sign_shifted(&s.shift(&c), &rh, want, depth - 1)
+    })
+}
+
+/// The cube-chart sign proof of a closed box.
+pub fn cube_sign(p: &Poly3, lo: &[f64; 3], hi: &[f64; 3], want: i8, depth: u32) -> bool {
+    let Some((c, r)) = exact_centre(lo, hi) else { return false };
+    sign_shifted(&p.shift(&c), &r, want, depth)
+}
+
+/// Some(d) when dp/dx_k has sign d on the closed box and p has sign d on its whole high face and
+/// -d on its whole low face.
+pub fn cube_monotone(p: &Poly3, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<i8> {
+    let (c, r) = exact_centre(lo, hi)?;
+    let s = p.shift(&c);
+    let mut der = [0usize; 3];
+    der[k] = 1;
+    let d = sign_of(s.range(&r, der))?;
+    let mut rf = r;
+    rf[k] = 0.0;
+    if sign_shifted(&s.face(k, r[k]), &rf, d, FACE_DEPTH) && sign_shifted(&s.face(k, -r[k]), &rf, -d, FACE_DEPTH) {
+        Some(d)
+    } else {
+        None
+    }
+}
+
+/// The polynomials of the critical-point tests for g = D in one chart: V (3) and W (3 x 3).
+pub struct CritPolys {
+    pub v: Vec<Poly3>,
+    pub w: Vec<Vec<Poly3>>,
+}
+
+/// V = 2 P grad F - dq F grad P and W (see the section comment) for F in (z, u, v).
+pub fn crit_mpolys(f: &MPoly, dq: u32) -> (Vec<MPoly>, Vec<Vec<MPoly>>) {
+    let n = 3;
+    let (u, v) = (MPoly::var(n, 1), MPoly::var(n, 2));
+    let p = &(&MPoly::one(n) + &(&u * &u)) + &(&v * &v);
+    let c = |x: i64| MPoly::constant(n, Rational::from(x));
+    let dqi = dq as i64;
+    let gf: Vec<MPoly> = (0..3).map(|k| f.derivative(k)).collect();
+    let gp: Vec<MPoly> = (0..3).map(|k| p.derivative(k)).collect();
+    let vv: Vec<MPoly> = (0..3).map(|i| &(&(&c(2) * &p) * &gf[i]) - &(&(&c(dqi) * f) * &gp[i])).collect();
+    let p2 = &p * &p;
+    let ww: Vec<Vec<MPoly>> = (0..3)
+        .map(|i| {
+            (0..3)
+                .map(|j| {
+                    let fij = gf[i].derivative(j);
+                    let pij = gp[i].derivative(j);
+                    let t1 = &(&c(4) * &p2) * &fij;
+                    let t2 = &(&c(2 * dqi) * &p) * &(&(&gf[i] * &gp[j]) + &(&gf[j] * &gp[i]));
+                    let t3 = &(&(&c(2 * dqi) * f) * &p) * &pij;
+                    let t4 = &(&c(dqi * (dqi + 2)) * f) * &(&gp[i] * &gp[j]);
+                    &(&(&t1 - &t2) - &t3) + &t4
+                })
+                .collect()
+        })
+        .collect();
+    (vv, ww)
+}
+
+impl CritPolys {
+    pub fn from_mpolys(v: &[MPoly], w: &[Vec<MPoly>]) -> CritPolys {
+        CritPolys { v: v.iter().map(Poly3::from_mpoly).collect(), w: w.iter().map(|row| row.iter().map(Poly3::from_mpoly).collect()).collect() }
+    }
+}
+
+/// No point of the closed box where the gradient V vanishes and W is semidefinite: by
+/// bisection, every cell has a component of V excluding 0 or W certified indefinite. With
+/// `face2d`, the same for the restriction to the plane x_2 = lo_2 (2 x 2 block; indefinite means
+/// a negative determinant).
+fn cube_no_extremum(cp: &CritPolys, lo: [f64; 3], hi: [f64; 3], depth: u32, face2d: bool) -> bool {
+    let axes: &[usize] = if face2d { &[0, 1] } else { &[0, 1, 2] };
+    let mut stack = vec![(lo, hi, 0u32)];
+    let mut cells = 0usize;
+    while let Some((l, u, d)) = stack.pop() {
+        cells += 1;
+        if cells > LOCAL_CELLS {
+            return false;
+        }
+        let Some((c, r)) = exact_centre(&l, &u) else { return false };
+        let sh = |p: &Poly3| p.shift(&c);
+        if axes.iter().any(|&i| !sh(&cp.v[i]).range(&r, [0, 0, 0]).contains_zero()) {
+            continue;
+        }
+        let mut hm = [[F64I::ZERO; 3]; 3];
+        for &i in axes {
+            for &j in axes {
+                if j >= i {
+                    hm[i][j] = sh(&cp.w[i][j]).range(&r, [0, 0, 0]);
+                    hm[j][i] = hm[i][j];
+                }
+            }
+        }
+        let ok = if face2d { hm[0][0].mul(hm[1][1]).sub(hm[0][1].mul(hm[1][0])).hi < 0.0 } else { hessian_indefinite(&hm) };
+        if ok {
+            continue;
+        }
+        if d >= depth {
+            return false;
+        }
+        let mids: [f64; 3] = std::array::from_fn(|k| 0.5 * (l[k] + u[k]));
+        let nsplit = axes.len();
+        for ch in 0..(1usize << nsplit) {
+            let (mut nl, mut nu) = (l, u);
+            for (bit, &k) in axes.iter().enumerate() {
+                if ch >> bit & 1 == 0 {
+                    nu[k] = mids[k];
+                } else {
+                    nl[k] = mids[k];
+                }
+            }
+            stack.push((nl, nu, d + 1));
+        }
+    }
+    true
+}
+
+/// The chart polynomials of the 15 trees and the critical-point polynomials.
+pub struct CubePolys {
+    pub om: Om,
+    /// Degree of G = D_h / w^w_power in q.
+    pub dq: u32,
+    /// Power of the chart coordinate w divided out of D_h (1 for OM2, 0 for OM1).
+    pub w_power: u32,
+    /// F per face (z, u, v).
+    pub f: Vec<MPoly>,
+    /// Per tree: F (slab) or T (tails).
+    pub trees: Vec<Poly3>,
+    /// Per face: V, W of g in (z, u, v) (slab trees only).
+    pub crit: Vec<CritPolys>,
+    /// Per face: V, W restricted to v = 0 (the chart boundary; side faces).
+    pub crit_v0: Vec<CritPolys>,
+    /// The apex blow-up (top face) per chart j: G = V / r^2, H = W / r.
+    pub apex: Option<Vec<CritPolys>>,
+}
+
+/// D homogenised in q: every term times |q|^(dq - deg), dq the largest q-degree (D must be odd
+/// in q: all q-degrees odd). Unknown order of `om`.
+pub fn homogenise(d: &MPoly, om: Om) -> Result<(MPoly, u32), String> {
+    let (idx, wi) = proj_indices(om);
+    let qdeg = |e: &[u32]| e[idx[1]] + e[idx[2]] + e[wi];
+    let dq = d.terms().map(|(e, _)| qdeg(e)).max().unwrap_or(0);
+    if d.terms().any(|(e, _)| (dq - qdeg(e)) % 2 == 1) {
+        return Err("D has q-degrees of both parities: not odd in q".into());
+    }
+    let n = d.nvars();
+    let s = &(&(&MPoly::var(n, idx[1]) * &MPoly::var(n, idx[1])) + &(&MPoly::var(n, idx[2]) * &MPoly::var(n, idx[2]))) + &(&MPoly::var(n, wi) * &MPoly::var(n, wi));
+    let mut out = MPoly::zero(n);
+    for (e, c) in d.terms() {
+        let mono = MPoly::monomial(e.clone(), c.clone());
+        out += &(&mono * &s.pow((dq - qdeg(e)) / 2));
+    }
+    Ok((out, dq))
+}
+
+/// F of a face: D_h(z, q(u, v)) in (z, u, v).
+pub fn face_poly(dh: &MPoly, om: Om, face: usize) -> MPoly {
+    let (idx, wi) = proj_indices(om);
+    let (c, s) = CUBE_FACES[face];
+    let (u, v) = (MPoly::var(3, 1), MPoly::var(3, 2));
+    let sc = MPoly::constant(3, Rational::from(s as i32));
+    let q: [MPoly; 3] = match c {
+        2 => [u, v, MPoly::one(3)],
+        0 => [sc, u, v],
+        _ => [u, sc, v],
+    };
+    let mut images = vec![MPoly::zero(3); dh.nvars()];
+    images[idx[0]] = MPoly::var(3, 0);
+    images[idx[1]] = q[0].clone();
+    images[idx[2]] = q[1].clone();
+    images[wi] = q[2].clone();
+    dh.compose(&images)
+}
+
+impl CubePolys {
+    pub fn new(design: &Design, om: Om) -> Result<CubePolys, String> {
+        let d = dkp_system(design, om).jac_det;
+        let (mut dh, mut dq) = homogenise(&d, om)?;
+        // OM2: w divides D_h (det A = 0 on the whole equator w = 0). In the chart w > 0 the sign
+        // of D is that of G = D_h / w^k, and G (homogeneous of degree dq - k) is the function the
+        // leaves test; it is nonzero on most of the equator, so the boundary v = 0 is not singular.
+        let (_, wi) = proj_indices(om);
+        let mut w_power = 0;
+        while dq > 0 && dh.eval_var(wi, &Rational::new()).is_zero() {
+            dh = dh.div_exact(&MPoly::var(dh.nvars(), wi)).ok_or("D_h vanishes at w = 0 but w does not divide it")?;
+            dq -= 1;
+            w_power += 1;
+        }
+        let f: Vec<MPoly> = (0..5).map(|face| face_poly(&dh, om, face)).collect();
+        if f.iter().any(|p| p.degree_in(0) != Some(3)) {
+            return Err("deg_z F is not 3".into());
+        }
+        let mut trees = Vec::new();
+        for fp in &f {
+            trees.push(Poly3::from_mpoly(fp));
+            trees.push(Poly3::from_mpoly(&tail(fp, 1)));
+            trees.push(Poly3::from_mpoly(&tail(fp, -1)));
+        }
+        let mut crit = Vec::new();
+        let mut crit_v0 = Vec::new();
+        let mut apex = None;
+        for (face, fp) in f.iter().enumerate() {
+            let (v, w) = crit_mpolys(fp, dq);
+            crit.push(CritPolys::from_mpolys(&v, &w));
+            let at0 = |p: &MPoly| p.eval_var(2, &Rational::new());
+            crit_v0.push(CritPolys::from_mpolys(&v.iter().map(at0).collect::<Vec<_>>(), &w.iter().map(|r| r.iter().map(at0).collect()).collect::<Vec<_>>()));
+            if face == 0 {
+                let mut charts = Vec::new();
+                for j in 0..3 {
+                    let g: Option<Vec<MPoly>> = v.iter().map(|p| blow_up(p, j, 2)).collect();
+                    let h: Option<Vec<Vec<MPoly>>> = w.iter().map(|row| row.iter().map(|p| blow_up(p, j, 1)).collect()).collect();
+                    match (g, h) {
+                        (Some(g), Some(h)) => charts.push(CritPolys::from_mpolys(&g, &h)),
+                        _ => break,
+                    }
+                }
+                if charts.len() == 3 && blow_up(fp, 0, 3).is_some() {
+                    apex = Some(charts);
+                }
+            }
+        }
+        Ok(CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex })
+    }
+}
+
+/// The enlarged box of a cube-chart monotone leaf: e widths both ways along k, clipped at the
+/// chart boundary v >= 0 (side faces) and at tau >= 0 (tails).
+pub fn cube_enlarged(t: usize, lo: &[f64; 3], hi: &[f64; 3], k: usize, e: u32) -> ([f64; 3], [f64; 3]) {
+    let (mut l, mut h) = (*lo, *hi);
+    let w = hi[k] - lo[k];
+    l[k] = lo[k] - e as f64 * w;
+    h[k] = hi[k] + e as f64 * w;
+    let floor = if k == 0 && t % 3 > 0 { Some(0.0) } else if k == 2 && t / 3 > 0 { Some(0.0) } else { None };
+    if let Some(f) = floor {
+        if l[k] < f {
+            l[k] = f;
+        }
+    }
+    (l, h)
+}
+
+/// Checks one leaf of a cube-chart tree; Err with the reason. Ok carries, for a monotone leaf,
+/// the sign d of its derivative (the high face of the enlarged box has sign d).
+pub fn check_cube_leaf(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], kind: LeafKind) -> Result<Option<i8>, String> {
+    let p = &cp.trees[t];
+    match kind {
+        LeafKind::Outside => Err("no O leaves in the cube chart (every box meets the chart)".into()),
+        LeafKind::Sign(s) => {
+            if cube_sign(p, lo, hi, s, SIGN_DEPTH) {
+                Ok(None)
+            } else {
+                Err("sign not proven on a P/N leaf".into())
+            }
+        }
+        LeafKind::Monotone { axis, enlarge } => {
+            if enlarge > 3 {
+                return Err("enlargement > 3".into());
+            }
+            let (l, h) = cube_enlarged(t, lo, hi, axis, enlarge);
+            match cube_monotone(p, &l, &h, axis) {
+                Some(d) => Ok(Some(d)),
+                None => Err("monotone test fails".into()),
+            }
+        }
+        LeafKind::CriticalFree => {
+            if t % 3 != 0 {
+                return Err("C leaves only on the slab trees (bounded z)".into());
+            }
+            let face = t / 3;
+            if !cube_no_extremum(&cp.crit[face], *lo, *hi, LOCAL_DEPTH, false) {
+                return Err("critical-free check fails".into());
+            }
+            // A side-face box on the chart boundary: no extremum of D on the boundary plane either.
+            if face > 0 && lo[2] <= 0.0 {
+                let (mut h0, l0) = (*hi, *lo);
+                h0[2] = l0[2];
+                if !cube_no_extremum(&cp.crit_v0[face], l0, h0, LOCAL_DEPTH, true) {
+                    return Err("critical-free check fails on the chart boundary v = 0".into());
+                }
+            }
+            Ok(None)
+        }
+        LeafKind::Apex => {
+            let ap = cp.apex.as_ref().ok_or("F has terms of degree < 3 at the apex: no blow-up")?;
+            if t != 0 || (0..3).any(|k| !(lo[k] <= 0.0 && hi[k] >= 0.0)) {
+                return Err("an A leaf must be a top-face slab box containing the apex (0, 0, 0)".into());
+            }
+            let ok = (0..3).all(|j| {
+                let (mut l, mut h) = ([-1.0; 3], [1.0; 3]);
+                l[0] = lo[j];
+                h[0] = hi[j];
+                cube_no_extremum(&ap[j], l, h, LOCAL_DEPTH + 2, false)
+            });
+            if ok {
+                Ok(None)
+            } else {
+                Err("apex check fails".into())
+            }
+        }
+    }
+}
+
+/// Whether a point of tree t is a pose of the chart space (tau > 0 on tails, v > 0 on sides).
+fn cube_in_space(t: usize, p: &[f64; 3]) -> bool {
+    !(t % 3 > 0 && p[0] <= 0.0) && !(t / 3 > 0 && p[2] <= 0.0)
+}
+
+/// Every (tree, leaf) whose closed box holds the pose of point p of tree t: in t (ties on split
+/// planes by `pref`) and, for p on the boundary of its root box, in the trees across (the
+/// slab z = +-8 and the tails tau = 1/8 share their faces; cube faces share their edges, where
+/// q is the same vector, so F takes the same value).
+pub fn cube_locate_all(trees: &[Tree], t: usize, p: &[f64; 3], pref: &[i8; 3]) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    if !cube_in_space(t, p) {
+        return out;
+    }
+    if let Some(j) = trees[t].locate(p, pref) {
+        out.push((t, j));
+    } else {
+        return out;
+    }
+    let (face, part) = (t / 3, t % 3);
+    let mut across: Vec<(usize, [f64; 3])> = Vec::new();
+    match part {
+        0 if p[0] == Z_SLAB => across.push((3 * face + 1, [1.0 / Z_SLAB, p[1], p[2]])),
+        0 if p[0] == -Z_SLAB => across.push((3 * face + 2, [1.0 / Z_SLAB, p[1], p[2]])),
+        1 | 2 if p[0] == 1.0 / Z_SLAB => across.push((3 * face, [if part == 1 { Z_SLAB } else { -Z_SLAB }, p[1], p[2]])),
+        _ => {}
+    }
+    let q = face_point(face, p[1], p[2]);
+    for (f2, &(c, s)) in CUBE_FACES.iter().enumerate() {
+        if f2 == face || q[c] != s as f64 {
+            continue;
+        }
+        let others: Vec<f64> = (0..3).filter(|&i| i != c).map(|i| q[i]).collect();
+        across.push((3 * f2 + part, [p[0], others[0], others[1]]));
+    }
+    for (t2, p2) in across {
+        if !cube_in_space(t2, &p2) {
+            continue;
+        }
+        if let Some(j) = trees[t2].locate(&p2, &[0, 0, 0]) {
+            out.push((t2, j));
+        }
+    }
+    out
+}
+
+/// The pose (z, q normalised) of a point of tree t (for samples).
+pub fn cube_pose(t: usize, p: &[f64; 3]) -> [f64; 4] {
+    let z = match t % 3 {
+        0 => p[0],
+        1 => 1.0 / p[0],
+        _ => -1.0 / p[0],
+    };
+    let q = face_point(t / 3, p[1], p[2]);
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
+    [z, q[0] / n, q[1] / n, q[2] / n]
+}
+
+/// One class of joined pieces of a cube-chart cover.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct CubeClass {
+    /// Sign of D on the class.
+    pub sign: i8,
+    pub pieces: usize,
+    /// A pose of the class near a piece: (z, qa, qb, w), |q| = 1.
+    pub sample: [f64; 4],
+}
+
+/// What a cube-chart cover proves.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct CubeReport {
+    pub leaves: usize,
+    pub pieces: usize,
+    pub joins: usize,
+    /// Leaves per kind: P/N, monotone, C, A.
+    pub kinds: [usize; 4],
+    pub classes: Vec<CubeClass>,
+}
+
+/// Joins the pieces of checked leaves (`mono[t][i]`: the derivative sign of a monotone leaf).
+/// Every join is at a point whose sign is certified by a leaf check, so no evaluation is needed:
+/// a point of a closed P/N box has that box's sign; a point of the high (low) face of a monotone
+/// leaf's enlarged box has sign d (-d). Such a point, of sign s, lies in the s-piece of every
+/// other leaf whose closed box holds it (a P/N box of sign s, or a monotone leaf: the point is
+/// in its enlarged box); a P/N box of sign -s there is a contradiction (error).
+pub fn join_cube(trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport, String> {
+    let mut kinds = [0usize; 4];
+    let mut piece_of: Vec<Vec<[Option<usize>; 2]>> = Vec::new();
+    let mut sample: Vec<(usize, [f64; 3], i8)> = Vec::new();
+    for (t, tr) in trees.iter().enumerate() {
+        let mut v = Vec::with_capacity(tr.leaves.len());
+        for (lo, hi, kind) in tr.leaves.iter() {
+            let c: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+            let mut slots = [None, None];
+            let signs: &[i8] = match kind {
+                LeafKind::Sign(s) => {
+                    kinds[0] += 1;
+                    if *s > 0 { &[1] } else { &[-1] }
+                }
+                LeafKind::Monotone { .. } => {
+                    kinds[1] += 1;
+                    &[-1, 1]
+                }
+                LeafKind::CriticalFree => {
+                    kinds[2] += 1;
+                    &[]
+                }
+                LeafKind::Apex => {
+                    kinds[3] += 1;
+                    &[]
+                }
+                LeafKind::Outside => return Err("no O leaves in the cube chart".into()),
+            };
+            for &s in signs {
+                slots[(s > 0) as usize] = Some(sample.len());
+                sample.push((t, c, s));
+            }
+            v.push(slots);
+        }
+        piece_of.push(v);
+    }
+    let mut parent: Vec<usize> = (0..sample.len()).collect();
+    let mut joins = 0usize;
+    let fr = [0.25, 0.5, 0.75];
+    for t in 0..trees.len() {
+        for (i, (lo, hi, kind)) in trees[t].leaves.iter().enumerate() {
+            // (axis, face coordinate, outward direction, sign there, box spanned in the others)
+            let mut faces: Vec<(usize, f64, i8, i8, [f64; 3], [f64; 3])> = Vec::new();
+            match kind {
+                LeafKind::Sign(s) => {
+                    for k in 0..3 {
+                        faces.push((k, lo[k], -1, *s, *lo, *hi));
+                        faces.push((k, hi[k], 1, *s, *lo, *hi));
+                    }
+                }
+                LeafKind::Monotone { axis, enlarge } => {
+                    let d = mono[t][i].ok_or("a monotone leaf without its checked derivative sign")?;
+                    let (l, h) = cube_enlarged(t, lo, hi, *axis, *enlarge);
+                    faces.push((*axis, h[*axis], 1, d, l, h));
+                    faces.push((*axis, l[*axis], -1, -d, l, h));
+                }
+                _ => continue,
+            }
+            for (k, x, dir, s, l, h) in faces {
+                let mine = piece_of[t][i][(s > 0) as usize].ok_or("missing piece")?;
+                let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+                for fa in fr {
+                    for fb in fr {
+                        let mut p = [0.0; 3];
+                        p[k] = x;
+                        p[a] = l[a] + fa * (h[a] - l[a]);
+                        p[b] = l[b] + fb * (h[b] - l[b]);
+                        let mut pref = [0i8; 3];
+                        pref[k] = dir;
+                        for (t2, j) in cube_locate_all(trees, t, &p, &pref) {
+                            if (t2, j) == (t, i) {
+                                continue;
+                            }
+                            if let LeafKind::Sign(s2) = trees[t2].leaves[j].2 {
+                                if s2 != s {
+                                    return Err(format!("a point of certified sign {s} lies in a box of certified sign {s2}"));
+                                }
+                            }
+                            if let Some(theirs) = piece_of[t2][j][(s > 0) as usize] {
+                                let (ra, rb) = (find(&mut parent, mine), find(&mut parent, theirs));
+                                if ra != rb {
+                                    parent[ra] = rb;
+                                    joins += 1;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let mut roots: std::collections::BTreeMap<usize, CubeClass> = Default::default();
+    for pid in 0..sample.len() {
+        let r = find(&mut parent, pid);
+        let (t, c, s) = sample[pid];
+        let e = roots.entry(r).or_insert(CubeClass { sign: s, pieces: 0, sample: cube_pose(t, &c) });
+        e.pieces += 1;
+    }
+    let mut classes: Vec<CubeClass> = roots.into_values().collect();
+    classes.sort_by(|a, b| b.pieces.cmp(&a.pieces));
+    Ok(CubeReport { leaves: trees.iter().map(|t| t.leaves.len()).sum(), pieces: sample.len(), joins, kinds, classes })
+}
+
+/// Checks every leaf (in parallel) and joins the pieces.
+pub fn check_cube_cover(cp: &CubePolys, trees: &[Tree]) -> Result<CubeReport, String> {
+    use rayon::prelude::*;
+    let mut mono = Vec::new();
+    for (t, tr) in trees.iter().enumerate() {
+        let res: Result<Vec<Option<i8>>, String> = tr
+            .leaves
+            .par_iter()
+            .enumerate()
+            .map(|(i, (lo, hi, kind))| check_cube_leaf(cp, t, lo, hi, *kind).map_err(|m| format!("tree {t} leaf {i} [{lo:?}, {hi:?}]: {m}")))
+            .collect();
+        mono.push(res?);
+    }
+    join_cube(trees, &mono)
+}
+
+/// Checks a `rps3/aspects/2` certificate; Ok carries the summary and the report.
+pub fn verify_cube_report(v: &Value) -> Result<(String, CubeReport), VerifyError> {
+    if field(v, "schema")?.as_str() != Some(SCHEMA2) {
+        return Err(mal(format!("schema is not {SCHEMA2}")));
+    }
+    let r = |k: &str| -> Result<Rational, VerifyError> {
+        field(v, k)?.as_str().and_then(|s| s.parse::<Rational>().ok()).ok_or_else(|| mal(format!("{k}: not an exact rational")))
+    };
+    let design = Design::new(r("g")?, r("h")?).map_err(mal)?;
+    let om = field(v, "om")?.as_u64().and_then(|n| Om::from_number(n as u8)).ok_or_else(|| mal("om must be 1 or 2"))?;
+    if field(v, "space")?.as_str() != Some("chart") {
+        return Err(mal("schema 2 covers the chart space only (space: \"chart\")"));
+    }
+    let trees_v = field(v, "trees")?.as_array().ok_or_else(|| mal("trees: an array of 15 strings"))?;
+    if trees_v.len() != CUBE_TREES {
+        return Err(mal("trees: an array of 15 strings (5 faces x slab, tail +, tail -)"));
+    }
+    let mut trees = Vec::new();
+    for (t, tv) in trees_v.iter().enumerate() {
+        let s = tv.as_str().ok_or_else(|| mal("trees: strings"))?;
+        let (lo, hi) = cube_root(t);
+        trees.push(Tree::parse_cube(s, lo, hi).map_err(|m| mal(format!("tree {t}: {m}")))?);
+    }
+    let at_most = field(v, "claim")?.get("at_most").and_then(|c| c.as_u64()).ok_or_else(|| mal("claim.at_most: a number"))? as usize;
+    let cp = CubePolys::new(&design, om).map_err(inv)?;
+    let rep = check_cube_cover(&cp, &trees).map_err(inv)?;
+    if rep.classes.len() != at_most {
+        return Err(inv(format!("the cover has {} classes of joined pieces, the claim says {at_most}", rep.classes.len())));
+    }
+    let text = format!(
+        "aspects OM{}: {{det A != 0}} in the paper's chart (z in R, open hemisphere) has at most {} connected components (cube charts: {} leaves, {} pieces, {} joins)",
+        om.number(),
+        at_most,
+        rep.leaves,
         rep.pieces,
         rep.joins
     );

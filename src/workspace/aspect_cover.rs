@@ -179,3 +179,259 @@ pub fn om2_singular_circle_vanishes(d: &crate::poly::MPoly) -> bool {
     let vanishes = |p: &MPoly| p.compose(&images).rem_monic(&circle, 1).is_zero();
     vanishes(d) && (0..4).all(|k| vanishes(&d.derivative(k)))
 }
+
+// ---------------------------------------------------------------------------------------------
+// Cube charts (schema rps3/aspects/2, the paper's chart space).
+// ---------------------------------------------------------------------------------------------
+
+use crate::verify::aspects::{check_cube_cover, check_cube_leaf, cube_root, CubePolys, CubeReport, SCHEMA2};
+
+/// Search limits of the cube-chart producer.
+#[derive(Clone, Copy, Debug)]
+pub struct CubeParams {
+    pub max_depth: usize,
+    /// C leaves from this level on.
+    pub c_min_depth: usize,
+    /// A leaves from this level on.
+    pub a_min_depth: usize,
+    /// Give up after this many leaves in all.
+    pub leaf_budget: usize,
+    /// Largest enlargement tried for monotone leaves (<= 3).
+    pub max_enlarge: u32,
+}
+
+impl Default for CubeParams {
+    fn default() -> Self {
+        CubeParams { max_depth: 18, c_min_depth: 6, a_min_depth: 4, leaf_budget: 4_000_000, max_enlarge: 3 }
+    }
+}
+
+fn classify_cube(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], depth: usize, p: &CubeParams) -> Option<LeafKind> {
+    let ok = |k: LeafKind| check_cube_leaf(cp, t, lo, hi, k).is_ok();
+    for k in [LeafKind::Sign(1), LeafKind::Sign(-1)] {
+        if ok(k) {
+            return Some(k);
+        }
+    }
+    // Axes by the size of the partial derivative at the centre times the width.
+    let c: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+    let s = cp.trees[t].shift(&c);
+    let mut axes: Vec<(f64, usize)> = (0..3)
+        .map(|k| {
+            let mut d = [0usize; 3];
+            d[k] = 1;
+            (s.range(&[0.0; 3], d).mag() * (hi[k] - lo[k]), k)
+        })
+        .collect();
+    axes.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap_or(std::cmp::Ordering::Equal));
+    for &(_, axis) in axes.iter() {
+        for enlarge in 0..=p.max_enlarge {
+            let k = LeafKind::Monotone { axis, enlarge };
+            if ok(k) {
+                return Some(k);
+            }
+        }
+    }
+    let has_origin = (0..3).all(|k| lo[k] <= 0.0 && hi[k] >= 0.0);
+    if t == 0 && has_origin {
+        if depth >= p.a_min_depth && ok(LeafKind::Apex) {
+            return Some(LeafKind::Apex);
+        }
+        return None;
+    }
+    if t % 3 == 0 && depth >= p.c_min_depth && ok(LeafKind::CriticalFree) {
+        return Some(LeafKind::CriticalFree);
+    }
+    None
+}
+
+/// The split of a box: the axes whose (scaled) width is at least 0.7 of the largest (tails: tau
+/// counted 8 times, so the root tail box is split like a unit cube).
+fn cube_split(t: usize, lo: &[f64; 3], hi: &[f64; 3]) -> u8 {
+    let scale = [if t % 3 == 0 { 0.25 } else { 8.0 }, 1.0, 1.0];
+    let w: [f64; 3] = std::array::from_fn(|k| (hi[k] - lo[k]) * scale[k]);
+    let mx = w[0].max(w[1]).max(w[2]);
+    let big: [bool; 3] = std::array::from_fn(|k| w[k] >= 0.7 * mx);
+    match big {
+        [true, true, true] => b'S',
+        [true, _, _] => b'Z',
+        [false, true, true] => b'Q',
+        [false, true, false] => b'U',
+        _ => b'V',
+    }
+}
+
+/// A built cube tree (leaves listed for the undecided report).
+#[derive(Clone, Debug, Default)]
+pub struct BuiltCubeTree {
+    pub code: String,
+    pub leaves: usize,
+    pub undecided: Vec<([f64; 3], [f64; 3])>,
+    /// Leaves per depth that stayed undecided at max_depth are in `undecided`; this counts the
+    /// boxes examined per depth.
+    pub per_depth: Vec<usize>,
+}
+
+fn build_cube_rec(cp: &CubePolys, t: usize, lo: [f64; 3], hi: [f64; 3], depth: usize, p: &CubeParams, out: &mut BuiltCubeTree) {
+    if out.per_depth.len() <= depth {
+        out.per_depth.resize(depth + 1, 0);
+    }
+    out.per_depth[depth] += 1;
+    if out.leaves > p.leaf_budget {
+        out.code.push('U');
+        out.undecided.push((lo, hi));
+        return;
+    }
+    if let Some(k) = classify_cube(cp, t, &lo, &hi, depth, p) {
+        out.code.push_str(&k.code());
+        out.leaves += 1;
+        return;
+    }
+    if depth >= p.max_depth {
+        out.code.push('U');
+        out.leaves += 1;
+        out.undecided.push((lo, hi));
+        return;
+    }
+    let code = cube_split(t, &lo, &hi);
+    out.code.push(code as char);
+    let axes = crate::verify::aspects::split_axes_cube(code).unwrap_or(&[0, 1, 2]);
+    for ch in 0..(1usize << axes.len()) {
+        let (mut cl, mut chh) = (lo, hi);
+        for (bit, &k) in axes.iter().enumerate() {
+            let mid = 0.5 * (lo[k] + hi[k]);
+            if ch >> bit & 1 == 0 {
+                chh[k] = mid;
+            } else {
+                cl[k] = mid;
+            }
+        }
+        build_cube_rec(cp, t, cl, chh, depth + 1, p, out);
+    }
+}
+
+/// Builds cube tree t; the top levels are split in parallel (rayon) and the codes concatenated
+/// in preorder.
+pub fn build_cube_tree(cp: &CubePolys, t: usize, p: &CubeParams) -> BuiltCubeTree {
+    use rayon::prelude::*;
+    let (lo, hi) = cube_root(t);
+    // Expand the first two levels sequentially into jobs.
+    fn expand(t: usize, lo: [f64; 3], hi: [f64; 3], depth: usize, jobs: &mut Vec<([f64; 3], [f64; 3], usize)>, code: &mut Vec<Option<usize>>, prefix: &mut String) {
+        if depth == 2 {
+            code.push(Some(jobs.len()));
+            jobs.push((lo, hi, depth));
+            return;
+        }
+        let c = cube_split(t, &lo, &hi);
+        prefix.push(c as char);
+        code.push(None);
+        let axes = crate::verify::aspects::split_axes_cube(c).unwrap_or(&[0, 1, 2]);
+        for ch in 0..(1usize << axes.len()) {
+            let (mut cl, mut chh) = (lo, hi);
+            for (bit, &k) in axes.iter().enumerate() {
+                let mid = 0.5 * (lo[k] + hi[k]);
+                if ch >> bit & 1 == 0 {
+                    chh[k] = mid;
+                } else {
+                    cl[k] = mid;
+                }
+            }
+            expand(t, cl, chh, depth + 1, jobs, code, prefix);
+        }
+    }
+    // Record the skeleton as a sequence of split characters and job slots.
+    let mut jobs = Vec::new();
+    let mut skeleton: Vec<Result<char, usize>> = Vec::new();
+    {
+        let mut code = Vec::new();
+        let mut prefix = String::new();
+        expand(t, lo, hi, 0, &mut jobs, &mut code, &mut prefix);
+        let mut chars = prefix.chars();
+        for c in code {
+            match c {
+                None => skeleton.push(Ok(chars.next().unwrap_or('S'))),
+                Some(j) => skeleton.push(Err(j)),
+            }
+        }
+    }
+    let parts: Vec<BuiltCubeTree> = jobs
+        .par_iter()
+        .map(|&(l, h, d)| {
+            let mut out = BuiltCubeTree::default();
+            build_cube_rec(cp, t, l, h, d, p, &mut out);
+            out
+        })
+        .collect();
+    let mut out = BuiltCubeTree::default();
+    for s in skeleton {
+        match s {
+            Ok(c) => out.code.push(c),
+            Err(j) => {
+                let part = &parts[j];
+                out.code.push_str(&part.code);
+                out.leaves += part.leaves;
+                out.undecided.extend(part.undecided.iter().cloned());
+                if out.per_depth.len() < part.per_depth.len() {
+                    out.per_depth.resize(part.per_depth.len(), 0);
+                }
+                for (d, n) in part.per_depth.iter().enumerate() {
+                    out.per_depth[d] += n;
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The result of a cube-chart cover attempt.
+pub struct CubeCertificate {
+    pub certificate: Option<Value>,
+    pub report: Option<CubeReport>,
+    /// (tree, lo, hi) of the boxes no check decided.
+    pub undecided: Vec<(usize, [f64; 3], [f64; 3])>,
+    pub leaves: usize,
+    /// Boxes examined per depth (all trees).
+    pub per_depth: Vec<usize>,
+}
+
+/// Builds the 15 cube trees and, if every leaf was decided, the certificate (classes computed by
+/// the checker's own `check_cube_cover`).
+pub fn cube_certificate(design: &Design, g: &str, h: &str, om: Om, p: &CubeParams) -> Result<CubeCertificate, String> {
+    let cp = CubePolys::new(design, om)?;
+    let built: Vec<BuiltCubeTree> = (0..crate::verify::aspects::CUBE_TREES).map(|t| build_cube_tree(&cp, t, p)).collect();
+    let undecided: Vec<(usize, [f64; 3], [f64; 3])> = built.iter().enumerate().flat_map(|(t, b)| b.undecided.iter().map(move |(l, u)| (t, *l, *u))).collect();
+    let leaves = built.iter().map(|b| b.leaves).sum();
+    let mut per_depth = Vec::new();
+    for b in &built {
+        if per_depth.len() < b.per_depth.len() {
+            per_depth.resize(b.per_depth.len(), 0);
+        }
+        for (d, n) in b.per_depth.iter().enumerate() {
+            per_depth[d] += n;
+        }
+    }
+    if !undecided.is_empty() {
+        return Ok(CubeCertificate { certificate: None, report: None, undecided, leaves, per_depth });
+    }
+    let trees: Vec<Tree> = built
+        .iter()
+        .enumerate()
+        .map(|(t, b)| {
+            let (lo, hi) = cube_root(t);
+            Tree::parse_cube(&b.code, lo, hi)
+        })
+        .collect::<Result<_, _>>()?;
+    let rep = check_cube_cover(&cp, &trees)?;
+    let cert = json!({
+        "schema": SCHEMA2,
+        "g": g,
+        "h": h,
+        "om": om.number(),
+        "space": "chart",
+        "coordinates": "cube charts of the open hemisphere w > 0 (w = q4 in OM1, q1 in OM2; (qa, qb) = (q2, q3)): tree 3 f + p, face f: 0 top w = 1 with (u, v) = (qa, qb) in [-1, 1]^2; 1, 2: qa = +1, -1 with (u, v) = (qb, w) in [-1, 1] x [0, 1]; 3, 4: qb = +1, -1 with (u, v) = (qa, w); part p: 0 slab z in [-8, 8], 1 tail z = 1/tau, 2 tail z = -1/tau, tau in [0, 1/8]",
+        "trees": built.iter().map(|b| b.code.clone()).collect::<Vec<_>>(),
+        "classes": rep.classes,
+        "claim": {"at_most": rep.classes.len()},
+    });
+    Ok(CubeCertificate { certificate: Some(cert), report: Some(rep), undecided, leaves, per_depth })
+}

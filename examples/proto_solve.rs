@@ -25,7 +25,7 @@ fn main() {
             o = solve_with_system(&sys, &rho, &opts);
         }
         let dt = t.elapsed().as_secs_f64() / reps as f64;
-        let leaves = o.certificate.as_ref().map(|c| c.tree.len()).unwrap_or(0);
+        let leaves = o.certificate.as_ref().map(|c| c.tree_len()).unwrap_or(0);
         println!("OM{}: {:?} real {} boxes {} tokens {} newton {} krawczyk {} time {:.3} ms", om.number(), o.status, o.real_solutions, o.stats.boxes, leaves, o.stats.newton_tries, o.stats.krawczyk_tries, dt * 1e3);
     }
 }

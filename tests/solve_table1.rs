@@ -74,7 +74,8 @@ fn committed_table1_certificates_match_a_fresh_solve() {
     // the solution boxes; the tree is checked by `committed_certificates_verify`).
     for (om, r, _) in table1() {
         let o = solve_om(&Design::unit(), om, &r, &SolveOptions::default());
-        let fresh = o.certificate.unwrap();
+        // rho2 = rho3 at both Table 1 points: c = 0, so the four-unknown search (schema 3) runs.
+        let Some(rps3::cert::DkpCert::Search(fresh)) = o.certificate else { panic!("Table 1 (rho2 = rho3) gets a schema-3 certificate") };
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("certs/dkp_table1_om{}.json", om.number()));
         let stored: rps3::cert::DkpCertificate = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         assert_eq!(stored.claim, fresh.claim);

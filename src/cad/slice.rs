@@ -22,7 +22,7 @@
 //! would need arithmetic over Q(alpha), see docs/cad.md.
 
 use super::sample::{rational_between, rational_sqrt_between};
-use crate::cert::DkpCertificate;
+use crate::cert::DkpCert;
 use crate::poly::upoly::UPoly;
 use crate::poly::MPoly;
 use crate::robot::{DkpSystem, Om};
@@ -223,7 +223,7 @@ pub struct Cell {
     /// Pose count (real solutions / 2) when certified.
     pub count: Option<usize>,
     pub status: CountStatus,
-    pub certificate: Option<DkpCertificate>,
+    pub certificate: Option<DkpCert>,
     /// Samples tried (1 when the first solve was certified).
     pub tries: usize,
     /// The certified poses at the sample (one per pair q, -q), when certified.
@@ -503,7 +503,7 @@ impl SliceCad {
     pub fn count(&mut self, sys: &DkpSystem, opts: &SolveOptions, max_tries: usize) {
         use rayon::prelude::*;
         let spec = self.spec.clone();
-        type Solved = (Rational, CountStatus, Option<usize>, Option<DkpCertificate>, usize, Vec<PoseSolution>);
+        type Solved = (Rational, CountStatus, Option<usize>, Option<DkpCert>, usize, Vec<PoseSolution>);
         let results: Vec<Solved> = self
             .cells
             .par_iter()

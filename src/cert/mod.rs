@@ -3,8 +3,10 @@
 //! The format is documented in docs/certificates.md and docs/schema/dkp-1.schema.json.
 
 pub mod dkp;
+pub mod dkp_reduced;
 
 pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
+pub use dkp_reduced::{DkpCert, ReducedDkpCertificate, ReducedSolutionBox, DKP_SCHEMA_V4};
 
 use serde::{de::DeserializeOwned, Serialize};
 use std::path::Path;

@@ -7,11 +7,14 @@ pub mod bnb;
 pub mod compiled;
 pub mod highprec;
 pub mod krawczyk;
+pub mod lift;
 pub mod linalg;
 pub mod narrow;
+pub mod reduced;
+pub mod reduced_form;
 pub mod system;
 
-use crate::cert::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
+use crate::cert::{DkpCert, DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 use crate::interval::F64I;
 use crate::robot::{chart_orientation, dkp_system, z_abs_bound, Design, DkpSystem, Om};
 use bnb::{Node, SearchLimits, SearchResult, SearchStats, SolutionBox};
@@ -51,7 +54,8 @@ pub struct OmOutcome {
     /// Number of real solutions (2 per pose) when certified.
     pub real_solutions: usize,
     pub poses: Vec<PoseSolution>,
-    pub certificate: Option<DkpCertificate>,
+    /// Schema rps3/dkp/4 (reduced search) when rho2 != rho3 and it decides, else rps3/dkp/3.
+    pub certificate: Option<DkpCert>,
     pub unresolved: Vec<Box4>,
     pub stats: SearchStats,
 }
@@ -64,6 +68,8 @@ pub struct SolveOptions {
     /// `--cert`). The count is proven by the same search either way; the MPFR stage's
     /// self-check still builds and checks one.
     pub skip_certificate: bool,
+    /// Always use the four-unknown search (schema 3), never the reduced one.
+    pub four_unknowns: bool,
 }
 
 /// The search system of `sys` at joint lengths `rho`.
@@ -76,6 +82,38 @@ pub fn search_system(sys: &DkpSystem, rho: &[Rational; 3]) -> SearchSystem {
 /// Certified DKP of one operation mode; `sys` is `dkp_system(design, om)` (pass it in to reuse it
 /// across many joint positions).
 pub fn solve_with_system(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> OmOutcome {
+    if !opts.four_unknowns {
+        if let Some(o) = solve_reduced(sys, rho, opts) {
+            return o;
+        }
+    }
+    solve_four_unknowns(sys, rho, opts)
+}
+
+/// The reduced search in (W, U) (`reduced`, schema 4): None when it does not apply (rho2 = rho3,
+/// or a design without the structure) or does not decide (then the four-unknown search runs).
+fn solve_reduced(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> Option<OmOutcome> {
+    let d = Rational::from(&rho[1] * &rho[1]) - Rational::from(&rho[2] * &rho[2]);
+    if d.cmp0().is_eq() {
+        return None;
+    }
+    let form = reduced_form::form_for(sys)?;
+    let p = ParamEnclosure::from_rho(rho);
+    let c2 = Rational::from(&d * &d) / 12u32;
+    let c = F64I::from_rational(&p.c_lo).hull(F64I::from_rational(&p.c_hi));
+    let rs = reduced::ReducedSystem::new(&form, &p.a, &p.b, &c2, c);
+    let res = reduced::search(&rs, reduced::Limits2::default());
+    if res.unresolved > 0 {
+        return None;
+    }
+    let poses = lift::poses(sys, &form, &rs, &res);
+    let certificate = if opts.skip_certificate { None } else { Some(DkpCert::Reduced(lift::certificate(sys, &form, rho, &res))) };
+    let stats = SearchStats { boxes: res.boxes, ..SearchStats::default() };
+    Some(OmOutcome { om: sys.om, status: Status::Certified, real_solutions: 4 * res.sols.len(), poses, certificate, unresolved: Vec::new(), stats })
+}
+
+/// The search in all four unknowns (schema 3), for every joint position.
+pub fn solve_four_unknowns(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> OmOutcome {
     let ss = search_system(sys, rho);
     let p = ParamEnclosure::from_rho(rho);
     let spec = highprec::HpSpec {
@@ -164,7 +202,7 @@ fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult, skip_certif
         status: Status::Certified,
         real_solutions: res.solutions.len(),
         poses,
-        certificate: Some(cert),
+        certificate: Some(DkpCert::Search(cert)),
         unresolved: Vec::new(),
         stats: res.stats.clone(),
     }

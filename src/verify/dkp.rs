@@ -455,9 +455,20 @@ fn mirror(b: &[QI; NV]) -> [QI; NV] {
 
 /// Checks a DKP certificate; Ok carries a one-line summary of what it proves.
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
+    if v.get("schema").and_then(|s| s.as_str()) == Some(crate::cert::DKP_SCHEMA_V4) {
+        return super::dkp_reduced::verify(v);
+    }
     let cert: DkpCertificate =
         serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a DKP certificate: {e}")))?;
     verify_certificate(&cert)
+}
+
+/// Checks a DKP certificate of either kind.
+pub fn verify_any(cert: &crate::cert::DkpCert) -> Result<String, VerifyError> {
+    match cert {
+        crate::cert::DkpCert::Search(c) => verify_certificate(c),
+        crate::cert::DkpCert::Reduced(c) => super::dkp_reduced::verify_certificate(c),
+    }
 }
 
 /// Checks a parsed DKP certificate.

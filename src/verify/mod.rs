@@ -5,6 +5,7 @@
 pub mod aspects;
 pub mod cad;
 pub mod dkp;
+pub mod dkp_reduced;
 pub mod dv;
 pub mod exact;
 pub mod path;

@@ -1,0 +1,85 @@
+//! The reduced DKP certificate (schema `rps3/dkp/4`), for joint positions with rho2 != rho3.
+//!
+//! Claim: as for `rps3/dkp/3`, the system F1 = a, F2 = b, F3 = c, N = 0 has exactly
+//! `claim.real_solutions` real solutions (`claim.poses` = half).
+//!
+//! Proof: `roles` names the quaternion unknowns u, v, w (see `crate::solve::reduced_form` and
+//! docs/certificates.md); the checker derives from the geometry, exactly, the two plane quartics
+//! C1(W, U), C3(W, U) with W = w^2, U = u^2 and checks the structure that makes every common zero
+//! in the open region {W, U > 0, V = 1 - U - W > 0, Zsq(U) > 0} the image of exactly 4 real
+//! solutions and every real solution such an image. `tree` tiles [0, 1]^2 (preorder; tokens:
+//! `s<d>:<v>` split, `v` V < 0, `z` Zsq < 0, `e<k>` natural extension, `t<k>` structured form,
+//! `c<k>:<m1>,<m2>` centred form at m, `n:<m1>,<m2>,<Y11>,<Y12>,<Y21>,<Y22>` Krawczyk exclusion,
+//! `l<j>` inside solution box j); each solution box passes the Krawczyk test and lies in the open
+//! region; the boxes are disjoint; real_solutions = 4 x boxes.
+
+use serde::{Deserialize, Serialize};
+
+pub const DKP_SCHEMA_V4: &str = "rps3/dkp/4";
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReducedDkpCertificate {
+    pub schema: String,
+    pub g: String,
+    pub h: String,
+    pub rho: [String; 3],
+    pub om: u8,
+    pub unknowns: [String; 4],
+    /// Names of the unknowns playing u, v, w.
+    pub roles: [String; 3],
+    /// For the reader: what W, U, C1 and C3 are.
+    pub equations: Vec<String>,
+    /// [[0, 1], [0, 1]] in (W, U).
+    pub domain: [[String; 2]; 2],
+    pub solutions: Vec<ReducedSolutionBox>,
+    pub tree: Vec<String>,
+    pub claim: super::DkpClaim,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReducedSolutionBox {
+    #[serde(rename = "box")]
+    pub bx: [[String; 2]; 2],
+    pub center: [String; 2],
+    pub precond: [[String; 2]; 2],
+}
+
+/// The equations' description written into every certificate.
+pub const REDUCED_EQUATIONS: [&str; 4] = [
+    "W = w^2, U = u^2, V = 1 - U - W, Zsq(U) = ((a + 2b) - T(U)) / 3 with E = 3 z^2 + T(u^2) - (a + 2b)",
+    "G1 - a = alpha z u v + R1(W, U), G3 = w (beta z u + v M(W, U)) (F1, F3 modulo v^2 = 1 - u^2 - w^2 and E)",
+    "C1 = alpha^2 U Zsq V - R1^2",
+    "C3 = W (beta^2 U Zsq - (2 beta / alpha) R1 M + V M^2) - c^2, c^2 = (rho2^2 - rho3^2)^2 / 12",
+];
+
+/// A DKP certificate of either kind.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum DkpCert {
+    Search(super::DkpCertificate),
+    Reduced(ReducedDkpCertificate),
+}
+
+impl DkpCert {
+    pub fn schema(&self) -> &str {
+        match self {
+            DkpCert::Search(c) => &c.schema,
+            DkpCert::Reduced(c) => &c.schema,
+        }
+    }
+    pub fn claim(&self) -> &super::DkpClaim {
+        match self {
+            DkpCert::Search(c) => &c.claim,
+            DkpCert::Reduced(c) => &c.claim,
+        }
+    }
+    /// Number of tree tokens (leaves and splits).
+    pub fn tree_len(&self) -> usize {
+        match self {
+            DkpCert::Search(c) => c.tree.len(),
+            DkpCert::Reduced(c) => c.tree.len(),
+        }
+    }
+}

@@ -1,0 +1,146 @@
+//! From the reduced search (`reduced`) to the answer: poses lifted back to (z, q), with x, y and
+//! a certified det A sign, and the schema-4 certificate.
+
+use super::compiled::{Box4, CompiledPoly, PowerTable};
+use super::reduced::{krawczyk_proves, Node2, Reduced2Result, ReducedSystem, Sol2};
+use super::reduced_form::ReducedForm;
+use super::{exact, exact_into, PoseSolution};
+use crate::cert::{DkpClaim, ReducedDkpCertificate, ReducedSolutionBox, DKP_SCHEMA_V4};
+use crate::interval::F64I;
+use crate::robot::DkpSystem;
+use rug::Rational;
+
+/// x / y for intervals, None when y may vanish.
+fn div(x: F64I, y: F64I) -> Option<F64I> {
+    if y.contains_zero() {
+        return None;
+    }
+    let r = F64I::new((1.0 / y.hi).next_down(), (1.0 / y.lo).next_up());
+    Some(x.mul(r))
+}
+
+/// The chart-representative lift (u > 0) with z of sign `zs` of the points of a (W, U) box:
+/// Some(box of (z, q)) when every step is defined.
+fn lift_box(rs: &ReducedSystem, form: &ReducedForm, b: &[F64I; 2], zs: f64) -> Option<Box4> {
+    let pw = super::reduced::Powers::new(b);
+    let u = b[1].sqrt()?;
+    let zabs = rs.zsq.eval(&pw).sqrt()?;
+    let z = if zs > 0.0 { zabs } else { zabs.neg() };
+    let p = z.mul(u);
+    let v = div(rs.r1.eval(&pw).neg(), p.mul(rs.alpha_i))?;
+    let w = div(rs.c, p.mul(rs.beta_i).add(v.mul(rs.m.eval(&pw))))?;
+    let mut out = [F64I::ZERO; 4];
+    out[0] = z;
+    out[form.roles[0]] = u;
+    out[form.roles[1]] = v;
+    out[form.roles[2]] = w;
+    Some(out)
+}
+
+/// Certified sign of det A over a box of (z, q) in the chart (u > 0 there): sign of D.
+fn det_sign(d: &CompiledPoly, bx: &Box4) -> Option<i8> {
+    let v = d.eval(&PowerTable::new(bx, &d.maxdeg()));
+    if v.lo > 0.0 { Some(1) } else if v.hi < 0.0 { Some(-1) } else { None }
+}
+
+/// A tight box around the refined point that still passes Krawczyk (for reports), else the
+/// solution box itself.
+fn report_box(rs: &ReducedSystem, s: &Sol2) -> [F64I; 2] {
+    let r = |x: f64| 1e-11 * (1.0 + x.abs());
+    let tight = [F64I::new(s.approx[0] - r(s.approx[0]), s.approx[0] + r(s.approx[0])), F64I::new(s.approx[1] - r(s.approx[1]), s.approx[1] + r(s.approx[1]))];
+    if (0..2).all(|d| s.bx[d].lo <= tight[d].lo && tight[d].hi <= s.bx[d].hi) && krawczyk_proves(rs, &tight).is_some() {
+        tight
+    } else {
+        s.bx
+    }
+}
+
+/// Two poses (z > 0 and z < 0, chart representative u > 0) per solution box.
+pub fn poses(sys: &DkpSystem, form: &ReducedForm, rs: &ReducedSystem, res: &Reduced2Result) -> Vec<PoseSolution> {
+    let d = CompiledPoly::new(&sys.jac_det, F64I::ZERO);
+    let mut out = Vec::new();
+    for s in &res.sols {
+        let rb = report_box(rs, s);
+        for zs in [1.0, -1.0] {
+            let pt = [F64I::point(s.approx[0]), F64I::point(s.approx[1])];
+            let c: [f64; 4] = match lift_box(rs, form, &pt, zs) {
+                Some(b) => std::array::from_fn(|i| b[i].mid()),
+                None => continue,
+            };
+            let bx = lift_box(rs, form, &rb, zs).or_else(|| lift_box(rs, form, &s.bx, zs));
+            let det_a_sign = bx.as_ref().and_then(|b| det_sign(&d, b));
+            let bx = bx.unwrap_or([F64I::ENTIRE; 4]);
+            let x = crate::robot::algebra::eval_f64(&sys.x, &c);
+            let y = crate::robot::algebra::eval_f64(&sys.y, &c);
+            out.push(PoseSolution { unknowns: c, quaternion: sys.om.quaternion(&c), x, y, det_a_sign, bx });
+        }
+    }
+    out.sort_by(|a, b| b.unknowns[0].total_cmp(&a.unknowns[0]).then(a.unknowns[1].total_cmp(&b.unknowns[1])));
+    out
+}
+
+/// The schema-4 certificate of a finished reduced search.
+pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res: &Reduced2Result) -> ReducedDkpCertificate {
+    let mut tree = Vec::with_capacity(res.tree.len());
+    for n in &res.tree {
+        let mut t = String::with_capacity(24);
+        match n {
+            Node2::Split { dim, at } => {
+                t.push('s');
+                t.push(if *dim == 0 { '0' } else { '1' });
+                t.push(':');
+                exact_into(&mut t, *at);
+            }
+            Node2::OutsideV => t.push('v'),
+            Node2::OutsideZ => t.push('z'),
+            Node2::Excluded(k) => t.push_str(if *k == 0 { "e0" } else { "e1" }),
+            Node2::Structured(k) => t.push_str(if *k == 0 { "t0" } else { "t1" }),
+            Node2::Centred { eq, center } => {
+                t.push_str(if *eq == 0 { "c0:" } else { "c1:" });
+                exact_into(&mut t, center[0]);
+                t.push(',');
+                exact_into(&mut t, center[1]);
+            }
+            Node2::Krawczyk { center, y } => {
+                t.push_str("n:");
+                for (i, v) in [center[0], center[1], y[0][0], y[0][1], y[1][0], y[1][1]].iter().enumerate() {
+                    if i > 0 {
+                        t.push(',');
+                    }
+                    exact_into(&mut t, *v);
+                }
+            }
+            Node2::Covered(j) => {
+                t.push('l');
+                t.push_str(&j.to_string());
+            }
+            Node2::Unresolved => t.push('u'),
+        }
+        tree.push(t);
+    }
+    let pair = |i: F64I| [exact(i.lo), exact(i.hi)];
+    let solutions = res
+        .sols
+        .iter()
+        .map(|s| ReducedSolutionBox {
+            bx: [pair(s.bx[0]), pair(s.bx[1])],
+            center: [exact(s.center[0]), exact(s.center[1])],
+            precond: [[exact(s.y[0][0]), exact(s.y[0][1])], [exact(s.y[1][0]), exact(s.y[1][1])]],
+        })
+        .collect();
+    let names = sys.om.unknowns();
+    ReducedDkpCertificate {
+        schema: DKP_SCHEMA_V4.to_string(),
+        g: sys.design.g.to_string(),
+        h: sys.design.h.to_string(),
+        rho: std::array::from_fn(|i| rho[i].to_string()),
+        om: sys.om.number(),
+        unknowns: std::array::from_fn(|i| names[i].to_string()),
+        roles: std::array::from_fn(|k| names[form.roles[k]].to_string()),
+        equations: crate::cert::dkp_reduced::REDUCED_EQUATIONS.iter().map(|s| s.to_string()).collect(),
+        domain: [["0".into(), "1".into()], ["0".into(), "1".into()]],
+        solutions,
+        tree,
+        claim: DkpClaim { real_solutions: 4 * res.sols.len(), poses: 2 * res.sols.len() },
+    }
+}

@@ -1,0 +1,510 @@
+//! The certified search in two unknowns (W, U) over [0, 1]^2 (schema rps3/dkp/4; the reduction
+//! and why it counts the solutions: `reduced_form`).
+//!
+//! Leaves: outside the closed region (V = 1 - U - W < 0, or Zsq(U) < 0, on the whole box),
+//! excluded by C1 or C3 (natural extension, or centred form at a recorded point), excluded by a
+//! Krawczyk operator, or inside a solution box. A solution box passes the Krawczyk test and lies
+//! in the open region W, U, V, Zsq > 0. Every test is an outward-rounded f64 interval evaluation
+//! of the expanded polynomials; the verifier redoes each with exact coefficients (tighter).
+
+use super::reduced_form::{BiTerms, ReducedForm};
+use super::narrow::short_point_inside;
+use crate::interval::F64I;
+use rug::Rational;
+
+/// Highest power of W or U in the search polynomials (quartics) plus room.
+const MAXP: usize = 6;
+
+/// A polynomial in (W, U) with interval coefficients (enclosures of exact ones).
+#[derive(Clone, Debug, Default)]
+pub struct IPoly {
+    pub terms: Vec<(u8, u8, F64I)>,
+}
+
+impl IPoly {
+    fn from_exact(t: &BiTerms) -> IPoly {
+        IPoly { terms: t.iter().map(|((i, j), c)| (*i as u8, *j as u8, F64I::from_rational(c))).collect() }
+    }
+    fn constant(c: F64I) -> IPoly {
+        IPoly { terms: vec![(0, 0, c)] }
+    }
+    fn add(&self, o: &IPoly) -> IPoly {
+        let mut t = self.terms.clone();
+        for &(i, j, c) in &o.terms {
+            match t.iter_mut().find(|x| x.0 == i && x.1 == j) {
+                Some(x) => x.2 = x.2.add(c),
+                None => t.push((i, j, c)),
+            }
+        }
+        IPoly { terms: t }
+    }
+    fn scale(&self, k: F64I) -> IPoly {
+        IPoly { terms: self.terms.iter().map(|&(i, j, c)| (i, j, c.mul(k))).collect() }
+    }
+    fn mul(&self, o: &IPoly) -> IPoly {
+        let mut r = IPoly::default();
+        for &(i, j, c) in &self.terms {
+            let part = IPoly { terms: o.terms.iter().map(|&(k, l, d)| (i + k, j + l, c.mul(d))).collect() };
+            r = r.add(&part);
+        }
+        r
+    }
+    fn derivative(&self, var: usize) -> IPoly {
+        let mut t = Vec::new();
+        for &(i, j, c) in &self.terms {
+            let k = if var == 0 { i } else { j };
+            if k > 0 {
+                let (i2, j2) = if var == 0 { (i - 1, j) } else { (i, j - 1) };
+                t.push((i2, j2, c.scale(k as f64)));
+            }
+        }
+        IPoly { terms: t }
+    }
+    /// Natural interval extension over a box of [0, 1]^2, from tables of powers. W and U are
+    /// never negative, so each monomial is a non-negative interval [lo, hi] and c times it is
+    /// formed from two products (outward rounded).
+    #[inline]
+    pub fn eval(&self, pw: &Powers) -> F64I {
+        let (mut lo, mut hi) = (0.0f64, 0.0f64);
+        for &(i, j, c) in &self.terms {
+            let (pl, ph) = (pw.lo[i as usize][j as usize], pw.hi[i as usize][j as usize]);
+            let (a, b) = if c.lo >= 0.0 { (c.lo * pl, c.hi * ph) } else if c.hi <= 0.0 { (c.lo * ph, c.hi * pl) } else { (c.lo * ph, c.hi * ph) };
+            lo = (lo + a.next_down()).next_down();
+            hi = (hi + b.next_up()).next_up();
+        }
+        F64I::new(lo, hi)
+    }
+}
+
+/// Bounds of the monomials W^i U^j (i, j < MAXP) over a box of the non-negative quadrant:
+/// [lo, hi] with lo rounded down and hi rounded up at every product.
+pub struct Powers {
+    lo: [[f64; MAXP]; MAXP],
+    hi: [[f64; MAXP]; MAXP],
+}
+
+impl Powers {
+    pub fn new(b: &Box2) -> Powers {
+        debug_assert!(b[0].lo >= 0.0 && b[1].lo >= 0.0);
+        let mut lo = [[0.0; MAXP]; MAXP];
+        let mut hi = [[0.0; MAXP]; MAXP];
+        lo[0][0] = 1.0;
+        hi[0][0] = 1.0;
+        for i in 0..MAXP {
+            if i > 0 {
+                lo[i][0] = (lo[i - 1][0] * b[0].lo).next_down().max(0.0);
+                hi[i][0] = (hi[i - 1][0] * b[0].hi).next_up();
+            }
+            for j in 1..MAXP - i {
+                lo[i][j] = (lo[i][j - 1] * b[1].lo).next_down().max(0.0);
+                hi[i][j] = (hi[i][j - 1] * b[1].hi).next_up();
+            }
+        }
+        Powers { lo, hi }
+    }
+}
+
+pub type Box2 = [F64I; 2];
+
+/// The two equations, their gradients, and the region functions at one joint position.
+pub struct ReducedSystem {
+    /// C1, C3.
+    pub eqs: [IPoly; 2],
+    pub grads: [[IPoly; 2]; 2],
+    /// Zsq(U) as a polynomial in U (stored with W-degree 0).
+    pub zsq: IPoly,
+    /// Pieces for lifting solutions back to (z, u, v, w).
+    pub r1: IPoly,
+    pub m: IPoly,
+    pub alpha: f64,
+    pub beta: f64,
+    pub c: F64I,
+    /// Enclosures of alpha and beta.
+    pub alpha_i: F64I,
+    pub beta_i: F64I,
+    pub alpha_sq: F64I,
+    pub beta_sq: F64I,
+    pub two_beta_over_alpha: F64I,
+    pub c2: F64I,
+}
+
+impl ReducedSystem {
+    /// The system at joint lengths with parameters a, b (exact) and c enclosed in `c`;
+    /// `c2` = c^2 exactly.
+    pub fn new(form: &ReducedForm, a: &Rational, b: &Rational, c2: &Rational, c: F64I) -> ReducedSystem {
+        let ab2 = Rational::from(a + Rational::from(b * 2u32));
+        let kappa = Rational::from(&form.e1 * &ab2) - a;
+        let r1 = IPoly::from_exact(&form.r1).add(&IPoly::constant(F64I::from_rational(&kappa)));
+        let m = IPoly::from_exact(&form.m);
+        // Zsq = (ab2 - T(U)) / 3
+        let mut zt: Vec<(u8, u8, F64I)> = form.t.iter().map(|(j, c)| (0u8, *j as u8, F64I::from_rational(&(Rational::from(-c) / 3u32)))).collect();
+        let zsq = IPoly { terms: std::mem::take(&mut zt) }.add(&IPoly::constant(F64I::from_rational(&Rational::from(&ab2 / 3u32))));
+        let u = IPoly { terms: vec![(0, 1, F64I::ONE)] };
+        let pq = u.mul(&zsq);
+        let v = IPoly { terms: vec![(0, 0, F64I::ONE), (1, 0, F64I::point(-1.0)), (0, 1, F64I::point(-1.0))] };
+        let alpha = F64I::from_rational(&form.alpha);
+        let beta = F64I::from_rational(&form.beta);
+        let c1 = pq.mul(&v).scale(alpha.sqr()).add(&r1.mul(&r1).scale(F64I::point(-1.0)));
+        let two_b_over_a = F64I::from_rational(&(Rational::from(&form.beta * 2u32) / &form.alpha));
+        let k3 = pq.scale(beta.sqr()).add(&r1.mul(&m).scale(two_b_over_a.neg())).add(&v.mul(&m).mul(&m));
+        let wpoly = IPoly { terms: vec![(1, 0, F64I::ONE)] };
+        let c3 = wpoly.mul(&k3).add(&IPoly::constant(F64I::from_rational(c2).neg()));
+        let grads = [[c1.derivative(0), c1.derivative(1)], [c3.derivative(0), c3.derivative(1)]];
+        ReducedSystem { eqs: [c1, c3], grads, zsq, r1, m, alpha: form.alpha.to_f64(), beta: form.beta.to_f64(), c, alpha_i: alpha, beta_i: beta, alpha_sq: alpha.sqr(), beta_sq: beta.sqr(), two_beta_over_alpha: two_b_over_a, c2: F64I::from_rational(c2) }
+    }
+}
+
+/// A node of the split tree (preorder).
+#[derive(Clone, Debug)]
+pub enum Node2 {
+    Split { dim: u8, at: f64 },
+    /// V < 0 on the box.
+    OutsideV,
+    /// Zsq < 0 on the box.
+    OutsideZ,
+    /// Natural extension of equation k (0: C1, 1: C3) misses 0.
+    Excluded(u8),
+    /// The structured form of equation k misses 0 (see `structured`).
+    Structured(u8),
+    /// Centred form of equation k at `center` misses 0.
+    Centred { eq: u8, center: [f64; 2] },
+    /// Krawczyk operator with center and preconditioner misses the box.
+    Krawczyk { center: [f64; 2], y: [[f64; 2]; 2] },
+    /// Inside solution box j.
+    Covered(u32),
+    Unresolved,
+}
+
+/// A solution box: Krawczyk center and preconditioner, and a Newton-refined point.
+#[derive(Clone, Debug)]
+pub struct Sol2 {
+    pub bx: Box2,
+    pub center: [f64; 2],
+    pub y: [[f64; 2]; 2],
+    pub approx: [f64; 2],
+}
+
+pub struct Reduced2Result {
+    pub tree: Vec<Node2>,
+    pub sols: Vec<Sol2>,
+    pub unresolved: usize,
+    pub boxes: usize,
+}
+
+/// Limits of the reduced search (beyond them the caller falls back to the 4-unknown search).
+#[derive(Clone, Copy, Debug)]
+pub struct Limits2 {
+    pub min_width: f64,
+    pub max_boxes: usize,
+    pub centred_width: f64,
+    pub krawczyk_width: f64,
+    pub newton_width: f64,
+}
+
+impl Default for Limits2 {
+    fn default() -> Self {
+        Limits2 { min_width: 1e-9, max_boxes: 20_000, centred_width: env_f("CW2", 0.25), krawczyk_width: env_f("KW2", 0.06), newton_width: env_f("NW2", 0.06) }
+    }
+}
+
+fn inside(a: &Box2, b: &Box2) -> bool {
+    (0..2).all(|d| b[d].lo <= a[d].lo && a[d].hi <= b[d].hi)
+}
+fn interiors_meet(a: &Box2, b: &Box2) -> bool {
+    (0..2).all(|d| a[d].lo < b[d].hi && b[d].lo < a[d].hi)
+}
+
+/// The Krawczyk image of `x` with center m and preconditioner y: m - Y f(m) + (I - Y J(X))(X - m).
+/// `fm` encloses f(m), `jx` the interval Jacobian over X.
+pub fn krawczyk_image(x: &Box2, m: [f64; 2], y: &[[f64; 2]; 2], fm: &[F64I; 2], jx: &[[F64I; 2]; 2]) -> Box2 {
+    let d = [x[0].sub(F64I::point(m[0])), x[1].sub(F64I::point(m[1]))];
+    std::array::from_fn(|i| {
+        let mut k = F64I::point(m[i]);
+        for r in 0..2 {
+            k = k.sub(F64I::point(y[i][r]).mul(fm[r]));
+        }
+        for j in 0..2 {
+            let mut e = if i == j { F64I::ONE } else { F64I::ZERO };
+            for r in 0..2 {
+                e = e.sub(F64I::point(y[i][r]).mul(jx[r][j]));
+            }
+            k = k.add(e.mul(d[j]));
+        }
+        k
+    })
+}
+
+/// True when the box lies in the open region W > 0, U > 0, V > 0, Zsq > 0.
+fn in_open_region(sys: &ReducedSystem, b: &Box2) -> bool {
+    let v = F64I::ONE.sub(b[0]).sub(b[1]);
+    b[0].lo > 0.0 && b[1].lo > 0.0 && v.lo > 0.0 && sys.zsq.eval(&Powers::new(b)).lo > 0.0
+}
+
+/// C1 and C3 evaluated from their pieces, which cancels far less than the expanded form:
+/// C1 = alpha^2 (U Zsq) V - R1^2, C3 = W (beta^2 (U Zsq) - (2 beta / alpha) R1 M + V M^2) - c^2,
+/// with V = 1 - U - W and each piece by its natural extension.
+pub fn structured(sys: &ReducedSystem, pw: &Powers, b: &Box2) -> [F64I; 2] {
+    let v = F64I::ONE.sub(b[0]).sub(b[1]);
+    let pq = b[1].mul(sys.zsq.eval(pw));
+    let r1 = sys.r1.eval(pw);
+    let m = sys.m.eval(pw);
+    let c1 = sys.alpha_sq.mul(pq).mul(v).sub(r1.sqr());
+    let k3 = sys.beta_sq.mul(pq).sub(sys.two_beta_over_alpha.mul(r1).mul(m)).add(v.mul(m.sqr()));
+    let c3 = b[0].mul(k3).sub(sys.c2);
+    [c1, c3]
+}
+
+fn point_values(sys: &ReducedSystem, m: [f64; 2]) -> [F64I; 2] {
+    let pw = Powers::new(&[F64I::point(m[0]), F64I::point(m[1])]);
+    [sys.eqs[0].eval(&pw), sys.eqs[1].eval(&pw)]
+}
+
+fn jacobian(sys: &ReducedSystem, pw: &Powers) -> [[F64I; 2]; 2] {
+    std::array::from_fn(|i| std::array::from_fn(|j| sys.grads[i][j].eval(pw)))
+}
+
+/// Inverse of the midpoint matrix (None when singular).
+fn mid_inverse(j: &[[F64I; 2]; 2]) -> Option<[[f64; 2]; 2]> {
+    let (a, b, c, d) = (j[0][0].mid(), j[0][1].mid(), j[1][0].mid(), j[1][1].mid());
+    let det = a * d - b * c;
+    if !(det.abs() > 0.0) || !det.is_finite() {
+        return None;
+    }
+    Some([[d / det, -b / det], [-c / det, a / det]])
+}
+
+struct Search2<'a> {
+    sys: &'a ReducedSystem,
+    lim: Limits2,
+    tree: Vec<Node2>,
+    sols: Vec<Sol2>,
+    unresolved: usize,
+    boxes: usize,
+}
+
+impl Search2<'_> {
+    fn process(&mut self, b: Box2) {
+        self.boxes += 1;
+        for (j, s) in self.sols.iter().enumerate() {
+            if inside(&b, &s.bx) {
+                return self.tree.push(Node2::Covered(j as u32));
+            }
+        }
+        if let Some((d, at)) = self.cutting_face(&b) {
+            return self.split(b, d, at);
+        }
+        let v = F64I::ONE.sub(b[0]).sub(b[1]);
+        if v.hi < 0.0 {
+            return self.tree.push(Node2::OutsideV);
+        }
+        let pw = Powers::new(&b);
+        if self.sys.zsq.eval(&pw).hi < 0.0 {
+            return self.tree.push(Node2::OutsideZ);
+        }
+        let st = structured(self.sys, &pw, &b);
+        for k in 0..2 {
+            if !st[k].contains_zero() {
+                return self.tree.push(Node2::Structured(k as u8));
+            }
+        }
+        let wmax = b[0].width().max(b[1].width());
+        let mut jx = None;
+        if wmax <= self.lim.centred_width {
+            if let (Some(m0), Some(m1)) = (short_point_inside(b[0].lo, b[0].hi), short_point_inside(b[1].lo, b[1].hi)) {
+                let m = [m0, m1];
+                let j = jacobian(self.sys, &pw);
+                let fm = point_values(self.sys, m);
+                for k in 0..2 {
+                    let c = fm[k].add(j[k][0].mul(b[0].sub(F64I::point(m[0])))).add(j[k][1].mul(b[1].sub(F64I::point(m[1]))));
+                    if !c.contains_zero() {
+                        return self.tree.push(Node2::Centred { eq: k as u8, center: m });
+                    }
+                }
+                if wmax <= self.lim.krawczyk_width {
+                    if let Some(y) = mid_inverse(&j) {
+                        let k = krawczyk_image(&b, m, &y, &fm, &j);
+                        if (0..2).any(|d| k[d].intersect(b[d]).is_none()) {
+                            return self.tree.push(Node2::Krawczyk { center: m, y });
+                        }
+                        if (0..2).all(|d| k[d].interior_of(b[d])) && in_open_region(self.sys, &b) && !self.clashes(&b) {
+                            let approx = refine(self.sys, m, &b);
+                            self.sols.push(Sol2 { bx: b, center: m, y, approx });
+                            return self.process_again(b);
+                        }
+                    }
+                }
+                jx = Some(j);
+            }
+        }
+        if wmax < self.lim.min_width || self.boxes > self.lim.max_boxes {
+            self.unresolved += 1;
+            return self.tree.push(Node2::Unresolved);
+        }
+        if wmax <= self.lim.newton_width && self.try_new_solution(&b) {
+            return self.process_again(b);
+        }
+        // split the coordinate with the larger smear (|dC/dx| times width) on small boxes
+        let dim = match jx {
+            Some(j) => {
+                let s = |d: usize| (j[0][d].mag() / (1e-300 + j[0][0].mag().max(j[0][1].mag())) + j[1][d].mag() / (1e-300 + j[1][0].mag().max(j[1][1].mag()))) * b[d].width();
+                if s(0) >= s(1) { 0 } else { 1 }
+            }
+            None => if b[0].width() >= b[1].width() { 0 } else { 1 },
+        };
+        let Some(at) = short_point_inside(b[dim].lo, b[dim].hi) else {
+            self.unresolved += 1;
+            return self.tree.push(Node2::Unresolved);
+        };
+        self.split(b, dim, at)
+    }
+
+    fn process_again(&mut self, b: Box2) {
+        self.boxes -= 1;
+        self.process(b)
+    }
+
+    fn split(&mut self, b: Box2, d: usize, at: f64) {
+        let (mut lo, mut hi) = (b, b);
+        lo[d] = F64I::new(b[d].lo, at);
+        hi[d] = F64I::new(at, b[d].hi);
+        self.tree.push(Node2::Split { dim: d as u8, at });
+        self.process(lo);
+        self.process(hi);
+    }
+
+    fn clashes(&self, b: &Box2) -> bool {
+        self.sols.iter().any(|s| interiors_meet(b, &s.bx))
+    }
+
+    fn cutting_face(&self, b: &Box2) -> Option<(usize, f64)> {
+        for s in &self.sols {
+            if !interiors_meet(b, &s.bx) {
+                continue;
+            }
+            for d in 0..2 {
+                if b[d].lo < s.bx[d].lo && s.bx[d].lo < b[d].hi {
+                    return Some((d, s.bx[d].lo));
+                }
+                if b[d].lo < s.bx[d].hi && s.bx[d].hi < b[d].hi {
+                    return Some((d, s.bx[d].hi));
+                }
+            }
+        }
+        None
+    }
+
+    /// Newton from the box centre; on convergence near the box, a Krawczyk box around the point
+    /// (radii from the Newton step's scale, shrinking) is tried and registered.
+    fn try_new_solution(&mut self, b: &Box2) -> bool {
+        let x0 = [b[0].mid(), b[1].mid()];
+        let wd = [b[0].width(), b[1].width()];
+        let Some(x) = newton_near(self.sys, x0, 2.0 * wd[0].max(wd[1])) else { return false };
+        if !(0..2).all(|d| b[d].lo - 0.5 * wd[d] <= x[d] && x[d] <= b[d].hi + 0.5 * wd[d]) {
+            return false;
+        }
+        if self.sols.iter().any(|s| (0..2).all(|d| s.bx[d].contains(x[d]))) {
+            return false;
+        }
+        let mut r = wd[0].max(wd[1]).max(1e-6);
+        for _ in 0..12 {
+            let cand: Box2 = std::array::from_fn(|d| {
+                let rd = r.max(1e-13 * (1.0 + x[d].abs()));
+                let lo = short_point_inside((x[d] - 2.0 * rd).next_down(), (x[d] - rd).next_down()).unwrap_or((x[d] - rd).next_down());
+                let hi = short_point_inside((x[d] + rd).next_up(), (x[d] + 2.0 * rd).next_up()).unwrap_or((x[d] + rd).next_up());
+                F64I::new(lo, hi)
+            });
+            if !self.clashes(&cand) && in_open_region(self.sys, &cand) {
+                if let Some((m, y)) = krawczyk_proves(self.sys, &cand) {
+                    let approx = refine(self.sys, x, &cand);
+                    self.sols.push(Sol2 { bx: cand, center: m, y, approx });
+                    return true;
+                }
+            }
+            r *= 0.25;
+        }
+        false
+    }
+}
+
+/// Krawczyk test on `b` at its short midpoint: Some((center, preconditioner)) when K(b) lies in
+/// the interior of b (exactly one zero of (C1, C3) in b).
+pub fn krawczyk_proves(sys: &ReducedSystem, b: &Box2) -> Option<([f64; 2], [[f64; 2]; 2])> {
+    let m = [short_point_inside(b[0].lo, b[0].hi)?, short_point_inside(b[1].lo, b[1].hi)?];
+    let j = jacobian(sys, &Powers::new(b));
+    let y = mid_inverse(&j)?;
+    let k = krawczyk_image(b, m, &y, &point_values(sys, m), &j);
+    (0..2).all(|d| k[d].interior_of(b[d])).then_some((m, y))
+}
+
+/// Newton from `x0` that gives up when an iterate moves farther than `reach` (max norm) from
+/// the start or has not converged after 12 steps.
+fn newton_near(sys: &ReducedSystem, x0: [f64; 2], reach: f64) -> Option<[f64; 2]> {
+    let mut x = x0;
+    for _ in 0..12 {
+        let (f, j) = f64_values(sys, x);
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        if !(det.abs() > 0.0) {
+            return None;
+        }
+        let dx = [(f[0] * j[1][1] - f[1] * j[0][1]) / det, (j[0][0] * f[1] - j[1][0] * f[0]) / det];
+        x = [x[0] - dx[0], x[1] - dx[1]];
+        if !((x[0] - x0[0]).abs() <= reach && (x[1] - x0[1]).abs() <= reach) {
+            return None;
+        }
+        if dx[0].abs().max(dx[1].abs()) <= 1e-14 * (1.0 + x[0].abs().max(x[1].abs())) {
+            return Some(x);
+        }
+    }
+    None
+}
+
+/// f64 values and Jacobian of (C1, C3) at a point (plain floating point: guides Newton only).
+fn f64_values(sys: &ReducedSystem, x: [f64; 2]) -> ([f64; 2], [[f64; 2]; 2]) {
+    let mut pw = [1.0f64; MAXP];
+    let mut pu = [1.0f64; MAXP];
+    for k in 1..MAXP {
+        pw[k] = pw[k - 1] * x[0];
+        pu[k] = pu[k - 1] * x[1];
+    }
+    let ev = |p: &IPoly| p.terms.iter().map(|&(i, j, c)| c.lo * pw[i as usize] * pu[j as usize]).sum::<f64>();
+    ([ev(&sys.eqs[0]), ev(&sys.eqs[1])], std::array::from_fn(|i| std::array::from_fn(|k| ev(&sys.grads[i][k]))))
+}
+
+/// Plain f64 Newton on (C1, C3).
+fn newton(sys: &ReducedSystem, mut x: [f64; 2]) -> Option<[f64; 2]> {
+    for _ in 0..30 {
+        let (f, j) = f64_values(sys, x);
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        if !(det.abs() > 0.0) {
+            return None;
+        }
+        let dx = [(f[0] * j[1][1] - f[1] * j[0][1]) / det, (j[0][0] * f[1] - j[1][0] * f[0]) / det];
+        x = [x[0] - dx[0], x[1] - dx[1]];
+        if !x[0].is_finite() || !x[1].is_finite() {
+            return None;
+        }
+        if dx[0].abs().max(dx[1].abs()) <= 1e-15 * (1.0 + x[0].abs().max(x[1].abs())) {
+            return Some(x);
+        }
+    }
+    Some(x).filter(|x| x[0].is_finite() && x[1].is_finite())
+}
+
+/// Newton-refined point of a solution box (for reports), or its start.
+fn refine(sys: &ReducedSystem, start: [f64; 2], b: &Box2) -> [f64; 2] {
+    match newton(sys, start) {
+        Some(x) if (0..2).all(|d| b[d].contains(x[d])) => x,
+        _ => start,
+    }
+}
+
+/// Searches [0, 1]^2.
+pub fn search(sys: &ReducedSystem, lim: Limits2) -> Reduced2Result {
+    let mut s = Search2 { sys, lim, tree: Vec::new(), sols: Vec::new(), unresolved: 0, boxes: 0 };
+    s.process([F64I::new(0.0, 1.0), F64I::new(0.0, 1.0)]);
+    Reduced2Result { tree: s.tree, sols: s.sols, unresolved: s.unresolved, boxes: s.boxes }
+}
+
+fn env_f(k: &str, d: f64) -> f64 {
+    std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
+}

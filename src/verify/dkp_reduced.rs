@@ -1,0 +1,400 @@
+//! Independent verification of reduced DKP certificates (schema `rps3/dkp/4`, see
+//! `crate::cert::dkp_reduced` and docs/certificates.md).
+//!
+//! The checker derives the reduction itself, exactly, from the geometry (`crate::robot` and the
+//! polynomial normal form `algebra::reduce_square`): it reduces F1, F3 and the leg sum modulo
+//! v^2 = 1 - u^2 - w^2 and z^2 = ((a + 2b) - T) / 3 for the roles the certificate names, checks the
+//! shape G1 - a = alpha z u v + R1(w^2, u^2), G3 = w (beta z u + v M(w^2, u^2)) with alpha, beta
+//! nonzero, builds C1 and C3 with its own big-rational arithmetic (num-rational), and re-runs every
+//! leaf and Krawczyk test in exact rational interval arithmetic. Nothing from `crate::solve` is
+//! used. Why the count is 4 per solution box: docs/certificates.md ("schema 4").
+
+use super::exact::{from_rug, parse_q, QI};
+use super::VerifyError;
+use crate::cert::dkp_reduced::{ReducedDkpCertificate, DKP_SCHEMA_V4};
+use crate::poly::MPoly;
+use crate::robot::{algebra, dkp_system, parse_positive_rational, Design, Om};
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+use std::collections::BTreeMap;
+
+fn malformed(m: impl Into<String>) -> VerifyError {
+    VerifyError::Malformed(m.into())
+}
+fn invalid(m: impl Into<String>) -> VerifyError {
+    VerifyError::Invalid(m.into())
+}
+
+/// A polynomial in (W, U) with exact coefficients.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Bi(BTreeMap<(u32, u32), BigRational>);
+
+impl Bi {
+    fn c(x: BigRational) -> Bi {
+        let mut m = BTreeMap::new();
+        if !x.is_zero() {
+            m.insert((0, 0), x);
+        }
+        Bi(m)
+    }
+    fn mono(i: u32, j: u32, x: BigRational) -> Bi {
+        let mut m = BTreeMap::new();
+        m.insert((i, j), x);
+        Bi(m)
+    }
+    fn add(&self, o: &Bi) -> Bi {
+        let mut m = self.0.clone();
+        for (k, v) in &o.0 {
+            let e = m.entry(*k).or_insert_with(BigRational::zero);
+            *e += v;
+            if e.is_zero() {
+                m.remove(k);
+            }
+        }
+        Bi(m)
+    }
+    fn scale(&self, k: &BigRational) -> Bi {
+        Bi(self.0.iter().filter(|_| !k.is_zero()).map(|(e, v)| (*e, v * k)).collect())
+    }
+    fn sub(&self, o: &Bi) -> Bi {
+        self.add(&o.scale(&-BigRational::one()))
+    }
+    fn mul(&self, o: &Bi) -> Bi {
+        let mut r = Bi::default();
+        for ((i, j), a) in &self.0 {
+            for ((k, l), b) in &o.0 {
+                r = r.add(&Bi::mono(i + k, j + l, a * b));
+            }
+        }
+        r
+    }
+    fn deriv(&self, var: usize) -> Bi {
+        let mut r = Bi::default();
+        for ((i, j), a) in &self.0 {
+            let k = if var == 0 { *i } else { *j };
+            if k > 0 {
+                let (i2, j2) = if var == 0 { (i - 1, *j) } else { (*i, j - 1) };
+                r = r.add(&Bi::mono(i2, j2, a * BigRational::from_integer(k.into())));
+            }
+        }
+        r
+    }
+    /// Exact natural interval extension over a box (W, U).
+    fn eval(&self, b: &[QI; 2]) -> QI {
+        let mut acc = QI::point(BigRational::zero());
+        for ((i, j), a) in &self.0 {
+            acc = acc.add(&b[0].powi(*i).mul(&b[1].powi(*j)).scale(a));
+        }
+        acc
+    }
+}
+
+/// The reduced instance rebuilt from the geometry.
+struct Reduced {
+    c1: Bi,
+    c3: Bi,
+    grads: [[Bi; 2]; 2],
+    zsq: Bi,
+    r1: Bi,
+    m: Bi,
+    alpha_sq: BigRational,
+    beta_sq: BigRational,
+    two_beta_over_alpha: BigRational,
+    c2: BigRational,
+}
+
+fn unknown_index(om: Om, name: &str) -> Option<usize> {
+    om.unknowns().iter().position(|n| *n == name).filter(|&i| i > 0)
+}
+
+fn build(design: &Design, om: Om, rho: &[rug::Rational; 3], roles: [usize; 3]) -> Result<Reduced, VerifyError> {
+    let [u, v, w] = roles;
+    let sys = dkp_system(design, om);
+    let n = 4;
+    let mut unit_rest = MPoly::one(n);
+    for k in [u, w] {
+        let mut e = vec![0u32; n];
+        e[k] = 2;
+        unit_rest.add_term(e, rug::Rational::from(-1));
+    }
+    let mut z2 = MPoly::zero(n);
+    z2.add_term(vec![2, 0, 0, 0], rug::Rational::from(3));
+    let sum = algebra::sub(&algebra::add(&sys.f[0], &algebra::scale(&sys.f[1], &rug::Rational::from(2))), &z2);
+    let t = algebra::reduce_square(&sum, v, &unit_rest);
+    let sq = |r: &rug::Rational| rug::Rational::from(r * r);
+    let a = sq(&rho[0]);
+    let b = rug::Rational::from(sq(&rho[1]) + sq(&rho[2])) / 2u32;
+    let d = rug::Rational::from(sq(&rho[1]) - sq(&rho[2]));
+    let ab2 = rug::Rational::from(&a + rug::Rational::from(&b * 2u32));
+    // z^2 -> (ab2 - T) / 3
+    let zimg = algebra::scale(&algebra::sub(&MPoly::constant(n, ab2.clone()), &t), &rug::Rational::from((1, 3)));
+    let reduce = |p: &MPoly| algebra::reduce_square(&algebra::reduce_square(p, v, &unit_rest), 0, &zimg);
+    let g1 = algebra::sub(&reduce(&sys.f[0]), &MPoly::constant(n, a.clone()));
+    let g3 = reduce(&sys.f[2]);
+    let shape = |m: &str| invalid(format!("the reduced form does not hold for roles u, v, w = {}: {m}", roles.map(|i| om.unknowns()[i]).join(", ")));
+    // T in u^2 only
+    let mut zsq = Bi::c(from_rug(&ab2) / BigRational::from_integer(3.into()));
+    for (e, c) in t.terms() {
+        if (0..n).any(|k| k != u && e[k] != 0) || e[u] % 2 != 0 {
+            return Err(shape("the leg sum involves more than u^2"));
+        }
+        zsq = zsq.sub(&Bi::mono(0, e[u] / 2, from_rug(c) / BigRational::from_integer(3.into())));
+    }
+    let mut alpha = BigRational::zero();
+    let mut r1 = Bi::default();
+    for (e, c) in g1.terms() {
+        if e[0] == 1 && e[u] == 1 && e[v] == 1 && e[w] == 0 {
+            alpha = from_rug(c);
+        } else if e[0] == 0 && e[v] == 0 && e[u] % 2 == 0 && e[w] % 2 == 0 {
+            r1 = r1.add(&Bi::mono(e[w] / 2, e[u] / 2, from_rug(c)));
+        } else {
+            return Err(shape("G1 has a term outside alpha z u v + R1(w^2, u^2)"));
+        }
+    }
+    let mut beta = BigRational::zero();
+    let mut m = Bi::default();
+    for (e, c) in g3.terms() {
+        if e[0] == 1 && e[u] == 1 && e[w] == 1 && e[v] == 0 {
+            beta = from_rug(c);
+        } else if e[0] == 0 && e[v] == 1 && e[u] % 2 == 0 && e[w] % 2 == 1 {
+            m = m.add(&Bi::mono((e[w] - 1) / 2, e[u] / 2, from_rug(c)));
+        } else {
+            return Err(shape("G3 has a term outside w (beta z u + v M(w^2, u^2))"));
+        }
+    }
+    if alpha.is_zero() || beta.is_zero() {
+        return Err(shape("alpha or beta is zero"));
+    }
+    let d = from_rug(&d);
+    if d.is_zero() {
+        return Err(invalid("schema rps3/dkp/4 needs rho2 != rho3 (c != 0)"));
+    }
+    let c2 = &d * &d / BigRational::from_integer(12.into());
+    let one = BigRational::one();
+    let vv = Bi::c(one.clone()).sub(&Bi::mono(1, 0, one.clone())).sub(&Bi::mono(0, 1, one.clone()));
+    let pq = Bi::mono(0, 1, one.clone()).mul(&zsq);
+    let alpha_sq = &alpha * &alpha;
+    let beta_sq = &beta * &beta;
+    let two_beta_over_alpha = BigRational::from_integer(2.into()) * &beta / &alpha;
+    let c1 = pq.mul(&vv).scale(&alpha_sq).sub(&r1.mul(&r1));
+    let k3 = pq.scale(&beta_sq).sub(&r1.mul(&m).scale(&two_beta_over_alpha)).add(&vv.mul(&m).mul(&m));
+    let c3 = Bi::mono(1, 0, one).mul(&k3).sub(&Bi::c(c2.clone()));
+    let grads = [[c1.deriv(0), c1.deriv(1)], [c3.deriv(0), c3.deriv(1)]];
+    Ok(Reduced { c1, c3, grads, zsq, r1, m, alpha_sq, beta_sq, two_beta_over_alpha, c2 })
+}
+
+impl Reduced {
+    fn eq(&self, k: usize) -> &Bi {
+        if k == 0 { &self.c1 } else { &self.c3 }
+    }
+    fn v(b: &[QI; 2]) -> QI {
+        QI::point(BigRational::one()).sub(&b[0]).sub(&b[1])
+    }
+    /// The structured form (the same formula as the producer's, in exact arithmetic).
+    fn structured(&self, b: &[QI; 2], k: usize) -> QI {
+        let v = Self::v(b);
+        let pq = b[1].mul(&self.zsq.eval(b));
+        let r1 = self.r1.eval(b);
+        if k == 0 {
+            return pq.mul(&v).scale(&self.alpha_sq).sub(&r1.powi(2));
+        }
+        let m = self.m.eval(b);
+        let k3 = pq.scale(&self.beta_sq).sub(&r1.mul(&m).scale(&self.two_beta_over_alpha)).add(&v.mul(&m.powi(2)));
+        b[0].mul(&k3).sub(&QI::point(self.c2.clone()))
+    }
+    fn at(&self, k: usize, m: &[BigRational; 2]) -> QI {
+        self.eq(k).eval(&[QI::point(m[0].clone()), QI::point(m[1].clone())])
+    }
+    fn centred(&self, b: &[QI; 2], k: usize, m: &[BigRational; 2]) -> QI {
+        let mut acc = self.at(k, m);
+        for d in 0..2 {
+            acc = acc.add(&self.grads[k][d].eval(b).mul(&b[d].sub(&QI::point(m[d].clone()))));
+        }
+        acc
+    }
+    /// K(X) = m - Y f(m) + (I - Y J(X)) (X - m), in the producer's order of operations.
+    fn krawczyk(&self, b: &[QI; 2], m: &[BigRational; 2], y: &[[BigRational; 2]; 2]) -> [QI; 2] {
+        let fm = [self.at(0, m), self.at(1, m)];
+        let j: [[QI; 2]; 2] = std::array::from_fn(|i| std::array::from_fn(|k| self.grads[i][k].eval(b)));
+        let dx: [QI; 2] = std::array::from_fn(|d| b[d].sub(&QI::point(m[d].clone())));
+        std::array::from_fn(|i| {
+            let mut k = QI::point(m[i].clone());
+            for r in 0..2 {
+                k = k.sub(&fm[r].scale(&y[i][r]));
+            }
+            for c in 0..2 {
+                let mut e = QI::point(if i == c { BigRational::one() } else { BigRational::zero() });
+                for r in 0..2 {
+                    e = e.sub(&j[r][c].scale(&y[i][r]));
+                }
+                k = k.add(&e.mul(&dx[c]));
+            }
+            k
+        })
+    }
+    fn in_open_region(&self, b: &[QI; 2]) -> bool {
+        b[0].lo.is_positive() && b[1].lo.is_positive() && Self::v(b).lo.is_positive() && self.zsq.eval(b).lo.is_positive()
+    }
+}
+
+fn parse_pair(p: &[String; 2], what: &str) -> Result<QI, VerifyError> {
+    let lo = parse_q(&p[0]).map_err(malformed)?;
+    let hi = parse_q(&p[1]).map_err(malformed)?;
+    if lo >= hi {
+        return Err(invalid(format!("{what}: empty or degenerate interval [{}, {}]", p[0], p[1])));
+    }
+    Ok(QI::new(lo, hi))
+}
+
+fn parse_list(body: &str, n: usize, pos: usize) -> Result<Vec<BigRational>, VerifyError> {
+    let v: Vec<BigRational> = body.split(',').map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
+    if v.len() != n {
+        return Err(malformed(format!("leaf {pos}: expected {n} numbers")));
+    }
+    Ok(v)
+}
+
+fn interiors_meet(a: &[QI; 2], b: &[QI; 2]) -> bool {
+    (0..2).all(|d| a[d].lo < b[d].hi && b[d].lo < a[d].hi)
+}
+
+/// Checks a reduced DKP certificate (JSON value).
+pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
+    let cert: ReducedDkpCertificate =
+        serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a reduced DKP certificate: {e}")))?;
+    verify_certificate(&cert)
+}
+
+/// Checks a parsed reduced DKP certificate.
+pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, VerifyError> {
+    if cert.schema != DKP_SCHEMA_V4 {
+        return Err(malformed(format!("schema {:?} is not {DKP_SCHEMA_V4:?}", cert.schema)));
+    }
+    let pos = |s: &str, what: &str| parse_positive_rational(s).map_err(|e| malformed(format!("{what}: {e}")));
+    let design = Design::new(pos(&cert.g, "g")?, pos(&cert.h, "h")?).map_err(malformed)?;
+    let rho: [rug::Rational; 3] = [pos(&cert.rho[0], "rho1")?, pos(&cert.rho[1], "rho2")?, pos(&cert.rho[2], "rho3")?];
+    let om = Om::from_number(cert.om).ok_or_else(|| malformed(format!("unknown operation mode {}", cert.om)))?;
+    if cert.unknowns.iter().map(String::as_str).ne(om.unknowns().iter().copied()) {
+        return Err(invalid(format!("unknowns {:?} are not those of OM{}", cert.unknowns, cert.om)));
+    }
+    let mut roles = [0usize; 3];
+    for (k, name) in cert.roles.iter().enumerate() {
+        roles[k] = unknown_index(om, name).ok_or_else(|| invalid(format!("role {name:?} is not a quaternion unknown of OM{}", cert.om)))?;
+    }
+    if roles[0] == roles[1] || roles[0] == roles[2] || roles[1] == roles[2] {
+        return Err(invalid("the roles u, v, w must be three different unknowns"));
+    }
+    let red = build(&design, om, &rho, roles)?;
+
+    // 1. The domain: every real solution has W = w^2 and U = u^2 in [0, 1].
+    let dom = [parse_pair(&cert.domain[0], "domain")?, parse_pair(&cert.domain[1], "domain")?];
+    for d in &dom {
+        if d.lo.is_positive() || d.hi < BigRational::one() {
+            return Err(invalid("the domain does not contain [0, 1]^2"));
+        }
+    }
+
+    // 2. Solution boxes: Krawczyk in the open region, pairwise disjoint.
+    let mut sols: Vec<[QI; 2]> = Vec::new();
+    for (j, s) in cert.solutions.iter().enumerate() {
+        let b = [parse_pair(&s.bx[0], "solution box")?, parse_pair(&s.bx[1], "solution box")?];
+        let m = [parse_q(&s.center[0]).map_err(malformed)?, parse_q(&s.center[1]).map_err(malformed)?];
+        if !(0..2).all(|d| b[d].lo <= m[d] && m[d] <= b[d].hi) {
+            return Err(invalid(format!("solution {j}: the Krawczyk center is not in the box")));
+        }
+        let y: [[BigRational; 2]; 2] = [
+            [parse_q(&s.precond[0][0]).map_err(malformed)?, parse_q(&s.precond[0][1]).map_err(malformed)?],
+            [parse_q(&s.precond[1][0]).map_err(malformed)?, parse_q(&s.precond[1][1]).map_err(malformed)?],
+        ];
+        if !red.in_open_region(&b) {
+            return Err(invalid(format!("solution {j}: the box is not inside the open region W, U, 1 - U - W, Zsq > 0")));
+        }
+        let k = red.krawczyk(&b, &m, &y);
+        if !(0..2).all(|d| k[d].interior_of(&b[d])) {
+            return Err(invalid(format!("solution {j}: the Krawczyk test fails")));
+        }
+        if let Some(i) = sols.iter().position(|o| interiors_meet(o, &b)) {
+            return Err(invalid(format!("solution boxes {i} and {j} overlap")));
+        }
+        sols.push(b);
+    }
+
+    // 3. The tree tiles the domain; every leaf is outside the region, excluded, or covered.
+    let mut stack: Vec<[QI; 2]> = vec![dom];
+    let mut p = 0usize;
+    let mut leaves = 0usize;
+    while let Some(b) = stack.pop() {
+        let tok = cert.tree.get(p).ok_or_else(|| invalid("the tree ends before the domain is covered"))?;
+        p += 1;
+        let (tag, rest) = tok.split_at(tok.char_indices().nth(1).map(|(i, _)| i).unwrap_or(tok.len()));
+        let eq_of = |r: &str| match r {
+            "0" => Ok(0usize),
+            "1" => Ok(1usize),
+            _ => Err(malformed(format!("leaf {p}: bad equation in {tok:?}"))),
+        };
+        let ok = match tag {
+            "s" => {
+                let (d, at) = rest.split_once(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
+                let d: usize = match d {
+                    "0" => 0,
+                    "1" => 1,
+                    _ => return Err(malformed(format!("split on unknown {d}"))),
+                };
+                let at = parse_q(at).map_err(malformed)?;
+                if !(b[d].lo < at && at < b[d].hi) {
+                    return Err(invalid(format!("split point {at} outside the box")));
+                }
+                let (mut lo, mut hi) = (b.clone(), b.clone());
+                lo[d] = QI::new(b[d].lo.clone(), at.clone());
+                hi[d] = QI::new(at, b[d].hi.clone());
+                stack.push(hi);
+                stack.push(lo);
+                continue;
+            }
+            "v" if rest.is_empty() => Reduced::v(&b).hi.is_negative(),
+            "z" if rest.is_empty() => red.zsq.eval(&b).hi.is_negative(),
+            "e" => !red.eq(eq_of(rest)?).eval(&b).contains_zero(),
+            "t" => !red.structured(&b, eq_of(rest)?).contains_zero(),
+            "c" => {
+                let (k, body) = rest.split_once(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
+                let m = parse_list(body, 2, p)?;
+                !red.centred(&b, eq_of(k)?, &[m[0].clone(), m[1].clone()]).contains_zero()
+            }
+            "n" => {
+                let body = rest.strip_prefix(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
+                let v = parse_list(body, 6, p)?;
+                let k = red.krawczyk(&b, &[v[0].clone(), v[1].clone()], &[[v[2].clone(), v[3].clone()], [v[4].clone(), v[5].clone()]]);
+                (0..2).any(|d| k[d].hi < b[d].lo || b[d].hi < k[d].lo)
+            }
+            "l" => {
+                let j: usize = rest.parse().map_err(|_| malformed(format!("bad token {tok:?}")))?;
+                let s = sols.get(j).ok_or_else(|| malformed(format!("no solution box {j}")))?;
+                (0..2).all(|d| b[d].subset_of(&s[d]))
+            }
+            _ => return Err(malformed(format!("bad tree token {tok:?}"))),
+        };
+        if !ok {
+            return Err(invalid(format!("leaf {p}: the test {tok} does not hold on its box")));
+        }
+        leaves += 1;
+    }
+    if p != cert.tree.len() {
+        return Err(invalid("the tree has tokens left after the domain is covered"));
+    }
+
+    // 4. The claim: 4 real solutions (2 poses) per solution box.
+    let n = sols.len();
+    if cert.claim.real_solutions != 4 * n || cert.claim.poses != 2 * n {
+        return Err(invalid(format!(
+            "the claim ({} real solutions, {} poses) is not what the boxes prove ({} real solutions, {} poses)",
+            cert.claim.real_solutions,
+            cert.claim.poses,
+            4 * n,
+            2 * n
+        )));
+    }
+    Ok(format!(
+        "DKP OM{} at rho = ({}, {}, {}): exactly {} real solutions = {} poses (reduced form, {} leaves checked)",
+        cert.om, cert.rho[0], cert.rho[1], cert.rho[2], 4 * n, 2 * n, leaves
+    ))
+}

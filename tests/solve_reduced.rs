@@ -1,0 +1,135 @@
+//! The reduced search (schema rps3/dkp/4) against the four-unknown search (schema 3), and its
+//! certificates against tampering.
+use rps3::cert::DkpCert;
+use rps3::robot::{dkp_system, Design, Om};
+use rps3::solve::{solve_with_system, SolveOptions};
+use rug::Rational;
+use serde_json::Value;
+
+fn rho_of(r: [&str; 3]) -> [Rational; 3] {
+    std::array::from_fn(|i| rps3::robot::parse_positive_rational(r[i]).unwrap())
+}
+
+/// Joint positions with two decimals from a fixed LCG, rho2 != rho3.
+fn points(n: usize) -> Vec<[Rational; 3]> {
+    let mut s: u64 = 2026;
+    let mut next = || {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (s >> 33) % 1000
+    };
+    let mut out = Vec::new();
+    while out.len() < n {
+        let c = [250 + next() * 2 / 10 * 1, 250 + next() * 15 / 100, 250 + next() * 15 / 100];
+        if c[1] != c[2] {
+            out.push(std::array::from_fn(|i| Rational::from((c[i] as i64, 100))));
+        }
+    }
+    out
+}
+
+#[test]
+fn reduced_and_four_unknown_searches_agree_on_counts_poses_and_signs() {
+    let full_opts = SolveOptions { four_unknowns: true, ..SolveOptions::default() };
+    let mut compared_poses = 0;
+    for om in [Om::One, Om::Two] {
+        let sys = dkp_system(&Design::unit(), om);
+        for rho in points(30) {
+            let red = solve_with_system(&sys, &rho, &SolveOptions::default());
+            let full = solve_with_system(&sys, &rho, &full_opts);
+            assert_eq!(red.status, rps3::solve::Status::Certified, "{rho:?}");
+            assert!(matches!(red.certificate, Some(DkpCert::Reduced(_))), "{rho:?} OM{}: the reduced search decides", om.number());
+            assert_eq!(red.real_solutions, full.real_solutions, "{rho:?} OM{}", om.number());
+            assert_eq!(red.poses.len(), full.poses.len());
+            for p in &red.poses {
+                let q = full.poses.iter().find(|f| (0..4).all(|i| (f.unknowns[i] - p.unknowns[i]).abs() < 1e-7)).unwrap_or_else(|| panic!("{rho:?} OM{}: pose {:?} not found by the four-unknown search", om.number(), p.unknowns));
+                if let (Some(a), Some(b)) = (p.det_a_sign, q.det_a_sign) {
+                    assert_eq!(a, b, "{rho:?} det A sign");
+                }
+                assert!(p.det_a_sign.is_some(), "{rho:?}: the lifted box decides the sign of det A");
+                compared_poses += 1;
+            }
+        }
+    }
+    assert!(compared_poses > 200, "{compared_poses}");
+}
+
+#[test]
+fn rho2_equal_rho3_uses_the_four_unknown_search() {
+    let sys = dkp_system(&Design::unit(), Om::One);
+    let o = solve_with_system(&sys, &rho_of(["3.90", "3.24", "3.24"]), &SolveOptions::default());
+    assert!(matches!(o.certificate, Some(DkpCert::Search(_))));
+    assert_eq!(o.real_solutions, 16);
+}
+
+fn cert(om: Om, r: [&str; 3]) -> Value {
+    let o = solve_with_system(&dkp_system(&Design::unit(), om), &rho_of(r), &SolveOptions::default());
+    let c = o.certificate.expect("certified");
+    assert!(matches!(c, DkpCert::Reduced(_)));
+    serde_json::to_value(&c).unwrap()
+}
+
+fn assert_invalid(v: &Value, what: &str) {
+    match rps3::verify::verify_value(v) {
+        Err(e) => assert!(!format!("{e}").is_empty()),
+        Ok(s) => panic!("{what}: tampered certificate accepted: {s}"),
+    }
+}
+
+#[test]
+fn reduced_certificates_verify_and_tampering_is_caught() {
+    for om in [Om::One, Om::Two] {
+        let v = cert(om, ["3.70", "3.10", "3.50"]);
+        let s = rps3::verify::verify_value(&v).expect("valid");
+        assert!(s.contains("reduced form"), "{s}");
+        let n = v["solutions"].as_array().unwrap().len();
+        assert!(s.contains(&format!("exactly {} real solutions", 4 * n)), "{s}");
+
+        let mut t = v.clone();
+        t["solutions"][0]["box"][0][0] = Value::String("1/3".into());
+        assert_invalid(&t, "moved solution box endpoint");
+        let mut t = v.clone();
+        let tree = t["tree"].as_array_mut().unwrap();
+        let k = tree.iter().position(|x| !x.as_str().unwrap().starts_with('s')).unwrap();
+        tree.remove(k);
+        assert_invalid(&t, "dropped leaf");
+        let mut t = v.clone();
+        t["rho"][1] = Value::String("63/20".into());
+        assert_invalid(&t, "changed rho");
+        let mut t = v.clone();
+        t["claim"]["real_solutions"] = Value::from(4 * n + 4);
+        t["claim"]["poses"] = Value::from(2 * n + 2);
+        assert_invalid(&t, "changed count");
+        let mut t = v.clone();
+        t["om"] = Value::from(if om == Om::One { 2 } else { 1 });
+        assert_invalid(&t, "swapped OM");
+        let mut t = v.clone();
+        t["solutions"].as_array_mut().unwrap().pop();
+        t["claim"]["real_solutions"] = Value::from(4 * n - 4);
+        t["claim"]["poses"] = Value::from(2 * n - 2);
+        assert_invalid(&t, "dropped solution box");
+        let mut t = v.clone();
+        let r = t["roles"].as_array().unwrap().clone();
+        t["roles"] = Value::from(vec![r[0].clone(), r[2].clone(), r[1].clone()]);
+        assert_invalid(&t, "swapped roles v, w");
+        // an exclusion leaf that names the other equation
+        let mut t = v.clone();
+        let tree = t["tree"].as_array_mut().unwrap();
+        let k = tree.iter().position(|x| x.as_str().unwrap().starts_with("t0") || x.as_str().unwrap().starts_with("t1")).expect("a structured leaf");
+        let s = tree[k].as_str().unwrap().to_string();
+        tree[k] = Value::String(if s == "t0" { "t1".into() } else { "t0".into() });
+        assert_invalid(&t, "exclusion by the wrong equation");
+        let mut t = v.clone();
+        t["domain"][1][1] = Value::String("1/2".into());
+        assert_invalid(&t, "shrunk domain");
+        let mut t = v.clone();
+        t["tree"].as_array_mut().unwrap().push(Value::String("v".into()));
+        assert_invalid(&t, "extra token");
+    }
+}
+
+#[test]
+fn reduced_schema_refuses_rho2_equal_rho3() {
+    let mut v = cert(Om::Two, ["3.79", "3.24", "3.25"]);
+    v["rho"][2] = Value::String("81/25".into());
+    assert_invalid(&v, "c = 0 under schema 4");
+}

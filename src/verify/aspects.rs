@@ -441,6 +441,8 @@ pub enum LeafKind {
     Monotone { axis: usize, enlarge: u32 },
     CriticalFree,
     Apex,
+    /// Cube charts only: the blow-up at a triple point of the chart boundary.
+    Triple,
 }
 
 impl LeafKind {
@@ -452,6 +454,7 @@ impl LeafKind {
             LeafKind::Monotone { axis, enlarge } => format!("m{axis}{enlarge}"),
             LeafKind::CriticalFree => "C".into(),
             LeafKind::Apex => "A".into(),
+            LeafKind::Triple => "B".into(),
         }
     }
 }
@@ -542,6 +545,7 @@ impl Tree {
                 b'N' => LeafKind::Sign(-1),
                 b'C' => LeafKind::CriticalFree,
                 b'A' => LeafKind::Apex,
+                b'B' if cube => LeafKind::Triple,
                 b'm' => {
                     let ax = *b.get(pos).ok_or("tree string ends early")?;
                     let en = *b.get(pos + 1).ok_or("tree string ends early")?;
@@ -625,6 +629,7 @@ pub fn check_leaf(cp: &ChartPolys, chart: usize, lo: &[f64; 3], hi: &[f64; 3], k
     let c = &cp.charts[chart];
     let m = m_range(lo, hi);
     match kind {
+        LeafKind::Triple => return Err("no B leaves in schema 1".into()),
         LeafKind::Outside => {
             let ok = if chart_space { m.lo >= 1.0 } else { m.lo > 1.0 };
             if !ok {
@@ -767,7 +772,7 @@ pub fn join_pieces(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Res
                     }
                 }
                 LeafKind::CriticalFree => kinds[3] += 1,
-                LeafKind::Apex => kinds[4] += 1,
+                LeafKind::Apex | LeafKind::Triple => kinds[4] += 1,
             }
             v.push(slots);
         }
@@ -1334,6 +1339,8 @@ pub struct CubePolys {
     pub crit_v0: Vec<CritPolys>,
     /// The apex blow-up (top face) per chart j: G = V / r^2, H = W / r.
     pub apex: Option<Vec<CritPolys>>,
+    /// Per face: the triple points (0, +-1/sqrt3, 0) where G vanishes to order 3 (side faces).
+    pub triple: Vec<Vec<Option<TriplePoint>>>,
 }
 
 /// D homogenised in q: every term times |q|^(dq - deg), dq the largest q-degree (D must be odd
@@ -1421,7 +1428,8 @@ impl CubePolys {
                 }
             }
         }
-        Ok(CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex })
+        let triple = f.iter().enumerate().map(|(face, fp)| if face == 0 { vec![] } else { vec![triple_point(fp, dq, 0), triple_point(fp, dq, 1), triple_point(fp, dq, -1)] }).collect();
+        Ok(CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex, triple })
     }
 }
 
@@ -1482,6 +1490,12 @@ pub fn check_cube_leaf(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], k
             }
             Ok(None)
         }
+        LeafKind::Triple => {
+            if t % 3 != 0 || t / 3 == 0 || !check_triple(&cp.triple[t / 3], lo, hi) {
+                return Err("triple-point check fails".into());
+            }
+            Ok(None)
+        }
         LeafKind::Apex => {
             let ap = cp.apex.as_ref().ok_or("F has terms of degree < 3 at the apex: no blow-up")?;
             if t != 0 || (0..3).any(|k| !(lo[k] <= 0.0 && hi[k] >= 0.0)) {
@@ -1519,7 +1533,7 @@ pub fn cube_locate_all(trees: &[Tree], t: usize, p: &[f64; 3], pref: &[i8; 3]) -
     if let Some(j) = trees[t].locate(p, pref) {
         out.push((t, j));
     } else {
-        return out;
+        return cube_locate_outside(trees, t, p);
     }
     let (face, part) = (t / 3, t % 3);
     let mut across: Vec<(usize, [f64; 3])> = Vec::new();
@@ -1548,6 +1562,68 @@ pub fn cube_locate_all(trees: &[Tree], t: usize, p: &[f64; 3], pref: &[i8; 3]) -
     out
 }
 
+/// a / b for b > 0 or b < 0 (outward: each quotient is correctly rounded, one ulp out).
+fn idiv(a: F64I, b: F64I) -> F64I {
+    if b.contains_zero() {
+        return F64I::ENTIRE;
+    }
+    let qs = [a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi];
+    let lo = qs.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = qs.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    if lo.is_nan() || hi.is_nan() {
+        return F64I::ENTIRE;
+    }
+    F64I::new(lo.next_down(), hi.next_up())
+}
+
+/// The leaves holding the pose of a point p outside the root box of its tree t (an enlarged
+/// face of a monotone leaf): its coordinates in every other tree are enclosed in intervals (the
+/// representative q / (s q_c) of face (c, s), a positive multiple of q, so F keeps its sign), and
+/// a leaf counts only when its closed box holds the whole enclosure.
+fn cube_locate_outside(trees: &[Tree], t: usize, p: &[f64; 3]) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let z = match t % 3 {
+        0 => F64I::point(p[0]),
+        1 => idiv(F64I::ONE, F64I::point(p[0])),
+        _ => idiv(F64I::ONE, F64I::point(p[0])).neg(),
+    };
+    let q = face_point(t / 3, p[1], p[2]);
+    for (f2, &(c, s)) in CUBE_FACES.iter().enumerate() {
+        let qc = q[c] * s as f64;
+        if !(qc > 0.0) {
+            continue;
+        }
+        let oth: Vec<F64I> = (0..3).filter(|&i| i != c).map(|i| idiv(F64I::point(q[i]), F64I::point(qc))).collect();
+        let parts: Vec<(usize, F64I)> = if z.hi <= Z_SLAB && z.lo >= -Z_SLAB {
+            vec![(0, z)]
+        } else if z.lo >= Z_SLAB {
+            vec![(1, idiv(F64I::ONE, z))]
+        } else if z.hi <= -Z_SLAB {
+            vec![(2, idiv(F64I::ONE, z.neg()))]
+        } else {
+            vec![]
+        };
+        for (part, x0) in parts {
+            let t2 = 3 * f2 + part;
+            if t2 == t {
+                continue;
+            }
+            let enc = [x0, oth[0], oth[1]];
+            let mid: [f64; 3] = std::array::from_fn(|k| 0.5 * (enc[k].lo + enc[k].hi));
+            if (part > 0 && enc[0].lo <= 0.0) || (f2 > 0 && enc[2].lo <= 0.0) {
+                continue;
+            }
+            if let Some(j) = trees[t2].locate(&mid, &[0, 0, 0]) {
+                let (l, h, _) = &trees[t2].leaves[j];
+                if (0..3).all(|k| enc[k].lo >= l[k] && enc[k].hi <= h[k]) {
+                    out.push((t2, j));
+                }
+            }
+        }
+    }
+    out
+}
+
 /// The pose (z, q normalised) of a point of tree t (for samples).
 pub fn cube_pose(t: usize, p: &[f64; 3]) -> [f64; 4] {
     let z = match t % 3 {
@@ -1568,6 +1644,8 @@ pub struct CubeClass {
     pub pieces: usize,
     /// A pose of the class near a piece: (z, qa, qb, w), |q| = 1.
     pub sample: [f64; 4],
+    /// The tree and leaf index of that piece.
+    pub leaf: [usize; 2],
 }
 
 /// What a cube-chart cover proves.
@@ -1587,13 +1665,17 @@ pub struct CubeReport {
 /// leaf's enlarged box has sign d (-d). Such a point, of sign s, lies in the s-piece of every
 /// other leaf whose closed box holds it (a P/N box of sign s, or a monotone leaf: the point is
 /// in its enlarged box); a P/N box of sign -s there is a contradiction (error).
-pub fn join_cube(trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport, String> {
+///
+/// A monotone leaf's own faces are also sampled: there the sign is computed (certified point
+/// enclosure, skipped when it contains 0) and the point joins the pieces of that sign of every
+/// leaf holding it (both enlarged boxes hold it).
+pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport, String> {
     let mut kinds = [0usize; 4];
     let mut piece_of: Vec<Vec<[Option<usize>; 2]>> = Vec::new();
-    let mut sample: Vec<(usize, [f64; 3], i8)> = Vec::new();
+    let mut sample: Vec<(usize, [f64; 3], i8, usize)> = Vec::new();
     for (t, tr) in trees.iter().enumerate() {
         let mut v = Vec::with_capacity(tr.leaves.len());
-        for (lo, hi, kind) in tr.leaves.iter() {
+        for (li, (lo, hi, kind)) in tr.leaves.iter().enumerate() {
             let c: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
             let mut slots = [None, None];
             let signs: &[i8] = match kind {
@@ -1609,7 +1691,7 @@ pub fn join_cube(trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport,
                     kinds[2] += 1;
                     &[]
                 }
-                LeafKind::Apex => {
+                LeafKind::Apex | LeafKind::Triple => {
                     kinds[3] += 1;
                     &[]
                 }
@@ -1617,7 +1699,7 @@ pub fn join_cube(trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport,
             };
             for &s in signs {
                 slots[(s > 0) as usize] = Some(sample.len());
-                sample.push((t, c, s));
+                sample.push((t, c, s, li));
             }
             v.push(slots);
         }
@@ -1628,7 +1710,8 @@ pub fn join_cube(trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport,
     let fr = [0.25, 0.5, 0.75];
     for t in 0..trees.len() {
         for (i, (lo, hi, kind)) in trees[t].leaves.iter().enumerate() {
-            // (axis, face coordinate, outward direction, sign there, box spanned in the others)
+            // (axis, face coordinate, outward direction, sign there (0: evaluate), box spanned in
+            // the others)
             let mut faces: Vec<(usize, f64, i8, i8, [f64; 3], [f64; 3])> = Vec::new();
             match kind {
                 LeafKind::Sign(s) => {
@@ -1642,11 +1725,14 @@ pub fn join_cube(trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport,
                     let (l, h) = cube_enlarged(t, lo, hi, *axis, *enlarge);
                     faces.push((*axis, h[*axis], 1, d, l, h));
                     faces.push((*axis, l[*axis], -1, -d, l, h));
+                    for k in 0..3 {
+                        faces.push((k, lo[k], -1, 0, *lo, *hi));
+                        faces.push((k, hi[k], 1, 0, *lo, *hi));
+                    }
                 }
                 _ => continue,
             }
-            for (k, x, dir, s, l, h) in faces {
-                let mine = piece_of[t][i][(s > 0) as usize].ok_or("missing piece")?;
+            for (k, x, dir, s0, l, h) in faces {
                 let (a, b) = ((k + 1) % 3, (k + 2) % 3);
                 for fa in fr {
                     for fb in fr {
@@ -1654,6 +1740,15 @@ pub fn join_cube(trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport,
                         p[k] = x;
                         p[a] = l[a] + fa * (h[a] - l[a]);
                         p[b] = l[b] + fb * (h[b] - l[b]);
+                        let s = if s0 != 0 {
+                            s0
+                        } else {
+                            match sign_of(cp.trees[t].shift(&p).range(&[0.0; 3], [0, 0, 0])) {
+                                Some(s) => s,
+                                None => continue,
+                            }
+                        };
+                        let mine = piece_of[t][i][(s > 0) as usize].ok_or("missing piece")?;
                         let mut pref = [0i8; 3];
                         pref[k] = dir;
                         for (t2, j) in cube_locate_all(trees, t, &p, &pref) {
@@ -1681,8 +1776,8 @@ pub fn join_cube(trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport,
     let mut roots: std::collections::BTreeMap<usize, CubeClass> = Default::default();
     for pid in 0..sample.len() {
         let r = find(&mut parent, pid);
-        let (t, c, s) = sample[pid];
-        let e = roots.entry(r).or_insert(CubeClass { sign: s, pieces: 0, sample: cube_pose(t, &c) });
+        let (t, c, s, li) = sample[pid];
+        let e = roots.entry(r).or_insert(CubeClass { sign: s, pieces: 0, sample: cube_pose(t, &c), leaf: [t, li] });
         e.pieces += 1;
     }
     let mut classes: Vec<CubeClass> = roots.into_values().collect();
@@ -1703,7 +1798,7 @@ pub fn check_cube_cover(cp: &CubePolys, trees: &[Tree]) -> Result<CubeReport, St
             .collect();
         mono.push(res?);
     }
-    join_cube(trees, &mono)
+    join_cube(cp, trees, &mono)
 }
 
 /// Checks a `rps3/aspects/2` certificate; Ok carries the summary and the report.
@@ -1744,4 +1839,148 @@ pub fn verify_cube_report(v: &Value) -> Result<(String, CubeReport), VerifyError
         rep.joins
     );
     Ok((text, rep))
+}
+
+// ---- Blow-ups at the triple points (0, u0, 0), u0 in {0, +-1/sqrt3}, of the side faces (OM2) ----
+//
+// OM2's G vanishes to order 3 at the four equator points z = 0, q = (qa, qb, w) = (+-1, +-1/sqrt3,
+// 0) (up to scale): side faces 1, 2 at (z, u, v) = (0, +-1/sqrt3, 0), and at the two points where
+// the singular circle meets the equator, q = (0, +-1, 0): faces 3, 4 at (0, 0, 0). There the Hessian of G
+// vanishes, so no C leaf can hold them. A `B` leaf blows up at the point p = (0, sigma y, 0),
+// y = sqrt(1/3), computed exactly in Q(y) (coefficients a + b y, y^2 = 1/3): the order >= 3 is
+// checked exactly (both a and b vanish), then the blown-up V / r^2 and W / r are enclosed in
+// intervals and tested as for the apex, in 3D and, for the chart boundary, on the plane v = 0.
+
+/// Poly3 from interval coefficients (exponent, enclosure).
+fn poly3_from_intervals(n: [usize; 3], terms: &[([usize; 3], F64I)]) -> Poly3 {
+    let mut val = vec![0.0; n[0] * n[1] * n[2]];
+    let mut err = vec![0.0; val.len()];
+    for (e, iv) in terms {
+        let i = (e[0] * n[1] + e[1]) * n[2] + e[2];
+        // Several terms may land on one index: add enclosures.
+        let cur = F64I::new(val[i] - err[i], val[i] + err[i]).add(*iv);
+        let mid = 0.5 * (cur.lo + cur.hi);
+        val[i] = mid;
+        err[i] = (mid - cur.lo).max(cur.hi - mid).next_up();
+    }
+    Poly3 { n, val, err }
+}
+
+/// p(z, u, v) re-expanded at u = u0 + s with u0 = y symbolic, reduced by y^2 = 1/3: variables
+/// (z, s, v, y), degree <= 1 in y.
+fn shift_to_algebraic(p: &MPoly, sigma: i32) -> MPoly {
+    let n = 4;
+    if sigma == 0 {
+        // The rational point u0 = 0: no shift (y unused).
+        return p.compose(&[MPoly::var(n, 0), MPoly::var(n, 1), MPoly::var(n, 2)]);
+    }
+    let images = [MPoly::var(n, 0), &MPoly::var(n, 1) + &MPoly::var(n, 3), MPoly::var(n, 2)];
+    let m = &(&MPoly::var(n, 3) * &MPoly::var(n, 3)) - &MPoly::constant(n, Rational::from((1, 3)));
+    p.compose(&images).rem_monic(&m, 3)
+}
+
+/// The blow-up in chart j of the active axes of a (z, s, v, y) polynomial, divided by r^d0,
+/// with y = sigma sqrt(1/3) enclosed: None if a term has degree < d0 in the active axes.
+fn algebraic_blow_up(p: &MPoly, active: &[usize], j: usize, d0: usize, sigma: i32) -> Option<Poly3> {
+    let y = F64I::from_rational(&Rational::from((1, 3))).sqrt()?;
+    let y = if sigma < 0 { y.neg() } else { y };
+    let others: Vec<usize> = active.iter().copied().filter(|&i| i != j).collect();
+    let mut terms = Vec::new();
+    for (e, c) in p.terms() {
+        if active.len() == 2 && e[2] > 0 {
+            continue; // the plane v = 0
+        }
+        let deg: usize = active.iter().map(|&i| e[i] as usize).sum();
+        if deg < d0 {
+            return None;
+        }
+        let mut ex = [0usize; 3];
+        ex[0] = deg - d0;
+        for (slot, &o) in others.iter().enumerate() {
+            ex[slot + 1] = e[o] as usize;
+        }
+        let mut iv = F64I::from_rational(c);
+        if e[3] == 1 {
+            iv = iv.mul(y);
+        }
+        terms.push((ex, iv));
+    }
+    let n: [usize; 3] = std::array::from_fn(|k| terms.iter().map(|(e, _)| e[k] + 1).max().unwrap_or(1));
+    Some(poly3_from_intervals(n, &terms))
+}
+
+/// The `B` leaf polynomials at (0, sigma/sqrt3, 0) of one face: 3D charts (3) and boundary
+/// charts (2), or None when F does not vanish to order 3 there (exactly).
+pub struct TriplePoint {
+    pub sigma: i32,
+    pub charts3: Vec<CritPolys>,
+    pub charts2: Vec<CritPolys>,
+}
+
+pub fn triple_point(f: &MPoly, dq: u32, sigma: i32) -> Option<TriplePoint> {
+    let fs = shift_to_algebraic(f, sigma);
+    // Exactly: no term of degree < 3 in (z, s, v) (a + b y = 0 iff a = b = 0, y irrational).
+    if fs.terms().any(|(e, _)| e[0] + e[1] + e[2] < 3) {
+        return None;
+    }
+    // The sign of y only enters the enclosures; the exact vanishing holds for both roots.
+    let (v, w) = crit_mpolys(f, dq);
+    let vs: Vec<MPoly> = v.iter().map(|p| shift_to_algebraic(p, sigma)).collect();
+    let ws: Vec<Vec<MPoly>> = w.iter().map(|r| r.iter().map(|p| shift_to_algebraic(p, sigma)).collect()).collect();
+    let mut charts3 = Vec::new();
+    for j in 0..3 {
+        let g: Option<Vec<Poly3>> = vs.iter().map(|p| algebraic_blow_up(p, &[0, 1, 2], j, 2, sigma)).collect();
+        let h: Option<Vec<Vec<Poly3>>> = ws.iter().map(|r| r.iter().map(|p| algebraic_blow_up(p, &[0, 1, 2], j, 1, sigma)).collect()).collect();
+        charts3.push(CritPolys { v: g?, w: h? });
+    }
+    let mut charts2 = Vec::new();
+    for j in 0..2 {
+        let g: Option<Vec<Poly3>> = vs[..2].iter().map(|p| algebraic_blow_up(p, &[0, 1], j, 2, sigma)).collect();
+        let h: Option<Vec<Vec<Poly3>>> = ws[..2].iter().map(|r| r[..2].iter().map(|p| algebraic_blow_up(p, &[0, 1], j, 1, sigma)).collect()).collect();
+        charts2.push(CritPolys { v: g?, w: h? });
+    }
+    Some(TriplePoint { sigma, charts3, charts2 })
+}
+
+/// Dyadic outward rounding to multiples of 2^-40 (exact centres in the local checks).
+fn dy_down(x: f64) -> f64 {
+    ((x * 1099511627776.0).floor() / 1099511627776.0).min(x.next_down())
+}
+fn dy_up(x: f64) -> f64 {
+    ((x * 1099511627776.0).ceil() / 1099511627776.0).max(x.next_up())
+}
+
+/// The check of a `B` leaf: a side-face slab box holding p = (0, sigma/sqrt3, 0) (in the open u
+/// range, on the boundary v = 0) with G of order >= 3 at p, and no extremum of G (3D charts) nor
+/// of G on v = 0 (2D charts) in the blow-up around p.
+pub fn check_triple(tp: &[Option<TriplePoint>], lo: &[f64; 3], hi: &[f64; 3]) -> bool {
+    let Some(y) = F64I::from_rational(&Rational::from((1, 3))).sqrt() else { return false };
+    if !(lo[0] <= 0.0 && hi[0] >= 0.0 && lo[2] == 0.0) {
+        return false;
+    }
+    for t in tp.iter().flatten() {
+        let u0 = match t.sigma {
+            0 => F64I::ZERO,
+            s if s < 0 => y.neg(),
+            _ => y,
+        };
+        if !(lo[1] <= u0.lo && u0.hi <= hi[1]) {
+            continue;
+        }
+        // r-range of chart j: [lo_j - p_j, hi_j - p_j], outward.
+        let p = [F64I::ZERO, u0, F64I::ZERO];
+        let rr = |j: usize| (dy_down(F64I::point(lo[j]).sub(p[j]).lo), dy_up(F64I::point(hi[j]).sub(p[j]).hi));
+        let ok3 = (0..3).all(|j| {
+            let (a, b) = rr(j);
+            cube_no_extremum(&t.charts3[j], [a, -1.0, -1.0], [b, 1.0, 1.0], LOCAL_DEPTH + 2, false)
+        });
+        let ok2 = (0..2).all(|j| {
+            let (a, b) = rr(j);
+            cube_no_extremum(&t.charts2[j], [a, -1.0, 0.0], [b, 1.0, 0.0], LOCAL_DEPTH + 2, true)
+        });
+        if ok3 && ok2 {
+            return true;
+        }
+    }
+    false
 }

@@ -242,6 +242,9 @@ fn classify_cube(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], depth: 
     if t % 3 == 0 && depth >= p.c_min_depth && ok(LeafKind::CriticalFree) {
         return Some(LeafKind::CriticalFree);
     }
+    if t % 3 == 0 && t / 3 > 0 && depth >= p.a_min_depth && ok(LeafKind::Triple) {
+        return Some(LeafKind::Triple);
+    }
     None
 }
 

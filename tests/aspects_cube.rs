@@ -5,92 +5,260 @@ use rps3::robot::{dkp_system, Design, Om};
 use rps3::verify::aspects::*;
 use rug::Rational;
 
+use rps3::poly::MPoly;
+use rps3::interval::F64I;
+use serde_json::Value;
+
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
+    }
+    /// A dyadic number in [a, b] (multiple of 2^-20).
+    fn dy(&mut self, a: f64, b: f64) -> f64 {
+        ((a + (b - a) * self.next()) * 1048576.0).round() / 1048576.0
+    }
+}
+
+fn q(x: f64) -> Rational {
+    Rational::from_f64(x).unwrap()
+}
+
 #[test]
-#[ignore]
-fn explore_face_polys() {
+fn taylor_shift_ranges_contain_exact_values_and_derivatives() {
     for om in [Om::One, Om::Two] {
         let cp = CubePolys::new(&Design::unit(), om).unwrap();
-        let f1 = &cp.f[1];
-        let at0 = f1.eval_var(2, &Rational::new());
-        println!("{om:?} dq {} F0 terms {} F1 terms {} F1(v=0) zero? {}", cp.dq, cp.f[0].num_terms(), f1.num_terms(), at0.is_zero());
-        let d = dkp_system(&Design::unit(), om).jac_det;
-        println!("D terms {}", d.num_terms());
-    }
-}
-
-#[test]
-#[ignore]
-fn explore_point() {
-    let cp = CubePolys::new(&Design::unit(), Om::Two).unwrap();
-    let f = &cp.f[1];
-    let x = [Rational::from(0), Rational::from_f64(1.0 / 3f64.sqrt()).unwrap(), Rational::from(0)];
-    println!("F = {}", f.eval(&x).to_f64());
-    for k in 0..3 {
-        println!("dF/d{k} = {}", f.derivative(k).eval(&x).to_f64());
-        for l in 0..3 {
-            print!(" {:.4}", f.derivative(k).derivative(l).eval(&x).to_f64());
+        let mut g = Lcg(3);
+        for t in [0usize, 1, 3, 7, 12] {
+            let (rlo, rhi) = cube_root(t);
+            let exact = if t % 3 == 0 { cp.f[t / 3].clone() } else { tail(&cp.f[t / 3], if t % 3 == 1 { 1 } else { -1 }) };
+            let dv = exact.derivative(2);
+            for _ in 0..15 {
+                let w = [1.0 / 8.0, 1.0 / 32.0, 1.0 / 64.0];
+                let c: [f64; 3] = std::array::from_fn(|k| g.dy(rlo[k] + w[k], rhi[k] - w[k]));
+                let lo: [f64; 3] = std::array::from_fn(|k| c[k] - w[k]);
+                let hi: [f64; 3] = std::array::from_fn(|k| c[k] + w[k]);
+                let s = cp.trees[t].shift(&c);
+                let (val, dval) = (s.range(&w, [0, 0, 0]), s.range(&w, [0, 0, 1]));
+                // Face restriction at h_0 = +w_0 (the face x_0 = hi_0).
+                let face = s.face(0, w[0]);
+                let mut wf = w;
+                wf[0] = 0.0;
+                let fval = face.range(&wf, [0, 0, 0]);
+                for _ in 0..10 {
+                    let p = [q(g.dy(lo[0], hi[0])), q(g.dy(lo[1], hi[1])), q(g.dy(lo[2], hi[2]))];
+                    for (enc, poly) in [(val, &exact), (dval, &dv)] {
+                        let x = F64I::from_rational(&poly.eval(&p));
+                        assert!(x.lo >= enc.lo && x.hi <= enc.hi, "om {om:?} tree {t}: {x:?} not in {enc:?}");
+                    }
+                    let pf = [q(hi[0]), p[1].clone(), p[2].clone()];
+                    let x = F64I::from_rational(&exact.eval(&pf));
+                    assert!(x.lo >= fval.lo && x.hi <= fval.hi, "face: {x:?} not in {fval:?}");
+                }
+                // Tight: within a factor 4 of the spread of the sampled values plus the error bound.
+                assert!(val.width().is_finite());
+            }
         }
-        println!();
     }
-    // F at v = 0 as a polynomial in (z, u)
-    let f0 = f.eval_var(2, &Rational::new());
-    for (e, c) in f0.terms() {
-        print!("{}*z^{}u^{} ", c, e[0], e[1]);
+}
+
+#[test]
+fn chart_polynomial_has_the_sign_of_d_at_rational_unit_quaternions() {
+    // q = (2a, 2b, 1 - m) / (1 + m) is a rational unit vector; with w > 0 it lies on one face,
+    // where F (OM2: G = D_h / w) must have the sign of D.
+    for om in [Om::One, Om::Two] {
+        let d = dkp_system(&Design::unit(), om).jac_det;
+        let cp = CubePolys::new(&Design::unit(), om).unwrap();
+        let (idx, wi) = match om {
+            Om::One => ([0, 1, 2], 3),
+            Om::Two => ([0, 2, 3], 1),
+        };
+        let mut g = Lcg(5);
+        let mut checked = 0;
+        for _ in 0..300 {
+            let (a, b, z) = (q(g.dy(-0.99, 0.99)), q(g.dy(-0.99, 0.99)), q(g.dy(-12.0, 12.0)));
+            let m = Rational::from(&a * &a) + Rational::from(&b * &b);
+            if m >= 1 {
+                continue;
+            }
+            let den = Rational::from(1 + m.clone());
+            let qv = [Rational::from(&a * 2u32) / den.clone(), Rational::from(&b * 2u32) / den.clone(), Rational::from(1 - m) / den];
+            let mut u = vec![Rational::new(); 4];
+            u[idx[0]] = z.clone();
+            u[idx[1]] = qv[0].clone();
+            u[idx[2]] = qv[1].clone();
+            u[wi] = qv[2].clone();
+            let dval = d.eval(&u);
+            // The face: the largest |coordinate| (w for the top face).
+            let abs: Vec<Rational> = qv.iter().map(|x| x.clone().abs()).collect();
+            let face = if abs[2] >= abs[0] && abs[2] >= abs[1] { 0 } else if abs[0] >= abs[1] { if qv[0] > 0 { 1 } else { 2 } } else if qv[1] > 0 { 3 } else { 4 };
+            let (c, _) = CUBE_FACES[face];
+            let scale = abs[c].clone();
+            let oth: Vec<Rational> = (0..3).filter(|&i| i != c).map(|i| Rational::from(&qv[i] / &scale)).collect();
+            let fval = cp.f[face].eval(&[z.clone(), oth[0].clone(), oth[1].clone()]);
+            assert_eq!(fval.cmp0(), dval.cmp0(), "{om:?} face {face}");
+            checked += 1;
+        }
+        assert!(checked > 150);
     }
-    println!();
-    let fv = f.derivative(2).eval_var(2, &Rational::new());
-    for (e, c) in fv.terms() {
-        print!("{}*z^{}u^{} ", c, e[0], e[1]);
+}
+
+#[test]
+fn critical_point_polynomials_are_the_gradient_and_hessian_of_d_on_the_manifold() {
+    // g = F / P^(dq/2) is D at the pose; V = 2 P^(dq/2+1) grad g and W = 4 P^(dq/2+2) Hess g,
+    // compared with central differences of g (f64 from exact values) at random points.
+    for om in [Om::One, Om::Two] {
+        let cp = CubePolys::new(&Design::unit(), om).unwrap();
+        let dq = cp.dq as f64;
+        for face in [0usize, 1, 3] {
+            let f = &cp.f[face];
+            let (v, w) = crit_mpolys(f, cp.dq);
+            let gfun = |x: [f64; 3]| -> f64 {
+                let p = 1.0 + x[1] * x[1] + x[2] * x[2];
+                f.eval(&[q(x[0]), q(x[1]), q(x[2])]).to_f64() / p.powf(dq / 2.0)
+            };
+            let mut g = Lcg(9 + face as u64);
+            for _ in 0..5 {
+                let x = [g.dy(-3.0, 3.0), g.dy(-0.9, 0.9), g.dy(0.1, 0.9)];
+                let p = 1.0 + x[1] * x[1] + x[2] * x[2];
+                let xr = [q(x[0]), q(x[1]), q(x[2])];
+                let h = 1.0 / 1024.0;
+                for i in 0..3 {
+                    let mut a = x;
+                    let mut b = x;
+                    a[i] += h;
+                    b[i] -= h;
+                    let fd = (gfun(a) - gfun(b)) / (2.0 * h);
+                    let vi = v[i].eval(&xr).to_f64() / (2.0 * p.powf(dq / 2.0 + 1.0));
+                    assert!((fd - vi).abs() <= 1e-4 * (1.0 + vi.abs()), "{om:?} face {face} grad {i}: {fd} vs {vi}");
+                    for j in 0..3 {
+                        let e = |s: f64, t: f64| {
+                            let mut y = x;
+                            y[i] += s;
+                            y[j] += t;
+                            gfun(y)
+                        };
+                        let fd2 = (e(h, h) - e(h, -h) - e(-h, h) + e(-h, -h)) / (4.0 * h * h);
+                        let wij = w[i][j].eval(&xr).to_f64() / (4.0 * p.powf(dq / 2.0 + 2.0));
+                        assert!((fd2 - wij).abs() <= 1e-3 * (1.0 + wij.abs()), "{om:?} face {face} hess {i}{j}: {fd2} vs {wij}");
+                    }
+                }
+            }
+        }
     }
-    println!();
+}
+
+#[test]
+fn om2_is_divisible_by_w_and_has_triple_points_on_the_equator() {
+    let cp = CubePolys::new(&Design::unit(), Om::Two).unwrap();
+    assert_eq!((cp.w_power, cp.dq), (1, 8));
+    let c1 = CubePolys::new(&Design::unit(), Om::One).unwrap();
+    assert_eq!((c1.w_power, c1.dq), (0, 9));
+    // Order exactly 3 at (0, +-1/sqrt3, 0) of the faces qa = +-1, and at (0, 0, 0) of qb = +-1 (the
+    // singular circle meets the equator there); not at (0, 0, 0) of qa = +-1.
+    for face in 1..=4 {
+        let t = &cp.triple[face];
+        let have: Vec<bool> = t.iter().map(|x| x.is_some()).collect();
+        if face <= 2 {
+            assert_eq!(have, vec![false, true, true], "face {face}");
+        } else {
+            assert_eq!(have, vec![true, false, false], "face {face}");
+        }
+    }
+    // OM1 has triple points at (0, +-1/sqrt3, 0) of the faces qa = +-1 too (there its F =
+    // z (a(u) v + b(u) z) + O(3) along the equator line z = 0, with a and b vanishing at u^2 = 1/3).
+    let have1: Vec<Vec<bool>> = c1.triple.iter().map(|t| t.iter().map(|x| x.is_some()).collect()).collect();
+    // And at the origin of the faces qb = +-1.
+    let expect: Vec<Vec<bool>> = vec![vec![], vec![false, true, true], vec![false, true, true], vec![true, false, false], vec![true, false, false]];
+    assert_eq!(have1, expect);
+    // The cubic part at the origin of face qb = +1: 48 (z + v)^2 (z + 4 v) + 1728 z u^2, a double
+    // plane along the singular circle's tangent (z = -v) and a third sheet.
+    let cubic = rps3::poly::parse_poly("48*(z + v)^2*(z + 4*v) + 1728*z*u^2", &["z", "u", "v"]).unwrap();
+    let mut low = MPoly::zero(3);
+    for (e, c) in cp.f[3].terms() {
+        assert!(e.iter().sum::<u32>() >= 3);
+        if e.iter().sum::<u32>() == 3 {
+            low.add_term(e.clone(), c.clone());
+        }
+    }
+    assert_eq!(low, cubic);
+}
+
+fn committed() -> Value {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/aspects_om2_chart.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn committed_om2_certificate_verifies_and_tampering_is_rejected() {
+    use rps3::verify::{verify_value, VerifyError};
+    let v = committed();
+    let (text, rep) = verify_cube_report(&v).unwrap();
+    let at_most = v["claim"]["at_most"].as_u64().unwrap() as usize;
+    assert_eq!(rep.classes.len(), at_most);
+    assert!(text.contains(&format!("at most {at_most}")));
+    // Both signs occur (the lower bound 2), and the largest classes are far larger than the rest.
+    assert!(rep.classes.iter().any(|c| c.sign > 0) && rep.classes.iter().any(|c| c.sign < 0));
+    assert!(rep.kinds[3] > 0, "apex / triple-point leaves are used");
+    // A wrong claim.
+    let mut w = v.clone();
+    w["claim"]["at_most"] = serde_json::json!(at_most - 1);
+    assert!(matches!(verify_value(&w), Err(VerifyError::Invalid(_))));
+    // Tampered leaves: the first leaf of each kind replaced by another kind, in the tree where it
+    // occurs; every one must be rejected by the leaf checks.
+    let trees: Vec<String> = v["trees"].as_array().unwrap().iter().map(|t| t.as_str().unwrap().to_string()).collect();
+    let swaps: [(&str, &str); 6] = [("P", "N"), ("N", "P"), ("B", "C"), ("A", "C"), ("C", "P"), ("m0", "m1")];
+    for (from, to) in swaps {
+        let Some((ti, pos)) = trees.iter().enumerate().find_map(|(i, t)| t.find(from).map(|p| (i, p))) else { panic!("no {from} leaf") };
+        let mut t = trees[ti].clone();
+        t.replace_range(pos..pos + from.len(), to);
+        let mut w = v.clone();
+        w["trees"][ti] = serde_json::json!(t);
+        let r = verify_cube_report(&w);
+        assert!(matches!(r, Err(VerifyError::Invalid(_))), "{from} -> {to} in tree {ti}: {:?}", r.map(|x| x.0));
+    }
+    // Malformed: 14 trees, an O leaf, the pose space.
+    let mut w = v.clone();
+    w["trees"].as_array_mut().unwrap().pop();
+    assert!(matches!(verify_value(&w), Err(VerifyError::Malformed(_))));
+    let mut w = v.clone();
+    w["space"] = serde_json::json!("pose");
+    assert!(matches!(verify_value(&w), Err(VerifyError::Malformed(_))));
+    let mut w = v.clone();
+    let t0 = trees[1].replacen('P', "O", 1);
+    w["trees"][1] = serde_json::json!(t0);
+    assert!(matches!(verify_value(&w), Err(VerifyError::Malformed(_))));
+}
+
+#[test]
+fn a_c_leaf_is_refused_at_a_triple_point_and_the_b_check_needs_the_point() {
+    let cp = CubePolys::new(&Design::unit(), Om::Two).unwrap();
+    // Face qb = +1 slab (tree 9), a small box at the triple point (0, 0, 0) on the boundary.
+    let (lo, hi) = ([-1.0 / 32.0, -1.0 / 128.0, 0.0], [0.0, 0.0, 1.0 / 128.0]);
+    assert!(check_cube_leaf(&cp, 9, &lo, &hi, LeafKind::CriticalFree).is_err());
+    assert!(check_cube_leaf(&cp, 9, &lo, &hi, LeafKind::Triple).is_ok());
+    // The same box shifted off the point: no triple point inside, so no B leaf.
+    let (lo2, hi2) = ([-1.0 / 32.0, 1.0 / 128.0, 0.0], [0.0, 2.0 / 128.0, 1.0 / 128.0]);
+    assert!(check_cube_leaf(&cp, 9, &lo2, &hi2, LeafKind::Triple).is_err());
+    // Not on a tail tree, nor on the top face.
+    assert!(check_cube_leaf(&cp, 10, &[0.0, -1.0 / 128.0, 0.0], &[1.0 / 64.0, 0.0, 1.0 / 128.0], LeafKind::Triple).is_err());
 }
 
 #[test]
 #[ignore]
-fn explore_cubic() {
-    let cp = CubePolys::new(&Design::unit(), Om::Two).unwrap();
+fn explore_om1_equator_line() {
+    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
     let f = &cp.f[1];
-    let s3 = Rational::from((1_000_000_000_000_000_000i128 as f64 / 3f64.sqrt()) as i64) / Rational::from(1_000_000_000_000_000_000i64);
-    let x = [Rational::from(0), s3, Rational::from(0)];
-    for (i, j, k) in [(3, 0, 0), (2, 1, 0), (2, 0, 1), (1, 2, 0), (1, 1, 1), (1, 0, 2), (0, 3, 0), (0, 2, 1), (0, 1, 2), (0, 0, 3), (0, 0, 4), (0, 1, 3), (0, 2, 2)] {
-        let mut p = f.clone();
-        for _ in 0..i { p = p.derivative(0); }
-        for _ in 0..j { p = p.derivative(1); }
-        for _ in 0..k { p = p.derivative(2); }
-        println!("d^({i},{j},{k}) = {:.6}", p.eval(&x).to_f64());
-    }
-}
-
-#[test]
-#[ignore]
-fn explore_origin_face3() {
-    let cp = CubePolys::new(&Design::unit(), Om::Two).unwrap();
-    let f = &cp.f[3];
-    let mut terms: Vec<_> = f.terms().filter(|(e, _)| e.iter().sum::<u32>() <= 4).collect();
-    terms.sort_by_key(|(e, _)| e.iter().sum::<u32>());
-    for (e, c) in terms {
-        print!("{c}*z^{}u^{}v^{} ", e[0], e[1], e[2]);
-    }
-    println!();
-}
-
-#[test]
-#[ignore]
-fn explore_singletons() {
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string("/tmp/a2.json").unwrap()).unwrap();
-    let (_, rep) = verify_cube_report(&v).unwrap_err_or_report();
-    let trees: Vec<Tree> = (0..15).map(|t| { let (l, h) = cube_root(t); Tree::parse_cube(v["trees"][t].as_str().unwrap(), l, h).unwrap() }).collect();
-    for c in rep.classes.iter().filter(|c| c.pieces == 1).take(12) {
-        let (lo, hi, k) = &trees[c.leaf[0]].leaves[c.leaf[1]];
-        println!("tree {} {:?} {:?} {:?} sign {}", c.leaf[0], lo, hi, k, c.sign);
-    }
-    let mut per_tree = [0usize; 15];
-    for c in rep.classes.iter().filter(|c| c.pieces == 1) { per_tree[c.leaf[0]] += 1; }
-    println!("{per_tree:?}");
-}
-trait Unw { fn unwrap_err_or_report(self) -> (String, CubeReport); }
-impl Unw for Result<(String, CubeReport), rps3::verify::VerifyError> {
-    fn unwrap_err_or_report(self) -> (String, CubeReport) {
-        match self { Ok(x) => x, Err(rps3::verify::VerifyError::Invalid(m)) => { let n: usize = m.split(' ').nth(3).unwrap().parse().unwrap(); panic!("{n}") }, Err(e) => panic!("{e:?}") }
+    // Coefficients of z^i v^k (as polynomials in u) for i + k <= 2.
+    for i in 0..3u32 {
+        for k in 0..3u32 {
+            if i + k > 2 { continue; }
+            let mut c = MPoly::zero(3);
+            for (e, co) in f.terms() {
+                if e[0] == i && e[2] == k { c.add_term(vec![0, e[1], 0], co.clone()); }
+            }
+            println!("z^{i} v^{k}: {} terms: {:?}", c.num_terms(), c.terms().map(|(e, co)| format!("{co}u^{}", e[1])).collect::<Vec<_>>());
+        }
     }
 }

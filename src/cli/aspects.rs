@@ -40,6 +40,9 @@ pub struct AspectsArgs {
     /// With --certify: deepest subdivision level of the trees.
     #[arg(long, default_value_t = 22)]
     pub max_depth: usize,
+    /// With --certify --space chart: rounds of splitting the leaves of small unjoined classes.
+    #[arg(long, default_value_t = 0)]
+    pub refine: usize,
 }
 
 fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
@@ -91,7 +94,7 @@ fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
 /// `--space chart`: the cube-chart certificate (schema rps3/aspects/2).
 fn run_certify_cube(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     use crate::workspace::aspect_cover::{cube_certificate, CubeParams};
-    let p = CubeParams { max_depth: a.max_depth, ..CubeParams::default() };
+    let p = CubeParams { max_depth: a.max_depth, refine_rounds: a.refine, ..CubeParams::default() };
     let t0 = std::time::Instant::now();
     let res = cube_certificate(&Design::unit(), "1", "1", om, &p).map_err(CliError::invalid)?;
     let secs = t0.elapsed().as_secs_f64();

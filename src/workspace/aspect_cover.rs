@@ -198,11 +198,14 @@ pub struct CubeParams {
     pub leaf_budget: usize,
     /// Largest enlargement tried for monotone leaves (<= 3).
     pub max_enlarge: u32,
+    /// Refinement rounds for the leaves of small classes, and what counts as small.
+    pub refine_rounds: usize,
+    pub stray: usize,
 }
 
 impl Default for CubeParams {
     fn default() -> Self {
-        CubeParams { max_depth: 18, c_min_depth: 6, a_min_depth: 4, leaf_budget: 4_000_000, max_enlarge: 3 }
+        CubeParams { max_depth: 18, c_min_depth: 6, a_min_depth: 4, leaf_budget: 4_000_000, max_enlarge: 3, refine_rounds: 0, stray: 8 }
     }
 }
 
@@ -275,7 +278,13 @@ pub struct BuiltCubeTree {
     pub per_depth: Vec<usize>,
 }
 
-fn build_cube_rec(cp: &CubePolys, t: usize, lo: [f64; 3], hi: [f64; 3], depth: usize, p: &CubeParams, out: &mut BuiltCubeTree) {
+/// Whether the box holds one of the boxes that must be split (leaves whose pieces stayed
+/// unjoined in an earlier round).
+fn must_split(force: &[([f64; 3], [f64; 3])], lo: &[f64; 3], hi: &[f64; 3]) -> bool {
+    force.iter().any(|(l, h)| (0..3).all(|k| lo[k] <= l[k] && h[k] <= hi[k]))
+}
+
+fn build_cube_rec(cp: &CubePolys, t: usize, lo: [f64; 3], hi: [f64; 3], depth: usize, p: &CubeParams, force: &[([f64; 3], [f64; 3])], out: &mut BuiltCubeTree) {
     if out.per_depth.len() <= depth {
         out.per_depth.resize(depth + 1, 0);
     }
@@ -285,7 +294,8 @@ fn build_cube_rec(cp: &CubePolys, t: usize, lo: [f64; 3], hi: [f64; 3], depth: u
         out.undecided.push((lo, hi));
         return;
     }
-    if let Some(k) = classify_cube(cp, t, &lo, &hi, depth, p) {
+    let forced = depth < p.max_depth && must_split(force, &lo, &hi);
+    if let Some(k) = if forced { None } else { classify_cube(cp, t, &lo, &hi, depth, p) } {
         out.code.push_str(&k.code());
         out.leaves += 1;
         return;
@@ -309,13 +319,13 @@ fn build_cube_rec(cp: &CubePolys, t: usize, lo: [f64; 3], hi: [f64; 3], depth: u
                 cl[k] = mid;
             }
         }
-        build_cube_rec(cp, t, cl, chh, depth + 1, p, out);
+        build_cube_rec(cp, t, cl, chh, depth + 1, p, force, out);
     }
 }
 
 /// Builds cube tree t; the top levels are split in parallel (rayon) and the codes concatenated
 /// in preorder.
-pub fn build_cube_tree(cp: &CubePolys, t: usize, p: &CubeParams) -> BuiltCubeTree {
+pub fn build_cube_tree(cp: &CubePolys, t: usize, p: &CubeParams, force: &[([f64; 3], [f64; 3])]) -> BuiltCubeTree {
     use rayon::prelude::*;
     let (lo, hi) = cube_root(t);
     // Expand the first two levels sequentially into jobs.
@@ -361,7 +371,7 @@ pub fn build_cube_tree(cp: &CubePolys, t: usize, p: &CubeParams) -> BuiltCubeTre
         .par_iter()
         .map(|&(l, h, d)| {
             let mut out = BuiltCubeTree::default();
-            build_cube_rec(cp, t, l, h, d, p, &mut out);
+            build_cube_rec(cp, t, l, h, d, p, force, &mut out);
             out
         })
         .collect();
@@ -399,9 +409,49 @@ pub struct CubeCertificate {
 
 /// Builds the 15 cube trees and, if every leaf was decided, the certificate (classes computed by
 /// the checker's own `check_cube_cover`).
+///
+/// Refinement: after a complete cover, the leaves of small classes (at most `p.stray` pieces)
+/// are split one level further and the cover rebuilt, up to `p.refine_rounds` times, keeping the
+/// cover with the fewest classes (their pieces were unjoined, often monotone leaves whose
+/// surface barely meets the box, which become P/N leaves when split).
 pub fn cube_certificate(design: &Design, g: &str, h: &str, om: Om, p: &CubeParams) -> Result<CubeCertificate, String> {
     let cp = CubePolys::new(design, om)?;
-    let built: Vec<BuiltCubeTree> = (0..crate::verify::aspects::CUBE_TREES).map(|t| build_cube_tree(&cp, t, p)).collect();
+    let mut force: Vec<Vec<([f64; 3], [f64; 3])>> = vec![Vec::new(); crate::verify::aspects::CUBE_TREES];
+    let mut best = cube_round(&cp, g, h, om, p, &force)?;
+    for _ in 0..p.refine_rounds {
+        let Some(rep) = &best.report else { break };
+        let trees = best_trees(&best)?;
+        let mut added = 0;
+        for c in rep.classes.iter().filter(|c| c.pieces <= p.stray) {
+            let (l, hh, _) = trees[c.leaf[0]].leaves[c.leaf[1]];
+            force[c.leaf[0]].push((l, hh));
+            added += 1;
+        }
+        if added == 0 {
+            break;
+        }
+        let next = cube_round(&cp, g, h, om, p, &force)?;
+        match (&next.report, &best.report) {
+            (Some(a), Some(b)) if a.classes.len() < b.classes.len() => best = next,
+            _ => break,
+        }
+    }
+    Ok(best)
+}
+
+fn best_trees(c: &CubeCertificate) -> Result<Vec<Tree>, String> {
+    let cert = c.certificate.as_ref().ok_or("no certificate")?;
+    (0..crate::verify::aspects::CUBE_TREES)
+        .map(|t| {
+            let (lo, hi) = cube_root(t);
+            Tree::parse_cube(cert["trees"][t].as_str().unwrap_or(""), lo, hi)
+        })
+        .collect()
+}
+
+fn cube_round(cp: &CubePolys, g: &str, h: &str, om: Om, p: &CubeParams, force: &[Vec<([f64; 3], [f64; 3])>]) -> Result<CubeCertificate, String> {
+    let cp = cp;
+    let built: Vec<BuiltCubeTree> = (0..crate::verify::aspects::CUBE_TREES).map(|t| build_cube_tree(cp, t, p, &force[t])).collect();
     let undecided: Vec<(usize, [f64; 3], [f64; 3])> = built.iter().enumerate().flat_map(|(t, b)| b.undecided.iter().map(move |(l, u)| (t, *l, *u))).collect();
     let leaves = built.iter().map(|b| b.leaves).sum();
     let mut per_depth = Vec::new();
@@ -424,7 +474,7 @@ pub fn cube_certificate(design: &Design, g: &str, h: &str, om: Om, p: &CubeParam
             Tree::parse_cube(&b.code, lo, hi)
         })
         .collect::<Result<_, _>>()?;
-    let rep = check_cube_cover(&cp, &trees)?;
+    let rep = check_cube_cover(cp, &trees)?;
     let cert = json!({
         "schema": SCHEMA2,
         "g": g,

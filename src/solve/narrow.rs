@@ -80,7 +80,9 @@ pub fn short_point_inside(lo: f64, hi: f64) -> Option<f64> {
     let w = hi - lo;
     let mid = 0.5 * lo + 0.5 * hi;
     // step 2^k with about 1/8 of the width: the rounded midpoint stays within (lo, hi).
-    let mut step = 2f64.powi((w / 8.0).log2().floor() as i32);
+    // 2^floor(log2(w / 8)) from the exponent bits (w / 8 is a positive normal number here)
+    let w8 = w / 8.0;
+    let mut step = if w8.is_normal() { f64::from_bits(w8.to_bits() & 0xfff0_0000_0000_0000) } else { 2f64.powi(w8.log2().floor() as i32) };
     for _ in 0..4 {
         if step > 0.0 && step.is_finite() {
             let p = (mid / step).round() * step;

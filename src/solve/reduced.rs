@@ -14,6 +14,9 @@ use rug::Rational;
 
 /// Highest power of W or U in the search polynomials (quartics) plus room.
 const MAXP: usize = 6;
+/// Rounding bound of one evaluation relative to the sum of the term magnitudes (see `IPoly::eval`).
+const ROUNDING_GAMMA: f64 = 1.0 / (1u64 << 44) as f64;
+const UNDERFLOW_ALLOWANCE: f64 = 1e-300;
 
 /// A polynomial in (W, U) with interval coefficients (enclosures of exact ones).
 #[derive(Clone, Debug, Default)]
@@ -61,27 +64,39 @@ impl IPoly {
         IPoly { terms: t }
     }
     /// Natural interval extension over a box of [0, 1]^2, from tables of powers. W and U are
-    /// never negative, so each monomial is a non-negative interval [lo, hi] and c times it is
-    /// formed from two products (outward rounded).
+    /// never negative, so each monomial is a non-negative interval [pl, ph] and c times it is
+    /// formed from two products. As in `compiled::CompiledPoly::eval`, the products and sums run
+    /// in round-to-nearest and the result is widened once by 2^-44 times the sum of the terms'
+    /// magnitudes (far above the (k + 1) 2^-53 that k <= 48 roundings per endpoint can cost) plus
+    /// an underflow allowance; non-finite results widen to the whole line.
     #[inline]
     pub fn eval(&self, pw: &Powers) -> F64I {
-        let (mut lo, mut hi) = (0.0f64, 0.0f64);
+        debug_assert!(self.terms.len() <= 48);
+        let (mut lo, mut hi, mut mag) = (0.0f64, 0.0f64, 0.0f64);
         for &(i, j, c) in &self.terms {
             let (pl, ph) = (pw.lo[i as usize][j as usize], pw.hi[i as usize][j as usize]);
             let (a, b) = if c.lo >= 0.0 { (c.lo * pl, c.hi * ph) } else if c.hi <= 0.0 { (c.lo * ph, c.hi * pl) } else { (c.lo * ph, c.hi * ph) };
-            lo = (lo + a.next_down()).next_down();
-            hi = (hi + b.next_up()).next_up();
+            lo += a;
+            hi += b;
+            mag += a.abs().max(b.abs());
         }
-        F64I::new(lo, hi)
+        let e = mag * ROUNDING_GAMMA + UNDERFLOW_ALLOWANCE;
+        let (l, h) = (lo - e, hi + e);
+        if l.is_finite() && h.is_finite() { F64I::new(l, h) } else { F64I::ENTIRE }
     }
 }
 
-/// Bounds of the monomials W^i U^j (i, j < MAXP) over a box of the non-negative quadrant:
-/// [lo, hi] with lo rounded down and hi rounded up at every product.
+/// Bounds of the monomials W^i U^j (i + j < MAXP) over a box of the non-negative quadrant. The
+/// products of the endpoints run in round-to-nearest (at most 2 MAXP roundings, each relative
+/// 2^-53, on non-negative numbers), then lo shrinks and hi grows by the relative factor 2^-48,
+/// which covers them, plus an underflow allowance for hi.
 pub struct Powers {
     lo: [[f64; MAXP]; MAXP],
     hi: [[f64; MAXP]; MAXP],
 }
+
+/// Relative widening of a power chain (see `Powers`).
+const POWER_GAMMA: f64 = 1.0 / (1u64 << 48) as f64;
 
 impl Powers {
     pub fn new(b: &Box2) -> Powers {
@@ -92,12 +107,20 @@ impl Powers {
         hi[0][0] = 1.0;
         for i in 0..MAXP {
             if i > 0 {
-                lo[i][0] = (lo[i - 1][0] * b[0].lo).next_down().max(0.0);
-                hi[i][0] = (hi[i - 1][0] * b[0].hi).next_up();
+                lo[i][0] = lo[i - 1][0] * b[0].lo;
+                hi[i][0] = hi[i - 1][0] * b[0].hi;
             }
             for j in 1..MAXP - i {
-                lo[i][j] = (lo[i][j - 1] * b[1].lo).next_down().max(0.0);
-                hi[i][j] = (hi[i][j - 1] * b[1].hi).next_up();
+                lo[i][j] = lo[i][j - 1] * b[1].lo;
+                hi[i][j] = hi[i][j - 1] * b[1].hi;
+            }
+        }
+        for i in 0..MAXP {
+            for j in 0..MAXP - i {
+                if i + j > 0 {
+                    lo[i][j] = (lo[i][j] * (1.0 - POWER_GAMMA)).max(0.0);
+                    hi[i][j] = hi[i][j] * (1.0 + POWER_GAMMA) + UNDERFLOW_ALLOWANCE;
+                }
             }
         }
         Powers { lo, hi }
@@ -203,7 +226,7 @@ pub struct Limits2 {
 
 impl Default for Limits2 {
     fn default() -> Self {
-        Limits2 { min_width: 1e-9, max_boxes: 20_000, centred_width: env_f("CW2", 0.25), krawczyk_width: env_f("KW2", 0.06), newton_width: env_f("NW2", 0.06) }
+        Limits2 { min_width: 1e-9, max_boxes: 20_000, centred_width: 0.5, krawczyk_width: 0.06, newton_width: 0.06 }
     }
 }
 
@@ -243,9 +266,9 @@ fn in_open_region(sys: &ReducedSystem, b: &Box2) -> bool {
 /// C1 and C3 evaluated from their pieces, which cancels far less than the expanded form:
 /// C1 = alpha^2 (U Zsq) V - R1^2, C3 = W (beta^2 (U Zsq) - (2 beta / alpha) R1 M + V M^2) - c^2,
 /// with V = 1 - U - W and each piece by its natural extension.
-pub fn structured(sys: &ReducedSystem, pw: &Powers, b: &Box2) -> [F64I; 2] {
+pub fn structured(sys: &ReducedSystem, pw: &Powers, b: &Box2, zsq: F64I) -> [F64I; 2] {
     let v = F64I::ONE.sub(b[0]).sub(b[1]);
-    let pq = b[1].mul(sys.zsq.eval(pw));
+    let pq = b[1].mul(zsq);
     let r1 = sys.r1.eval(pw);
     let m = sys.m.eval(pw);
     let c1 = sys.alpha_sq.mul(pq).mul(v).sub(r1.sqr());
@@ -270,7 +293,20 @@ fn mid_inverse(j: &[[F64I; 2]; 2]) -> Option<[[f64; 2]; 2]> {
     if !(det.abs() > 0.0) || !det.is_finite() {
         return None;
     }
-    Some([[d / det, -b / det], [-c / det, a / det]])
+    // rounded to 12 significant bits: any preconditioner is valid, short ones keep
+    // certificates small and cheap to write and check
+    let r = |x: f64| round_bits(x, 12);
+    Some([[r(d / det), r(-b / det)], [r(-c / det), r(a / det)]])
+}
+
+/// `x` rounded to `bits` significant bits (0 and non-finite values unchanged).
+fn round_bits(x: f64, bits: i32) -> f64 {
+    if x == 0.0 || !x.is_normal() {
+        return x;
+    }
+    let e = f64::from_bits(x.abs().to_bits() & 0xfff0_0000_0000_0000);
+    let q = e / (1u64 << (bits - 1)) as f64;
+    (x / q).round() * q
 }
 
 struct Search2<'a> {
@@ -298,10 +334,11 @@ impl Search2<'_> {
             return self.tree.push(Node2::OutsideV);
         }
         let pw = Powers::new(&b);
-        if self.sys.zsq.eval(&pw).hi < 0.0 {
+        let zsq = self.sys.zsq.eval(&pw);
+        if zsq.hi < 0.0 {
             return self.tree.push(Node2::OutsideZ);
         }
-        let st = structured(self.sys, &pw, &b);
+        let st = structured(self.sys, &pw, &b, zsq);
         for k in 0..2 {
             if !st[k].contains_zero() {
                 return self.tree.push(Node2::Structured(k as u8));
@@ -312,9 +349,11 @@ impl Search2<'_> {
         if wmax <= self.lim.centred_width {
             if let (Some(m0), Some(m1)) = (short_point_inside(b[0].lo, b[0].hi), short_point_inside(b[1].lo, b[1].hi)) {
                 let m = [m0, m1];
-                let j = jacobian(self.sys, &pw);
+                // gradients one equation at a time: the first often decides
                 let fm = point_values(self.sys, m);
+                let mut j = [[F64I::ZERO; 2]; 2];
                 for k in 0..2 {
+                    j[k] = [self.sys.grads[k][0].eval(&pw), self.sys.grads[k][1].eval(&pw)];
                     let c = fm[k].add(j[k][0].mul(b[0].sub(F64I::point(m[0])))).add(j[k][1].mul(b[1].sub(F64I::point(m[1]))));
                     if !c.contains_zero() {
                         return self.tree.push(Node2::Centred { eq: k as u8, center: m });
@@ -326,7 +365,7 @@ impl Search2<'_> {
                         if (0..2).any(|d| k[d].intersect(b[d]).is_none()) {
                             return self.tree.push(Node2::Krawczyk { center: m, y });
                         }
-                        if (0..2).all(|d| k[d].interior_of(b[d])) && in_open_region(self.sys, &b) && !self.clashes(&b) {
+                        if (0..2).all(|d| k[d].interior_of(b[d])) && b[0].lo > 0.0 && b[1].lo > 0.0 && v.lo > 0.0 && zsq.lo > 0.0 && !self.clashes(&b) {
                             let approx = refine(self.sys, m, &b);
                             self.sols.push(Sol2 { bx: b, center: m, y, approx });
                             return self.process_again(b);
@@ -398,7 +437,7 @@ impl Search2<'_> {
     fn try_new_solution(&mut self, b: &Box2) -> bool {
         let x0 = [b[0].mid(), b[1].mid()];
         let wd = [b[0].width(), b[1].width()];
-        let Some(x) = newton_near(self.sys, x0, 2.0 * wd[0].max(wd[1])) else { return false };
+        let Some(x) = newton_near(self.sys, x0, wd[0].max(wd[1])) else { return false };
         if !(0..2).all(|d| b[d].lo - 0.5 * wd[d] <= x[d] && x[d] <= b[d].hi + 0.5 * wd[d]) {
             return false;
         }
@@ -440,7 +479,7 @@ pub fn krawczyk_proves(sys: &ReducedSystem, b: &Box2) -> Option<([f64; 2], [[f64
 /// the start or has not converged after 12 steps.
 fn newton_near(sys: &ReducedSystem, x0: [f64; 2], reach: f64) -> Option<[f64; 2]> {
     let mut x = x0;
-    for _ in 0..12 {
+    for _ in 0..8 {
         let (f, j) = f64_values(sys, x);
         let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
         if !(det.abs() > 0.0) {
@@ -503,8 +542,4 @@ pub fn search(sys: &ReducedSystem, lim: Limits2) -> Reduced2Result {
     let mut s = Search2 { sys, lim, tree: Vec::new(), sols: Vec::new(), unresolved: 0, boxes: 0 };
     s.process([F64I::new(0.0, 1.0), F64I::new(0.0, 1.0)]);
     Reduced2Result { tree: s.tree, sols: s.sols, unresolved: s.unresolved, boxes: s.boxes }
-}
-
-fn env_f(k: &str, d: f64) -> f64 {
-    std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
 }

@@ -2,7 +2,7 @@
 //! a certified det A sign, and the schema-4 certificate.
 
 use super::compiled::{Box4, CompiledPoly, PowerTable};
-use super::reduced::{krawczyk_proves, Node2, Reduced2Result, ReducedSystem, Sol2};
+use super::reduced::{krawczyk_proves_bits, Node2, Reduced2Result, ReducedSystem, Sol2};
 use super::reduced_form::ReducedForm;
 use super::{exact, exact_into, PoseSolution};
 use crate::cert::{DkpClaim, ReducedDkpCertificate, ReducedSolutionBox, DKP_SCHEMA_V4};
@@ -46,13 +46,14 @@ fn det_sign(d: &CompiledPoly, bx: &Box4) -> Option<i8> {
 /// A tight box around the refined point that still passes Krawczyk (for reports), else the
 /// solution box itself.
 fn report_box(rs: &ReducedSystem, s: &Sol2) -> [F64I; 2] {
-    let r = |x: f64| 1e-11 * (1.0 + x.abs());
-    let tight = [F64I::new(s.approx[0] - r(s.approx[0]), s.approx[0] + r(s.approx[0])), F64I::new(s.approx[1] - r(s.approx[1]), s.approx[1] + r(s.approx[1]))];
-    if (0..2).all(|d| s.bx[d].lo <= tight[d].lo && tight[d].hi <= s.bx[d].hi) && krawczyk_proves(rs, &tight).is_some() {
-        tight
-    } else {
-        s.bx
+    for scale in [1e-11, 1e-9, 1e-7, 1e-5, 1e-3] {
+        let r = |x: f64| scale * (1.0 + x.abs());
+        let tight = [F64I::new(s.approx[0] - r(s.approx[0]), s.approx[0] + r(s.approx[0])), F64I::new(s.approx[1] - r(s.approx[1]), s.approx[1] + r(s.approx[1]))];
+        if (0..2).all(|d| s.bx[d].lo <= tight[d].lo && tight[d].hi <= s.bx[d].hi) && krawczyk_proves_bits(rs, &tight, 53).is_some() {
+            return tight;
+        }
     }
+    s.bx
 }
 
 /// Two poses (z > 0 and z < 0, chart representative u > 0) per solution box.

@@ -288,6 +288,11 @@ fn jacobian(sys: &ReducedSystem, pw: &Powers) -> [[F64I; 2]; 2] {
 
 /// Inverse of the midpoint matrix (None when singular).
 fn mid_inverse(j: &[[F64I; 2]; 2]) -> Option<[[f64; 2]; 2]> {
+    mid_inverse_bits(j, 12)
+}
+
+/// Inverse of the midpoint matrix rounded to `bits` significant bits (53: unrounded).
+fn mid_inverse_bits(j: &[[F64I; 2]; 2], bits: i32) -> Option<[[f64; 2]; 2]> {
     let (a, b, c, d) = (j[0][0].mid(), j[0][1].mid(), j[1][0].mid(), j[1][1].mid());
     let det = a * d - b * c;
     if !(det.abs() > 0.0) || !det.is_finite() {
@@ -295,7 +300,7 @@ fn mid_inverse(j: &[[F64I; 2]; 2]) -> Option<[[f64; 2]; 2]> {
     }
     // rounded to 12 significant bits: any preconditioner is valid, short ones keep
     // certificates small and cheap to write and check
-    let r = |x: f64| round_bits(x, 12);
+    let r = |x: f64| if bits >= 53 { x } else { round_bits(x, bits) };
     Some([[r(d / det), r(-b / det)], [r(-c / det), r(a / det)]])
 }
 
@@ -468,9 +473,15 @@ impl Search2<'_> {
 /// Krawczyk test on `b` at its short midpoint: Some((center, preconditioner)) when K(b) lies in
 /// the interior of b (exactly one zero of (C1, C3) in b).
 pub fn krawczyk_proves(sys: &ReducedSystem, b: &Box2) -> Option<([f64; 2], [[f64; 2]; 2])> {
+    krawczyk_proves_bits(sys, b, 12)
+}
+
+/// `krawczyk_proves` with the preconditioner rounded to `bits` bits (53: the plain inverse, for
+/// the tight report boxes around refined points).
+pub fn krawczyk_proves_bits(sys: &ReducedSystem, b: &Box2, bits: i32) -> Option<([f64; 2], [[f64; 2]; 2])> {
     let m = [short_point_inside(b[0].lo, b[0].hi)?, short_point_inside(b[1].lo, b[1].hi)?];
     let j = jacobian(sys, &Powers::new(b));
-    let y = mid_inverse(&j)?;
+    let y = mid_inverse_bits(&j, bits)?;
     let k = krawczyk_image(b, m, &y, &point_values(sys, m), &j);
     (0..2).all(|d| k[d].interior_of(b[d])).then_some((m, y))
 }

@@ -1234,6 +1234,10 @@ pub fn cube_monotone(p: &Poly3, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Optio
 pub struct CritPolys {
     pub v: Vec<Poly3>,
     pub w: Vec<Vec<Poly3>>,
+    /// Boundary plane only: when G = z^m K on v = 0 (m >= 1), the critical points of g there with
+    /// z != 0 are the common zeros of m K + z K_z and 2 P K_u - dq K P_u (g = z^m K / P^(dq/2)):
+    /// a cell where one of them excludes 0 has no extremum of g with g != 0 (g = 0 at z = 0).
+    pub off_zero: Vec<Poly3>,
 }
 
 /// V = 2 P grad F - dq F grad P and W (see the section comment) for F in (z, u, v).
@@ -1267,7 +1271,7 @@ pub fn crit_mpolys(f: &MPoly, dq: u32) -> (Vec<MPoly>, Vec<Vec<MPoly>>) {
 
 impl CritPolys {
     pub fn from_mpolys(v: &[MPoly], w: &[Vec<MPoly>]) -> CritPolys {
-        CritPolys { v: v.iter().map(Poly3::from_mpoly).collect(), w: w.iter().map(|row| row.iter().map(Poly3::from_mpoly).collect()).collect() }
+        CritPolys { v: v.iter().map(Poly3::from_mpoly).collect(), w: w.iter().map(|row| row.iter().map(Poly3::from_mpoly).collect()).collect(), off_zero: Vec::new() }
     }
 }
 
@@ -1287,6 +1291,9 @@ fn cube_no_extremum(cp: &CritPolys, lo: [f64; 3], hi: [f64; 3], depth: u32, face
         let Some((c, r)) = exact_centre(&l, &u) else { return false };
         let sh = |p: &Poly3| p.shift(&c);
         if axes.iter().any(|&i| !sh(&cp.v[i]).range(&r, [0, 0, 0]).contains_zero()) {
+            continue;
+        }
+        if face2d && cp.off_zero.iter().any(|p| !sh(p).range(&r, [0, 0, 0]).contains_zero()) {
             continue;
         }
         let mut hm = [[F64I::ZERO; 3]; 3];
@@ -1320,6 +1327,33 @@ fn cube_no_extremum(cp: &CritPolys, lo: [f64; 3], hi: [f64; 3], depth: u32, face
         }
     }
     true
+}
+
+/// For G0 = G(z, u, 0) = z^m K (m >= 1, the largest such power, exact): m K + z K_z and
+/// 2 P K_u - dq K P_u, P = 1 + u^2 (see [`CritPolys::off_zero`]); empty when m = 0.
+pub fn off_zero_polys(g0: &MPoly, dq: u32) -> Vec<MPoly> {
+    let n = 3;
+    let zv = MPoly::var(n, 0);
+    let mut k = g0.clone();
+    let mut m = 0i64;
+    while !k.is_zero() && k.eval_var(0, &Rational::new()).is_zero() {
+        match k.div_exact(&zv) {
+            Some(q) => {
+                k = q;
+                m += 1;
+            }
+            None => return Vec::new(),
+        }
+    }
+    if m == 0 || k.is_zero() {
+        return Vec::new();
+    }
+    let c = |x: i64| MPoly::constant(n, Rational::from(x));
+    let u = MPoly::var(n, 1);
+    let p = &MPoly::one(n) + &(&u * &u);
+    let a = &(&c(m) * &k) + &(&zv * &k.derivative(0));
+    let b = &(&(&c(2) * &p) * &k.derivative(1)) - &(&(&c(dq as i64) * &k) * &p.derivative(1));
+    vec![a, b]
 }
 
 /// The chart polynomials of the 15 trees and the critical-point polynomials.
@@ -1412,7 +1446,11 @@ impl CubePolys {
             let (v, w) = crit_mpolys(fp, dq);
             crit.push(CritPolys::from_mpolys(&v, &w));
             let at0 = |p: &MPoly| p.eval_var(2, &Rational::new());
-            crit_v0.push(CritPolys::from_mpolys(&v.iter().map(at0).collect::<Vec<_>>(), &w.iter().map(|r| r.iter().map(at0).collect()).collect::<Vec<_>>()));
+            let mut cv0 = CritPolys::from_mpolys(&v.iter().map(at0).collect::<Vec<_>>(), &w.iter().map(|r| r.iter().map(at0).collect()).collect::<Vec<_>>());
+            if face > 0 {
+                cv0.off_zero = off_zero_polys(&at0(fp), dq).iter().map(Poly3::from_mpoly).collect();
+            }
+            crit_v0.push(cv0);
             if face == 0 {
                 let mut charts = Vec::new();
                 for j in 0..3 {
@@ -1931,13 +1969,13 @@ pub fn triple_point(f: &MPoly, dq: u32, sigma: i32) -> Option<TriplePoint> {
     for j in 0..3 {
         let g: Option<Vec<Poly3>> = vs.iter().map(|p| algebraic_blow_up(p, &[0, 1, 2], j, 2, sigma)).collect();
         let h: Option<Vec<Vec<Poly3>>> = ws.iter().map(|r| r.iter().map(|p| algebraic_blow_up(p, &[0, 1, 2], j, 1, sigma)).collect()).collect();
-        charts3.push(CritPolys { v: g?, w: h? });
+        charts3.push(CritPolys { v: g?, w: h?, off_zero: Vec::new() });
     }
     let mut charts2 = Vec::new();
     for j in 0..2 {
         let g: Option<Vec<Poly3>> = vs[..2].iter().map(|p| algebraic_blow_up(p, &[0, 1], j, 2, sigma)).collect();
         let h: Option<Vec<Vec<Poly3>>> = ws[..2].iter().map(|r| r[..2].iter().map(|p| algebraic_blow_up(p, &[0, 1], j, 1, sigma)).collect()).collect();
-        charts2.push(CritPolys { v: g?, w: h? });
+        charts2.push(CritPolys { v: g?, w: h?, off_zero: Vec::new() });
     }
     Some(TriplePoint { sigma, charts3, charts2 })
 }

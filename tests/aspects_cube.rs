@@ -246,19 +246,41 @@ fn a_c_leaf_is_refused_at_a_triple_point_and_the_b_check_needs_the_point() {
 }
 
 #[test]
-#[ignore]
-fn explore_om1_equator_line() {
-    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
-    let f = &cp.f[1];
-    // Coefficients of z^i v^k (as polynomials in u) for i + k <= 2.
-    for i in 0..3u32 {
-        for k in 0..3u32 {
-            if i + k > 2 { continue; }
-            let mut c = MPoly::zero(3);
-            for (e, co) in f.terms() {
-                if e[0] == i && e[2] == k { c.add_term(vec![0, e[1], 0], co.clone()); }
-            }
-            println!("z^{i} v^{k}: {} terms: {:?}", c.num_terms(), c.terms().map(|(e, co)| format!("{co}u^{}", e[1])).collect::<Vec<_>>());
-        }
+fn om2_named_poses_in_the_certified_classes() {
+    // The paper's P5..P8 (printed Table 1 values, OM2 unknowns z, q1, q2, q3; chart w = q1 > 0)
+    // located in the classes of the committed cover. Poses in one class are in one component
+    // (certified); different classes prove nothing.
+    let v = committed();
+    let (_, rep) = verify_cube_report(&v).unwrap();
+    let cp = CubePolys::new(&Design::unit(), Om::Two).unwrap();
+    let trees: Vec<Tree> = (0..CUBE_TREES).map(|t| { let (l, h) = cube_root(t); Tree::parse_cube(v["trees"][t].as_str().unwrap(), l, h).unwrap() }).collect();
+    let mut found = Vec::new();
+    for name in ["P5", "P6", "P7", "P8"] {
+        let p = rps3::workspace::named::printed(name).unwrap();
+        let [z, q1, q2, q3] = p.unknowns;
+        let r = cube_class_of(&cp, &trees, &rep, z, [q2, q3, q1]);
+        println!("{name}: class {r:?}");
+        found.push(r);
     }
+    // All four are located with det A > 0, and P5, P6, P7 are in one class: one component,
+    // which agrees with the independent certified loop P5 -> P6 -> P7 -> P5 (certs/path_om2.json).
+    let f: Vec<(usize, i8)> = found.iter().map(|r| r.expect("located")).collect();
+    assert!(f.iter().all(|&(_, s)| s == 1));
+    assert!(f[0].0 == f[1].0 && f[1].0 == f[2].0);
+    // P8 lies in the other det A > 0 class of this cover (not a proof that it is another component).
+    println!("P8 in class {} vs P5 in class {}", f[3].0, f[0].0);
+}
+
+#[test]
+fn certify_cli_chart_space_is_undecided_when_too_shallow() {
+    use std::process::Command;
+    let bin = env!("CARGO_BIN_EXE_rps3");
+    let dir = std::env::temp_dir().join(format!("rps3_aspects_cube_cli_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("a.json");
+    let out = Command::new(bin).args(["aspects", "--om", "2", "--certify", file.to_str().unwrap(), "--space", "chart", "--max-depth", "4"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(3), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("undecided"));
+    assert!(!file.exists());
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -1695,6 +1695,9 @@ pub struct CubeReport {
     /// Leaves per kind: P/N, monotone, C, A.
     pub kinds: [usize; 4],
     pub classes: Vec<CubeClass>,
+    /// Per tree and leaf: the index in `classes` of its (sign -1, sign +1) pieces.
+    #[serde(skip)]
+    pub leaf_class: Vec<Vec<[Option<usize>; 2]>>,
 }
 
 /// Joins the pieces of checked leaves (`mono[t][i]`: the derivative sign of a monotone leaf).
@@ -1818,9 +1821,12 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
         let e = roots.entry(r).or_insert(CubeClass { sign: s, pieces: 0, sample: cube_pose(t, &c), leaf: [t, li] });
         e.pieces += 1;
     }
-    let mut classes: Vec<CubeClass> = roots.into_values().collect();
-    classes.sort_by(|a, b| b.pieces.cmp(&a.pieces));
-    Ok(CubeReport { leaves: trees.iter().map(|t| t.leaves.len()).sum(), pieces: sample.len(), joins, kinds, classes })
+    let mut order: Vec<(usize, CubeClass)> = roots.into_iter().collect();
+    order.sort_by(|a, b| b.1.pieces.cmp(&a.1.pieces).then(a.0.cmp(&b.0)));
+    let index: std::collections::HashMap<usize, usize> = order.iter().enumerate().map(|(i, (r, _))| (*r, i)).collect();
+    let classes: Vec<CubeClass> = order.into_iter().map(|(_, c)| c).collect();
+    let leaf_class = piece_of.iter().map(|v| v.iter().map(|sl| [sl[0].map(|p| index[&find(&mut parent, p)]), sl[1].map(|p| index[&find(&mut parent, p)])]).collect()).collect();
+    Ok(CubeReport { leaves: trees.iter().map(|t| t.leaves.len()).sum(), pieces: sample.len(), joins, kinds, classes, leaf_class })
 }
 
 /// Checks every leaf (in parallel) and joins the pieces.
@@ -2021,4 +2027,34 @@ pub fn check_triple(tp: &[Option<TriplePoint>], lo: &[f64; 3], hi: &[f64; 3]) ->
         }
     }
     false
+}
+
+/// The class of a pose (z, q = (qa, qb, w), w > 0) in a checked cube cover: the pose is moved to
+/// a point of a face (f64 coordinates: the statement is about that exact point, within rounding
+/// of the given pose), its leaf found, and the sign there certified (the leaf's, or a certified
+/// point enclosure for a monotone leaf). None when the point is in a C/A/B leaf or its sign is
+/// undecided.
+pub fn cube_class_of(cp: &CubePolys, trees: &[Tree], rep: &CubeReport, z: f64, q: [f64; 3]) -> Option<(usize, i8)> {
+    if !(q[2] > 0.0) {
+        return None;
+    }
+    let (face, c) = if q[2] >= q[0].abs() && q[2] >= q[1].abs() {
+        (0usize, 2usize)
+    } else if q[0].abs() >= q[1].abs() {
+        (if q[0] > 0.0 { 1 } else { 2 }, 0)
+    } else {
+        (if q[1] > 0.0 { 3 } else { 4 }, 1)
+    };
+    let sc = q[c].abs();
+    let oth: Vec<f64> = (0..3).filter(|&i| i != c).map(|i| q[i] / sc).collect();
+    let (part, x0) = if z.abs() <= Z_SLAB { (0, z) } else if z > 0.0 { (1, 1.0 / z) } else { (2, -1.0 / z) };
+    let t = 3 * face + part;
+    let p = [x0, oth[0], oth[1]];
+    let j = trees[t].locate(&p, &[0, 0, 0])?;
+    let s = match trees[t].leaves[j].2 {
+        LeafKind::Sign(s) => s,
+        LeafKind::Monotone { .. } => sign_of(cp.trees[t].shift(&p).range(&[0.0; 3], [0, 0, 0]))?,
+        _ => return None,
+    };
+    rep.leaf_class[t][j][(s > 0) as usize].map(|k| (k, s))
 }

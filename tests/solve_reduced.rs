@@ -54,11 +54,25 @@ fn reduced_and_four_unknown_searches_agree_on_counts_poses_and_signs() {
 }
 
 #[test]
-fn rho2_equal_rho3_uses_the_four_unknown_search() {
-    let sys = dkp_system(&Design::unit(), Om::One);
-    let o = solve_with_system(&sys, &rho_of(["3.90", "3.24", "3.24"]), &SolveOptions::default());
-    assert!(matches!(o.certificate, Some(DkpCert::Search(_))));
-    assert_eq!(o.real_solutions, 16);
+fn rho2_equal_rho3_agrees_with_the_four_unknown_search() {
+    // c = 0: the pair (L, K) and the line W = 0 (8 and 4 real solutions per zero)
+    let full_opts = SolveOptions { four_unknowns: true, ..SolveOptions::default() };
+    let mut lines = 0;
+    for om in [Om::One, Om::Two] {
+        let sys = dkp_system(&Design::unit(), om);
+        for (k, r) in points(12).into_iter().enumerate() {
+            let rho = [r[0].clone(), r[1].clone(), r[1].clone()];
+            let red = solve_with_system(&sys, &rho, &SolveOptions::default());
+            let full = solve_with_system(&sys, &rho, &full_opts);
+            let Some(DkpCert::Reduced(c)) = &red.certificate else { panic!("{rho:?}: reduced") };
+            lines += c.line_solutions.as_ref().expect("c = 0 has the line").len();
+            assert_eq!(red.real_solutions, full.real_solutions, "{rho:?} OM{} ({k})", om.number());
+            for p in &red.poses {
+                assert!(full.poses.iter().any(|f| (0..4).all(|i| (f.unknowns[i] - p.unknowns[i]).abs() < 1e-7)), "{rho:?}: pose {:?}", p.unknowns);
+            }
+        }
+    }
+    assert!(lines > 0, "some poses have w = 0");
 }
 
 fn cert(om: Om, r: [&str; 3]) -> Value {
@@ -128,8 +142,35 @@ fn reduced_certificates_verify_and_tampering_is_caught() {
 }
 
 #[test]
-fn reduced_schema_refuses_rho2_equal_rho3() {
-    let mut v = cert(Om::Two, ["3.79", "3.24", "3.25"]);
-    v["rho"][2] = Value::String("81/25".into());
-    assert_invalid(&v, "c = 0 under schema 4");
+fn the_line_of_a_c_zero_certificate_is_checked() {
+    let v = cert(Om::Two, ["3.79", "3.24", "3.24"]);
+    rps3::verify::verify_value(&v).expect("valid");
+    // a c = 0 certificate without its line, or a c != 0 one with a line, is refused
+    let mut t = v.clone();
+    t.as_object_mut().unwrap().remove("line_tree");
+    t.as_object_mut().unwrap().remove("line_solutions");
+    assert_invalid(&t, "c = 0 without the line");
+    let mut t = v.clone();
+    t["rho"][2] = Value::String("13/4".into());
+    assert_invalid(&t, "changed rho3 (now c != 0, and the equations change)");
+    let mut t = cert(Om::Two, ["3.79", "3.24", "3.25"]);
+    t["line_tree"] = v["line_tree"].clone();
+    t["line_solutions"] = v["line_solutions"].clone();
+    assert_invalid(&t, "c != 0 with a line");
+    // tampered line roots and leaves
+    let mut t = v.clone();
+    t["line_solutions"][0]["interval"][1] = Value::String("1".into());
+    assert_invalid(&t, "widened line root interval");
+    let mut t = v.clone();
+    t["line_solutions"].as_array_mut().unwrap().pop();
+    assert_invalid(&t, "dropped line root");
+    let mut t = v.clone();
+    let lt = t["line_tree"].as_array_mut().unwrap();
+    let k = lt.iter().position(|x| x.as_str().unwrap() == "t").expect("a structured line leaf");
+    lt[k] = Value::String("z".into());
+    assert_invalid(&t, "line leaf with the wrong test");
+    let mut t = v.clone();
+    t["claim"]["real_solutions"] = Value::from(12);
+    t["claim"]["poses"] = Value::from(6);
+    assert_invalid(&t, "c = 0 count");
 }

@@ -73,9 +73,9 @@ fn committed_table1_certificates_match_a_fresh_solve() {
     // The committed certificates are what the solver produces now (snapshot of the claim and
     // the solution boxes; the tree is checked by `committed_certificates_verify`).
     for (om, r, _) in table1() {
-        let o = solve_om(&Design::unit(), om, &r, &SolveOptions::default());
-        // rho2 = rho3 at both Table 1 points: c = 0, so the four-unknown search (schema 3) runs.
-        let Some(rps3::cert::DkpCert::Search(fresh)) = o.certificate else { panic!("Table 1 (rho2 = rho3) gets a schema-3 certificate") };
+        // certs/dkp_table1_om<k>.json: the four-unknown search (schema 3, `rps3 solve --four-unknowns`)
+        let o = solve_om(&Design::unit(), om, &r, &SolveOptions { four_unknowns: true, ..SolveOptions::default() });
+        let Some(rps3::cert::DkpCert::Search(fresh)) = o.certificate else { panic!("the four-unknown search writes schema 3") };
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("certs/dkp_table1_om{}.json", om.number()));
         let stored: rps3::cert::DkpCertificate = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         assert_eq!(stored.claim, fresh.claim);
@@ -86,5 +86,22 @@ fn committed_table1_certificates_match_a_fresh_solve() {
                 let q: Rational = c.parse().unwrap(); format!("{:.6}", q.to_f64())
             }).collect::<Vec<_>>()).collect::<Vec<_>>(),
         }));
+    }
+}
+
+#[test]
+fn committed_reduced_table1_certificates_match_a_fresh_solve() {
+    // certs/dkp_table1_om<k>_reduced.json: the default (reduced, schema 4) solve
+    for (om, r, _) in table1() {
+        let o = solve_om(&Design::unit(), om, &r, &SolveOptions::default());
+        let Some(rps3::cert::DkpCert::Reduced(fresh)) = o.certificate else { panic!("the default solve writes schema 4") };
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("certs/dkp_table1_om{}_reduced.json", om.number()));
+        let stored: rps3::cert::ReducedDkpCertificate = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        assert_eq!(stored, fresh, "{}: regenerate with rps3 solve --cert", path.display());
+        assert_eq!(stored.claim.real_solutions, 16);
+        let line = stored.line_solutions.as_ref().expect("rho2 = rho3: the line W = 0");
+        // two poses of each OM have w = 0 (P3, P4 / P7, P8 and their mirror images): 2 roots
+        // of the line, and one 2D box for the other 8 real solutions (P1, P2 / P5, P6)
+        assert_eq!((stored.solutions.len(), line.len()), (1, 2));
     }
 }

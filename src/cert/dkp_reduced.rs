@@ -34,7 +34,22 @@ pub struct ReducedDkpCertificate {
     pub domain: [[String; 2]; 2],
     pub solutions: Vec<ReducedSolutionBox>,
     pub tree: Vec<String>,
+    /// rho2 = rho3 only: the tree of the line W = 0 (U in [0, 1]) and its root intervals; the 2D
+    /// tree is then about (L, K) instead of (C1, C3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub line_tree: Option<Vec<String>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub line_solutions: Option<Vec<LineSolution>>,
     pub claim: super::DkpClaim,
+}
+
+/// A root interval of C1(0, U) with its 1D Krawczyk data.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineSolution {
+    pub interval: [String; 2],
+    pub center: String,
+    pub precond: String,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -47,11 +62,12 @@ pub struct ReducedSolutionBox {
 }
 
 /// The equations' description written into every certificate.
-pub const REDUCED_EQUATIONS: [&str; 4] = [
+pub const REDUCED_EQUATIONS: [&str; 5] = [
     "W = w^2, U = u^2, V = 1 - U - W, Zsq(U) = ((a + 2b) - T(U)) / 3 with E = 3 z^2 + T(u^2) - (a + 2b)",
     "G1 - a = alpha z u v + R1(W, U), G3 = w (beta z u + v M(W, U)) (F1, F3 modulo v^2 = 1 - u^2 - w^2 and E)",
     "C1 = alpha^2 U Zsq V - R1^2",
     "C3 = W (beta^2 U Zsq - (2 beta / alpha) R1 M + V M^2) - c^2, c^2 = (rho2^2 - rho3^2)^2 / 12",
+    "if c = 0: L = beta R1 - alpha V M and K = beta^2 U Zsq - V M^2 replace (C1, C3), 8 real solutions per box, and C1(0, U) on the line W = 0, 4 per root",
 ];
 
 /// A DKP certificate of either kind.

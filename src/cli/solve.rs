@@ -26,6 +26,10 @@ pub struct SolveArgs {
     /// Write the certificate to FILE (with both modes: FILE with -om1 / -om2 before the extension).
     #[arg(long, value_name = "FILE")]
     pub cert: Option<PathBuf>,
+    /// Use the search in all four unknowns (certificate schema rps3/dkp/3) instead of the
+    /// reduced two-unknown search (schema rps3/dkp/4, the default).
+    #[arg(long)]
+    pub four_unknowns: bool,
 }
 
 /// Parses "r1,r2,r3" into three positive exact rationals.
@@ -100,7 +104,7 @@ pub fn run(a: &SolveArgs) -> CliResult {
     let rho = parse_rho(&a.rho)?;
     let oms = parse_oms(&a.om)?;
     let design = parse_design(&a.g, &a.h)?;
-    let opts = SolveOptions { skip_certificate: a.cert.is_none(), ..SolveOptions::default() };
+    let opts = SolveOptions { skip_certificate: a.cert.is_none(), four_unknowns: a.four_unknowns, ..SolveOptions::default() };
     let outcomes: Vec<OmOutcome> = oms.iter().map(|&om| solve_om(&design, om, &rho, &opts)).collect();
     let undecided = outcomes.iter().any(|o| o.status != Status::Certified);
     if let Some(base) = &a.cert {

@@ -2,10 +2,10 @@
 //! a certified det A sign, and the schema-4 certificate.
 
 use super::compiled::{Box4, CompiledPoly, PowerTable};
-use super::reduced::{krawczyk_proves_bits, Node2, Reduced2Result, ReducedSystem, Sol2};
+use super::reduced::{krawczyk_proves_bits, line_krawczyk, LineResult, Node1, Node2, Reduced2Result, ReducedSystem, Sol1, Sol2};
 use super::reduced_form::ReducedForm;
 use super::{exact, exact_into, PoseSolution};
-use crate::cert::{DkpClaim, ReducedDkpCertificate, ReducedSolutionBox, DKP_SCHEMA_V4};
+use crate::cert::{DkpClaim, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, DKP_SCHEMA_V4};
 use crate::interval::F64I;
 use crate::robot::DkpSystem;
 use rug::Rational;
@@ -21,14 +21,20 @@ fn div(x: F64I, y: F64I) -> Option<F64I> {
 
 /// The chart-representative lift (u > 0) with z of sign `zs` of the points of a (W, U) box:
 /// Some(box of (z, q)) when every step is defined.
-fn lift_box(rs: &ReducedSystem, form: &ReducedForm, b: &[F64I; 2], zs: f64) -> Option<Box4> {
+fn lift_box(rs: &ReducedSystem, form: &ReducedForm, b: &[F64I; 2], zs: f64, ws: f64) -> Option<Box4> {
     let pw = super::reduced::Powers::new(b);
     let u = b[1].sqrt()?;
     let zabs = rs.zsq.eval(&pw).sqrt()?;
     let z = if zs > 0.0 { zabs } else { zabs.neg() };
     let p = z.mul(u);
     let v = div(rs.r1.eval(&pw).neg(), p.mul(rs.alpha_i))?;
-    let w = div(rs.c, p.mul(rs.beta_i).add(v.mul(rs.m.eval(&pw))))?;
+    // c != 0: w is forced; c = 0: w = +-sqrt W (0 on the line W = 0)
+    let w = if rs.c_zero {
+        let r = b[0].sqrt()?;
+        if ws > 0.0 { r } else { r.neg() }
+    } else {
+        div(rs.c, p.mul(rs.beta_i).add(v.mul(rs.m.eval(&pw))))?
+    };
     let mut out = [F64I::ZERO; 4];
     out[0] = z;
     out[form.roles[0]] = u;
@@ -56,32 +62,58 @@ fn report_box(rs: &ReducedSystem, s: &Sol2) -> [F64I; 2] {
     s.bx
 }
 
-/// Two poses (z > 0 and z < 0, chart representative u > 0) per solution box.
-pub fn poses(sys: &DkpSystem, form: &ReducedForm, rs: &ReducedSystem, res: &Reduced2Result) -> Vec<PoseSolution> {
+/// The poses over each solution (chart representative u > 0): z > 0 and z < 0, and for c = 0
+/// also both signs of w; two per root of the line W = 0.
+pub fn poses(sys: &DkpSystem, form: &ReducedForm, rs: &ReducedSystem, res: &Reduced2Result, line: Option<&LineResult>) -> Vec<PoseSolution> {
     let d = CompiledPoly::new(&sys.jac_det, F64I::ZERO);
     let mut out = Vec::new();
-    for s in &res.sols {
-        let rb = report_box(rs, s);
-        for zs in [1.0, -1.0] {
-            let pt = [F64I::point(s.approx[0]), F64I::point(s.approx[1])];
-            let c: [f64; 4] = match lift_box(rs, form, &pt, zs) {
-                Some(b) => std::array::from_fn(|i| b[i].mid()),
-                None => continue,
-            };
-            let bx = lift_box(rs, form, &rb, zs).or_else(|| lift_box(rs, form, &s.bx, zs));
-            let det_a_sign = bx.as_ref().and_then(|b| det_sign(&d, b));
-            let bx = bx.unwrap_or([F64I::ENTIRE; 4]);
-            let x = crate::robot::algebra::eval_f64(&sys.x, &c);
-            let y = crate::robot::algebra::eval_f64(&sys.y, &c);
-            out.push(PoseSolution { unknowns: c, quaternion: sys.om.quaternion(&c), x, y, det_a_sign, bx });
+    let mut push = |approx: [f64; 2], rb: [F64I; 2], fallback: [F64I; 2], ws_list: &[f64]| {
+        for &zs in &[1.0, -1.0] {
+            for &ws in ws_list {
+                let pt = [F64I::point(approx[0]), F64I::point(approx[1])];
+                let c: [f64; 4] = match lift_box(rs, form, &pt, zs, ws) {
+                    Some(b) => std::array::from_fn(|i| b[i].mid()),
+                    None => continue,
+                };
+                let bx = lift_box(rs, form, &rb, zs, ws).or_else(|| lift_box(rs, form, &fallback, zs, ws));
+                let det_a_sign = bx.as_ref().and_then(|b| det_sign(&d, b));
+                let bx = bx.unwrap_or([F64I::ENTIRE; 4]);
+                let x = crate::robot::algebra::eval_f64(&sys.x, &c);
+                let y = crate::robot::algebra::eval_f64(&sys.y, &c);
+                out.push(PoseSolution { unknowns: c, quaternion: sys.om.quaternion(&c), x, y, det_a_sign, bx });
+            }
         }
+    };
+    let ws_2d: &[f64] = if rs.c_zero { &[1.0, -1.0] } else { &[1.0] };
+    for s in &res.sols {
+        push(s.approx, report_box(rs, s), s.bx, ws_2d);
+    }
+    for s in line.map(|l| l.sols.as_slice()).unwrap_or(&[]) {
+        let tight = [F64I::ZERO, line_report_interval(rs, s)];
+        push([0.0, s.approx], tight, [F64I::ZERO, s.iv], &[1.0]);
     }
     out.sort_by(|a, b| b.unknowns[0].total_cmp(&a.unknowns[0]).then(a.unknowns[1].total_cmp(&b.unknowns[1])));
     out
 }
 
+/// A tight interval around a refined root of the line that passes the 1D Krawczyk test.
+fn line_report_interval(rs: &ReducedSystem, s: &Sol1) -> F64I {
+    for scale in [1e-11, 1e-9, 1e-7, 1e-5, 1e-3] {
+        let r = scale * (1.0 + s.approx.abs());
+        let t = F64I::new(s.approx - r, s.approx + r);
+        if !(s.iv.lo <= t.lo && t.hi <= s.iv.hi) {
+            continue;
+        }
+        let d = rs.line_d.eval(&super::reduced::Powers::new(&[F64I::ZERO, t])).mid();
+        if d != 0.0 && line_krawczyk(rs, t, s.approx, 1.0 / d).interior_of(t) {
+            return t;
+        }
+    }
+    s.iv
+}
+
 /// The schema-4 certificate of a finished reduced search.
-pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res: &Reduced2Result) -> ReducedDkpCertificate {
+pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res: &Reduced2Result, line: Option<&LineResult>) -> ReducedDkpCertificate {
     let mut tree = Vec::with_capacity(res.tree.len());
     for n in &res.tree {
         let mut t = String::with_capacity(24);
@@ -142,6 +174,44 @@ pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res
         domain: [["0".into(), "1".into()], ["0".into(), "1".into()]],
         solutions,
         tree,
-        claim: DkpClaim { real_solutions: 4 * res.sols.len(), poses: 2 * res.sols.len() },
+        line_tree: line.map(|l| l.tree.iter().map(line_token).collect()),
+        line_solutions: line.map(|l| l.sols.iter().map(|s| LineSolution { interval: pair(s.iv), center: exact(s.center), precond: exact(s.y) }).collect()),
+        claim: real_count(res, line).map(|n| DkpClaim { real_solutions: n, poses: n / 2 }).unwrap_or(DkpClaim { real_solutions: 0, poses: 0 }),
     }
+}
+
+/// Real solutions: 4 per box (c != 0), or 8 per box and 4 per root of the line (c = 0).
+pub fn real_count(res: &Reduced2Result, line: Option<&LineResult>) -> Option<usize> {
+    match line {
+        None => Some(4 * res.sols.len()),
+        Some(l) => Some(8 * res.sols.len() + 4 * l.sols.len()),
+    }
+}
+
+fn line_token(n: &Node1) -> String {
+    let mut t = String::with_capacity(24);
+    match n {
+        Node1::Split(at) => {
+            t.push_str("s:");
+            exact_into(&mut t, *at);
+        }
+        Node1::OutsideZ => t.push('z'),
+        Node1::Structured => t.push('t'),
+        Node1::Centred(m) => {
+            t.push_str("c:");
+            exact_into(&mut t, *m);
+        }
+        Node1::Krawczyk(m, y) => {
+            t.push_str("n:");
+            exact_into(&mut t, *m);
+            t.push(',');
+            exact_into(&mut t, *y);
+        }
+        Node1::Covered(j) => {
+            t.push('l');
+            t.push_str(&j.to_string());
+        }
+        Node1::Unresolved => t.push('u'),
+    }
+    t
 }

@@ -94,22 +94,25 @@ pub fn solve_with_system(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptio
 /// or a design without the structure) or does not decide (then the four-unknown search runs).
 fn solve_reduced(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> Option<OmOutcome> {
     let d = Rational::from(&rho[1] * &rho[1]) - Rational::from(&rho[2] * &rho[2]);
-    if d.cmp0().is_eq() {
-        return None;
-    }
     let form = reduced_form::form_for(sys)?;
     let p = ParamEnclosure::from_rho(rho);
     let c2 = Rational::from(&d * &d) / 12u32;
     let c = F64I::from_rational(&p.c_lo).hull(F64I::from_rational(&p.c_hi));
     let rs = reduced::ReducedSystem::new(&form, &p.a, &p.b, &c2, c);
-    let res = reduced::search(&rs, reduced::Limits2::default());
+    let lim = reduced::Limits2::default();
+    let res = reduced::search(&rs, lim);
     if res.unresolved > 0 {
         return None;
     }
-    let poses = lift::poses(sys, &form, &rs, &res);
-    let certificate = if opts.skip_certificate { None } else { Some(DkpCert::Reduced(lift::certificate(sys, &form, rho, &res))) };
-    let stats = SearchStats { boxes: res.boxes, ..SearchStats::default() };
-    Some(OmOutcome { om: sys.om, status: Status::Certified, real_solutions: 4 * res.sols.len(), poses, certificate, unresolved: Vec::new(), stats })
+    let line = if rs.c_zero { Some(reduced::search_line(&rs, lim)) } else { None };
+    if line.as_ref().is_some_and(|l| l.unresolved > 0) {
+        return None;
+    }
+    let real = lift::real_count(&res, line.as_ref())?;
+    let poses = lift::poses(sys, &form, &rs, &res, line.as_ref());
+    let certificate = if opts.skip_certificate { None } else { Some(DkpCert::Reduced(lift::certificate(sys, &form, rho, &res, line.as_ref()))) };
+    let stats = SearchStats { boxes: res.boxes + line.as_ref().map(|l| l.boxes).unwrap_or(0), ..SearchStats::default() };
+    Some(OmOutcome { om: sys.om, status: Status::Certified, real_solutions: real, poses, certificate, unresolved: Vec::new(), stats })
 }
 
 /// The search in all four unknowns (schema 3), for every joint position.

@@ -149,6 +149,11 @@ pub struct ReducedSystem {
     pub beta_sq: F64I,
     pub two_beta_over_alpha: F64I,
     pub c2: F64I,
+    /// rho2 = rho3: the equations are (L, K) and the line W = 0 is searched separately.
+    pub c_zero: bool,
+    /// C1(0, U) and its derivative (the line W = 0, used when c = 0).
+    pub line: IPoly,
+    pub line_d: IPoly,
 }
 
 impl ReducedSystem {
@@ -171,9 +176,21 @@ impl ReducedSystem {
         let two_b_over_a = F64I::from_rational(&(Rational::from(&form.beta * 2u32) / &form.alpha));
         let k3 = pq.scale(beta.sqr()).add(&r1.mul(&m).scale(two_b_over_a.neg())).add(&v.mul(&m).mul(&m));
         let wpoly = IPoly { terms: vec![(1, 0, F64I::ONE)] };
-        let c3 = wpoly.mul(&k3).add(&IPoly::constant(F64I::from_rational(c2).neg()));
-        let grads = [[c1.derivative(0), c1.derivative(1)], [c3.derivative(0), c3.derivative(1)]];
-        ReducedSystem { eqs: [c1, c3], grads, zsq, r1, m, alpha: form.alpha.to_f64(), beta: form.beta.to_f64(), c, alpha_i: alpha, beta_i: beta, alpha_sq: alpha.sqr(), beta_sq: beta.sqr(), two_beta_over_alpha: two_b_over_a, c2: F64I::from_rational(c2) }
+        let c_zero = c2.cmp0().is_eq();
+        // c = 0: the pair (L, K) with L = beta R1 - alpha V M, K = beta^2 U Zsq - V M^2 (see
+        // `reduced_form`); otherwise (C1, C3).
+        let (e0, e1) = if c_zero {
+            let l = r1.scale(beta).add(&v.mul(&m).scale(alpha.neg()));
+            let k = pq.scale(beta.sqr()).add(&v.mul(&m).mul(&m).scale(F64I::point(-1.0)));
+            (l, k)
+        } else {
+            (c1.clone(), wpoly.mul(&k3).add(&IPoly::constant(F64I::from_rational(c2).neg())))
+        };
+        let grads = [[e0.derivative(0), e0.derivative(1)], [e1.derivative(0), e1.derivative(1)]];
+        // C1 on the line W = 0 (its terms free of W), and its derivative in U
+        let line = IPoly { terms: c1.terms.iter().filter(|t| t.0 == 0).cloned().collect() };
+        let line_d = line.derivative(1);
+        ReducedSystem { eqs: [e0, e1], grads, zsq, r1, m, alpha: form.alpha.to_f64(), beta: form.beta.to_f64(), c, alpha_i: alpha, beta_i: beta, alpha_sq: alpha.sqr(), beta_sq: beta.sqr(), two_beta_over_alpha: two_b_over_a, c2: F64I::from_rational(c2), c_zero, line, line_d }
     }
 }
 
@@ -271,10 +288,145 @@ pub fn structured(sys: &ReducedSystem, pw: &Powers, b: &Box2, zsq: F64I) -> [F64
     let pq = b[1].mul(zsq);
     let r1 = sys.r1.eval(pw);
     let m = sys.m.eval(pw);
+    if sys.c_zero {
+        // L = beta R1 - alpha V M, K = beta^2 (U Zsq) - V M^2
+        let l = sys.beta_i.mul(r1).sub(sys.alpha_i.mul(v).mul(m));
+        let k = sys.beta_sq.mul(pq).sub(v.mul(m.sqr()));
+        return [l, k];
+    }
     let c1 = sys.alpha_sq.mul(pq).mul(v).sub(r1.sqr());
     let k3 = sys.beta_sq.mul(pq).sub(sys.two_beta_over_alpha.mul(r1).mul(m)).add(v.mul(m.sqr()));
     let c3 = b[0].mul(k3).sub(sys.c2);
     [c1, c3]
+}
+
+/// A node of the tree of the line W = 0 (c = 0 only), over U in [0, 1].
+#[derive(Clone, Debug)]
+pub enum Node1 {
+    Split(f64),
+    /// Zsq < 0 on the interval.
+    OutsideZ,
+    /// The structured form alpha^2 U Zsq (1 - U) - R1(0, U)^2 misses 0.
+    Structured,
+    /// The centred form at `m` misses 0.
+    Centred(f64),
+    /// The Krawczyk operator with center m and preconditioner y misses the interval.
+    Krawczyk(f64, f64),
+    Covered(u32),
+    Unresolved,
+}
+
+/// A root interval of C1(0, U) in the open region 0 < U < 1, Zsq > 0.
+#[derive(Clone, Debug)]
+pub struct Sol1 {
+    pub iv: F64I,
+    pub center: f64,
+    pub y: f64,
+    pub approx: f64,
+}
+
+pub struct LineResult {
+    pub tree: Vec<Node1>,
+    pub sols: Vec<Sol1>,
+    pub unresolved: usize,
+    pub boxes: usize,
+}
+
+fn line_box(u: F64I) -> Box2 {
+    [F64I::ZERO, u]
+}
+
+/// The structured form of C1 on the line W = 0.
+pub fn line_structured(sys: &ReducedSystem, u: F64I) -> F64I {
+    let b = line_box(u);
+    let pw = Powers::new(&b);
+    let pq = u.mul(sys.zsq.eval(&pw));
+    sys.alpha_sq.mul(pq).mul(F64I::ONE.sub(u)).sub(sys.r1.eval(&pw).sqr())
+}
+
+/// 1D Krawczyk image m - y f(m) + (1 - y f'(X)) (X - m).
+pub fn line_krawczyk(sys: &ReducedSystem, u: F64I, m: f64, y: f64) -> F64I {
+    let fm = sys.line.eval(&Powers::new(&line_box(F64I::point(m))));
+    let d = sys.line_d.eval(&Powers::new(&line_box(u)));
+    F64I::point(m).sub(F64I::point(y).mul(fm)).add(F64I::ONE.sub(F64I::point(y).mul(d)).mul(u.sub(F64I::point(m))))
+}
+
+/// Searches the line W = 0, U in [0, 1], for the roots of C1(0, U) (c = 0).
+pub fn search_line(sys: &ReducedSystem, lim: Limits2) -> LineResult {
+    let mut r = LineResult { tree: Vec::new(), sols: Vec::new(), unresolved: 0, boxes: 0 };
+    line_process(sys, &lim, F64I::new(0.0, 1.0), &mut r);
+    r
+}
+
+fn line_process(sys: &ReducedSystem, lim: &Limits2, u: F64I, r: &mut LineResult) {
+    r.boxes += 1;
+    if let Some(j) = r.sols.iter().position(|s| s.iv.lo <= u.lo && u.hi <= s.iv.hi) {
+        return r.tree.push(Node1::Covered(j as u32));
+    }
+    for s in &r.sols {
+        for face in [s.iv.lo, s.iv.hi] {
+            if u.lo < face && face < u.hi {
+                r.tree.push(Node1::Split(face));
+                line_process(sys, lim, F64I::new(u.lo, face), r);
+                line_process(sys, lim, F64I::new(face, u.hi), r);
+                return;
+            }
+        }
+    }
+    let zsq = sys.zsq.eval(&Powers::new(&line_box(u)));
+    if zsq.hi < 0.0 {
+        return r.tree.push(Node1::OutsideZ);
+    }
+    if !line_structured(sys, u).contains_zero() {
+        return r.tree.push(Node1::Structured);
+    }
+    let Some(m) = short_point_inside(u.lo, u.hi) else {
+        r.unresolved += 1;
+        return r.tree.push(Node1::Unresolved);
+    };
+    let fm = sys.line.eval(&Powers::new(&line_box(F64I::point(m))));
+    let d = sys.line_d.eval(&Powers::new(&line_box(u)));
+    if !fm.add(d.mul(u.sub(F64I::point(m)))).contains_zero() {
+        return r.tree.push(Node1::Centred(m));
+    }
+    if u.width() <= lim.krawczyk_width && d.mid() != 0.0 {
+        let y = round_bits(1.0 / d.mid(), 12);
+        let k = line_krawczyk(sys, u, m, y);
+        if k.intersect(u).is_none() {
+            return r.tree.push(Node1::Krawczyk(m, y));
+        }
+        if k.interior_of(u) && u.lo > 0.0 && u.hi < 1.0 && zsq.lo > 0.0 && !r.sols.iter().any(|s| s.iv.lo < u.hi && u.lo < s.iv.hi) {
+            // Newton-refined point for reports
+            let mut x = m;
+            for _ in 0..30 {
+                let (f, df) = line_f64(sys, x);
+                if df == 0.0 {
+                    break;
+                }
+                let nx = x - f / df;
+                if !u.contains(nx) {
+                    break;
+                }
+                x = nx;
+            }
+            r.sols.push(Sol1 { iv: u, center: m, y, approx: x });
+            r.boxes -= 1;
+            return line_process(sys, lim, u, r);
+        }
+    }
+    if u.width() < lim.min_width || r.boxes > lim.max_boxes {
+        r.unresolved += 1;
+        return r.tree.push(Node1::Unresolved);
+    }
+    r.tree.push(Node1::Split(m));
+    line_process(sys, lim, F64I::new(u.lo, m), r);
+    line_process(sys, lim, F64I::new(m, u.hi), r);
+}
+
+/// f64 value and derivative of C1(0, U) (guides Newton only).
+fn line_f64(sys: &ReducedSystem, u: f64) -> (f64, f64) {
+    let ev = |p: &IPoly| p.terms.iter().map(|&(_, j, c)| c.mid() * u.powi(j as i32)).sum::<f64>();
+    (ev(&sys.line), ev(&sys.line_d))
 }
 
 fn point_values(sys: &ReducedSystem, m: [f64; 2]) -> [F64I; 2] {

@@ -101,6 +101,12 @@ struct Reduced {
     beta_sq: BigRational,
     two_beta_over_alpha: BigRational,
     c2: BigRational,
+    alpha: BigRational,
+    beta: BigRational,
+    /// rho2 = rho3: the 2D equations are (L, K), and C1(0, U) on the line W = 0 is searched too.
+    c_zero: bool,
+    line: Bi,
+    line_d: Bi,
 }
 
 fn unknown_index(om: Om, name: &str) -> Option<usize> {
@@ -166,9 +172,7 @@ fn build(design: &Design, om: Om, rho: &[rug::Rational; 3], roles: [usize; 3]) -
         return Err(shape("alpha or beta is zero"));
     }
     let d = from_rug(&d);
-    if d.is_zero() {
-        return Err(invalid("schema rps3/dkp/4 needs rho2 != rho3 (c != 0)"));
-    }
+    let c_zero = d.is_zero();
     let c2 = &d * &d / BigRational::from_integer(12.into());
     let one = BigRational::one();
     let vv = Bi::c(one.clone()).sub(&Bi::mono(1, 0, one.clone())).sub(&Bi::mono(0, 1, one.clone()));
@@ -179,8 +183,12 @@ fn build(design: &Design, om: Om, rho: &[rug::Rational; 3], roles: [usize; 3]) -
     let c1 = pq.mul(&vv).scale(&alpha_sq).sub(&r1.mul(&r1));
     let k3 = pq.scale(&beta_sq).sub(&r1.mul(&m).scale(&two_beta_over_alpha)).add(&vv.mul(&m).mul(&m));
     let c3 = Bi::mono(1, 0, one).mul(&k3).sub(&Bi::c(c2.clone()));
+    let line = Bi(c1.0.iter().filter(|((i, _), _)| *i == 0).map(|(k, v)| (*k, v.clone())).collect());
+    let line_d = line.deriv(1);
+    // c = 0: L = beta R1 - alpha V M, K = beta^2 U Zsq - V M^2 in place of (C1, C3)
+    let (c1, c3) = if c_zero { (r1.scale(&beta).sub(&vv.mul(&m).scale(&alpha)), pq.scale(&beta_sq).sub(&vv.mul(&m).mul(&m))) } else { (c1, c3) };
     let grads = [[c1.deriv(0), c1.deriv(1)], [c3.deriv(0), c3.deriv(1)]];
-    Ok(Reduced { c1, c3, grads, zsq, r1, m, alpha_sq, beta_sq, two_beta_over_alpha, c2 })
+    Ok(Reduced { c1, c3, grads, zsq, r1, m, alpha_sq, beta_sq, two_beta_over_alpha, c2, alpha, beta, c_zero, line, line_d })
 }
 
 impl Reduced {
@@ -195,6 +203,10 @@ impl Reduced {
         let v = Self::v(b);
         let pq = b[1].mul(&self.zsq.eval(b));
         let r1 = self.r1.eval(b);
+        if self.c_zero {
+            let m = self.m.eval(b);
+            return if k == 0 { r1.scale(&self.beta).sub(&v.mul(&m).scale(&self.alpha)) } else { pq.scale(&self.beta_sq).sub(&v.mul(&m.powi(2))) };
+        }
         if k == 0 {
             return pq.mul(&v).scale(&self.alpha_sq).sub(&r1.powi(2));
         }
@@ -235,6 +247,89 @@ impl Reduced {
     fn in_open_region(&self, b: &[QI; 2]) -> bool {
         b[0].lo.is_positive() && b[1].lo.is_positive() && Self::v(b).lo.is_positive() && self.zsq.eval(b).lo.is_positive()
     }
+}
+
+impl Reduced {
+    fn line_structured(&self, u: &QI) -> QI {
+        let b = [QI::point(BigRational::zero()), u.clone()];
+        let pq = u.mul(&self.zsq.eval(&b));
+        pq.scale(&self.alpha_sq).mul(&QI::point(BigRational::one()).sub(u)).sub(&self.r1.eval(&b).powi(2))
+    }
+    fn line_at(&self, p: &Bi, u: &QI) -> QI {
+        p.eval(&[QI::point(BigRational::zero()), u.clone()])
+    }
+    fn line_krawczyk(&self, u: &QI, m: &BigRational, y: &BigRational) -> QI {
+        let mq = QI::point(m.clone());
+        let fm = self.line_at(&self.line, &mq);
+        let d = self.line_at(&self.line_d, u);
+        mq.sub(&fm.scale(y)).add(&QI::point(BigRational::one()).sub(&d.scale(y)).mul(&u.sub(&mq)))
+    }
+}
+
+/// Checks the tree of the line W = 0 and its root intervals (c = 0); returns the number of roots.
+fn verify_line(red: &Reduced, tree: &[String], sols: &[crate::cert::LineSolution]) -> Result<usize, VerifyError> {
+    let mut ivs: Vec<QI> = Vec::new();
+    for (j, s) in sols.iter().enumerate() {
+        let u = parse_pair(&s.interval, "line root interval")?;
+        let m = parse_q(&s.center).map_err(malformed)?;
+        let y = parse_q(&s.precond).map_err(malformed)?;
+        if !(u.lo <= m && m <= u.hi) {
+            return Err(invalid(format!("line root {j}: the Krawczyk center is not in the interval")));
+        }
+        let zsq = red.line_at(&red.zsq, &u);
+        if !(u.lo.is_positive() && u.hi < BigRational::one() && zsq.lo.is_positive()) {
+            return Err(invalid(format!("line root {j}: the interval is not inside 0 < U < 1, Zsq > 0")));
+        }
+        if !red.line_krawczyk(&u, &m, &y).interior_of(&u) {
+            return Err(invalid(format!("line root {j}: the Krawczyk test fails")));
+        }
+        if ivs.iter().any(|o| o.lo < u.hi && u.lo < o.hi) {
+            return Err(invalid(format!("line root {j} overlaps another")));
+        }
+        ivs.push(u);
+    }
+    let mut stack = vec![QI::new(BigRational::zero(), BigRational::one())];
+    let mut p = 0usize;
+    while let Some(u) = stack.pop() {
+        let tok = tree.get(p).ok_or_else(|| invalid("the line tree ends before [0, 1] is covered"))?;
+        p += 1;
+        let ok = if let Some(at) = tok.strip_prefix("s:") {
+            let at = parse_q(at).map_err(malformed)?;
+            if !(u.lo < at && at < u.hi) {
+                return Err(invalid(format!("line split point {at} outside the interval")));
+            }
+            stack.push(QI::new(at.clone(), u.hi.clone()));
+            stack.push(QI::new(u.lo.clone(), at));
+            continue;
+        } else if tok == "z" {
+            red.line_at(&red.zsq, &u).hi.is_negative()
+        } else if tok == "t" {
+            !red.line_structured(&u).contains_zero()
+        } else if tok == "e" {
+            !red.line_at(&red.line, &u).contains_zero()
+        } else if let Some(m) = tok.strip_prefix("c:") {
+            let m = parse_q(m).map_err(malformed)?;
+            let mq = QI::point(m);
+            !red.line_at(&red.line, &mq).add(&red.line_at(&red.line_d, &u).mul(&u.sub(&mq))).contains_zero()
+        } else if let Some(body) = tok.strip_prefix("n:") {
+            let v = parse_list(body, 2, p)?;
+            let k = red.line_krawczyk(&u, &v[0], &v[1]);
+            k.hi < u.lo || u.hi < k.lo
+        } else if let Some(j) = tok.strip_prefix('l') {
+            let j: usize = j.parse().map_err(|_| malformed(format!("bad line token {tok:?}")))?;
+            let s = ivs.get(j).ok_or_else(|| malformed(format!("no line root {j}")))?;
+            u.subset_of(s)
+        } else {
+            return Err(malformed(format!("bad line token {tok:?}")));
+        };
+        if !ok {
+            return Err(invalid(format!("line leaf {p}: the test {tok} does not hold on its interval")));
+        }
+    }
+    if p != tree.len() {
+        return Err(invalid("the line tree has tokens left after [0, 1] is covered"));
+    }
+    Ok(ivs.len())
 }
 
 fn parse_pair(p: &[String; 2], what: &str) -> Result<QI, VerifyError> {
@@ -382,19 +477,26 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
         return Err(invalid("the tree has tokens left after the domain is covered"));
     }
 
-    // 4. The claim: 4 real solutions (2 poses) per solution box.
+    // 4. c = 0: the line W = 0 (its roots carry 4 real solutions each, the boxes 8).
     let n = sols.len();
-    if cert.claim.real_solutions != 4 * n || cert.claim.poses != 2 * n {
+    let real = match (red.c_zero, &cert.line_tree, &cert.line_solutions) {
+        (false, None, None) => 4 * n,
+        (true, Some(t), Some(l)) => 8 * n + 4 * verify_line(&red, t, l)?,
+        (false, _, _) => return Err(invalid("rho2 != rho3: a line tree does not belong in this certificate")),
+        (true, _, _) => return Err(invalid("rho2 = rho3 (c = 0): the certificate needs the line W = 0 (line_tree, line_solutions)")),
+    };
+    // 5. The claim.
+    if cert.claim.real_solutions != real || cert.claim.poses.checked_mul(2) != Some(real) {
         return Err(invalid(format!(
             "the claim ({} real solutions, {} poses) is not what the boxes prove ({} real solutions, {} poses)",
             cert.claim.real_solutions,
             cert.claim.poses,
-            4 * n,
-            2 * n
+            real,
+            real / 2
         )));
     }
     Ok(format!(
         "DKP OM{} at rho = ({}, {}, {}): exactly {} real solutions = {} poses (reduced form, {} leaves checked)",
-        cert.om, cert.rho[0], cert.rho[1], cert.rho[2], 4 * n, 2 * n, leaves
+        cert.om, cert.rho[0], cert.rho[1], cert.rho[2], real, real / 2, leaves
     ))
 }

@@ -209,14 +209,25 @@ fn committed_om2_certificate_verifies_and_tampering_is_rejected() {
     // occurs; every one must be rejected by the leaf checks.
     let trees: Vec<String> = v["trees"].as_array().unwrap().iter().map(|t| t.as_str().unwrap().to_string()).collect();
     let swaps: [(&str, &str); 6] = [("P", "N"), ("N", "P"), ("B", "C"), ("A", "C"), ("C", "P"), ("m0", "m1")];
-    for (from, to) in swaps {
+    let cp = CubePolys::new(&Design::unit(), Om::Two).unwrap();
+    for (n, (from, to)) in swaps.into_iter().enumerate() {
         let Some((ti, pos)) = trees.iter().enumerate().find_map(|(i, t)| t.find(from).map(|p| (i, p))) else { panic!("no {from} leaf") };
         let mut t = trees[ti].clone();
         t.replace_range(pos..pos + from.len(), to);
-        let mut w = v.clone();
-        w["trees"][ti] = serde_json::json!(t);
-        let r = verify_cube_report(&w);
-        assert!(matches!(r, Err(VerifyError::Invalid(_))), "{from} -> {to} in tree {ti}: {:?}", r.map(|x| x.0));
+        if n == 0 {
+            // The whole checker once (slow: every leaf and the joins).
+            let mut w = v.clone();
+            w["trees"][ti] = serde_json::json!(t);
+            let r = verify_cube_report(&w);
+            assert!(matches!(r, Err(VerifyError::Invalid(_))), "{from} -> {to} in tree {ti}: {:?}", r.map(|x| x.0));
+        }
+        // The tampered leaf itself fails its check (the first leaf whose kind changed).
+        let (lo, hi) = cube_root(ti);
+        let (a, b) = (Tree::parse_cube(&trees[ti], lo, hi).unwrap(), Tree::parse_cube(&t, lo, hi).unwrap());
+        let i = (0..b.leaves.len()).find(|&i| a.leaves[i].2 != b.leaves[i].2).unwrap();
+        let (l, h, k) = b.leaves[i];
+        assert!(check_cube_leaf(&cp, ti, &l, &h, a.leaves[i].2).is_ok());
+        assert!(check_cube_leaf(&cp, ti, &l, &h, k).is_err(), "{from} -> {to} in tree {ti}");
     }
     // Malformed: 14 trees, an O leaf, the pose space.
     let mut w = v.clone();
@@ -283,4 +294,27 @@ fn certify_cli_chart_space_is_undecided_when_too_shallow() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("undecided"));
     assert!(!file.exists());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn sign_on_the_open_part_of_a_box_at_the_chart_boundary() {
+    // Box [0, 1] x [-1, 1] x [0, 1] of a side-face tail tree (tau = x0 >= 0 and v = x2 >= 0
+    // excluded): p = x0 (1 + x1^2) + x2 is > 0 wherever x0 > 0 and x2 > 0 but vanishes on the
+    // corner line x0 = x2 = 0, so the closed-box proof must fail and the open one succeed.
+    let names = ["x", "y", "w"];
+    let t = 4; // face 1, tail z = +1/tau
+    let (lo, hi) = ([0.0, -1.0, 0.0], [1.0, 1.0, 1.0]);
+    let cases = [("x*(1 + y^2) + w", true), ("x - w", false), ("x*(1 + y^2) + w - 1/1000", false), ("x*(1 + y^2) + w*(2 + y) + x*w", true)];
+    for (text, positive) in cases {
+        let m = rps3::poly::parse_poly(text, &names).unwrap();
+        let p = Poly3::from_mpoly(&m);
+        let of = open_faces(t, &m);
+        assert!(!cube_sign(&p, &lo, &hi, 1, 6), "{text}: the closed box has a zero or a sign change");
+        assert_eq!(cube_sign_open(&p, &of, &lo, &hi, 1, 6), positive, "{text}");
+        assert!(!cube_sign_open(&p, &of, &lo, &hi, -1, 6), "{text}");
+    }
+    // On the top face's slab tree nothing is excluded: the open proof is the closed one.
+    let m = rps3::poly::parse_poly("x*(1 + y^2) + w", &names).unwrap();
+    let of = open_faces(0, &m);
+    assert!(!cube_sign_open(&Poly3::from_mpoly(&m), &of, &lo, &hi, 1, 6));
 }

@@ -1207,6 +1207,117 @@ pub fn sign_shifted(s: &Poly3, r: &[f64; 3], want: i8, depth: u32) -> bool {
     })
 }
 
+/// The boundary of the chart inside a tree's boxes: axis 0 (tau = 0, tails) and axis 2 (v = 0,
+/// side faces) are excluded planes; `vanish[m]` (m a mask of bits 0 and 2) says whether the
+/// tree's polynomial vanishes identically on {x_j = 0 for j in m} (exact, from its terms).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct OpenFaces {
+    pub excluded: [bool; 3],
+    pub vanish: [bool; 8],
+}
+
+/// The excluded planes of tree t and the exact vanishing of its polynomial p on them.
+pub fn open_faces(t: usize, p: &MPoly) -> OpenFaces {
+    let excluded = [t % 3 > 0, false, t / 3 > 0];
+    let mut vanish = [false; 8];
+    for m in [1usize, 4, 5] {
+        if (0..3).all(|j| m >> j & 1 == 0 || excluded[j]) {
+            vanish[m] = !p.terms().any(|(e, c)| *c != 0 && (0..3).all(|j| m >> j & 1 == 0 || e[j] == 0));
+        }
+    }
+    OpenFaces { excluded, vanish }
+}
+
+/// Sign `want` on the box minus its faces on excluded planes (`at_zero[k]`: the low face along k
+/// lies on the excluded plane x_k = 0; `mask`: the axes already fixed to 0): the range, or, for an
+/// excluded low face, dp/dx_k of sign `want` on the box and want p >= 0 on that face minus its own
+/// excluded parts (p vanishes identically there, or recursively), or bisection. Why: a point
+/// with x_k > 0 has p(x) - p(x with x_k = 0) of sign want. This proves the sign on every point of
+/// the box that is in the chart (tau > 0, v > 0), which is all a piece needs.
+pub fn sign_open(s: &Poly3, r: &[f64; 3], at_zero: [bool; 3], of: &OpenFaces, mask: usize, want: i8, depth: u32) -> bool {
+    if sign_of(s.range(r, [0, 0, 0])) == Some(want) {
+        return true;
+    }
+    if depth == 0 {
+        return false;
+    }
+    for k in 0..3 {
+        if !at_zero[k] || r[k] == 0.0 {
+            continue;
+        }
+        let mut d = [0usize; 3];
+        d[k] = 1;
+        if sign_of(s.range(r, d)) != Some(want) {
+            continue;
+        }
+        let m2 = mask | 1 << k;
+        if of.vanish[m2] {
+            return true;
+        }
+        let mut rf = *r;
+        rf[k] = 0.0;
+        let mut az = at_zero;
+        az[k] = false;
+        if sign_open(&s.face(k, -r[k]), &rf, az, of, m2, want, depth - 1) {
+            return true;
+        }
+    }
+    if !at_zero.iter().any(|&b| b) {
+        return sign_shifted(s, r, want, depth);
+    }
+    let k = (0..3).filter(|&k| s.n[k] > 1 && r[k] > 0.0).max_by(|&a, &b| r[a].partial_cmp(&r[b]).unwrap_or(std::cmp::Ordering::Equal));
+    let Some(k) = k else { return false };
+    let mut rh = *r;
+    rh[k] = 0.5 * r[k];
+    [-1.0, 1.0].iter().all(|&sg| {
+        let mut c = [0.0; 3];
+        c[k] = sg * rh[k];
+        let mut az = at_zero;
+        if sg > 0.0 {
+            az[k] = false;
+        }
+        sign_open(&s.shift(&c), &rh, az, of, mask, want, depth - 1)
+    })
+}
+
+/// Which low faces of a box lie on excluded planes.
+fn at_zero_of(of: &OpenFaces, lo: &[f64; 3]) -> [bool; 3] {
+    std::array::from_fn(|k| of.excluded[k] && lo[k] == 0.0)
+}
+
+/// The cube-chart sign proof on the part of a box in the chart.
+pub fn cube_sign_open(p: &Poly3, of: &OpenFaces, lo: &[f64; 3], hi: &[f64; 3], want: i8, depth: u32) -> bool {
+    let Some((c, r)) = exact_centre(lo, hi) else { return false };
+    let s = p.shift(&c);
+    let az = at_zero_of(of, lo);
+    if az.iter().any(|&b| b) {
+        sign_open(&s, &r, az, of, 0, want, depth)
+    } else {
+        sign_shifted(&s, &r, want, depth)
+    }
+}
+
+/// The monotone test with the face signs proven on the faces' parts in the chart (see
+/// [`sign_open`]): Some(d) when dp/dx_k has sign d on the box, p has sign d on the high face and
+/// -d on the low face, each minus its excluded parts.
+pub fn cube_monotone_open(p: &Poly3, of: &OpenFaces, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<i8> {
+    let (c, r) = exact_centre(lo, hi)?;
+    let s = p.shift(&c);
+    let mut der = [0usize; 3];
+    der[k] = 1;
+    let d = sign_of(s.range(&r, der))?;
+    let mut rf = r;
+    rf[k] = 0.0;
+    let mut az = at_zero_of(of, lo);
+    let low_mask = if az[k] { 1 << k } else { 0 };
+    az[k] = false;
+    if sign_open(&s.face(k, r[k]), &rf, az, of, 0, d, FACE_DEPTH) && sign_open(&s.face(k, -r[k]), &rf, az, of, low_mask, -d, FACE_DEPTH) {
+        Some(d)
+    } else {
+        None
+    }
+}
+
 /// The cube-chart sign proof of a closed box.
 pub fn cube_sign(p: &Poly3, lo: &[f64; 3], hi: &[f64; 3], want: i8, depth: u32) -> bool {
     let Some((c, r)) = exact_centre(lo, hi) else { return false };
@@ -1375,6 +1486,8 @@ pub struct CubePolys {
     pub apex: Option<Vec<CritPolys>>,
     /// Per face: the triple points (0, +-1/sqrt3, 0) where G vanishes to order 3 (side faces).
     pub triple: Vec<Vec<Option<TriplePoint>>>,
+    /// Per tree: its excluded planes and where its polynomial vanishes on them.
+    pub open: Vec<OpenFaces>,
 }
 
 /// D homogenised in q: every term times |q|^(dq - deg), dq the largest q-degree (D must be odd
@@ -1434,10 +1547,12 @@ impl CubePolys {
             return Err("deg_z F is not 3".into());
         }
         let mut trees = Vec::new();
-        for fp in &f {
-            trees.push(Poly3::from_mpoly(fp));
-            trees.push(Poly3::from_mpoly(&tail(fp, 1)));
-            trees.push(Poly3::from_mpoly(&tail(fp, -1)));
+        let mut open = Vec::new();
+        for (face, fp) in f.iter().enumerate() {
+            for (part, tp) in [fp.clone(), tail(fp, 1), tail(fp, -1)].iter().enumerate() {
+                trees.push(Poly3::from_mpoly(tp));
+                open.push(open_faces(3 * face + part, tp));
+            }
         }
         let mut crit = Vec::new();
         let mut crit_v0 = Vec::new();
@@ -1467,7 +1582,7 @@ impl CubePolys {
             }
         }
         let triple = f.iter().enumerate().map(|(face, fp)| if face == 0 { vec![] } else { vec![triple_point(fp, dq, 0), triple_point(fp, dq, 1), triple_point(fp, dq, -1)] }).collect();
-        Ok(CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex, triple })
+        Ok(CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex, triple, open })
     }
 }
 
@@ -1494,7 +1609,7 @@ pub fn check_cube_leaf(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], k
     match kind {
         LeafKind::Outside => Err("no O leaves in the cube chart (every box meets the chart)".into()),
         LeafKind::Sign(s) => {
-            if cube_sign(p, lo, hi, s, SIGN_DEPTH) {
+            if cube_sign(p, lo, hi, s, SIGN_DEPTH) || cube_sign_open(p, &cp.open[t], lo, hi, s, SIGN_DEPTH) {
                 Ok(None)
             } else {
                 Err("sign not proven on a P/N leaf".into())
@@ -1505,7 +1620,7 @@ pub fn check_cube_leaf(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], k
                 return Err("enlargement > 3".into());
             }
             let (l, h) = cube_enlarged(t, lo, hi, axis, enlarge);
-            match cube_monotone(p, &l, &h, axis) {
+            match cube_monotone(p, &l, &h, axis).or_else(|| cube_monotone_open(p, &cp.open[t], &l, &h, axis)) {
                 Some(d) => Ok(Some(d)),
                 None => Err("monotone test fails".into()),
             }

@@ -1,5 +1,7 @@
 //! Independent checker of `rps3/aspects/1` certificates: an UPPER bound on the number of
 //! connected components of {det A != 0} of an operation mode (see docs/workspace.md, "Aspects").
+//! Schema `rps3/aspects/2` (the paper's chart in cube charts, with C/A/B leaves on D itself) is
+//! checked by [`verify_cube_report`], further down; this header describes schema 1.
 //!
 //! Space. `"pose"`: the pose space of the mode, R (z, unbounded) times the rotations
 //! (quaternions q ~ -q, a projective plane); `"chart"`: the paper's chart, R times the open

@@ -2,7 +2,8 @@
 //! (slab |z| <= 8, tails z = +-1/tau) whose leaves pass the checks of `verify::aspects` (sign,
 //! monotone with enlargement, critical-free, apex blow-up). The number of classes of joined
 //! pieces is an upper bound on the number of components of {det A != 0}; the checker recomputes
-//! everything from the trees alone.
+//! everything from the trees alone. [`cube_certificate`] builds the cube-chart certificates of
+//! schema `rps3/aspects/2` (the paper's chart; OM2: at most 4, `certs/aspects_om2_chart.json`).
 
 use crate::robot::{Design, Om};
 use crate::verify::aspects::{chart_root, check_cover, check_leaf, split_axes, ChartPolys, CoverReport, LeafKind, Tree, SCHEMA};

@@ -132,6 +132,15 @@ fn reduced_certificates_verify_and_tampering_is_caught() {
         let s = tree[k].as_str().unwrap().to_string();
         tree[k] = Value::String(if s == "t0" { "t1".into() } else { "t0".into() });
         assert_invalid(&t, "exclusion by the wrong equation");
+        // a Taylor leaf whose center is moved out of its box (the form would be unsound there)
+        let mut t = v.clone();
+        let tree = t["tree"].as_array_mut().unwrap();
+        let k = tree.iter().position(|x| x.as_str().unwrap().starts_with('h')).expect("a Taylor leaf");
+        let tok = tree[k].as_str().unwrap().to_string();
+        let (head, _) = tok.split_once(':').unwrap();
+        assert!(!tok.ends_with(":7/8,7/8"));
+        tree[k] = Value::String(format!("{head}:7/8,7/8"));
+        assert_invalid(&t, "Taylor center outside its box");
         let mut t = v.clone();
         t["domain"][1][1] = Value::String("1/2".into());
         assert_invalid(&t, "shrunk domain");

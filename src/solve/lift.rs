@@ -134,6 +134,12 @@ pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res
                 t.push(',');
                 exact_into(&mut t, center[1]);
             }
+            Node2::Taylor { eq, center } => {
+                t.push_str(if *eq == 0 { "h0:" } else { "h1:" });
+                exact_into(&mut t, center[0]);
+                t.push(',');
+                exact_into(&mut t, center[1]);
+            }
             Node2::Krawczyk { center, y } => {
                 t.push_str("n:");
                 for (i, v) in [center[0], center[1], y[0][0], y[0][1], y[1][0], y[1][1]].iter().enumerate() {

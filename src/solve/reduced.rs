@@ -134,6 +134,8 @@ pub struct ReducedSystem {
     /// C1, C3.
     pub eqs: [IPoly; 2],
     pub grads: [[IPoly; 2]; 2],
+    /// Second derivatives (d/dW d/dW, d/dW d/dU, d/dU d/dU) of each equation.
+    pub hess: [[IPoly; 3]; 2],
     /// Zsq(U) as a polynomial in U (stored with W-degree 0).
     pub zsq: IPoly,
     /// Pieces for lifting solutions back to (z, u, v, w).
@@ -187,10 +189,11 @@ impl ReducedSystem {
             (c1.clone(), wpoly.mul(&k3).add(&IPoly::constant(F64I::from_rational(c2).neg())))
         };
         let grads = [[e0.derivative(0), e0.derivative(1)], [e1.derivative(0), e1.derivative(1)]];
+        let hess = [0, 1].map(|k| [grads[k][0].derivative(0), grads[k][0].derivative(1), grads[k][1].derivative(1)]);
         // C1 on the line W = 0 (its terms free of W), and its derivative in U
         let line = IPoly { terms: c1.terms.iter().filter(|t| t.0 == 0).cloned().collect() };
         let line_d = line.derivative(1);
-        ReducedSystem { eqs: [e0, e1], grads, zsq, r1, m, alpha: form.alpha.to_f64(), beta: form.beta.to_f64(), c, alpha_i: alpha, beta_i: beta, alpha_sq: alpha.sqr(), beta_sq: beta.sqr(), two_beta_over_alpha: two_b_over_a, c2: F64I::from_rational(c2), c_zero, line, line_d }
+        ReducedSystem { eqs: [e0, e1], grads, hess, zsq, r1, m, alpha: form.alpha.to_f64(), beta: form.beta.to_f64(), c, alpha_i: alpha, beta_i: beta, alpha_sq: alpha.sqr(), beta_sq: beta.sqr(), two_beta_over_alpha: two_b_over_a, c2: F64I::from_rational(c2), c_zero, line, line_d }
     }
 }
 
@@ -206,8 +209,11 @@ pub enum Node2 {
     Excluded(u8),
     /// The structured form of equation k misses 0 (see `structured`).
     Structured(u8),
-    /// Centred form of equation k at `center` misses 0.
+    /// Centred form of equation k at `center` misses 0 (the checker accepts it; the search now
+    /// uses the Taylor form instead).
     Centred { eq: u8, center: [f64; 2] },
+    /// The Taylor form of equation k at `center` misses 0 (see `taylor`).
+    Taylor { eq: u8, center: [f64; 2] },
     /// Krawczyk operator with center and preconditioner misses the box.
     Krawczyk { center: [f64; 2], y: [[f64; 2]; 2] },
     /// Inside solution box j.
@@ -429,6 +435,15 @@ fn line_f64(sys: &ReducedSystem, u: f64) -> (f64, f64) {
     (ev(&sys.line), ev(&sys.line_d))
 }
 
+/// Second-order Taylor form of equation k over the box with powers `pw`, at the point m with
+/// value `fm` and gradient `g` (enclosures), d = X - m:
+/// C(m) + g0 d0 + g1 d1 + (H00 d0^2 + 2 H01 d0 d1 + H11 d1^2) / 2, H over the box.
+pub fn taylor(sys: &ReducedSystem, k: usize, pw: &Powers, fm: F64I, g: [F64I; 2], d0: F64I, d1: F64I) -> F64I {
+    let h = [sys.hess[k][0].eval(pw), sys.hess[k][1].eval(pw), sys.hess[k][2].eval(pw)];
+    let quad = h[0].mul(d0.sqr()).add(h[1].mul(d0.mul(d1)).scale(2.0)).add(h[2].mul(d1.sqr())).scale(0.5);
+    fm.add(g[0].mul(d0)).add(g[1].mul(d1)).add(quad)
+}
+
 fn point_values(sys: &ReducedSystem, m: [f64; 2]) -> [F64I; 2] {
     let pw = Powers::new(&[F64I::point(m[0]), F64I::point(m[1])]);
     [sys.eqs[0].eval(&pw), sys.eqs[1].eval(&pw)]
@@ -506,17 +521,23 @@ impl Search2<'_> {
         if wmax <= self.lim.centred_width {
             if let (Some(m0), Some(m1)) = (short_point_inside(b[0].lo, b[0].hi), short_point_inside(b[1].lo, b[1].hi)) {
                 let m = [m0, m1];
-                // gradients one equation at a time: the first often decides
+                // The Taylor form, second order with the gradient at m:
+                // C(m) + grad C(m) . d + (1/2) d^T H(X) d, d = X - m (Taylor's theorem on the
+                // segment from m, which stays in the box). Far tighter than the centred form.
                 let fm = point_values(self.sys, m);
-                let mut j = [[F64I::ZERO; 2]; 2];
+                let pm = Powers::new(&[F64I::point(m[0]), F64I::point(m[1])]);
+                let d0 = b[0].sub(F64I::point(m[0]));
+                let d1 = b[1].sub(F64I::point(m[1]));
+                let mut gm = [[F64I::ZERO; 2]; 2];
                 for k in 0..2 {
-                    j[k] = [self.sys.grads[k][0].eval(&pw), self.sys.grads[k][1].eval(&pw)];
-                    let c = fm[k].add(j[k][0].mul(b[0].sub(F64I::point(m[0])))).add(j[k][1].mul(b[1].sub(F64I::point(m[1]))));
-                    if !c.contains_zero() {
-                        return self.tree.push(Node2::Centred { eq: k as u8, center: m });
+                    gm[k] = [self.sys.grads[k][0].eval(&pm), self.sys.grads[k][1].eval(&pm)];
+                    if !taylor(self.sys, k, &pw, fm[k], gm[k], d0, d1).contains_zero() {
+                        return self.tree.push(Node2::Taylor { eq: k as u8, center: m });
                     }
                 }
+                let mut j = gm;
                 if wmax <= self.lim.krawczyk_width {
+                    j = jacobian(self.sys, &pw);
                     if let Some(y) = mid_inverse(&j) {
                         let k = krawczyk_image(&b, m, &y, &fm, &j);
                         if (0..2).any(|d| k[d].intersect(b[d]).is_none()) {

@@ -94,6 +94,8 @@ struct Reduced {
     c1: Bi,
     c3: Bi,
     grads: [[Bi; 2]; 2],
+    /// (d/dW d/dW, d/dW d/dU, d/dU d/dU) of each equation.
+    hess: [[Bi; 3]; 2],
     zsq: Bi,
     r1: Bi,
     m: Bi,
@@ -188,7 +190,8 @@ fn build(design: &Design, om: Om, rho: &[rug::Rational; 3], roles: [usize; 3]) -
     // c = 0: L = beta R1 - alpha V M, K = beta^2 U Zsq - V M^2 in place of (C1, C3)
     let (c1, c3) = if c_zero { (r1.scale(&beta).sub(&vv.mul(&m).scale(&alpha)), pq.scale(&beta_sq).sub(&vv.mul(&m).mul(&m))) } else { (c1, c3) };
     let grads = [[c1.deriv(0), c1.deriv(1)], [c3.deriv(0), c3.deriv(1)]];
-    Ok(Reduced { c1, c3, grads, zsq, r1, m, alpha_sq, beta_sq, two_beta_over_alpha, c2, alpha, beta, c_zero, line, line_d })
+    let hess = [0, 1].map(|k| [grads[k][0].deriv(0), grads[k][0].deriv(1), grads[k][1].deriv(1)]);
+    Ok(Reduced { c1, c3, grads, hess, zsq, r1, m, alpha_sq, beta_sq, two_beta_over_alpha, c2, alpha, beta, c_zero, line, line_d })
 }
 
 impl Reduced {
@@ -223,6 +226,20 @@ impl Reduced {
             acc = acc.add(&self.grads[k][d].eval(b).mul(&b[d].sub(&QI::point(m[d].clone()))));
         }
         acc
+    }
+    /// Taylor form C(m) + grad C(m) . d + (H00 d0^2 + 2 H01 d0 d1 + H11 d1^2) / 2, d = X - m,
+    /// H over X (Taylor's theorem on the segment from m, inside the convex box).
+    fn taylor(&self, b: &[QI; 2], k: usize, m: &[BigRational; 2]) -> QI {
+        let mq = [QI::point(m[0].clone()), QI::point(m[1].clone())];
+        let d0 = b[0].sub(&mq[0]);
+        let d1 = b[1].sub(&mq[1]);
+        let h: Vec<QI> = self.hess[k].iter().map(|p| p.eval(b)).collect();
+        let two = BigRational::from_integer(2.into());
+        let half = BigRational::new(1.into(), 2.into());
+        let quad = h[0].mul(&d0.powi(2)).add(&h[1].mul(&d0.mul(&d1)).scale(&two)).add(&h[2].mul(&d1.powi(2))).scale(&half);
+        let g0 = self.grads[k][0].eval(&mq);
+        let g1 = self.grads[k][1].eval(&mq);
+        self.at(k, m).add(&g0.mul(&d0)).add(&g1.mul(&d1)).add(&quad)
     }
     /// K(X) = m - Y f(m) + (I - Y J(X)) (X - m), in the producer's order of operations.
     fn krawczyk(&self, b: &[QI; 2], m: &[BigRational; 2], y: &[[BigRational; 2]; 2]) -> [QI; 2] {
@@ -309,10 +326,16 @@ fn verify_line(red: &Reduced, tree: &[String], sols: &[crate::cert::LineSolution
             !red.line_at(&red.line, &u).contains_zero()
         } else if let Some(m) = tok.strip_prefix("c:") {
             let m = parse_q(m).map_err(malformed)?;
+            if !(u.lo <= m && m <= u.hi) {
+                return Err(invalid(format!("line leaf {p}: the center is not in the interval")));
+            }
             let mq = QI::point(m);
             !red.line_at(&red.line, &mq).add(&red.line_at(&red.line_d, &u).mul(&u.sub(&mq))).contains_zero()
         } else if let Some(body) = tok.strip_prefix("n:") {
             let v = parse_list(body, 2, p)?;
+            if !(u.lo <= v[0] && v[0] <= u.hi) {
+                return Err(invalid(format!("line leaf {p}: the center is not in the interval")));
+            }
             let k = red.line_krawczyk(&u, &v[0], &v[1]);
             k.hi < u.lo || u.hi < k.lo
         } else if let Some(j) = tok.strip_prefix('l') {
@@ -347,6 +370,16 @@ fn parse_list(body: &str, n: usize, pos: usize) -> Result<Vec<BigRational>, Veri
         return Err(malformed(format!("leaf {pos}: expected {n} numbers")));
     }
     Ok(v)
+}
+
+/// The forms with a center m (centred, Taylor, Krawczyk) bound f over X only when m lies in X
+/// (the mean value and Taylor theorems run along the segment from m).
+fn center_inside(b: &[QI; 2], m: &[BigRational], p: usize) -> Result<(), VerifyError> {
+    if (0..2).all(|d| b[d].lo <= m[d] && m[d] <= b[d].hi) {
+        Ok(())
+    } else {
+        Err(invalid(format!("leaf {p}: the center is not in the box")))
+    }
 }
 
 fn interiors_meet(a: &[QI; 2], b: &[QI; 2]) -> bool {
@@ -453,11 +486,19 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
             "c" => {
                 let (k, body) = rest.split_once(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
                 let m = parse_list(body, 2, p)?;
+                center_inside(&b, &m, p)?;
                 !red.centred(&b, eq_of(k)?, &[m[0].clone(), m[1].clone()]).contains_zero()
+            }
+            "h" => {
+                let (k, body) = rest.split_once(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
+                let m = parse_list(body, 2, p)?;
+                center_inside(&b, &m, p)?;
+                !red.taylor(&b, eq_of(k)?, &[m[0].clone(), m[1].clone()]).contains_zero()
             }
             "n" => {
                 let body = rest.strip_prefix(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
                 let v = parse_list(body, 6, p)?;
+                center_inside(&b, &v[..2], p)?;
                 let k = red.krawczyk(&b, &[v[0].clone(), v[1].clone()], &[[v[2].clone(), v[3].clone()], [v[4].clone(), v[5].clone()]]);
                 (0..2).any(|d| k[d].hi < b[d].lo || b[d].hi < k[d].lo)
             }

@@ -481,6 +481,10 @@ fn round_bits(x: f64, bits: i32) -> f64 {
     (x / q).round() * q
 }
 
+/// Below this width the structured form is skipped: the Taylor form is tighter there.
+const STRUCTURED_MIN_WIDTH: f64 = 0.125;
+const NEWTON_CONTRACTION: f64 = 0.75;
+
 struct Search2<'a> {
     sys: &'a ReducedSystem,
     lim: Limits2,
@@ -510,13 +514,16 @@ impl Search2<'_> {
         if zsq.hi < 0.0 {
             return self.tree.push(Node2::OutsideZ);
         }
-        let st = structured(self.sys, &pw, &b, zsq);
-        for k in 0..2 {
-            if !st[k].contains_zero() {
-                return self.tree.push(Node2::Structured(k as u8));
+        let wmax = b[0].width().max(b[1].width());
+        let mut promising = false;
+        if wmax > STRUCTURED_MIN_WIDTH {
+            let st = structured(self.sys, &pw, &b, zsq);
+            for k in 0..2 {
+                if !st[k].contains_zero() {
+                    return self.tree.push(Node2::Structured(k as u8));
+                }
             }
         }
-        let wmax = b[0].width().max(b[1].width());
         let mut jx = None;
         if wmax <= self.lim.centred_width {
             if let (Some(m0), Some(m1)) = (short_point_inside(b[0].lo, b[0].hi), short_point_inside(b[1].lo, b[1].hi)) {
@@ -524,8 +531,8 @@ impl Search2<'_> {
                 // The Taylor form, second order with the gradient at m:
                 // C(m) + grad C(m) . d + (1/2) d^T H(X) d, d = X - m (Taylor's theorem on the
                 // segment from m, which stays in the box). Far tighter than the centred form.
-                let fm = point_values(self.sys, m);
                 let pm = Powers::new(&[F64I::point(m[0]), F64I::point(m[1])]);
+                let fm = [self.sys.eqs[0].eval(&pm), self.sys.eqs[1].eval(&pm)];
                 let d0 = b[0].sub(F64I::point(m[0]));
                 let d1 = b[1].sub(F64I::point(m[1]));
                 let mut gm = [[F64I::ZERO; 2]; 2];
@@ -543,6 +550,9 @@ impl Search2<'_> {
                         if (0..2).any(|d| k[d].intersect(b[d]).is_none()) {
                             return self.tree.push(Node2::Krawczyk { center: m, y });
                         }
+                        // Newton is worth a try only where the operator contracts somewhat
+                        // (near a regular zero); elsewhere the box is split
+                        promising = (0..2).all(|d| k[d].intersect(b[d]).is_some_and(|i| i.width() < NEWTON_CONTRACTION * b[d].width()));
                         if (0..2).all(|d| k[d].interior_of(b[d])) && b[0].lo > 0.0 && b[1].lo > 0.0 && v.lo > 0.0 && zsq.lo > 0.0 && !self.clashes(&b) {
                             let approx = refine(self.sys, m, &b);
                             self.sols.push(Sol2 { bx: b, center: m, y, approx });
@@ -557,7 +567,7 @@ impl Search2<'_> {
             self.unresolved += 1;
             return self.tree.push(Node2::Unresolved);
         }
-        if wmax <= self.lim.newton_width && self.try_new_solution(&b) {
+        if wmax <= self.lim.newton_width && promising && self.try_new_solution(&b) {
             return self.process_again(b);
         }
         // split the coordinate with the larger smear (|dC/dx| times width) on small boxes

@@ -670,10 +670,17 @@ pub fn krawczyk_proves_bits(sys: &ReducedSystem, b: &Box2, bits: i32) -> Option<
 }
 
 /// Newton from `x0` that gives up when an iterate moves farther than `reach` (max norm) from
-/// the start or has not converged after 12 steps.
+/// the start or has not converged after 8 steps.
 fn newton_near(sys: &ReducedSystem, x0: [f64; 2], reach: f64) -> Option<[f64; 2]> {
+    newton_steps(sys, x0, 8, reach, 1e-14, false)
+}
+
+/// Plain f64 Newton on the pair of equations: at most `steps` steps, each iterate within
+/// `reach` of the start; Some(x) once a step is below `tol` relative to x, or (with
+/// `accept_last`) the last iterate when the steps run out.
+fn newton_steps(sys: &ReducedSystem, x0: [f64; 2], steps: usize, reach: f64, tol: f64, accept_last: bool) -> Option<[f64; 2]> {
     let mut x = x0;
-    for _ in 0..8 {
+    for _ in 0..steps {
         let (f, j) = f64_values(sys, x);
         let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
         if !(det.abs() > 0.0) {
@@ -684,11 +691,11 @@ fn newton_near(sys: &ReducedSystem, x0: [f64; 2], reach: f64) -> Option<[f64; 2]
         if !((x[0] - x0[0]).abs() <= reach && (x[1] - x0[1]).abs() <= reach) {
             return None;
         }
-        if dx[0].abs().max(dx[1].abs()) <= 1e-14 * (1.0 + x[0].abs().max(x[1].abs())) {
+        if dx[0].abs().max(dx[1].abs()) <= tol * (1.0 + x[0].abs().max(x[1].abs())) {
             return Some(x);
         }
     }
-    None
+    accept_last.then_some(x)
 }
 
 /// f64 values and Jacobian of (C1, C3) at a point (plain floating point: guides Newton only).
@@ -703,24 +710,9 @@ fn f64_values(sys: &ReducedSystem, x: [f64; 2]) -> ([f64; 2], [[f64; 2]; 2]) {
     ([ev(&sys.eqs[0]), ev(&sys.eqs[1])], std::array::from_fn(|i| std::array::from_fn(|k| ev(&sys.grads[i][k]))))
 }
 
-/// Plain f64 Newton on (C1, C3).
-fn newton(sys: &ReducedSystem, mut x: [f64; 2]) -> Option<[f64; 2]> {
-    for _ in 0..30 {
-        let (f, j) = f64_values(sys, x);
-        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-        if !(det.abs() > 0.0) {
-            return None;
-        }
-        let dx = [(f[0] * j[1][1] - f[1] * j[0][1]) / det, (j[0][0] * f[1] - j[1][0] * f[0]) / det];
-        x = [x[0] - dx[0], x[1] - dx[1]];
-        if !x[0].is_finite() || !x[1].is_finite() {
-            return None;
-        }
-        if dx[0].abs().max(dx[1].abs()) <= 1e-15 * (1.0 + x[0].abs().max(x[1].abs())) {
-            return Some(x);
-        }
-    }
-    Some(x).filter(|x| x[0].is_finite() && x[1].is_finite())
+/// Plain f64 Newton on the pair of equations, up to 30 steps (for the reported points).
+fn newton(sys: &ReducedSystem, x: [f64; 2]) -> Option<[f64; 2]> {
+    newton_steps(sys, x, 30, f64::INFINITY, 1e-15, true)
 }
 
 /// Newton-refined point of a solution box (for reports), or its start.

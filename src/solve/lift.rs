@@ -43,6 +43,24 @@ fn lift_box(rs: &ReducedSystem, form: &ReducedForm, b: &[F64I; 2], zs: f64, ws: 
     Some(out)
 }
 
+/// D compiled once per system (a batch lifts poses of thousands of joint positions).
+fn compiled_det(sys: &DkpSystem) -> std::sync::Arc<CompiledPoly> {
+    static CACHE: std::sync::Mutex<Vec<(crate::poly::MPoly, std::sync::Arc<CompiledPoly>)>> = std::sync::Mutex::new(Vec::new());
+    if let Ok(list) = CACHE.lock() {
+        if let Some((_, c)) = list.iter().find(|(p, _)| *p == sys.jac_det) {
+            return c.clone();
+        }
+    }
+    let c = std::sync::Arc::new(CompiledPoly::new(&sys.jac_det, F64I::ZERO));
+    if let Ok(mut list) = CACHE.lock() {
+        if list.len() >= 8 {
+            list.remove(0);
+        }
+        list.push((sys.jac_det.clone(), c.clone()));
+    }
+    c
+}
+
 /// Certified sign of det A over a box of (z, q) in the chart (u > 0 there): sign of D.
 fn det_sign(d: &CompiledPoly, bx: &Box4) -> Option<i8> {
     let v = d.eval(&PowerTable::new(bx, &d.maxdeg()));
@@ -52,7 +70,7 @@ fn det_sign(d: &CompiledPoly, bx: &Box4) -> Option<i8> {
 /// A tight box around the refined point that still passes Krawczyk (for reports), else the
 /// solution box itself.
 fn report_box(rs: &ReducedSystem, s: &Sol2) -> [F64I; 2] {
-    for scale in [1e-11, 1e-9, 1e-7, 1e-5, 1e-3] {
+    for scale in [1e-10, 1e-8, 1e-6, 1e-4] {
         let r = |x: f64| scale * (1.0 + x.abs());
         let tight = [F64I::new(s.approx[0] - r(s.approx[0]), s.approx[0] + r(s.approx[0])), F64I::new(s.approx[1] - r(s.approx[1]), s.approx[1] + r(s.approx[1]))];
         if (0..2).all(|d| s.bx[d].lo <= tight[d].lo && tight[d].hi <= s.bx[d].hi) && krawczyk_proves_bits(rs, &tight, 53).is_some() {
@@ -65,7 +83,7 @@ fn report_box(rs: &ReducedSystem, s: &Sol2) -> [F64I; 2] {
 /// The poses over each solution (chart representative u > 0): z > 0 and z < 0, and for c = 0
 /// also both signs of w; two per root of the line W = 0.
 pub fn poses(sys: &DkpSystem, form: &ReducedForm, rs: &ReducedSystem, res: &Reduced2Result, line: Option<&LineResult>) -> Vec<PoseSolution> {
-    let d = CompiledPoly::new(&sys.jac_det, F64I::ZERO);
+    let d = compiled_det(sys);
     let mut out = Vec::new();
     let mut push = |approx: [f64; 2], rb: [F64I; 2], fallback: [F64I; 2], ws_list: &[f64]| {
         for &zs in &[1.0, -1.0] {
@@ -98,7 +116,7 @@ pub fn poses(sys: &DkpSystem, form: &ReducedForm, rs: &ReducedSystem, res: &Redu
 
 /// A tight interval around a refined root of the line that passes the 1D Krawczyk test.
 fn line_report_interval(rs: &ReducedSystem, s: &Sol1) -> F64I {
-    for scale in [1e-11, 1e-9, 1e-7, 1e-5, 1e-3] {
+    for scale in [1e-10, 1e-8, 1e-6, 1e-4] {
         let r = scale * (1.0 + s.approx.abs());
         let t = F64I::new(s.approx - r, s.approx + r);
         if !(s.iv.lo <= t.lo && t.hi <= s.iv.hi) {

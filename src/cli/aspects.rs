@@ -63,16 +63,9 @@ fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     let res = aspect_certificate(&Design::unit(), "1", "1", om, &p).map_err(CliError::invalid)?;
     let secs = t0.elapsed().as_secs_f64();
     let Some(cert) = res.certificate else {
-        let first: Vec<String> = res.undecided.iter().take(5).map(|(c, l, h)| format!("tree {c} [{l:?}, {h:?}]")).collect();
-        eprintln!("OM{}: {} box(es) undecided at depth {} ({} leaves, {secs:.1} s); first: {}", om.number(), res.undecided.len(), a.max_depth, res.leaves.iter().sum::<usize>(), first.join("; "));
-        if let Ok(path) = std::env::var("RPS3_ASPECTS_UNDECIDED") {
-            let rows: Vec<String> = res.undecided.iter().map(|(c, l, h)| format!("{c} {} {} {} {} {} {}", l[0], l[1], l[2], h[0], h[1], h[2])).collect();
-            let _ = std::fs::write(path, rows.join("\n"));
-        }
-        return Ok(super::exit::UNDECIDED);
+        return Ok(report_undecided(om, &res.undecided, a.max_depth, res.leaves.iter().sum::<usize>(), secs));
     };
-    let text = serde_json::to_string(&cert).map_err(|e| CliError::invalid(e.to_string()))?;
-    std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
+    write_certificate(file, &cert)?;
     if let Some(rep) = &res.report {
         println!(
             "OM{} ({}): at most {} components; leaves {:?} (O, P/N, monotone, C, A = {:?}), {} pieces, {} joins, {secs:.1} s",
@@ -91,6 +84,23 @@ fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     Ok(super::exit::OK)
 }
 
+/// The boxes a cover left undecided: a one-line summary on stderr and, with
+/// RPS3_ASPECTS_UNDECIDED=FILE, all of them in FILE; the exit code for undecided.
+fn report_undecided(om: Om, undecided: &[(usize, [f64; 3], [f64; 3])], depth: usize, leaves: usize, secs: f64) -> i32 {
+    let first: Vec<String> = undecided.iter().take(5).map(|(c, l, h)| format!("tree {c} [{l:?}, {h:?}]")).collect();
+    eprintln!("OM{}: {} box(es) undecided at depth {depth} ({leaves} leaves, {secs:.1} s); first: {}", om.number(), undecided.len(), first.join("; "));
+    if let Ok(path) = std::env::var("RPS3_ASPECTS_UNDECIDED") {
+        let rows: Vec<String> = undecided.iter().map(|(c, l, h)| format!("{c} {} {} {} {} {} {}", l[0], l[1], l[2], h[0], h[1], h[2])).collect();
+        let _ = std::fs::write(path, rows.join("\n"));
+    }
+    super::exit::UNDECIDED
+}
+
+fn write_certificate(file: &std::path::Path, cert: &serde_json::Value) -> Result<(), CliError> {
+    let text = serde_json::to_string(cert).map_err(|e| CliError::invalid(e.to_string()))?;
+    std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))
+}
+
 /// `--space chart`: the cube-chart certificate (schema rps3/aspects/2).
 fn run_certify_cube(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     use crate::workspace::aspect_cover::{cube_certificate, CubeParams};
@@ -100,16 +110,9 @@ fn run_certify_cube(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResul
     let secs = t0.elapsed().as_secs_f64();
     eprintln!("OM{} (chart, cube charts): boxes examined per depth {:?}", om.number(), res.per_depth);
     let Some(cert) = res.certificate else {
-        let first: Vec<String> = res.undecided.iter().take(5).map(|(c, l, h)| format!("tree {c} [{l:?}, {h:?}]")).collect();
-        eprintln!("OM{}: {} box(es) undecided at depth {} ({} leaves, {secs:.1} s); first: {}", om.number(), res.undecided.len(), a.max_depth, res.leaves, first.join("; "));
-        if let Ok(path) = std::env::var("RPS3_ASPECTS_UNDECIDED") {
-            let rows: Vec<String> = res.undecided.iter().map(|(c, l, h)| format!("{c} {} {} {} {} {} {}", l[0], l[1], l[2], h[0], h[1], h[2])).collect();
-            let _ = std::fs::write(path, rows.join("\n"));
-        }
-        return Ok(super::exit::UNDECIDED);
+        return Ok(report_undecided(om, &res.undecided, a.max_depth, res.leaves, secs));
     };
-    let text = serde_json::to_string(&cert).map_err(|e| CliError::invalid(e.to_string()))?;
-    std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
+    write_certificate(file, &cert)?;
     if let Some(rep) = &res.report {
         println!(
             "OM{} (chart): at most {} components; {} leaves (P/N, monotone, C, A = {:?}), {} pieces, {} joins, {secs:.1} s",

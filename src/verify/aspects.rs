@@ -905,16 +905,22 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     Ok(text)
 }
 
-/// Checks a certificate and returns the summary and the cover report.
-pub fn verify_report(v: &Value) -> Result<(String, CoverReport), VerifyError> {
-    if field(v, "schema")?.as_str() != Some(SCHEMA) {
-        return Err(mal(format!("schema is not {SCHEMA}")));
-    }
+/// The robot (g, h as exact rationals) and the operation mode of an aspects certificate.
+fn design_and_om(v: &Value) -> Result<(Design, Om), VerifyError> {
     let r = |k: &str| -> Result<Rational, VerifyError> {
         field(v, k)?.as_str().and_then(|s| s.parse::<Rational>().ok()).ok_or_else(|| mal(format!("{k}: not an exact rational")))
     };
     let design = Design::new(r("g")?, r("h")?).map_err(mal)?;
     let om = field(v, "om")?.as_u64().and_then(|n| Om::from_number(n as u8)).ok_or_else(|| mal("om must be 1 or 2"))?;
+    Ok((design, om))
+}
+
+/// Checks a certificate and returns the summary and the cover report.
+pub fn verify_report(v: &Value) -> Result<(String, CoverReport), VerifyError> {
+    if field(v, "schema")?.as_str() != Some(SCHEMA) {
+        return Err(mal(format!("schema is not {SCHEMA}")));
+    }
+    let (design, om) = design_and_om(v)?;
     let space = field(v, "space")?.as_str().ok_or_else(|| mal("space: a string"))?;
     let chart_space = match space {
         "pose" => false,
@@ -1967,11 +1973,7 @@ pub fn verify_cube_report(v: &Value) -> Result<(String, CubeReport), VerifyError
     if field(v, "schema")?.as_str() != Some(SCHEMA2) {
         return Err(mal(format!("schema is not {SCHEMA2}")));
     }
-    let r = |k: &str| -> Result<Rational, VerifyError> {
-        field(v, k)?.as_str().and_then(|s| s.parse::<Rational>().ok()).ok_or_else(|| mal(format!("{k}: not an exact rational")))
-    };
-    let design = Design::new(r("g")?, r("h")?).map_err(mal)?;
-    let om = field(v, "om")?.as_u64().and_then(|n| Om::from_number(n as u8)).ok_or_else(|| mal("om must be 1 or 2"))?;
+    let (design, om) = design_and_om(v)?;
     if field(v, "space")?.as_str() != Some("chart") {
         return Err(mal("schema 2 covers the chart space only (space: \"chart\")"));
     }

@@ -48,16 +48,21 @@ fn verify_accepts_the_stored_path_certificates_and_rejects_a_tampered_one() {
     assert_eq!(code, 1, "{err}");
 }
 
-/// `--prove-separated`: P1 | P4 (OM1) is proven and printed; other pairs are usage errors.
+/// `--prove-separated`: P1 | P4 (OM1) and P5 | P8 (OM2) are proven and printed; other pairs are
+/// usage errors.
 #[test]
-fn prove_separated_p1_p4_and_rejects_other_pairs() {
+fn prove_separated_p1_p4_p5_p8_and_rejects_other_pairs() {
     let bin = env!("CARGO_BIN_EXE_rps3");
-    let out = std::process::Command::new(bin).args(["path", "--om", "1", "--via", "P4,P1", "--prove-separated", "--json"]).output().unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["separated"], true);
-    assert!(v["verifier"].as_str().unwrap().contains("meets det A = 0"));
-    for args in [["path", "--om", "2", "--via", "P5,P8", "--prove-separated"], ["path", "--om", "1", "--via", "P1,P2", "--prove-separated"]] {
+    for (om, via, from) in [("1", "P4,P1", "from P4 to P1"), ("2", "P8,P5", "from P8 to P5")] {
+        let out = std::process::Command::new(bin).args(["path", "--om", om, "--via", via, "--prove-separated", "--json"]).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["separated"], true);
+        assert_eq!(v["om"], om.parse::<u64>().unwrap());
+        let s = v["verifier"].as_str().unwrap();
+        assert!(s.contains(from) && s.contains("meets det A = 0"), "{s}");
+    }
+    for args in [["path", "--om", "2", "--via", "P5,P6", "--prove-separated"], ["path", "--om", "1", "--via", "P1,P2", "--prove-separated"], ["path", "--om", "1", "--via", "P5,P8", "--prove-separated"]] {
         let out = std::process::Command::new(bin).args(args).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&out.stderr);

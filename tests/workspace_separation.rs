@@ -112,3 +112,122 @@ fn aspects_cli_reports_the_wall() {
     assert_eq!(v["proof"]["at_least"], 2);
     assert!(v["proof"]["separation"].is_null());
 }
+
+/// OM2: no non-singular path from P8 to P5 (graph wall through the singular half-circles).
+#[test]
+fn om2_separation_certificate_is_accepted() {
+    let v = rps3::workspace::separation::om2_p5_p8_certificate().unwrap();
+    let t = std::time::Instant::now();
+    let r = verify_value(&v);
+    eprintln!("{:?} in {:?}", r, t.elapsed());
+    r.unwrap();
+}
+
+fn load_om2() -> serde_json::Value {
+    load("path_om2_p5p8.json")
+}
+
+fn rejected_om2(f: impl FnOnce(&mut serde_json::Value)) -> rps3::verify::VerifyError {
+    let mut v = load_om2();
+    f(&mut v);
+    verify_value(&v).expect_err("tampered OM2 separation certificate accepted")
+}
+
+#[test]
+fn stored_om2_separation_certificate_is_accepted() {
+    let t = std::time::Instant::now();
+    let s = verify_value(&load_om2()).unwrap();
+    eprintln!("{s} in {:?}", t.elapsed());
+    assert!(s.contains("from P8 to P5 meets det A = 0"), "{s}");
+    assert!(s.contains("through the three singular half-circles:"), "{s}");
+    assert!(s.contains("at least 4 components"), "{s}");
+}
+
+#[test]
+fn broken_om2_walls_are_rejected() {
+    use rps3::verify::VerifyError::Invalid;
+    // The apex knot raised: near the apex the cone z = r (-1 + (w + 1)) leaves the band D < 0.
+    let e = rejected_om2(|v| v["wall"]["knots"][0][1] = "1".into());
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // The equator knot raised above 0: D > 0 on the wall next to the equator.
+    let e = rejected_om2(|v| v["wall"]["knots"][1][1] = "1/5".into());
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // The wall moved off the singular half-circles (up or down by r/100 there): it then crosses
+    // the det A > 0 quadrants that touch along them.
+    for delta in ["1/100", "-1/100"] {
+        let e = rejected_om2(|v| v["wall"]["delta"] = delta.into());
+        assert!(matches!(e, Invalid(_)), "{delta}: {e}");
+    }
+    // Inside and outside swapped (P5 is above the wall, not below).
+    let e = rejected_om2(|v| {
+        let i = v["inside"].clone();
+        v["inside"] = v["outside"].clone();
+        v["outside"] = i;
+    });
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // A knot sequence that does not cover t in [0, 1].
+    let e = rejected_om2(|v| v["wall"]["knots"][1][0] = "9/10".into());
+    assert!(matches!(e, Invalid(_)), "{e}");
+    // Too shallow a bisection.
+    let e = rejected_om2(|v| v["wall"]["max_depth"] = 1.into());
+    assert!(matches!(e, Invalid(_)), "{e}");
+}
+
+/// The reduction D = q1 Ghat(z, q1, u, s) mod N against exact evaluation of D at rational points
+/// of the sphere (stereographic), and the mirror D(-z, q1, q2, -q3) = -D.
+#[test]
+fn om2_reduced_det_matches_d_on_the_sphere() {
+    use rps3::robot::{dkp_system, Design, Om};
+    use rps3::verify::path::{om2_mirror_flips_sign, om2_reduced_det};
+    use rug::Rational;
+    let sys = dkp_system(&Design::unit(), Om::Two);
+    let g = om2_reduced_det(&sys.jac_det).expect("reduction");
+    assert!(om2_mirror_flips_sign(&sys.jac_det));
+    for i in 0..40i64 {
+        let (a, b, c) = (Rational::from((i * 7 % 13 - 6, 5)), Rational::from((i * 5 % 11 - 5, 4)), Rational::from((i % 9 - 4, 3)));
+        let m = Rational::from(&a * &a) + Rational::from(&b * &b);
+        let den = Rational::from(&m + 1u32);
+        // (q1, q2, q3) on the unit sphere, any signs.
+        let q1 = Rational::from(1 - m.clone()) / den.clone();
+        let q2 = Rational::from(&a * 2u32) / den.clone();
+        let q3 = Rational::from(&b * 2u32) / den;
+        let d = sys.jac_det.eval(&[c.clone(), q1.clone(), q2.clone(), q3.clone()]);
+        let u = Rational::from(&q2 * &q2) + Rational::from(&q3 * &q3);
+        let s = Rational::from(&q2 * &q2) * &q3 * 3u32 - Rational::from(&q3 * &q3) * &q3;
+        let gv = g.eval(&[c, q1.clone(), u, s]);
+        assert_eq!(d, q1 * gv, "point {i}");
+    }
+}
+
+/// The wall against the slower obvious method: D (f64, from the robot) is <= 0 at sample points
+/// of the graph z = r (-q1 + (w + 1) sigma(t)); next to the singular half-circle on the plane
+/// q2 = 0, D > 0 on both sides (so any wall must pass through the half-circle).
+#[test]
+fn om2_wall_has_det_a_le_0_at_samples() {
+    use rps3::robot::{dkp_system, Design, Om};
+    use rps3::workspace::segment::DetA;
+    let sys = dkp_system(&Design::unit(), Om::Two);
+    let det = DetA::new(&sys);
+    let mut worst = f64::NEG_INFINITY;
+    for i in 0..60 {
+        for j in 0..72 {
+            let t = (i as f64 + 0.5) / 60.0;
+            let phi = (j as f64 + 0.25) * std::f64::consts::TAU / 72.0;
+            let (r, q1) = (2.0 * t / (1.0 + t * t), (1.0 - t * t) / (1.0 + t * t));
+            let w = (3.0 * phi).sin();
+            let sigma = 0.5 - 0.6 * t;
+            let z = r * (-q1 + (w + 1.0) * sigma);
+            let dv = det.value_f64(&[z, r * phi.cos(), r * phi.sin()]).unwrap();
+            worst = worst.max(dv);
+        }
+    }
+    assert!(worst <= 1e-9, "D = {worst} > 0 on the wall");
+    for q3 in [0.2, 0.5, 0.8] {
+        let zc = -q3 * (1.0f64 - q3 * q3).sqrt();
+        for dz in [-0.02, 0.02] {
+            let dv = det.value_f64(&[zc + dz, 0.0, q3]).unwrap();
+            assert!(dv > 0.0, "D = {dv} at dz = {dz}, q3 = {q3}");
+        }
+        assert!(det.value_f64(&[zc, 0.0, q3]).unwrap().abs() < 1e-12);
+    }
+}

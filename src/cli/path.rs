@@ -37,7 +37,7 @@ pub struct PathArgs {
     #[arg(long, default_value_t = 0.97)]
     pub detour_radius: f64,
     /// Prove instead that *no* non-singular path joins the two waypoints (a wall certificate,
-    /// schema rps3/path/separation/1; implemented for OM1, P1 and P4).
+    /// schema rps3/path/separation/1; implemented for OM1 P1,P4 and OM2 P5,P8).
     #[arg(long)]
     pub prove_separated: bool,
 }
@@ -192,24 +192,33 @@ fn print_text(r: &PathJson) {
     }
 }
 
-/// `--prove-separated`: the wall certificate that no non-singular path joins P1 and P4 (OM1).
+/// `--prove-separated`: a wall certificate that no non-singular path joins the two poses:
+/// P1 | P4 (OM1, a wall around P4's blob) or P5 | P8 (OM2, a graph wall through the singular
+/// half-circles).
 fn run_separation(a: &PathArgs, om: Om) -> CliResult {
     let mut names: Vec<String> = a.via.split(',').map(|s| s.trim().to_uppercase()).filter(|s| !s.is_empty()).collect();
     names.sort();
-    if om != Om::One || names != ["P1", "P4"] {
-        return Err(CliError::usage("--prove-separated is implemented for --om 1 --via P1,P4 (or P4,P1) only"));
+    let cert = match (om, names.iter().map(|s| s.as_str()).collect::<Vec<_>>().as_slice()) {
+        (Om::One, ["P1", "P4"]) => crate::workspace::separation::om1_p1_p4_certificate(),
+        (Om::Two, ["P5", "P8"]) => crate::workspace::separation::om2_p5_p8_certificate(),
+        _ => {
+            return Err(CliError::usage(
+                "--prove-separated is implemented for --om 1 --via P1,P4 and --om 2 --via P5,P8 (either order) only",
+            ))
+        }
     }
-    let cert = crate::workspace::separation::om1_p1_p4_certificate().map_err(CliError::undecided)?;
+    .map_err(CliError::undecided)?;
     let summary = crate::verify::path::verify(&cert)
         .map_err(|e| CliError::undecided(format!("the independent checker rejected the wall: {e}")))?;
     if let Some(out) = &a.out {
         crate::cert::write_json_atomic(out, &cert).map_err(CliError::usage)?;
     }
+    let (from, to) = if om == Om::One { ("P1", "P4") } else { ("P5", "P8") };
     if a.json {
-        let v = serde_json::json!({"om": 1, "separated": true, "verifier": summary, "certificate": cert});
+        let v = serde_json::json!({"om": om.number(), "separated": true, "verifier": summary, "certificate": cert});
         println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
     } else {
-        println!("OM1: no non-singular path from P1 to P4 (proven)");
+        println!("OM{}: no non-singular path from {from} to {to} (proven)", om.number());
         println!("checker: {summary}");
     }
     Ok(super::exit::OK)

@@ -720,8 +720,8 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     let h = rat(field(v, "h")?, "h")?;
     let design = Design::new(g, h).map_err(mal)?;
     let om = field(v, "om")?.as_u64().and_then(|n| Om::from_number(n as u8)).ok_or_else(|| mal("om must be 1 or 2"))?;
-    if om != Om::One {
-        return Err(mal("separation certificates are implemented for OM1 only"));
+    if om == Om::Two {
+        return verify_separation_om2(v, &design);
     }
     let sys = dkp_system(&design, om);
     let d = &sys.jac_det;
@@ -803,5 +803,291 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
         rep.cells,
         rep.apex_cells,
         rep.tail_cells
+    ))
+}
+
+// ---------------------------------------------------------------------------------------------
+// OM2 separation (P8 | P5): a wall that is a *graph* z = F(zeta) over the whole disk, through
+// OM2's three singular half-circles. See docs/workspace-separation-om2.md for the mathematics.
+//
+// Reduction (all exact, re-derived from the geometry): with q4 = 0 and D in (z, q1, q2, q3),
+//   D = q1 Ghat(z, q1, u, s) modulo N,  u = q2^2 + q3^2,  s = 3 q2^2 q3 - q3^3 = Im (q2 + i q3)^3.
+// The checker reduces D modulo N to c0 + q1 c1 (c0, c1 in Q[z, q2, q3]), writes c0 and c1 as
+// polynomials in (z, u, s) by subduction (exact; it fails unless they are invariant under the
+// symmetries of the triangle), divides the first by 1 - u (= q1^2 on N) and re-expands the
+// identity q1 Ghat - D = 0 modulo N. Consequences: D = 0 on the whole equator q1 = 0 (so a path
+// with det A != 0 never leaves the open hemisphere q1 > 0, the chart), and on the chart
+// sign D = sign Ghat, a function of (z, r = |zeta|, w = sin 3 phi) only (u = r^2, s = r^3 w).
+//
+// The wall: z = F(zeta) = r (delta - q1 + (w + 1) sigma(t)), t = r / (1 + q1) in [0, 1) (so
+// r = 2t / (1 + t^2), q1 = (1 - t^2) / (1 + t^2)), sigma piecewise linear through exact knots
+// (t_k, sigma_k), t_0 = 0 < ... < t_n = 1. F is continuous on the open disk (F -> 0 as r -> 0),
+// so {z < F} and {z > F} are the two sides of its graph in the chart. With delta = 0 the graph
+// contains the three half-circles {w = -1, z = -r q1} (the circle {q2 = 0, z = -q1 q3} of
+// `aspect_cover` and its rotations by 120 degrees), where D vanishes to second order.
+// On the graph, Ghat (1 + t^2)^dmax = Q(t, w, sigma), a polynomial; the checker divides Q exactly
+// by t^3 (every term of Ghat has weight >= 3 with z, r ~ t) and, when the remainder is zero, by
+// (w + 1) (exact: the graph contains the half-circles), giving H; on each knot piece sigma(t) is
+// substituted (linear), giving H_k(t, w). Then H_k <= 0 on [t_k, t_{k+1}] x [-1, 1]: by interval
+// bisection (MPFR, natural form intersected with the centred form) where H_k < 0, and in the
+// corner cell at (t, w) = (1, -1) (the half-circles' ends on the equator, where H = 0) by
+// monotonicity: dH_k/dt >= 0 on the cell, dH_k/dw (1, w) <= 0 on its edge t = 1, and
+// H_k(1, -1) <= 0 exactly, so H_k(t, w) <= H_k(1, w) <= H_k(1, -1) <= 0.
+// So D = q1 t^3 (w + 1) H / (1 + t^2)^dmax <= 0 on the whole graph. |F| < B = |delta| + 1 +
+// 2 max |sigma_k|; the inside (below) box has z < -B, the outside (above) box z > B, both are
+// Krawczyk boxes of DKP solutions with det A > 0 proven on the whole box. A path of poses from
+// one to the other with det A != 0 stays in the chart and crosses the graph (intermediate value
+// theorem for z - F along it) at a pose with D <= 0, while D > 0 at its start: D vanishes on it.
+// The mirror (z, q2, q3) -> (-z, q2, -q3) maps D to -D (checked exactly): the mirror images of
+// the two components are two components of det A < 0, so OM2 has at least 4 aspects.
+
+/// The OM2 parts of D (unknowns (z, q1, q2, q3)) modulo N: D = c0 + q1 c1, c0, c1 in (z, q2, q3).
+pub fn om2_split_q1(d: &MPoly) -> (MPoly, MPoly) {
+    let n = 3;
+    let (q2, q3) = (MPoly::var(n, 1), MPoly::var(n, 2));
+    let one_minus_r2 = &(&MPoly::one(n) - &(&q2 * &q2)) - &(&q3 * &q3);
+    let (mut c0, mut c1) = (MPoly::zero(n), MPoly::zero(n));
+    for (e, c) in d.terms() {
+        let base = MPoly::monomial(vec![e[0], e[2], e[3]], c.clone());
+        let t = &base * &one_minus_r2.pow(e[1] / 2);
+        if e[1] % 2 == 0 {
+            c0 += &t;
+        } else {
+            c1 += &t;
+        }
+    }
+    (c0, c1)
+}
+
+/// p(z, q2, q3) as P(z, u, s), u = q2^2 + q3^2, s = 3 q2^2 q3 - q3^3, by subduction in the lex
+/// order q2 > q3 (the leading monomial of u^a s^b is 3^b q2^(2a + 2b) q3^b, distinct for distinct
+/// (a, b)); None when p is not of that form (not invariant under the triangle's symmetries).
+pub fn om2_invariant_form(p: &MPoly) -> Option<MPoly> {
+    let n = 3;
+    let (q2, q3) = (MPoly::var(n, 1), MPoly::var(n, 2));
+    let u = &(&q2 * &q2) + &(&q3 * &q3);
+    let s = &(&(&q2 * &q2) * &q3).scale(&Rational::from(3)) - &q3.pow(3);
+    let mut rest = p.clone();
+    let mut out = MPoly::zero(n);
+    let mut steps = 0usize;
+    while !rest.is_zero() {
+        steps += 1;
+        if steps > 100_000 {
+            return None;
+        }
+        let (e, c) = rest.terms().max_by(|a, b| (a.0[1], a.0[2], a.0[0]).cmp(&(b.0[1], b.0[2], b.0[0])))?;
+        let (e, c) = (e.clone(), c.clone());
+        if e[1] % 2 != 0 || e[1] / 2 < e[2] {
+            return None;
+        }
+        let (a, b) = (e[1] / 2 - e[2], e[2]);
+        let coef = c / q_pow(&Rational::from(3), b);
+        out.add_term(vec![e[0], a, b], coef.clone());
+        let t = &MPoly::monomial(vec![e[0], 0, 0], coef) * &(&u.pow(a) * &s.pow(b));
+        rest = &rest - &t;
+    }
+    Some(out)
+}
+
+/// Ghat(z, q1, u, s) with D = q1 Ghat(z, q1, q2^2 + q3^2, 3 q2^2 q3 - q3^3) modulo N (OM2
+/// unknowns (z, q1, q2, q3)); the identity is re-checked by expansion. None if D is not of
+/// that form.
+pub fn om2_reduced_det(d: &MPoly) -> Option<MPoly> {
+    let (c0, c1) = om2_split_q1(d);
+    let p0 = om2_invariant_form(&c0)?;
+    let p1 = om2_invariant_form(&c1)?;
+    // p0 = (1 - u) p0' (on N, 1 - u = q1^2).
+    let one_minus_u = &MPoly::one(3) - &MPoly::var(3, 1);
+    let p0d = p0.div_exact(&one_minus_u)?;
+    let g = &p1.remap(4, &[0, 2, 3]) + &(&MPoly::var(4, 1) * &p0d.remap(4, &[0, 2, 3]));
+    // q1 g(z, q1, u(q), s(q)) - D = 0 modulo N.
+    let v = |i: usize| MPoly::var(4, i);
+    let u = &(&v(2) * &v(2)) + &(&v(3) * &v(3));
+    let s = &(&(&v(2) * &v(2)) * &v(3)).scale(&Rational::from(3)) - &v(3).pow(3);
+    let back = &v(1) * &g.compose(&[v(0), v(1), u, s]);
+    let nn = &(&(&v(1) * &v(1)) + &(&(&v(2) * &v(2)) + &(&v(3) * &v(3)))) - &MPoly::one(4);
+    if !(&back - d).rem_monic(&nn, 1).is_zero() {
+        return None;
+    }
+    Some(g)
+}
+
+/// D(-z, q1, q2, -q3) = -D exactly (OM2): the mirror swaps the signs of det A.
+pub fn om2_mirror_flips_sign(d: &MPoly) -> bool {
+    let v = |i: usize| MPoly::var(4, i);
+    let m = d.compose(&[-&v(0), v(1), v(2), -&v(3)]);
+    (&m + d).is_zero()
+}
+
+/// The graph wall of OM2: z = r (delta - q1 + (w + 1) sigma(t)), sigma through the knots.
+#[derive(Clone, Debug)]
+pub struct GraphWall {
+    pub delta: Rational,
+    /// (t_k, sigma_k), t_0 = 0 < t_1 < ... < t_n = 1.
+    pub knots: Vec<(Rational, Rational)>,
+    pub max_depth: u32,
+}
+
+impl GraphWall {
+    /// B with |F| < B on the open disk (r < 1, 0 < q1 <= 1, 0 <= w + 1 <= 2).
+    pub fn height_bound(&self) -> Rational {
+        let smax = self.knots.iter().map(|(_, s)| Rational::from(s.abs_ref())).max().unwrap_or_default();
+        Rational::from(self.delta.abs_ref()) + 1 + smax * 2u32
+    }
+}
+
+/// What a checked graph wall measured.
+#[derive(Clone, Debug, Default)]
+pub struct GraphWallReport {
+    pub cells: usize,
+    pub corner_cells: usize,
+    /// The wall contains the singular half-circles (Q divisible by w + 1).
+    pub through_circles: bool,
+    pub h_terms: usize,
+}
+
+/// Q(t, w, sigma) = Ghat(F, q1, r^2, r^3 w) (1 + t^2)^dmax divided by t^3 and, when exact, by
+/// (w + 1); the flag says whether the second division was exact.
+pub fn om2_wall_polynomial(g: &MPoly, delta: &Rational) -> Option<(MPoly, bool)> {
+    let n = 3;
+    let (t, w, sg) = (MPoly::var(n, 0), MPoly::var(n, 1), MPoly::var(n, 2));
+    let one = MPoly::one(n);
+    let tt = &t * &t;
+    let big_t = &one + &tt;
+    let w1 = &w + &one;
+    // Numerators over powers of T = 1 + t^2: z (T^2), q1 (T), u (T^2), s (T^3).
+    let zn = &t.scale(&Rational::from(2)) * &(&(&big_t.scale(delta) - &(&one - &tt)) + &(&w1 * &(&sg * &big_t)));
+    let q1n = &one - &tt;
+    let un = tt.scale(&Rational::from(4));
+    let sn = &(&tt * &t).scale(&Rational::from(8)) * &w;
+    let weight = |e: &[u32]| 2 * e[0] + e[1] + 2 * e[2] + 3 * e[3];
+    let dmax = g.terms().map(|(e, _)| weight(e)).max()?;
+    let mut q = MPoly::zero(n);
+    for (e, c) in g.terms() {
+        let term = &(&(&zn.pow(e[0]) * &q1n.pow(e[1])) * &(&un.pow(e[2]) * &sn.pow(e[3]))) * &big_t.pow(dmax - weight(e));
+        q += &term.scale(c);
+    }
+    let q = q.div_exact(&tt.mul_term(&[1, 0, 0], &Rational::from(1)))?;
+    match q.div_exact(&w1) {
+        Some(h) => Some((h, true)),
+        None => Some((q, false)),
+    }
+}
+
+/// Checks the graph wall for Ghat: D <= 0 on the whole graph (see the section comment).
+pub fn check_graph_wall(g: &MPoly, wall: &GraphWall) -> Result<GraphWallReport, String> {
+    let k = &wall.knots;
+    if k.len() < 2 || k[0].0 != 0 || k[k.len() - 1].0 != 1 {
+        return Err("the knots must run from t = 0 to t = 1".into());
+    }
+    if k.windows(2).any(|p| p[1].0 <= p[0].0) {
+        return Err("knot parameters must increase strictly".into());
+    }
+    let (h, through) = om2_wall_polynomial(g, &wall.delta).ok_or("Ghat on the wall is not divisible by t^3 (no apex of order 3)")?;
+    let mut rep = GraphWallReport { through_circles: through, h_terms: h.num_terms(), ..Default::default() };
+    let one = Rational::from(1);
+    let minus_one = Rational::from(-1);
+    for p in k.windows(2) {
+        let (t0, s0) = &p[0];
+        let (t1, s1) = &p[1];
+        let slope = Rational::from(s1 - s0) / Rational::from(t1 - t0);
+        // sigma(t) = s0 + slope (t - t0) substituted: H_k(t, w).
+        let (tv, wv) = (MPoly::var(2, 0), MPoly::var(2, 1));
+        let sig = &MPoly::constant(2, Rational::from(s0 - Rational::from(&slope * t0))) + &tv.scale(&slope);
+        let hk = h.compose(&[tv.clone(), wv.clone(), sig]);
+        let hc = crate::interval::CompiledWithGradient::<MpfrI>::new(&hk, &CTX);
+        let at_corner = *t1 == one;
+        let corner_value_ok = !at_corner || hk.eval(&[one.clone(), minus_one.clone()]) <= 0;
+        let corners = std::cell::Cell::new(0usize);
+        let neg = |a: &Rational, b: &Rational, c: &Rational, d: &Rational| -> bool {
+            let bx = [mi(a, b), mi(c, d)];
+            if hc.eval_best(&bx).is_negative() {
+                return true;
+            }
+            if at_corner && *b == one && *c == minus_one && corner_value_ok {
+                // Monotone towards the corner: dH/dt >= 0 on the cell, dH/dw <= 0 on the edge t = 1.
+                let gt = hc.gradient(&bx)[0].clone();
+                let gw = hc.gradient(&[mi(&one, &one), mi(c, d)])[1].clone();
+                let t_ok = gt.lo_rational().map_or(false, |l| l >= 0);
+                let w_ok = gw.hi_rational().map_or(false, |u| u <= 0);
+                if t_ok && w_ok {
+                    corners.set(corners.get() + 1);
+                    return true;
+                }
+            }
+            false
+        };
+        let mut count = 0usize;
+        bisect2(t0.clone(), t1.clone(), minus_one.clone(), one.clone(), wall.max_depth, &|_, _, _, _| false, &neg, &mut count)
+            .map_err(|m| format!("piece t in [{}, {}]: {m}", t0, t1))?;
+        rep.corner_cells += corners.get();
+        rep.cells += count;
+    }
+    Ok(rep)
+}
+
+/// Checks an OM2 `rps3/path/separation/1` certificate (graph wall; see the section comment).
+fn verify_separation_om2(v: &Value, design: &Design) -> Result<String, VerifyError> {
+    let om = Om::Two;
+    let sys = dkp_system(design, om);
+    let d = &sys.jac_det;
+    let g = om2_reduced_det(d).ok_or_else(|| inv("D is not q1 Ghat(z, q1, u, s) modulo N (the reduction failed)"))?;
+    let mirror = om2_mirror_flips_sign(d);
+    let w = field(v, "wall")?;
+    if field(w, "kind")?.as_str() != Some("graph") {
+        return Err(mal("OM2 walls are of kind \"graph\""));
+    }
+    let knots = arr(field(w, "knots")?, "knots")?
+        .iter()
+        .map(|kn| {
+            let r = rat_list(kn, "knot")?;
+            if r.len() != 2 {
+                return Err(mal("a knot is [t, sigma]"));
+            }
+            Ok((r[0].clone(), r[1].clone()))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let wall = GraphWall {
+        delta: rat(field(w, "delta")?, "delta")?,
+        knots,
+        max_depth: field(w, "max_depth")?.as_u64().filter(|d| *d <= 30).ok_or_else(|| mal("max_depth <= 30"))? as u32,
+    };
+    let rep = check_graph_wall(&g, &wall).map_err(|m| inv(format!("wall: {m}")))?;
+    let rho = rat3(field(v, "rho")?, "rho")?;
+    if rho.iter().any(|r| *r <= 0) {
+        return Err(mal("rho must be positive"));
+    }
+    let inside = field(v, "inside")?;
+    let outside = field(v, "outside")?;
+    let (ilo, ihi) = solution_box(field(inside, "solution_box")?, "inside.solution_box")?;
+    let (olo, ohi) = solution_box(field(outside, "solution_box")?, "outside.solution_box")?;
+    for (name, lo, hi) in [("inside", &ilo, &ihi), ("outside", &olo, &ohi)] {
+        if !box_in_open_disk(lo, hi) {
+            return Err(inv(format!("{name} box: not inside the open disk")));
+        }
+        if !krawczyk(om, &sys.f, &rho, lo, hi) {
+            return Err(inv(format!("{name} box: Krawczyk test fails (no proven unique DKP solution)")));
+        }
+        let u = lift(om, lo, hi).ok_or_else(|| inv(format!("{name} box outside the disk")))?;
+        if sign_of(d, &u) != Some(1) {
+            return Err(inv(format!("{name} box: det A not proven > 0")));
+        }
+    }
+    let b = wall.height_bound();
+    if ihi[0] >= Rational::from(-&b) {
+        return Err(inv(format!("inside box: not proven below the wall (z < -{b})")));
+    }
+    if olo[0] <= b {
+        return Err(inv(format!("outside box: not proven above the wall (z > {b})")));
+    }
+    let il = inside.get("label").and_then(|l| l.as_str()).unwrap_or("inside");
+    let ol = outside.get("label").and_then(|l| l.as_str()).unwrap_or("outside");
+    Ok(format!(
+        "separation OM2: every path of poses from {il} to {ol} meets det A = 0 (D = q1 Ghat(z, q1, |q|^2, Im (q2 + i q3)^3) mod N, so the equator q1 = 0 is singular; graph wall through the three singular half-circles{}: {} knots, {} cells ({} corner cells), D <= 0 on the wall){}",
+        if rep.through_circles { "" } else { " (NOT through them)" },
+        wall.knots.len(),
+        rep.cells,
+        rep.corner_cells,
+        if mirror { "; mirror (z, q2, q3) -> (-z, q2, -q3) maps D to -D: with the mirror images, at least 4 components of det A != 0 in OM2" } else { "" }
     ))
 }

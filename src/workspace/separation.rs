@@ -86,3 +86,41 @@ pub fn om1_p1_p4_certificate() -> Result<Value, String> {
         "claim": "every continuous path of OM1 poses from the DKP solution in the inside box to the one in the outside box meets det A = 0"
     }))
 }
+
+/// The graph wall of OM2 (unit design): z = r (-q1 + (w + 1) sigma(t)), w = sin 3 phi,
+/// t = r / (1 + q1), sigma linear from 1/2 at the apex to -1/10 at the equator. It contains
+/// the three singular half-circles {w = -1, z = -r q1}; near the apex it is the cone
+/// z = r (w - 1) / 2, inside the band of the cubic -z^3 + 3 z r^2 - 2 r^3 w where D < 0.
+/// Found by an f64 scan of the negative z-intervals of D over (r, w) (see
+/// docs/workspace-separation-om2.md); a hint: the checker proves it.
+pub fn om2_wall_json() -> Value {
+    json!({
+        "kind": "graph",
+        "coordinates": "chart q1 = +sqrt(1 - r^2), zeta = q2 + i q3 = r e^(i phi), w = sin 3 phi, t = r / (1 + q1); wall z = r (delta - q1 + (w + 1) sigma(t)), sigma piecewise linear through knots [t, sigma]",
+        "delta": "0",
+        "knots": [["0", "1/2"], ["1", "-1/10"]],
+        "max_depth": 14
+    })
+}
+
+/// The separation certificate P8 | P5 (OM2, unit design), unchecked: run
+/// `verify::path::verify` on it. P8 lies below the graph wall, P5 above it.
+pub fn om2_p5_p8_certificate() -> Result<Value, String> {
+    let design = Design::unit();
+    let (inside, rho) = named_box(&design, Om::Two, "P8")?;
+    let (outside, rho5) = named_box(&design, Om::Two, "P5")?;
+    if rho != rho5 {
+        return Err("P5 and P8 are not of one joint position".into());
+    }
+    Ok(json!({
+        "schema": crate::verify::path::SEPARATION_SCHEMA,
+        "g": "1",
+        "h": "1",
+        "om": 2,
+        "rho": rho.map(|r| r.to_string()),
+        "inside": inside,
+        "outside": outside,
+        "wall": om2_wall_json(),
+        "claim": "every continuous path of OM2 poses from the DKP solution in the inside box to the one in the outside box meets det A = 0"
+    }))
+}

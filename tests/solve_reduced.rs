@@ -1,4 +1,4 @@
-//! The reduced search (schema rps3/dkp/4) against the four-unknown search (schema 3), and its
+//! The reduced search (schemas rps3/dkp/4 and 5) against the four-unknown search (schema 3), and its
 //! certificates against tampering.
 use rps3::cert::DkpCert;
 use rps3::robot::{dkp_system, Design, Om};
@@ -82,6 +82,15 @@ fn cert(om: Om, r: [&str; 3]) -> Value {
     serde_json::to_value(&c).unwrap()
 }
 
+/// The tokens of a schema-5 tree (one space-separated string).
+fn tokens(v: &Value, key: &str) -> Vec<String> {
+    v[key].as_str().expect("schema 5 writes the tree as one string").split(' ').map(str::to_string).collect()
+}
+
+fn set_tokens(v: &mut Value, key: &str, t: &[String]) {
+    v[key] = Value::String(t.join(" "));
+}
+
 fn assert_invalid(v: &Value, what: &str) {
     match rps3::verify::verify_value(v) {
         Err(e) => assert!(!format!("{e}").is_empty()),
@@ -102,9 +111,10 @@ fn reduced_certificates_verify_and_tampering_is_caught() {
         t["solutions"][0]["box"][0][0] = Value::String("1/3".into());
         assert_invalid(&t, "moved solution box endpoint");
         let mut t = v.clone();
-        let tree = t["tree"].as_array_mut().unwrap();
-        let k = tree.iter().position(|x| !x.as_str().unwrap().starts_with('s')).unwrap();
+        let mut tree = tokens(&t, "tree");
+        let k = tree.iter().position(|x| !x.starts_with('s')).unwrap();
         tree.remove(k);
+        set_tokens(&mut t, "tree", &tree);
         assert_invalid(&t, "dropped leaf");
         let mut t = v.clone();
         t["rho"][1] = Value::String("63/20".into());
@@ -127,25 +137,27 @@ fn reduced_certificates_verify_and_tampering_is_caught() {
         assert_invalid(&t, "swapped roles v, w");
         // an exclusion leaf that names the other equation
         let mut t = v.clone();
-        let tree = t["tree"].as_array_mut().unwrap();
-        let k = tree.iter().position(|x| x.as_str().unwrap().starts_with("t0") || x.as_str().unwrap().starts_with("t1")).expect("a structured leaf");
-        let s = tree[k].as_str().unwrap().to_string();
-        tree[k] = Value::String(if s == "t0" { "t1".into() } else { "t0".into() });
+        let mut tree = tokens(&t, "tree");
+        let k = tree.iter().position(|x| x == "t0" || x == "t1").expect("a structured leaf");
+        tree[k] = if tree[k] == "t0" { "t1".into() } else { "t0".into() };
+        set_tokens(&mut t, "tree", &tree);
         assert_invalid(&t, "exclusion by the wrong equation");
         // a Taylor leaf whose center is moved out of its box (the form would be unsound there)
         let mut t = v.clone();
-        let tree = t["tree"].as_array_mut().unwrap();
-        let k = tree.iter().position(|x| x.as_str().unwrap().starts_with('h')).expect("a Taylor leaf");
-        let tok = tree[k].as_str().unwrap().to_string();
-        let (head, _) = tok.split_once(':').unwrap();
-        assert!(!tok.ends_with(":7/8,7/8"));
-        tree[k] = Value::String(format!("{head}:7/8,7/8"));
+        let mut tree = tokens(&t, "tree");
+        let k = tree.iter().position(|x| x.starts_with('h')).expect("a Taylor leaf");
+        let head = tree[k].split(':').next().unwrap().to_string();
+        assert!(!tree[k].ends_with(":7/8,7/8"));
+        tree[k] = format!("{head}:7/8,7/8");
+        set_tokens(&mut t, "tree", &tree);
         assert_invalid(&t, "Taylor center outside its box");
         let mut t = v.clone();
         t["domain"][1][1] = Value::String("1/2".into());
         assert_invalid(&t, "shrunk domain");
         let mut t = v.clone();
-        t["tree"].as_array_mut().unwrap().push(Value::String("v".into()));
+        let mut tree = tokens(&t, "tree");
+        tree.push("v".into());
+        set_tokens(&mut t, "tree", &tree);
         assert_invalid(&t, "extra token");
     }
 }
@@ -174,12 +186,87 @@ fn the_line_of_a_c_zero_certificate_is_checked() {
     t["line_solutions"].as_array_mut().unwrap().pop();
     assert_invalid(&t, "dropped line root");
     let mut t = v.clone();
-    let lt = t["line_tree"].as_array_mut().unwrap();
-    let k = lt.iter().position(|x| x.as_str().unwrap() == "t").expect("a structured line leaf");
-    lt[k] = Value::String("z".into());
+    let mut lt = tokens(&t, "line_tree");
+    let k = lt.iter().position(|x| x == "t").expect("a structured line leaf");
+    lt[k] = "z".into();
+    set_tokens(&mut t, "line_tree", &lt);
     assert_invalid(&t, "line leaf with the wrong test");
     let mut t = v.clone();
     t["claim"]["real_solutions"] = Value::from(12);
     t["claim"]["poses"] = Value::from(6);
     assert_invalid(&t, "c = 0 count");
+}
+
+/// Schema 5 leaves out points that are their box's exact midpoint. Writing them out (schema 4
+/// style, array of tokens) proves the same; the checker refuses the short forms under schema 4,
+/// an array under schema 5, a midpoint split written with a point that is not one, and an
+/// abbreviated Taylor leaf where the midpoint does not exclude.
+#[test]
+fn schema5_abbreviations_mean_the_midpoint_and_schema4_stays_readable() {
+    use rps3::verify::verify_value;
+    let v = cert(Om::One, ["3.70", "3.10", "3.50"]);
+    assert_eq!(v["schema"], "rps3/dkp/5");
+    let tree = tokens(&v, "tree");
+    assert!(tree.iter().any(|t| t == "s0" || t == "s1"), "midpoint splits are abbreviated");
+    assert!(tree.iter().any(|t| t == "h0" || t == "h1"), "midpoint Taylor centers are abbreviated");
+    verify_value(&v).expect("valid");
+
+    // the same tree with every point written out, as schema 4 writes it: accepted
+    let expanded = expand_midpoints(&tree);
+    let mut old = v.clone();
+    old["schema"] = Value::String("rps3/dkp/4".into());
+    old["tree"] = Value::from(expanded.clone());
+    verify_value(&old).expect("the written-out tree proves the same under schema 4");
+    // short tokens under schema 4, or an array under schema 5: refused
+    let mut t = old.clone();
+    t["tree"] = Value::from(tree.clone());
+    assert_invalid(&t, "abbreviations under schema 4");
+    let mut t = v.clone();
+    t["tree"] = Value::from(expanded);
+    assert_invalid(&t, "schema 5 with an array tree");
+    // a doubled space is an empty token
+    let mut t = v.clone();
+    t["tree"] = Value::String(tree.join("  "));
+    assert_invalid(&t, "empty token");
+    // the first midpoint split moved to a quarter point: the tiling no longer matches the leaves
+    let mut t = v.clone();
+    let mut tr = tree.clone();
+    assert_eq!(tr[0], "s0", "the root is split at W = 1/2");
+    tr[0] = "s0:1/4".into();
+    set_tokens(&mut t, "tree", &tr);
+    assert_invalid(&t, "root split moved");
+    // the committed schema-4 certificates still verify
+    for k in [1, 2] {
+        let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("certs/dkp_table1_om{k}_schema4.json"));
+        let s = rps3::verify::verify_file(&p).expect("schema 4 still verifies");
+        assert!(s.contains("16 real solutions"), "{s}");
+    }
+}
+
+/// Replays the boxes of a schema-5 tree and writes every abbreviated point out (schema 4 tokens).
+fn expand_midpoints(tree: &[String]) -> Vec<String> {
+    let half = |a: &Rational, b: &Rational| Rational::from(a + b) / 2u32;
+    let mut stack = vec![[(Rational::from(0), Rational::from(1)), (Rational::from(0), Rational::from(1))]];
+    let mut out = Vec::new();
+    for t in tree {
+        let b = stack.pop().expect("the tree has a box for every token");
+        let mid = [half(&b[0].0, &b[0].1), half(&b[1].0, &b[1].1)];
+        let tok = match t.as_str() {
+            "s0" | "s1" => format!("{t}:{}", mid[(t == "s1") as usize]),
+            "h0" | "h1" | "c0" | "c1" => format!("{t}:{},{}", mid[0], mid[1]),
+            _ if t.starts_with("n:") && t.matches(',').count() == 3 => format!("n:{},{},{}", mid[0], mid[1], &t[2..]),
+            _ => t.clone(),
+        };
+        if let Some((head, at)) = tok.split_once(':').filter(|_| tok.starts_with('s')) {
+            let d = (head == "s1") as usize;
+            let at: Rational = at.parse().unwrap();
+            let (mut lo, mut hi) = (b.clone(), b.clone());
+            lo[d].1 = at.clone();
+            hi[d].0 = at;
+            stack.push(hi);
+            stack.push(lo);
+        }
+        out.push(tok);
+    }
+    out
 }

@@ -91,10 +91,10 @@ fn committed_table1_certificates_match_a_fresh_solve() {
 
 #[test]
 fn committed_reduced_table1_certificates_match_a_fresh_solve() {
-    // certs/dkp_table1_om<k>_reduced.json: the default (reduced, schema 4) solve
+    // certs/dkp_table1_om<k>_reduced.json: the default (reduced, schema 5) solve
     for (om, r, _) in table1() {
         let o = solve_om(&Design::unit(), om, &r, &SolveOptions::default());
-        let Some(rps3::cert::DkpCert::Reduced(fresh)) = o.certificate else { panic!("the default solve writes schema 4") };
+        let Some(rps3::cert::DkpCert::Reduced(fresh)) = o.certificate else { panic!("the default solve writes the reduced schema") };
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("certs/dkp_table1_om{}_reduced.json", om.number()));
         let stored: rps3::cert::ReducedDkpCertificate = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         assert_eq!(stored, fresh, "{}: regenerate with rps3 solve --cert", path.display());

@@ -1,4 +1,5 @@
-//! The reduced DKP certificate (schema `rps3/dkp/4`), for joint positions with rho2 != rho3.
+//! The reduced DKP certificate (schemas `rps3/dkp/4` and `rps3/dkp/5`), from the search in two
+//! unknowns.
 //!
 //! Claim: as for `rps3/dkp/3`, the system F1 = a, F2 = b, F3 = c, N = 0 has exactly
 //! `claim.real_solutions` real solutions (`claim.poses` = half).
@@ -12,10 +13,49 @@
 //! `c<k>:<m1>,<m2>` centred form at m, `n:<m1>,<m2>,<Y11>,<Y12>,<Y21>,<Y22>` Krawczyk exclusion,
 //! `l<j>` inside solution box j); each solution box passes the Krawczyk test and lies in the open
 //! region; the boxes are disjoint; real_solutions = 4 x boxes.
+//!
+//! Schema 5 is schema 4 with a shorter tree: one string of tokens separated by single spaces
+//! (instead of an array of strings), and a token may leave out a point that is the exact midpoint
+//! of its box (`s<d>` splits at the midpoint of coordinate d, `h<k>` / `c<k>` expand at the box's
+//! midpoint, `n:<Y11>,<Y12>,<Y21>,<Y22>` is Krawczyk at the midpoint; in the line tree `s`, `c`
+//! and `n:<y>`). Most boxes of a bisection are such: writing and reading the certificate costs
+//! about half as much. The checker accepts both schemas.
 
 use serde::{Deserialize, Serialize};
 
 pub const DKP_SCHEMA_V4: &str = "rps3/dkp/4";
+/// Schema 5: the same proof with the tree as one string and midpoint abbreviations.
+pub const DKP_SCHEMA_V5: &str = "rps3/dkp/5";
+
+/// The tokens of a tree: a JSON array (schema 4) or one space-separated string (schema 5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum TreeTokens {
+    Joined(String),
+    List(Vec<String>),
+}
+
+impl TreeTokens {
+    /// The tokens in order (an empty string has none; a doubled space gives an empty token,
+    /// which no reader accepts).
+    pub fn tokens(&self) -> Vec<&str> {
+        match self {
+            TreeTokens::Joined(s) if s.is_empty() => Vec::new(),
+            TreeTokens::Joined(s) => s.split(' ').collect(),
+            TreeTokens::List(v) => v.iter().map(String::as_str).collect(),
+        }
+    }
+    pub fn len(&self) -> usize {
+        match self {
+            TreeTokens::Joined(s) if s.is_empty() => 0,
+            TreeTokens::Joined(s) => s.split(' ').count(),
+            TreeTokens::List(v) => v.len(),
+        }
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -33,11 +73,11 @@ pub struct ReducedDkpCertificate {
     /// [[0, 1], [0, 1]] in (W, U).
     pub domain: [[String; 2]; 2],
     pub solutions: Vec<ReducedSolutionBox>,
-    pub tree: Vec<String>,
+    pub tree: TreeTokens,
     /// rho2 = rho3 only: the tree of the line W = 0 (U in [0, 1]) and its root intervals; the 2D
     /// tree is then about (L, K) instead of (C1, C3).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub line_tree: Option<Vec<String>>,
+    pub line_tree: Option<TreeTokens>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub line_solutions: Option<Vec<LineSolution>>,
     pub claim: super::DkpClaim,

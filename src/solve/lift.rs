@@ -1,11 +1,11 @@
 //! From the reduced search (`reduced`) to the answer: poses lifted back to (z, q), with x, y and
-//! a certified det A sign, and the schema-4 certificate.
+//! a certified det A sign, and the schema-5 certificate.
 
 use super::compiled::{Box4, CompiledPoly, PowerTable};
-use super::reduced::{krawczyk_proves_bits, line_krawczyk, LineResult, Node1, Node2, Reduced2Result, ReducedSystem, Sol1, Sol2};
+use super::reduced::{krawczyk_proves_bits, Box2, line_krawczyk, LineResult, Node1, Node2, Reduced2Result, ReducedSystem, Sol1, Sol2};
 use super::reduced_form::ReducedForm;
 use super::{exact, exact_into, PoseSolution};
-use crate::cert::{DkpClaim, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, DKP_SCHEMA_V4};
+use crate::cert::{DkpClaim, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V5};
 use crate::interval::F64I;
 use crate::robot::DkpSystem;
 use rug::Rational;
@@ -130,42 +130,76 @@ fn line_report_interval(rs: &ReducedSystem, s: &Sol1) -> F64I {
     s.iv
 }
 
-/// The schema-4 certificate of a finished reduced search.
-pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res: &Reduced2Result, line: Option<&LineResult>) -> ReducedDkpCertificate {
-    let mut tree = Vec::with_capacity(res.tree.len());
+/// `(lo + hi) / 2` when it is exactly an f64 (checked with the error term of TwoSum), else None.
+fn exact_midpoint(lo: f64, hi: f64) -> Option<f64> {
+    let (a, b) = (0.5 * lo, 0.5 * hi);
+    if a * 2.0 != lo || b * 2.0 != hi {
+        return None;
+    }
+    let s = a + b;
+    let bb = s - a;
+    let err = (a - (s - bb)) + (b - bb);
+    (s.is_finite() && err == 0.0).then_some(s)
+}
+
+fn is_midpoint(iv: F64I, x: f64) -> bool {
+    exact_midpoint(iv.lo, iv.hi) == Some(x)
+}
+
+fn push_numbers(t: &mut String, xs: &[f64]) {
+    for (i, v) in xs.iter().enumerate() {
+        if i > 0 {
+            t.push(',');
+        }
+        exact_into(t, *v);
+    }
+}
+
+/// The 2D tree as schema-5 tokens in one string: the boxes are replayed (preorder, as the
+/// checker does) so that a point equal to its box's exact midpoint can be left out.
+fn tree_string(res: &Reduced2Result) -> String {
+    let mut t = String::with_capacity(4 * res.tree.len() + 64);
+    let mut stack: Vec<Box2> = vec![[F64I::new(0.0, 1.0), F64I::new(0.0, 1.0)]];
     for n in &res.tree {
-        let mut t = String::with_capacity(24);
+        let b = stack.pop().unwrap_or([F64I::new(0.0, 1.0), F64I::new(0.0, 1.0)]);
+        if !t.is_empty() {
+            t.push(' ');
+        }
+        let centred = |c: &[f64; 2]| is_midpoint(b[0], c[0]) && is_midpoint(b[1], c[1]);
         match n {
             Node2::Split { dim, at } => {
+                let d = *dim as usize;
                 t.push('s');
-                t.push(if *dim == 0 { '0' } else { '1' });
-                t.push(':');
-                exact_into(&mut t, *at);
+                t.push(if d == 0 { '0' } else { '1' });
+                if !is_midpoint(b[d], *at) {
+                    t.push(':');
+                    exact_into(&mut t, *at);
+                }
+                let (mut lo, mut hi) = (b, b);
+                lo[d] = F64I::new(b[d].lo, *at);
+                hi[d] = F64I::new(*at, b[d].hi);
+                stack.push(hi);
+                stack.push(lo);
             }
             Node2::OutsideV => t.push('v'),
             Node2::OutsideZ => t.push('z'),
             Node2::Excluded(k) => t.push_str(if *k == 0 { "e0" } else { "e1" }),
             Node2::Structured(k) => t.push_str(if *k == 0 { "t0" } else { "t1" }),
-            Node2::Centred { eq, center } => {
-                t.push_str(if *eq == 0 { "c0:" } else { "c1:" });
-                exact_into(&mut t, center[0]);
-                t.push(',');
-                exact_into(&mut t, center[1]);
-            }
-            Node2::Taylor { eq, center } => {
-                t.push_str(if *eq == 0 { "h0:" } else { "h1:" });
-                exact_into(&mut t, center[0]);
-                t.push(',');
-                exact_into(&mut t, center[1]);
+            Node2::Centred { eq, center } | Node2::Taylor { eq, center } => {
+                t.push(if matches!(n, Node2::Centred { .. }) { 'c' } else { 'h' });
+                t.push(if *eq == 0 { '0' } else { '1' });
+                if !centred(center) {
+                    t.push(':');
+                    push_numbers(&mut t, center);
+                }
             }
             Node2::Krawczyk { center, y } => {
                 t.push_str("n:");
-                for (i, v) in [center[0], center[1], y[0][0], y[0][1], y[1][0], y[1][1]].iter().enumerate() {
-                    if i > 0 {
-                        t.push(',');
-                    }
-                    exact_into(&mut t, *v);
+                if !centred(center) {
+                    push_numbers(&mut t, center);
+                    t.push(',');
                 }
+                push_numbers(&mut t, &[y[0][0], y[0][1], y[1][0], y[1][1]]);
             }
             Node2::Covered(j) => {
                 t.push('l');
@@ -173,8 +207,13 @@ pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res
             }
             Node2::Unresolved => t.push('u'),
         }
-        tree.push(t);
     }
+    t
+}
+
+/// The schema-5 certificate of a finished reduced search.
+pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res: &Reduced2Result, line: Option<&LineResult>) -> ReducedDkpCertificate {
+    let tree = TreeTokens::Joined(tree_string(res));
     let pair = |i: F64I| [exact(i.lo), exact(i.hi)];
     let solutions = res
         .sols
@@ -187,7 +226,7 @@ pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res
         .collect();
     let names = sys.om.unknowns();
     ReducedDkpCertificate {
-        schema: DKP_SCHEMA_V4.to_string(),
+        schema: DKP_SCHEMA_V5.to_string(),
         g: sys.design.g.to_string(),
         h: sys.design.h.to_string(),
         rho: std::array::from_fn(|i| rho[i].to_string()),
@@ -198,7 +237,7 @@ pub fn certificate(sys: &DkpSystem, form: &ReducedForm, rho: &[Rational; 3], res
         domain: [["0".into(), "1".into()], ["0".into(), "1".into()]],
         solutions,
         tree,
-        line_tree: line.map(|l| l.tree.iter().map(line_token).collect()),
+        line_tree: line.map(|l| TreeTokens::Joined(line_tree_string(l))),
         line_solutions: line.map(|l| l.sols.iter().map(|s| LineSolution { interval: pair(s.iv), center: exact(s.center), precond: exact(s.y) }).collect()),
         claim: real_count(res, line).map(|n| DkpClaim { real_solutions: n, poses: n / 2 }).unwrap_or(DkpClaim { real_solutions: 0, poses: 0 }),
     }
@@ -212,30 +251,48 @@ pub fn real_count(res: &Reduced2Result, line: Option<&LineResult>) -> Option<usi
     }
 }
 
-fn line_token(n: &Node1) -> String {
-    let mut t = String::with_capacity(24);
-    match n {
-        Node1::Split(at) => {
-            t.push_str("s:");
-            exact_into(&mut t, *at);
+/// The line tree as schema-5 tokens in one string (intervals replayed as in `tree_string`).
+fn line_tree_string(l: &LineResult) -> String {
+    let mut t = String::with_capacity(6 * l.tree.len() + 16);
+    let mut stack: Vec<F64I> = vec![F64I::new(0.0, 1.0)];
+    for n in &l.tree {
+        let u = stack.pop().unwrap_or(F64I::new(0.0, 1.0));
+        if !t.is_empty() {
+            t.push(' ');
         }
-        Node1::OutsideZ => t.push('z'),
-        Node1::Structured => t.push('t'),
-        Node1::Centred(m) => {
-            t.push_str("c:");
-            exact_into(&mut t, *m);
+        match n {
+            Node1::Split(at) => {
+                t.push('s');
+                if !is_midpoint(u, *at) {
+                    t.push(':');
+                    exact_into(&mut t, *at);
+                }
+                stack.push(F64I::new(*at, u.hi));
+                stack.push(F64I::new(u.lo, *at));
+            }
+            Node1::OutsideZ => t.push('z'),
+            Node1::Structured => t.push('t'),
+            Node1::Centred(m) => {
+                t.push('c');
+                if !is_midpoint(u, *m) {
+                    t.push(':');
+                    exact_into(&mut t, *m);
+                }
+            }
+            Node1::Krawczyk(m, y) => {
+                t.push_str("n:");
+                if !is_midpoint(u, *m) {
+                    exact_into(&mut t, *m);
+                    t.push(',');
+                }
+                exact_into(&mut t, *y);
+            }
+            Node1::Covered(j) => {
+                t.push('l');
+                t.push_str(&j.to_string());
+            }
+            Node1::Unresolved => t.push('u'),
         }
-        Node1::Krawczyk(m, y) => {
-            t.push_str("n:");
-            exact_into(&mut t, *m);
-            t.push(',');
-            exact_into(&mut t, *y);
-        }
-        Node1::Covered(j) => {
-            t.push('l');
-            t.push_str(&j.to_string());
-        }
-        Node1::Unresolved => t.push('u'),
     }
     t
 }

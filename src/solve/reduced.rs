@@ -18,81 +18,150 @@ const MAXP: usize = 6;
 const ROUNDING_GAMMA: f64 = 1.0 / (1u64 << 44) as f64;
 const UNDERFLOW_ALLOWANCE: f64 = 1e-300;
 
-/// A polynomial in (W, U) with interval coefficients (enclosures of exact ones).
-#[derive(Clone, Debug, Default)]
+/// Number of monomial slots W^i U^j (flat index i MAXP + j, with i + j < MAXP).
+const SLOTS: usize = MAXP * MAXP;
+
+/// A polynomial in (W, U) with interval coefficients (enclosures of exact ones), dense: the
+/// builder of the search polynomials (sums and products without allocation).
+#[derive(Clone, Copy, Debug)]
 pub struct IPoly {
-    pub terms: Vec<(u8, u8, F64I)>,
+    coef: [F64I; SLOTS],
+    present: [bool; SLOTS],
+}
+
+impl Default for IPoly {
+    fn default() -> Self {
+        IPoly { coef: [F64I::ZERO; SLOTS], present: [false; SLOTS] }
+    }
 }
 
 impl IPoly {
+    fn from_terms(t: impl IntoIterator<Item = (usize, usize, F64I)>) -> IPoly {
+        let mut p = IPoly::default();
+        for (i, j, c) in t {
+            p.add_term(i, j, c);
+        }
+        p
+    }
+    fn add_term(&mut self, i: usize, j: usize, c: F64I) {
+        assert!(i + j < MAXP, "degree {} beyond the tables of powers", i + j);
+        let k = i * MAXP + j;
+        self.coef[k] = if self.present[k] { self.coef[k].add(c) } else { c };
+        self.present[k] = true;
+    }
     fn from_exact(t: &BiTerms) -> IPoly {
-        IPoly { terms: t.iter().map(|((i, j), c)| (*i as u8, *j as u8, F64I::from_rational(c))).collect() }
+        IPoly::from_terms(t.iter().map(|((i, j), c)| (*i as usize, *j as usize, F64I::from_rational(c))))
     }
     fn constant(c: F64I) -> IPoly {
-        IPoly { terms: vec![(0, 0, c)] }
+        IPoly::from_terms([(0, 0, c)])
+    }
+    /// (i, j, coefficient) of the present terms.
+    fn terms(&self) -> impl Iterator<Item = (usize, usize, F64I)> + '_ {
+        (0..SLOTS).filter(|&k| self.present[k]).map(|k| (k / MAXP, k % MAXP, self.coef[k]))
     }
     fn add(&self, o: &IPoly) -> IPoly {
-        let mut t = self.terms.clone();
-        for &(i, j, c) in &o.terms {
-            match t.iter_mut().find(|x| x.0 == i && x.1 == j) {
-                Some(x) => x.2 = x.2.add(c),
-                None => t.push((i, j, c)),
-            }
+        let mut r = *self;
+        for (i, j, c) in o.terms() {
+            r.add_term(i, j, c);
         }
-        IPoly { terms: t }
+        r
     }
     fn scale(&self, k: F64I) -> IPoly {
-        IPoly { terms: self.terms.iter().map(|&(i, j, c)| (i, j, c.mul(k))).collect() }
+        IPoly::from_terms(self.terms().map(|(i, j, c)| (i, j, c.mul(k))))
     }
     fn mul(&self, o: &IPoly) -> IPoly {
         let mut r = IPoly::default();
-        for &(i, j, c) in &self.terms {
-            let part = IPoly { terms: o.terms.iter().map(|&(k, l, d)| (i + k, j + l, c.mul(d))).collect() };
-            r = r.add(&part);
+        for (i, j, c) in self.terms() {
+            for (k, l, d) in o.terms() {
+                r.add_term(i + k, j + l, c.mul(d));
+            }
         }
         r
     }
     fn derivative(&self, var: usize) -> IPoly {
-        let mut t = Vec::new();
-        for &(i, j, c) in &self.terms {
+        IPoly::from_terms(self.terms().filter_map(|(i, j, c)| {
             let k = if var == 0 { i } else { j };
-            if k > 0 {
-                let (i2, j2) = if var == 0 { (i - 1, j) } else { (i, j - 1) };
-                t.push((i2, j2, c.scale(k as f64)));
+            (k > 0).then(|| if var == 0 { (i - 1, j, c.scale(k as f64)) } else { (i, j - 1, c.scale(k as f64)) })
+        }))
+    }
+    /// The terms free of W (the restriction to the line W = 0).
+    fn on_line_w0(&self) -> IPoly {
+        IPoly::from_terms(self.terms().filter(|t| t.0 == 0))
+    }
+}
+
+/// A polynomial ready for evaluation over boxes of the non-negative quadrant: terms split by
+/// the sign of their coefficient, so that each term's bounds take two products and no test.
+#[derive(Clone, Debug, Default)]
+pub struct EvalPoly {
+    /// (i, j, coefficient), for plain f64 guides.
+    pub terms: Vec<(u8, u8, F64I)>,
+    /// Coefficients >= 0 and <= 0: (flat index, lo, hi).
+    pos: Vec<(usize, f64, f64)>,
+    neg: Vec<(usize, f64, f64)>,
+    /// Coefficients whose enclosure holds 0 in its interior (none in practice).
+    mixed: Vec<(usize, f64, f64)>,
+}
+
+impl From<&IPoly> for EvalPoly {
+    fn from(p: &IPoly) -> EvalPoly {
+        let mut e = EvalPoly::default();
+        for (i, j, c) in p.terms() {
+            e.terms.push((i as u8, j as u8, c));
+            let t = (i * MAXP + j, c.lo, c.hi);
+            if c.lo >= 0.0 {
+                e.pos.push(t);
+            } else if c.hi <= 0.0 {
+                e.neg.push(t);
+            } else {
+                e.mixed.push(t);
             }
         }
-        IPoly { terms: t }
+        e
     }
+}
+
+impl EvalPoly {
     /// Natural interval extension over a box of [0, 1]^2, from tables of powers. W and U are
     /// never negative, so each monomial is a non-negative interval [pl, ph] and c times it is
-    /// formed from two products. As in `compiled::CompiledPoly::eval`, the products and sums run
-    /// in round-to-nearest and the result is widened once by 2^-44 times the sum of the terms'
-    /// magnitudes (far above the (k + 1) 2^-53 that k <= 48 roundings per endpoint can cost) plus
-    /// an underflow allowance; non-finite results widen to the whole line.
+    /// formed from two products: [c.lo pl, c.hi ph] for c >= 0, [c.lo ph, c.hi pl] for c <= 0.
+    /// As in `compiled::CompiledPoly::eval`, the products and sums run in round-to-nearest and
+    /// the result is widened once by 2^-44 times the sum of the terms' magnitudes (far above the
+    /// (k + 1) 2^-53 that k <= 48 roundings per endpoint can cost, even with that sum itself
+    /// rounded) plus an underflow allowance; non-finite results widen to the whole line. The sum
+    /// of magnitudes is hi of the non-negative terms minus lo of the non-positive ones.
     #[inline]
     pub fn eval(&self, pw: &Powers) -> F64I {
         debug_assert!(self.terms.len() <= 48);
-        let (mut lo, mut hi, mut mag) = (0.0f64, 0.0f64, 0.0f64);
-        for &(i, j, c) in &self.terms {
-            let (pl, ph) = (pw.lo[i as usize][j as usize], pw.hi[i as usize][j as usize]);
-            let (a, b) = if c.lo >= 0.0 { (c.lo * pl, c.hi * ph) } else if c.hi <= 0.0 { (c.lo * ph, c.hi * pl) } else { (c.lo * ph, c.hi * ph) };
-            lo += a;
-            hi += b;
-            mag += a.abs().max(b.abs());
+        let (mut plo, mut phi, mut nlo, mut nhi) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for &(k, cl, ch) in &self.pos {
+            plo += cl * pw.lo[k];
+            phi += ch * pw.hi[k];
+        }
+        for &(k, cl, ch) in &self.neg {
+            nlo += cl * pw.hi[k];
+            nhi += ch * pw.lo[k];
+        }
+        let mut mag = phi - nlo;
+        for &(k, cl, ch) in &self.mixed {
+            let (a, b) = (cl * pw.hi[k], ch * pw.hi[k]);
+            nlo += a;
+            phi += b;
+            mag += b - a;
         }
         let e = mag * ROUNDING_GAMMA + UNDERFLOW_ALLOWANCE;
-        let (l, h) = (lo - e, hi + e);
+        let (l, h) = (plo + nlo - e, phi + nhi + e);
         if l.is_finite() && h.is_finite() { F64I::new(l, h) } else { F64I::ENTIRE }
     }
 }
 
-/// Bounds of the monomials W^i U^j (i + j < MAXP) over a box of the non-negative quadrant. The
-/// products of the endpoints run in round-to-nearest (at most 2 MAXP roundings, each relative
-/// 2^-53, on non-negative numbers), then lo shrinks and hi grows by the relative factor 2^-48,
-/// which covers them, plus an underflow allowance for hi.
+/// Bounds of the monomials W^i U^j (i + j < MAXP) over a box of the non-negative quadrant, at
+/// flat index i MAXP + j. The products of the endpoints run in round-to-nearest (at most 2 MAXP
+/// roundings, each relative 2^-53, on non-negative numbers), then lo shrinks and hi grows by
+/// the relative factor 2^-48, which covers them, plus an underflow allowance for hi.
 pub struct Powers {
-    lo: [[f64; MAXP]; MAXP],
-    hi: [[f64; MAXP]; MAXP],
+    lo: [f64; SLOTS],
+    hi: [f64; SLOTS],
 }
 
 /// Relative widening of a power chain (see `Powers`).
@@ -101,25 +170,27 @@ const POWER_GAMMA: f64 = 1.0 / (1u64 << 48) as f64;
 impl Powers {
     pub fn new(b: &Box2) -> Powers {
         debug_assert!(b[0].lo >= 0.0 && b[1].lo >= 0.0);
-        let mut lo = [[0.0; MAXP]; MAXP];
-        let mut hi = [[0.0; MAXP]; MAXP];
-        lo[0][0] = 1.0;
-        hi[0][0] = 1.0;
+        let mut lo = [0.0; SLOTS];
+        let mut hi = [0.0; SLOTS];
+        lo[0] = 1.0;
+        hi[0] = 1.0;
         for i in 0..MAXP {
+            let row = i * MAXP;
             if i > 0 {
-                lo[i][0] = lo[i - 1][0] * b[0].lo;
-                hi[i][0] = hi[i - 1][0] * b[0].hi;
+                lo[row] = lo[row - MAXP] * b[0].lo;
+                hi[row] = hi[row - MAXP] * b[0].hi;
             }
             for j in 1..MAXP - i {
-                lo[i][j] = lo[i][j - 1] * b[1].lo;
-                hi[i][j] = hi[i][j - 1] * b[1].hi;
+                lo[row + j] = lo[row + j - 1] * b[1].lo;
+                hi[row + j] = hi[row + j - 1] * b[1].hi;
             }
         }
         for i in 0..MAXP {
             for j in 0..MAXP - i {
                 if i + j > 0 {
-                    lo[i][j] = (lo[i][j] * (1.0 - POWER_GAMMA)).max(0.0);
-                    hi[i][j] = hi[i][j] * (1.0 + POWER_GAMMA) + UNDERFLOW_ALLOWANCE;
+                    let k = i * MAXP + j;
+                    lo[k] = (lo[k] * (1.0 - POWER_GAMMA)).max(0.0);
+                    hi[k] = hi[k] * (1.0 + POWER_GAMMA) + UNDERFLOW_ALLOWANCE;
                 }
             }
         }
@@ -132,15 +203,15 @@ pub type Box2 = [F64I; 2];
 /// The two equations, their gradients, and the region functions at one joint position.
 pub struct ReducedSystem {
     /// C1, C3.
-    pub eqs: [IPoly; 2],
-    pub grads: [[IPoly; 2]; 2],
+    pub eqs: [EvalPoly; 2],
+    pub grads: [[EvalPoly; 2]; 2],
     /// Second derivatives (d/dW d/dW, d/dW d/dU, d/dU d/dU) of each equation.
-    pub hess: [[IPoly; 3]; 2],
+    pub hess: [[EvalPoly; 3]; 2],
     /// Zsq(U) as a polynomial in U (stored with W-degree 0).
-    pub zsq: IPoly,
+    pub zsq: EvalPoly,
     /// Pieces for lifting solutions back to (z, u, v, w).
-    pub r1: IPoly,
-    pub m: IPoly,
+    pub r1: EvalPoly,
+    pub m: EvalPoly,
     pub alpha: f64,
     pub beta: f64,
     pub c: F64I,
@@ -154,8 +225,8 @@ pub struct ReducedSystem {
     /// rho2 = rho3: the equations are (L, K) and the line W = 0 is searched separately.
     pub c_zero: bool,
     /// C1(0, U) and its derivative (the line W = 0, used when c = 0).
-    pub line: IPoly,
-    pub line_d: IPoly,
+    pub line: EvalPoly,
+    pub line_d: EvalPoly,
 }
 
 impl ReducedSystem {
@@ -167,17 +238,17 @@ impl ReducedSystem {
         let r1 = IPoly::from_exact(&form.r1).add(&IPoly::constant(F64I::from_rational(&kappa)));
         let m = IPoly::from_exact(&form.m);
         // Zsq = (ab2 - T(U)) / 3
-        let mut zt: Vec<(u8, u8, F64I)> = form.t.iter().map(|(j, c)| (0u8, *j as u8, F64I::from_rational(&(Rational::from(-c) / 3u32)))).collect();
-        let zsq = IPoly { terms: std::mem::take(&mut zt) }.add(&IPoly::constant(F64I::from_rational(&Rational::from(&ab2 / 3u32))));
-        let u = IPoly { terms: vec![(0, 1, F64I::ONE)] };
+        let zsq = IPoly::from_terms(form.t.iter().map(|(j, c)| (0, *j as usize, F64I::from_rational(&(Rational::from(-c) / 3u32)))))
+            .add(&IPoly::constant(F64I::from_rational(&Rational::from(&ab2 / 3u32))));
+        let u = IPoly::from_terms([(0, 1, F64I::ONE)]);
         let pq = u.mul(&zsq);
-        let v = IPoly { terms: vec![(0, 0, F64I::ONE), (1, 0, F64I::point(-1.0)), (0, 1, F64I::point(-1.0))] };
+        let v = IPoly::from_terms([(0, 0, F64I::ONE), (1, 0, F64I::point(-1.0)), (0, 1, F64I::point(-1.0))]);
         let alpha = F64I::from_rational(&form.alpha);
         let beta = F64I::from_rational(&form.beta);
         let c1 = pq.mul(&v).scale(alpha.sqr()).add(&r1.mul(&r1).scale(F64I::point(-1.0)));
         let two_b_over_a = F64I::from_rational(&(Rational::from(&form.beta * 2u32) / &form.alpha));
         let k3 = pq.scale(beta.sqr()).add(&r1.mul(&m).scale(two_b_over_a.neg())).add(&v.mul(&m).mul(&m));
-        let wpoly = IPoly { terms: vec![(1, 0, F64I::ONE)] };
+        let wpoly = IPoly::from_terms([(1, 0, F64I::ONE)]);
         let c_zero = c2.cmp0().is_eq();
         // c = 0: the pair (L, K) with L = beta R1 - alpha V M, K = beta^2 U Zsq - V M^2 (see
         // `reduced_form`); otherwise (C1, C3).
@@ -186,14 +257,24 @@ impl ReducedSystem {
             let k = pq.scale(beta.sqr()).add(&v.mul(&m).mul(&m).scale(F64I::point(-1.0)));
             (l, k)
         } else {
-            (c1.clone(), wpoly.mul(&k3).add(&IPoly::constant(F64I::from_rational(c2).neg())))
+            (c1, wpoly.mul(&k3).add(&IPoly::constant(F64I::from_rational(c2).neg())))
         };
         let grads = [[e0.derivative(0), e0.derivative(1)], [e1.derivative(0), e1.derivative(1)]];
         let hess = [0, 1].map(|k| [grads[k][0].derivative(0), grads[k][0].derivative(1), grads[k][1].derivative(1)]);
         // C1 on the line W = 0 (its terms free of W), and its derivative in U
-        let line = IPoly { terms: c1.terms.iter().filter(|t| t.0 == 0).cloned().collect() };
+        let line = c1.on_line_w0();
         let line_d = line.derivative(1);
-        ReducedSystem { eqs: [e0, e1], grads, hess, zsq, r1, m, alpha: form.alpha.to_f64(), beta: form.beta.to_f64(), c, alpha_i: alpha, beta_i: beta, alpha_sq: alpha.sqr(), beta_sq: beta.sqr(), two_beta_over_alpha: two_b_over_a, c2: F64I::from_rational(c2), c_zero, line, line_d }
+        let ev = |p: &IPoly| EvalPoly::from(p);
+        ReducedSystem {
+            eqs: [ev(&e0), ev(&e1)],
+            grads: grads.map(|g| g.map(|p| ev(&p))),
+            hess: hess.map(|h| h.map(|p| ev(&p))),
+            zsq: ev(&zsq),
+            r1: ev(&r1),
+            m: ev(&m),
+            line: ev(&line),
+            line_d: ev(&line_d), alpha: form.alpha.to_f64(), beta: form.beta.to_f64(), c, alpha_i: alpha, beta_i: beta, alpha_sq: alpha.sqr(), beta_sq: beta.sqr(), two_beta_over_alpha: two_b_over_a, c2: F64I::from_rational(c2), c_zero,
+        }
     }
 }
 
@@ -431,7 +512,7 @@ fn line_process(sys: &ReducedSystem, lim: &Limits2, u: F64I, r: &mut LineResult)
 
 /// f64 value and derivative of C1(0, U) (guides Newton only).
 fn line_f64(sys: &ReducedSystem, u: f64) -> (f64, f64) {
-    let ev = |p: &IPoly| p.terms.iter().map(|&(_, j, c)| c.mid() * u.powi(j as i32)).sum::<f64>();
+    let ev = |p: &EvalPoly| p.terms.iter().map(|&(_, j, c)| c.mid() * u.powi(j as i32)).sum::<f64>();
     (ev(&sys.line), ev(&sys.line_d))
 }
 
@@ -706,7 +787,7 @@ fn f64_values(sys: &ReducedSystem, x: [f64; 2]) -> ([f64; 2], [[f64; 2]; 2]) {
         pw[k] = pw[k - 1] * x[0];
         pu[k] = pu[k - 1] * x[1];
     }
-    let ev = |p: &IPoly| p.terms.iter().map(|&(i, j, c)| c.lo * pw[i as usize] * pu[j as usize]).sum::<f64>();
+    let ev = |p: &EvalPoly| p.terms.iter().map(|&(i, j, c)| c.lo * pw[i as usize] * pu[j as usize]).sum::<f64>();
     ([ev(&sys.eqs[0]), ev(&sys.eqs[1])], std::array::from_fn(|i| std::array::from_fn(|k| ev(&sys.grads[i][k]))))
 }
 
@@ -728,4 +809,72 @@ pub fn search(sys: &ReducedSystem, lim: Limits2) -> Reduced2Result {
     let mut s = Search2 { sys, lim, tree: Vec::new(), sols: Vec::new(), unresolved: 0, boxes: 0 };
     s.process([F64I::new(0.0, 1.0), F64I::new(0.0, 1.0)]);
     Reduced2Result { tree: s.tree, sols: s.sols, unresolved: s.unresolved, boxes: s.boxes }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::{dkp_system, Design, Om};
+    use crate::solve::system::ParamEnclosure;
+
+    /// The exact range of sum c_k p^k over the coefficient enclosures at an exact point p.
+    fn exact_range(e: &EvalPoly, p: [&Rational; 2]) -> (Rational, Rational) {
+        let (mut lo, mut hi) = (Rational::new(), Rational::new());
+        for &(i, j, c) in &e.terms {
+            let mut m = Rational::from(1);
+            for _ in 0..i {
+                m *= p[0];
+            }
+            for _ in 0..j {
+                m *= p[1];
+            }
+            let (a, b) = (m.clone() * Rational::from_f64(c.lo).unwrap(), m * Rational::from_f64(c.hi).unwrap());
+            lo += a.clone().min(b.clone());
+            hi += a.max(b);
+        }
+        (lo, hi)
+    }
+
+    /// `EvalPoly::eval` over a box holds the exact value of every polynomial of the search (its
+    /// coefficients anywhere in their enclosures) at the corners and at inner points of the box,
+    /// for boxes of several sizes, in both modes and with c = 0 and c != 0.
+    #[test]
+    fn box_evaluation_encloses_exact_values_at_points_of_the_box() {
+        let mut seed: u64 = 7;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut checked = 0;
+        for om in [Om::One, Om::Two] {
+            let sys = dkp_system(&Design::unit(), om);
+            let form = crate::solve::reduced_form::form_for(&sys).expect("unit design");
+            for rho in [["37/10", "31/10", "7/2"], ["39/10", "81/25", "81/25"], ["3", "27/10", "13/5"]] {
+                let rho: [Rational; 3] = std::array::from_fn(|i| rho[i].parse().unwrap());
+                let p = ParamEnclosure::from_rho(&rho);
+                let d = Rational::from(&rho[1] * &rho[1]) - Rational::from(&rho[2] * &rho[2]);
+                let c2 = Rational::from(&d * &d) / 12u32;
+                let rs = ReducedSystem::new(&form, &p.a, &p.b, &c2, F64I::from_rational(&p.c_lo).hull(F64I::from_rational(&p.c_hi)));
+                let polys: Vec<&EvalPoly> = rs.eqs.iter().chain(rs.grads.iter().flatten()).chain(rs.hess.iter().flatten()).chain([&rs.zsq, &rs.r1, &rs.m, &rs.line]).collect();
+                for _ in 0..40 {
+                    let w = [next() * next(), next() * next()];
+                    let lo = [next() * (1.0 - w[0]), next() * (1.0 - w[1])];
+                    let b: Box2 = [F64I::new(lo[0], lo[0] + w[0]), F64I::new(lo[1], lo[1] + w[1])];
+                    let pw = Powers::new(&b);
+                    let corners = [(b[0].lo, b[1].lo), (b[0].hi, b[1].hi), (b[0].lo, b[1].hi), (b[0].hi, b[1].lo)];
+                    let inner = (b[0].lo + next() * w[0], b[1].lo + next() * w[1]);
+                    for e in &polys {
+                        let r = e.eval(&pw);
+                        for (x, y) in corners.iter().copied().chain([inner]) {
+                            let (x, y) = (Rational::from_f64(x.clamp(b[0].lo, b[0].hi)).unwrap(), Rational::from_f64(y.clamp(b[1].lo, b[1].hi)).unwrap());
+                            let (l, h) = exact_range(e, [&x, &y]);
+                            assert!(Rational::from_f64(r.lo).unwrap() <= l && h <= Rational::from_f64(r.hi).unwrap(), "box {b:?}: {r:?} misses [{l}, {h}]");
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
+    }
 }

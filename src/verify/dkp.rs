@@ -455,7 +455,8 @@ fn mirror(b: &[QI; NV]) -> [QI; NV] {
 
 /// Checks a DKP certificate; Ok carries a one-line summary of what it proves.
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
-    if v.get("schema").and_then(|s| s.as_str()) == Some(crate::cert::DKP_SCHEMA_V4) {
+    let schema = v.get("schema").and_then(|s| s.as_str());
+    if schema == Some(crate::cert::DKP_SCHEMA_V4) || schema == Some(crate::cert::DKP_SCHEMA_V5) {
         return super::dkp_reduced::verify(v);
     }
     let cert: DkpCertificate =

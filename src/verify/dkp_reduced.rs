@@ -1,4 +1,4 @@
-//! Independent verification of reduced DKP certificates (schema `rps3/dkp/4`, see
+//! Independent verification of reduced DKP certificates (schemas `rps3/dkp/4` and `/5`, see
 //! `crate::cert::dkp_reduced` and docs/certificates.md).
 //!
 //! The checker derives the reduction itself, exactly, from the geometry (`crate::robot` and the
@@ -11,7 +11,7 @@
 
 use super::exact::{from_rug, parse_q, QI};
 use super::VerifyError;
-use crate::cert::dkp_reduced::{ReducedDkpCertificate, DKP_SCHEMA_V4};
+use crate::cert::dkp_reduced::{ReducedDkpCertificate, TreeTokens, DKP_SCHEMA_V4, DKP_SCHEMA_V5};
 use crate::poly::MPoly;
 use crate::robot::{algebra, dkp_system, parse_positive_rational, Design, Om};
 use num_rational::BigRational;
@@ -284,7 +284,7 @@ impl Reduced {
 }
 
 /// Checks the tree of the line W = 0 and its root intervals (c = 0); returns the number of roots.
-fn verify_line(red: &Reduced, tree: &[String], sols: &[crate::cert::LineSolution]) -> Result<usize, VerifyError> {
+fn verify_line(red: &Reduced, tree: &[&str], sols: &[crate::cert::LineSolution], short: bool) -> Result<usize, VerifyError> {
     let mut ivs: Vec<QI> = Vec::new();
     for (j, s) in sols.iter().enumerate() {
         let u = parse_pair(&s.interval, "line root interval")?;
@@ -308,10 +308,14 @@ fn verify_line(red: &Reduced, tree: &[String], sols: &[crate::cert::LineSolution
     let mut stack = vec![QI::new(BigRational::zero(), BigRational::one())];
     let mut p = 0usize;
     while let Some(u) = stack.pop() {
-        let tok = tree.get(p).ok_or_else(|| invalid("the line tree ends before [0, 1] is covered"))?;
+        let tok = *tree.get(p).ok_or_else(|| invalid("the line tree ends before [0, 1] is covered"))?;
         p += 1;
-        let ok = if let Some(at) = tok.strip_prefix("s:") {
-            let at = parse_q(at).map_err(malformed)?;
+        let ok = if tok == "s" || tok.starts_with("s:") {
+            let at = match tok.strip_prefix("s:") {
+                Some(at) => parse_q(at).map_err(malformed)?,
+                None if short => u.midpoint(),
+                None => return Err(malformed("schema 4 writes the line split points")),
+            };
             if !(u.lo < at && at < u.hi) {
                 return Err(invalid(format!("line split point {at} outside the interval")));
             }
@@ -324,15 +328,22 @@ fn verify_line(red: &Reduced, tree: &[String], sols: &[crate::cert::LineSolution
             !red.line_structured(&u).contains_zero()
         } else if tok == "e" {
             !red.line_at(&red.line, &u).contains_zero()
-        } else if let Some(m) = tok.strip_prefix("c:") {
-            let m = parse_q(m).map_err(malformed)?;
+        } else if tok == "c" || tok.starts_with("c:") {
+            let m = match tok.strip_prefix("c:") {
+                Some(m) => parse_q(m).map_err(malformed)?,
+                None if short => u.midpoint(),
+                None => return Err(malformed("schema 4 writes the line centers")),
+            };
             if !(u.lo <= m && m <= u.hi) {
                 return Err(invalid(format!("line leaf {p}: the center is not in the interval")));
             }
             let mq = QI::point(m);
             !red.line_at(&red.line, &mq).add(&red.line_at(&red.line_d, &u).mul(&u.sub(&mq))).contains_zero()
         } else if let Some(body) = tok.strip_prefix("n:") {
-            let v = parse_list(body, 2, p)?;
+            let mut v = parse_list_of(body, if short { &[2, 1] } else { &[2] }, p)?;
+            if v.len() == 1 {
+                v.insert(0, u.midpoint());
+            }
             if !(u.lo <= v[0] && v[0] <= u.hi) {
                 return Err(invalid(format!("line leaf {p}: the center is not in the interval")));
             }
@@ -362,6 +373,24 @@ fn parse_pair(p: &[String; 2], what: &str) -> Result<QI, VerifyError> {
         return Err(invalid(format!("{what}: empty or degenerate interval [{}, {}]", p[0], p[1])));
     }
     Ok(QI::new(lo, hi))
+}
+
+/// `<d>` or `<d>:<body>`: the body is optional only in schema 5 (the box's midpoint).
+fn split_point<'a>(rest: &'a str, short: bool, tok: &str) -> Result<(&'a str, Option<&'a str>), VerifyError> {
+    match rest.split_once(':') {
+        Some((d, body)) => Ok((d, Some(body))),
+        None if short => Ok((rest, None)),
+        None => Err(malformed(format!("bad token {tok:?}"))),
+    }
+}
+
+/// A comma-separated list with one of the lengths `ns`.
+fn parse_list_of(body: &str, ns: &[usize], pos: usize) -> Result<Vec<BigRational>, VerifyError> {
+    let v: Vec<BigRational> = body.split(',').map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
+    if !ns.contains(&v.len()) {
+        return Err(malformed(format!("leaf {pos}: expected {ns:?} numbers")));
+    }
+    Ok(v)
 }
 
 fn parse_list(body: &str, n: usize, pos: usize) -> Result<Vec<BigRational>, VerifyError> {
@@ -395,8 +424,18 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
 
 /// Checks a parsed reduced DKP certificate.
 pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, VerifyError> {
-    if cert.schema != DKP_SCHEMA_V4 {
-        return Err(malformed(format!("schema {:?} is not {DKP_SCHEMA_V4:?}", cert.schema)));
+    // schema 4: the tree as an array of full tokens; schema 5: one string, and a point equal to
+    // its box's exact midpoint may be left out
+    let short = match (cert.schema.as_str(), &cert.tree) {
+        (DKP_SCHEMA_V4, TreeTokens::List(_)) => false,
+        (DKP_SCHEMA_V5, TreeTokens::Joined(_)) => true,
+        (DKP_SCHEMA_V4 | DKP_SCHEMA_V5, _) => return Err(malformed(format!("schema {}: the tree is not written as that schema writes it (4: an array of tokens, 5: one string)", cert.schema))),
+        _ => return Err(malformed(format!("schema {:?} is neither {DKP_SCHEMA_V4:?} nor {DKP_SCHEMA_V5:?}", cert.schema))),
+    };
+    if let Some(lt) = &cert.line_tree {
+        if short != matches!(lt, TreeTokens::Joined(_)) {
+            return Err(malformed(format!("schema {}: the line tree is not written as that schema writes it", cert.schema)));
+        }
     }
     let pos = |s: &str, what: &str| parse_positive_rational(s).map_err(|e| malformed(format!("{what}: {e}")));
     let design = Design::new(pos(&cert.g, "g")?, pos(&cert.h, "h")?).map_err(malformed)?;
@@ -448,11 +487,12 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
     }
 
     // 3. The tree tiles the domain; every leaf is outside the region, excluded, or covered.
+    let tree = cert.tree.tokens();
     let mut stack: Vec<[QI; 2]> = vec![dom];
     let mut p = 0usize;
     let mut leaves = 0usize;
     while let Some(b) = stack.pop() {
-        let tok = cert.tree.get(p).ok_or_else(|| invalid("the tree ends before the domain is covered"))?;
+        let tok = *tree.get(p).ok_or_else(|| invalid("the tree ends before the domain is covered"))?;
         p += 1;
         let (tag, rest) = tok.split_at(tok.char_indices().nth(1).map(|(i, _)| i).unwrap_or(tok.len()));
         let eq_of = |r: &str| match r {
@@ -462,13 +502,16 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
         };
         let ok = match tag {
             "s" => {
-                let (d, at) = rest.split_once(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
+                let (d, at) = split_point(rest, short, tok)?;
                 let d: usize = match d {
                     "0" => 0,
                     "1" => 1,
                     _ => return Err(malformed(format!("split on unknown {d}"))),
                 };
-                let at = parse_q(at).map_err(malformed)?;
+                let at = match at {
+                    Some(at) => parse_q(at).map_err(malformed)?,
+                    None => b[d].midpoint(),
+                };
                 if !(b[d].lo < at && at < b[d].hi) {
                     return Err(invalid(format!("split point {at} outside the box")));
                 }
@@ -483,21 +526,26 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
             "z" if rest.is_empty() => red.zsq.eval(&b).hi.is_negative(),
             "e" => !red.eq(eq_of(rest)?).eval(&b).contains_zero(),
             "t" => !red.structured(&b, eq_of(rest)?).contains_zero(),
-            "c" => {
-                let (k, body) = rest.split_once(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
-                let m = parse_list(body, 2, p)?;
+            "c" | "h" => {
+                let (k, body) = split_point(rest, short, tok)?;
+                let m = match body {
+                    Some(body) => parse_list(body, 2, p)?,
+                    None => vec![b[0].midpoint(), b[1].midpoint()],
+                };
                 center_inside(&b, &m, p)?;
-                !red.centred(&b, eq_of(k)?, &[m[0].clone(), m[1].clone()]).contains_zero()
-            }
-            "h" => {
-                let (k, body) = rest.split_once(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
-                let m = parse_list(body, 2, p)?;
-                center_inside(&b, &m, p)?;
-                !red.taylor(&b, eq_of(k)?, &[m[0].clone(), m[1].clone()]).contains_zero()
+                let m = [m[0].clone(), m[1].clone()];
+                let form = if tag == "c" { red.centred(&b, eq_of(k)?, &m) } else { red.taylor(&b, eq_of(k)?, &m) };
+                !form.contains_zero()
             }
             "n" => {
                 let body = rest.strip_prefix(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
-                let v = parse_list(body, 6, p)?;
+                let mut v = parse_list_of(body, &[6, 4], p)?;
+                if v.len() == 4 {
+                    if !short {
+                        return Err(malformed(format!("leaf {p}: schema 4 writes the Krawczyk center")));
+                    }
+                    v.splice(0..0, [b[0].midpoint(), b[1].midpoint()]);
+                }
                 center_inside(&b, &v[..2], p)?;
                 let k = red.krawczyk(&b, &[v[0].clone(), v[1].clone()], &[[v[2].clone(), v[3].clone()], [v[4].clone(), v[5].clone()]]);
                 (0..2).any(|d| k[d].hi < b[d].lo || b[d].hi < k[d].lo)
@@ -514,7 +562,7 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
         }
         leaves += 1;
     }
-    if p != cert.tree.len() {
+    if p != tree.len() {
         return Err(invalid("the tree has tokens left after the domain is covered"));
     }
 
@@ -522,7 +570,7 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
     let n = sols.len();
     let real = match (red.c_zero, &cert.line_tree, &cert.line_solutions) {
         (false, None, None) => 4 * n,
-        (true, Some(t), Some(l)) => 8 * n + 4 * verify_line(&red, t, l)?,
+        (true, Some(t), Some(l)) => 8 * n + 4 * verify_line(&red, &t.tokens(), l, short)?,
         (false, _, _) => return Err(invalid("rho2 != rho3: a line tree does not belong in this certificate")),
         (true, _, _) => return Err(invalid("rho2 = rho3 (c = 0): the certificate needs the line W = 0 (line_tree, line_solutions)")),
     };

@@ -31,6 +31,10 @@ impl QI {
     pub fn new(lo: BigRational, hi: BigRational) -> QI {
         QI { lo, hi }
     }
+    /// (lo + hi) / 2, exactly.
+    pub fn midpoint(&self) -> BigRational {
+        (&self.lo + &self.hi) / BigRational::from_integer(BigInt::from(2))
+    }
     pub fn contains_zero(&self) -> bool {
         !self.lo.is_positive() && !self.hi.is_negative()
     }

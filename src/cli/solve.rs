@@ -27,7 +27,7 @@ pub struct SolveArgs {
     #[arg(long, value_name = "FILE")]
     pub cert: Option<PathBuf>,
     /// Use the search in all four unknowns (certificate schema rps3/dkp/3) instead of the
-    /// reduced two-unknown search (schema rps3/dkp/4, the default).
+    /// reduced two-unknown search (schema rps3/dkp/5, the default).
     #[arg(long)]
     pub four_unknowns: bool,
 }

@@ -54,7 +54,7 @@ pub struct OmOutcome {
     /// Number of real solutions (2 per pose) when certified.
     pub real_solutions: usize,
     pub poses: Vec<PoseSolution>,
-    /// Schema rps3/dkp/4 (reduced search) when rho2 != rho3 and it decides, else rps3/dkp/3.
+    /// Schema rps3/dkp/5 (reduced search) when rho2 != rho3 and it decides, else rps3/dkp/3.
     pub certificate: Option<DkpCert>,
     pub unresolved: Vec<Box4>,
     pub stats: SearchStats,
@@ -90,7 +90,7 @@ pub fn solve_with_system(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptio
     solve_four_unknowns(sys, rho, opts)
 }
 
-/// The reduced search in (W, U) (`reduced`, schema 4): None when it does not apply (rho2 = rho3,
+/// The reduced search in (W, U) (`reduced`, schema 5): None when it does not apply (rho2 = rho3,
 /// or a design without the structure) or does not decide (then the four-unknown search runs).
 fn solve_reduced(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> Option<OmOutcome> {
     let d = Rational::from(&rho[1] * &rho[1]) - Rational::from(&rho[2] * &rho[2]);

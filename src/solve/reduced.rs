@@ -1,4 +1,4 @@
-//! The certified search in two unknowns (W, U) over [0, 1]^2 (schema rps3/dkp/4; the reduction
+//! The certified search in two unknowns (W, U) over [0, 1]^2 (schema rps3/dkp/5; the reduction
 //! and why it counts the solutions: `reduced_form`).
 //!
 //! Leaves: outside the closed region (V = 1 - U - W < 0, or Zsq(U) < 0, on the whole box),

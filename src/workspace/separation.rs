@@ -10,6 +10,11 @@
 //! across the chart boundary, and {det A > 0} has at least two components (P1's and P4's); by the
 //! mirror symmetry (z, q2, q3) -> (-z, -q2, q3), which maps D to -D, so has {det A < 0}.
 //!
+//! OM2 (`om2_p5_p8_certificate`): P8 and P5 are separated by a wall that is a graph
+//! z = r (-q1 + (w + 1) sigma(t)) over the whole disk (w = sin 3 phi), through the three singular
+//! half-circles {w = -1, z = -r q1} where the two det A > 0 regions touch; OM2's equator q1 = 0
+//! is singular, so no path leaves the chart. See docs/workspace-separation-om2.md.
+//!
 //! The wall's knots were chosen from an f64 scan (the midpoint of the band of radii where D < 0
 //! on the whole circle); they are proof hints: the checker proves the claim from them.
 

@@ -993,7 +993,7 @@ pub fn check_graph_wall(g: &MPoly, wall: &GraphWall) -> Result<GraphWallReport, 
         let slope = Rational::from(s1 - s0) / Rational::from(t1 - t0);
         // sigma(t) = s0 + slope (t - t0) substituted: H_k(t, w).
         let (tv, wv) = (MPoly::var(2, 0), MPoly::var(2, 1));
-        let sig = &MPoly::constant(2, Rational::from(s0 - Rational::from(&slope * t0))) + &tv.scale(&slope);
+        let sig = &MPoly::constant(2, s0 - Rational::from(&slope * t0)) + &tv.scale(&slope);
         let hk = h.compose(&[tv.clone(), wv.clone(), sig]);
         let hc = crate::interval::CompiledWithGradient::<MpfrI>::new(&hk, &CTX);
         let at_corner = *t1 == one;
@@ -1008,8 +1008,8 @@ pub fn check_graph_wall(g: &MPoly, wall: &GraphWall) -> Result<GraphWallReport, 
                 // Monotone towards the corner: dH/dt >= 0 on the cell, dH/dw <= 0 on the edge t = 1.
                 let gt = hc.gradient(&bx)[0].clone();
                 let gw = hc.gradient(&[mi(&one, &one), mi(c, d)])[1].clone();
-                let t_ok = gt.lo_rational().map_or(false, |l| l >= 0);
-                let w_ok = gw.hi_rational().map_or(false, |u| u <= 0);
+                let t_ok = gt.lo_rational().is_some_and(|l| l >= 0);
+                let w_ok = gw.hi_rational().is_some_and(|u| u <= 0);
                 if t_ok && w_ok {
                     corners.set(corners.get() + 1);
                     return true;

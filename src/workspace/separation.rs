@@ -3,8 +3,9 @@
 //!
 //! Found for OM1: P4 (z = -2.88, det A > 0) lies in a component of {det A > 0} that a wall
 //! encloses: a surface of revolution about the z axis, from the apex (0, 0, 0) of a cone of
-//! {D = 0} (D has a triple zero there: its lowest terms are the cubic 6 Re(zeta^3) - 7 z |zeta|^2
-//! + z^3, zeta = q2 + i q3, up to a constant) down to z = -infinity, through the three conical
+//! {D = 0} (D has a triple zero there: its lowest terms are the cubic
+//! 6 Re(zeta^3) - 7 z |zeta|^2 + z^3, zeta = q2 + i q3, up to a constant) down to z = -infinity,
+//! through the three conical
 //! points (z, |q|) = (-16 sqrt5/9, sqrt5/3) of {D = 0}, where the blob of P4 touches the rest of
 //! {det A > 0} in a single point (D = 0 there). So P1 -> P4 has no non-singular path, not even
 //! across the chart boundary, and {det A > 0} has at least two components (P1's and P4's); by the

@@ -27,11 +27,14 @@ const SLOTS: usize = MAXP * MAXP;
 pub struct IPoly {
     coef: [F64I; SLOTS],
     present: [bool; SLOTS],
+    /// The flat indices of the present terms, in the order they appeared.
+    order: [u8; SLOTS],
+    len: usize,
 }
 
 impl Default for IPoly {
     fn default() -> Self {
-        IPoly { coef: [F64I::ZERO; SLOTS], present: [false; SLOTS] }
+        IPoly { coef: [F64I::ZERO; SLOTS], present: [false; SLOTS], order: [0; SLOTS], len: 0 }
     }
 }
 
@@ -46,8 +49,14 @@ impl IPoly {
     fn add_term(&mut self, i: usize, j: usize, c: F64I) {
         assert!(i + j < MAXP, "degree {} beyond the tables of powers", i + j);
         let k = i * MAXP + j;
-        self.coef[k] = if self.present[k] { self.coef[k].add(c) } else { c };
-        self.present[k] = true;
+        if self.present[k] {
+            self.coef[k] = self.coef[k].add(c);
+        } else {
+            self.coef[k] = c;
+            self.present[k] = true;
+            self.order[self.len] = k as u8;
+            self.len += 1;
+        }
     }
     fn from_exact(t: &BiTerms) -> IPoly {
         IPoly::from_terms(t.iter().map(|((i, j), c)| (*i as usize, *j as usize, F64I::from_rational(c))))
@@ -57,7 +66,7 @@ impl IPoly {
     }
     /// (i, j, coefficient) of the present terms.
     fn terms(&self) -> impl Iterator<Item = (usize, usize, F64I)> + '_ {
-        (0..SLOTS).filter(|&k| self.present[k]).map(|k| (k / MAXP, k % MAXP, self.coef[k]))
+        self.order[..self.len].iter().map(|&k| (k as usize / MAXP, k as usize % MAXP, self.coef[k as usize]))
     }
     fn add(&self, o: &IPoly) -> IPoly {
         let mut r = *self;
@@ -205,7 +214,8 @@ pub struct ReducedSystem {
     /// C1, C3.
     pub eqs: [EvalPoly; 2],
     pub grads: [[EvalPoly; 2]; 2],
-    /// Second derivatives (d/dW d/dW, d/dW d/dU, d/dU d/dU) of each equation.
+    /// Second derivatives of each equation, the diagonal halved: (d/dW d/dW) / 2, d/dW d/dU,
+    /// (d/dU d/dU) / 2, the coefficients of d0^2, d0 d1, d1^2 in the Taylor form.
     pub hess: [[EvalPoly; 3]; 2],
     /// Zsq(U) as a polynomial in U (stored with W-degree 0).
     pub zsq: EvalPoly,
@@ -260,7 +270,8 @@ impl ReducedSystem {
             (c1, wpoly.mul(&k3).add(&IPoly::constant(F64I::from_rational(c2).neg())))
         };
         let grads = [[e0.derivative(0), e0.derivative(1)], [e1.derivative(0), e1.derivative(1)]];
-        let hess = [0, 1].map(|k| [grads[k][0].derivative(0), grads[k][0].derivative(1), grads[k][1].derivative(1)]);
+        let half = F64I::point(0.5);
+        let hess = [0, 1].map(|k| [grads[k][0].derivative(0).scale(half), grads[k][0].derivative(1), grads[k][1].derivative(1).scale(half)]);
         // C1 on the line W = 0 (its terms free of W), and its derivative in U
         let line = c1.on_line_w0();
         let line_d = line.derivative(1);
@@ -516,13 +527,31 @@ fn line_f64(sys: &ReducedSystem, u: f64) -> (f64, f64) {
     (ev(&sys.line), ev(&sys.line_d))
 }
 
+/// The steps d = X - m of a Taylor form and their products (shared by both equations).
+pub struct TaylorSteps {
+    pub d0: F64I,
+    pub d1: F64I,
+    pub sq0: F64I,
+    pub prod: F64I,
+    pub sq1: F64I,
+}
+
+impl TaylorSteps {
+    pub fn new(b: &Box2, m: [f64; 2]) -> TaylorSteps {
+        let d0 = b[0].sub(F64I::point(m[0]));
+        let d1 = b[1].sub(F64I::point(m[1]));
+        TaylorSteps { d0, d1, sq0: d0.sqr(), prod: d0.mul(d1), sq1: d1.sqr() }
+    }
+}
+
 /// Second-order Taylor form of equation k over the box with powers `pw`, at the point m with
 /// value `fm` and gradient `g` (enclosures), d = X - m:
-/// C(m) + g0 d0 + g1 d1 + (H00 d0^2 + 2 H01 d0 d1 + H11 d1^2) / 2, H over the box.
-pub fn taylor(sys: &ReducedSystem, k: usize, pw: &Powers, fm: F64I, g: [F64I; 2], d0: F64I, d1: F64I) -> F64I {
-    let h = [sys.hess[k][0].eval(pw), sys.hess[k][1].eval(pw), sys.hess[k][2].eval(pw)];
-    let quad = h[0].mul(d0.sqr()).add(h[1].mul(d0.mul(d1)).scale(2.0)).add(h[2].mul(d1.sqr())).scale(0.5);
-    fm.add(g[0].mul(d0)).add(g[1].mul(d1)).add(quad)
+/// C(m) + g0 d0 + g1 d1 + (H00 / 2) d0^2 + H01 d0 d1 + (H11 / 2) d1^2, H over the box (the
+/// system stores the halved diagonal).
+pub fn taylor(sys: &ReducedSystem, k: usize, pw: &Powers, fm: F64I, g: [F64I; 2], d: &TaylorSteps) -> F64I {
+    let h = &sys.hess[k];
+    let quad = h[0].eval(pw).mul(d.sq0).add(h[1].eval(pw).mul(d.prod)).add(h[2].eval(pw).mul(d.sq1));
+    fm.add(g[0].mul(d.d0)).add(g[1].mul(d.d1)).add(quad)
 }
 
 fn point_values(sys: &ReducedSystem, m: [f64; 2]) -> [F64I; 2] {
@@ -614,12 +643,11 @@ impl Search2<'_> {
                 // segment from m, which stays in the box). Far tighter than the centred form.
                 let pm = Powers::new(&[F64I::point(m[0]), F64I::point(m[1])]);
                 let fm = [self.sys.eqs[0].eval(&pm), self.sys.eqs[1].eval(&pm)];
-                let d0 = b[0].sub(F64I::point(m[0]));
-                let d1 = b[1].sub(F64I::point(m[1]));
+                let steps = TaylorSteps::new(&b, m);
                 let mut gm = [[F64I::ZERO; 2]; 2];
                 for k in 0..2 {
                     gm[k] = [self.sys.grads[k][0].eval(&pm), self.sys.grads[k][1].eval(&pm)];
-                    if !taylor(self.sys, k, &pw, fm[k], gm[k], d0, d1).contains_zero() {
+                    if !taylor(self.sys, k, &pw, fm[k], gm[k], &steps).contains_zero() {
                         return self.tree.push(Node2::Taylor { eq: k as u8, center: m });
                     }
                 }

@@ -318,3 +318,21 @@ fn sign_on_the_open_part_of_a_box_at_the_chart_boundary() {
     let of = open_faces(0, &m);
     assert!(!cube_sign_open(&Poly3::from_mpoly(&m), &of, &lo, &hi, 1, 6));
 }
+
+#[test]
+#[ignore]
+fn dump_face_polys_for_analysis() {
+    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
+    for face in 0..5 {
+        println!("F{face} = {}", cp.f[face].to_string_with(&["z", "u", "v"]));
+    }
+}
+
+#[test]
+#[ignore]
+fn explore_om1_triple() {
+    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
+    for (lo, hi) in [([-1.0 / 32.0, -0.578125, 0.0], [0.0, -0.5703125, 1.0 / 128.0]), ([-1.0 / 64.0, -0.578125, 0.0], [0.0, -0.57421875, 1.0 / 256.0]), ([-1.0 / 256.0, -0.578125, 0.0], [0.0, -0.576171875, 1.0 / 1024.0])] {
+        println!("box {lo:?} {hi:?}: none {} bounded {}", check_triple_bounded(&cp.triple[2 - 1], None, &lo, &hi), check_triple_bounded(&cp.triple[1], Some(&cp.crit_v0[1]), &lo, &hi));
+    }
+}

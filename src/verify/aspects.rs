@@ -445,6 +445,10 @@ pub enum LeafKind {
     Apex,
     /// Cube charts only: the blow-up at a triple point of the chart boundary.
     Triple,
+    /// Cube charts only: monotone along `axis` where each end face has one sign or is itself
+    /// monotone along `face_axis` (within the face, with end edges of opposite signs), so each
+    /// sign set of the box is still connected (see [`cube_face_monotone`]).
+    FaceMonotone { axis: usize, face_axis: usize },
 }
 
 impl LeafKind {
@@ -457,6 +461,7 @@ impl LeafKind {
             LeafKind::CriticalFree => "C".into(),
             LeafKind::Apex => "A".into(),
             LeafKind::Triple => "B".into(),
+            LeafKind::FaceMonotone { axis, face_axis } => format!("f{axis}{face_axis}"),
         }
     }
 }
@@ -557,6 +562,15 @@ impl Tree {
                     }
                     LeafKind::Monotone { axis: (ax - b'0') as usize, enlarge: (en - b'0') as u32 }
                 }
+                b'f' if cube => {
+                    let ax = *b.get(pos).ok_or("tree string ends early")?;
+                    let fa = *b.get(pos + 1).ok_or("tree string ends early")?;
+                    pos += 2;
+                    if !(b'0'..=b'2').contains(&ax) || !(b'0'..=b'2').contains(&fa) || ax == fa {
+                        return Err(format!("bad face-monotone leaf code at {pos}"));
+                    }
+                    LeafKind::FaceMonotone { axis: (ax - b'0') as usize, face_axis: (fa - b'0') as usize }
+                }
                 _ => return Err(format!("unknown tree code {:?} at {}", c as char, pos - 1)),
             };
             t.nodes[ni].0 = Node::Leaf(t.leaves.len());
@@ -632,6 +646,7 @@ pub fn check_leaf(cp: &ChartPolys, chart: usize, lo: &[f64; 3], hi: &[f64; 3], k
     let m = m_range(lo, hi);
     match kind {
         LeafKind::Triple => return Err("no B leaves in schema 1".into()),
+        LeafKind::FaceMonotone { .. } => return Err("no f leaves in schema 1".into()),
         LeafKind::Outside => {
             let ok = if chart_space { m.lo >= 1.0 } else { m.lo > 1.0 };
             if !ok {
@@ -775,6 +790,7 @@ pub fn join_pieces(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Res
                 }
                 LeafKind::CriticalFree => kinds[3] += 1,
                 LeafKind::Apex | LeafKind::Triple => kinds[4] += 1,
+                LeafKind::FaceMonotone { .. } => return Err("no f leaves in schema 1".into()),
             }
             v.push(slots);
         }
@@ -1085,6 +1101,33 @@ impl Poly3 {
         }
         Poly3 { n, val: a, err: e }
     }
+    /// The partial derivative along axis k: each coefficient times its exponent (at most 13,
+    /// one rounding, covered by REL relative), moved down one degree.
+    pub fn derivative(&self, k: usize) -> Poly3 {
+        let n = self.n;
+        let mut nn = n;
+        nn[k] = (n[k] - 1).max(1);
+        let len = nn[0] * nn[1] * nn[2];
+        let mut out = Poly3 { n: nn, val: vec![0.0; len], err: vec![0.0; len] };
+        for i in 0..n[0] {
+            for j in 0..n[1] {
+                for l in 0..n[2] {
+                    let e = [i, j, l];
+                    if e[k] == 0 {
+                        continue;
+                    }
+                    let mut d = e;
+                    d[k] -= 1;
+                    let (src, dst) = (self.at(i, j, l), out.at(d[0], d[1], d[2]));
+                    let m = e[k] as f64;
+                    let x = self.val[src] * m;
+                    out.val[dst] = x;
+                    out.err[dst] = (self.err[src] * m * (1.0 + REL) + REL * x.abs() + TINY).next_up();
+                }
+            }
+        }
+        out
+    }
     /// The polynomial with h_k fixed to t (degree 0 in axis k afterwards).
     pub fn face(&self, k: usize, t: f64) -> Poly3 {
         let n = self.n;
@@ -1216,8 +1259,9 @@ pub fn sign_shifted(s: &Poly3, r: &[f64; 3], want: i8, depth: u32) -> bool {
 }
 
 /// The boundary of the chart inside a tree's boxes: axis 0 (tau = 0, tails) and axis 2 (v = 0,
-/// side faces) are excluded planes; `vanish[m]` (m a mask of bits 0 and 2) says whether the
-/// tree's polynomial vanishes identically on {x_j = 0 for j in m} (exact, from its terms).
+/// side faces) are excluded planes; `vanish[m]` (m a mask of bits 0, 1 and 2 with at least one
+/// excluded bit; bit 1 stands for the plane u = 0) says whether the tree's polynomial vanishes
+/// identically on {x_j = 0 for j in m} (exact, from its terms).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct OpenFaces {
     pub excluded: [bool; 3],
@@ -1228,12 +1272,26 @@ pub struct OpenFaces {
 pub fn open_faces(t: usize, p: &MPoly) -> OpenFaces {
     let excluded = [t % 3 > 0, false, t / 3 > 0];
     let mut vanish = [false; 8];
-    for m in [1usize, 4, 5] {
-        if (0..3).all(|j| m >> j & 1 == 0 || excluded[j]) {
+    for m in 1usize..8 {
+        let bits_ok = (0..3).all(|j| m >> j & 1 == 0 || excluded[j] || j == 1);
+        let has_excluded = (0..3).any(|j| m >> j & 1 == 1 && excluded[j]);
+        if bits_ok && has_excluded {
             vanish[m] = !p.terms().any(|(e, c)| *c != 0 && (0..3).all(|j| m >> j & 1 == 0 || e[j] == 0));
         }
     }
     OpenFaces { excluded, vanish }
+}
+
+/// What the open-part sign proofs may use: the excluded planes and exact vanishing of the
+/// polynomial (`of`); the same for its partial derivatives (`dof`: a derivative's sign may then
+/// itself be proven on the open part, one level deep); and `null_u` (-1 / +1: the low / high
+/// face along u of the *original* box lies on the plane u = 0; only faces of the original box
+/// qualify, bisection never creates one).
+#[derive(Clone, Copy)]
+pub struct OpenCtx<'a> {
+    pub of: &'a OpenFaces,
+    pub dof: Option<&'a [OpenFaces; 3]>,
+    pub null_u: i8,
 }
 
 /// Sign `want` on the box minus its faces on excluded planes (`at_zero[k]`: the low face along k
@@ -1243,19 +1301,46 @@ pub fn open_faces(t: usize, p: &MPoly) -> OpenFaces {
 /// with x_k > 0 has p(x) - p(x with x_k = 0) of sign want. This proves the sign on every point of
 /// the box that is in the chart (tau > 0, v > 0), which is all a piece needs.
 pub fn sign_open(s: &Poly3, r: &[f64; 3], at_zero: [bool; 3], of: &OpenFaces, mask: usize, want: i8, depth: u32) -> bool {
+    sign_open_ctx(s, r, at_zero, OpenCtx { of, dof: None, null_u: 0 }, mask, want, depth)
+}
+
+/// [`sign_open`] with more tools (see [`OpenCtx`]):
+/// - the derivative dp/dx_k of an excluded low face may have its sign proven on the box minus
+///   excluded faces (by this same proof, with `dof[k]`): the segment from a point of the chart
+///   to its foot on the face has all its points but the foot in that set;
+/// - on an excluded face (mask has an excluded bit), when the original box's face along u lies
+///   on u = 0 and p vanishes identically on {u = 0} there (exact, `vanish[mask | 2]`), and dp/du
+///   has sign want (low face; -want for a high face) as above, p has sign want on the face minus
+///   that edge. The claim then excludes this edge of the excluded face; the set where the sign
+///   is proven is still the face minus some of its own edges (convex), and p = 0 >= 0 on the
+///   edge, which is what the callers need (the connectivity of a face's sign set, or want p >= 0
+///   at the feet of the segments).
+pub fn sign_open_ctx(s: &Poly3, r: &[f64; 3], at_zero: [bool; 3], ctx: OpenCtx, mask: usize, want: i8, depth: u32) -> bool {
     if sign_of(s.range(r, [0, 0, 0])) == Some(want) {
         return true;
     }
     if depth == 0 {
         return false;
     }
+    let of = ctx.of;
+    let deriv_sign = |k: usize, w: i8| -> bool {
+        let mut d = [0usize; 3];
+        d[k] = 1;
+        if sign_of(s.range(r, d)) == Some(w) {
+            return true;
+        }
+        match ctx.dof {
+            Some(dd) if at_zero.iter().any(|&b| b) || mask != 0 => {
+                sign_open_ctx(&s.derivative(k), r, at_zero, OpenCtx { of: &dd[k], dof: None, null_u: 0 }, mask, w, depth - 1)
+            }
+            _ => false,
+        }
+    };
     for k in 0..3 {
         if !at_zero[k] || r[k] == 0.0 {
             continue;
         }
-        let mut d = [0usize; 3];
-        d[k] = 1;
-        if sign_of(s.range(r, d)) != Some(want) {
+        if !deriv_sign(k, want) {
             continue;
         }
         let m2 = mask | 1 << k;
@@ -1266,11 +1351,15 @@ pub fn sign_open(s: &Poly3, r: &[f64; 3], at_zero: [bool; 3], of: &OpenFaces, ma
         rf[k] = 0.0;
         let mut az = at_zero;
         az[k] = false;
-        if sign_open(&s.face(k, -r[k]), &rf, az, of, m2, want, depth - 1) {
+        if sign_open_ctx(&s.face(k, -r[k]), &rf, az, ctx, m2, want, depth - 1) {
             return true;
         }
     }
-    if !at_zero.iter().any(|&b| b) {
+    let on_excluded = (0..3).any(|j| mask >> j & 1 == 1 && of.excluded[j]);
+    if ctx.null_u != 0 && on_excluded && r[1] > 0.0 && mask & 2 == 0 && of.vanish[mask | 2] && deriv_sign(1, if ctx.null_u < 0 { want } else { -want }) {
+        return true;
+    }
+    if !at_zero.iter().any(|&b| b) && !(ctx.null_u != 0 && mask != 0) {
         return sign_shifted(s, r, want, depth);
     }
     let k = (0..3).filter(|&k| s.n[k] > 1 && r[k] > 0.0).max_by(|&a, &b| r[a].partial_cmp(&r[b]).unwrap_or(std::cmp::Ordering::Equal));
@@ -1284,7 +1373,11 @@ pub fn sign_open(s: &Poly3, r: &[f64; 3], at_zero: [bool; 3], of: &OpenFaces, ma
         if sg > 0.0 {
             az[k] = false;
         }
-        sign_open(&s.shift(&c), &rh, az, of, mask, want, depth - 1)
+        let mut cx = ctx;
+        if k == 1 && (ctx.null_u as f64) * sg < 0.0 {
+            cx.null_u = 0;
+        }
+        sign_open_ctx(&s.shift(&c), &rh, az, cx, mask, want, depth - 1)
     })
 }
 
@@ -1293,13 +1386,34 @@ fn at_zero_of(of: &OpenFaces, lo: &[f64; 3]) -> [bool; 3] {
     std::array::from_fn(|k| of.excluded[k] && lo[k] == 0.0)
 }
 
+/// The u-faces of a box on the plane u = 0 (see [`OpenCtx::null_u`]).
+fn null_u_of(lo: &[f64; 3], hi: &[f64; 3]) -> i8 {
+    if lo[1] == 0.0 {
+        -1
+    } else if hi[1] == 0.0 {
+        1
+    } else {
+        0
+    }
+}
+
+/// The context of the open-part proofs of a box of tree t.
+pub fn open_ctx<'a>(cp: &'a CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3]) -> OpenCtx<'a> {
+    OpenCtx { of: &cp.open[t], dof: Some(&cp.deriv_open[t]), null_u: null_u_of(lo, hi) }
+}
+
 /// The cube-chart sign proof on the part of a box in the chart.
 pub fn cube_sign_open(p: &Poly3, of: &OpenFaces, lo: &[f64; 3], hi: &[f64; 3], want: i8, depth: u32) -> bool {
+    cube_sign_open_ctx(p, OpenCtx { of, dof: None, null_u: 0 }, lo, hi, want, depth)
+}
+
+/// [`cube_sign_open`] with the tools of [`OpenCtx`].
+pub fn cube_sign_open_ctx(p: &Poly3, ctx: OpenCtx, lo: &[f64; 3], hi: &[f64; 3], want: i8, depth: u32) -> bool {
     let Some((c, r)) = exact_centre(lo, hi) else { return false };
     let s = p.shift(&c);
-    let az = at_zero_of(of, lo);
+    let az = at_zero_of(ctx.of, lo);
     if az.iter().any(|&b| b) {
-        sign_open(&s, &r, az, of, 0, want, depth)
+        sign_open_ctx(&s, &r, az, ctx, 0, want, depth)
     } else {
         sign_shifted(&s, &r, want, depth)
     }
@@ -1309,6 +1423,11 @@ pub fn cube_sign_open(p: &Poly3, of: &OpenFaces, lo: &[f64; 3], hi: &[f64; 3], w
 /// [`sign_open`]): Some(d) when dp/dx_k has sign d on the box, p has sign d on the high face and
 /// -d on the low face, each minus its excluded parts.
 pub fn cube_monotone_open(p: &Poly3, of: &OpenFaces, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<i8> {
+    cube_monotone_open_ctx(p, OpenCtx { of, dof: None, null_u: 0 }, lo, hi, k)
+}
+
+/// [`cube_monotone_open`] with the tools of [`OpenCtx`].
+pub fn cube_monotone_open_ctx(p: &Poly3, ctx: OpenCtx, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<i8> {
     let (c, r) = exact_centre(lo, hi)?;
     let s = p.shift(&c);
     let mut der = [0usize; 3];
@@ -1316,14 +1435,76 @@ pub fn cube_monotone_open(p: &Poly3, of: &OpenFaces, lo: &[f64; 3], hi: &[f64; 3
     let d = sign_of(s.range(&r, der))?;
     let mut rf = r;
     rf[k] = 0.0;
-    let mut az = at_zero_of(of, lo);
+    let mut az = at_zero_of(ctx.of, lo);
     let low_mask = if az[k] { 1 << k } else { 0 };
     az[k] = false;
-    if sign_open(&s.face(k, r[k]), &rf, az, of, 0, d, FACE_DEPTH) && sign_open(&s.face(k, -r[k]), &rf, az, of, low_mask, -d, FACE_DEPTH) {
+    let mut cx = ctx;
+    if k == 1 {
+        cx.null_u = 0;
+    }
+    if sign_open_ctx(&s.face(k, r[k]), &rf, az, cx, 0, d, FACE_DEPTH) && sign_open_ctx(&s.face(k, -r[k]), &rf, az, cx, low_mask, -d, FACE_DEPTH) {
         Some(d)
     } else {
         None
     }
+}
+
+/// Whether a face of a box (centred expansion `fs`, half-widths `rf` with 0 along the face's
+/// normal, excluded low faces `az`, excluded axes already fixed `mask`) is monotone along j
+/// within the face: dp/dx_j has one sign d2 on the face's part in the chart (proven with the
+/// excluded planes of dp/dx_j), p has sign d2 on the edge x_j = hi_j and -d2 on the edge
+/// x_j = lo_j (each on its part in the chart). Then for each sign s the s-set of the face's part
+/// in the chart is connected: a point moves along x_j (j is not excluded at 0, so it stays in
+/// that part) with s p increasing to the edge of sign s, whose part in the chart is convex.
+fn face_monotone_within(fs: &Poly3, rf: &[f64; 3], az: [bool; 3], ctx: OpenCtx, mask: usize, j: usize) -> bool {
+    let Some(dof) = ctx.dof else { return false };
+    if rf[j] == 0.0 || az[j] || fs.n[j] < 2 || mask >> j & 1 == 1 {
+        return false;
+    }
+    let dj = fs.derivative(j);
+    let first: i8 = if dj.val[0] < 0.0 { -1 } else { 1 };
+    let dctx = OpenCtx { of: &dof[j], dof: None, null_u: 0 };
+    let Some(d2) = [first, -first].into_iter().find(|&w| sign_open_ctx(&dj, rf, az, dctx, mask, w, FACE_DEPTH)) else { return false };
+    let mut re = *rf;
+    re[j] = 0.0;
+    let mut ex = ctx;
+    if j == 1 {
+        ex.null_u = 0;
+    }
+    sign_open_ctx(&fs.face(j, rf[j]), &re, az, ex, mask, d2, FACE_DEPTH) && sign_open_ctx(&fs.face(j, -rf[j]), &re, az, ex, mask, -d2, FACE_DEPTH)
+}
+
+/// The face-monotone test (leaf `f k j`): Some(d) when dp/dx_k has sign d on the closed box and
+/// each end face along k either has the sign of the monotone test (d on the high face, -d on the
+/// low face, on their parts in the chart) or is monotone along j within the face
+/// ([`face_monotone_within`]). Each sign set of the box (in the chart) is then connected: a point
+/// of sign s moves along x_k, keeping its sign, to the end face where p has sign s there (high
+/// face for s = d), and lands in that face's s-set, which is connected; on an excluded face the
+/// point lands near it, inside the half-neighbourhoods of the face's s-set, which overlap in a
+/// chain because that s-set is connected and open in the face.
+pub fn cube_face_monotone(p: &Poly3, ctx: OpenCtx, lo: &[f64; 3], hi: &[f64; 3], k: usize, j: usize) -> Option<i8> {
+    if k > 2 || j > 2 || j == k {
+        return None;
+    }
+    let (c, r) = exact_centre(lo, hi)?;
+    let s = p.shift(&c);
+    let mut der = [0usize; 3];
+    der[k] = 1;
+    let d = sign_of(s.range(&r, der))?;
+    let mut rf = r;
+    rf[k] = 0.0;
+    let mut az = at_zero_of(ctx.of, lo);
+    let low_mask = if az[k] { 1 << k } else { 0 };
+    az[k] = false;
+    let mut cx = ctx;
+    if k == 1 {
+        cx.null_u = 0;
+    }
+    let side = |x: f64, mask: usize, want: i8| {
+        let fs = s.face(k, x);
+        sign_open_ctx(&fs, &rf, az, cx, mask, want, FACE_DEPTH) || face_monotone_within(&fs, &rf, az, cx, mask, j)
+    };
+    (side(r[k], 0, d) && side(-r[k], low_mask, -d)).then_some(d)
 }
 
 /// The cube-chart sign proof of a closed box.
@@ -1496,6 +1677,8 @@ pub struct CubePolys {
     pub triple: Vec<Vec<Option<TriplePoint>>>,
     /// Per tree: its excluded planes and where its polynomial vanishes on them.
     pub open: Vec<OpenFaces>,
+    /// Per tree and axis k: the same for the partial derivative along k (face-monotone leaves).
+    pub deriv_open: Vec<[OpenFaces; 3]>,
 }
 
 /// D homogenised in q: every term times |q|^(dq - deg), dq the largest q-degree (D must be odd
@@ -1556,10 +1739,13 @@ impl CubePolys {
         }
         let mut trees = Vec::new();
         let mut open = Vec::new();
+        let mut deriv_open = Vec::new();
         for (face, fp) in f.iter().enumerate() {
             for (part, tp) in [fp.clone(), tail(fp, 1), tail(fp, -1)].iter().enumerate() {
+                let t = 3 * face + part;
                 trees.push(Poly3::from_mpoly(tp));
-                open.push(open_faces(3 * face + part, tp));
+                open.push(open_faces(t, tp));
+                deriv_open.push(std::array::from_fn(|k| open_faces(t, &tp.derivative(k))));
             }
         }
         let mut crit = Vec::new();
@@ -1590,7 +1776,7 @@ impl CubePolys {
             }
         }
         let triple = f.iter().enumerate().map(|(face, fp)| if face == 0 { vec![] } else { vec![triple_point(fp, dq, 0), triple_point(fp, dq, 1), triple_point(fp, dq, -1)] }).collect();
-        Ok(CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex, triple, open })
+        Ok(CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex, triple, open, deriv_open })
     }
 }
 
@@ -1617,7 +1803,7 @@ pub fn check_cube_leaf(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], k
     match kind {
         LeafKind::Outside => Err("no O leaves in the cube chart (every box meets the chart)".into()),
         LeafKind::Sign(s) => {
-            if cube_sign(p, lo, hi, s, SIGN_DEPTH) || cube_sign_open(p, &cp.open[t], lo, hi, s, SIGN_DEPTH) {
+            if cube_sign(p, lo, hi, s, SIGN_DEPTH) || cube_sign_open_ctx(p, open_ctx(cp, t, lo, hi), lo, hi, s, SIGN_DEPTH) {
                 Ok(None)
             } else {
                 Err("sign not proven on a P/N leaf".into())
@@ -1628,7 +1814,7 @@ pub fn check_cube_leaf(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], k
                 return Err("enlargement > 3".into());
             }
             let (l, h) = cube_enlarged(t, lo, hi, axis, enlarge);
-            match cube_monotone(p, &l, &h, axis).or_else(|| cube_monotone_open(p, &cp.open[t], &l, &h, axis)) {
+            match cube_monotone(p, &l, &h, axis).or_else(|| cube_monotone_open_ctx(p, open_ctx(cp, t, &l, &h), &l, &h, axis)) {
                 Some(d) => Ok(Some(d)),
                 None => Err("monotone test fails".into()),
             }
@@ -1652,11 +1838,15 @@ pub fn check_cube_leaf(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], k
             Ok(None)
         }
         LeafKind::Triple => {
-            if t % 3 != 0 || t / 3 == 0 || !check_triple(&cp.triple[t / 3], lo, hi) {
+            if t % 3 != 0 || t / 3 == 0 || !check_triple_bounded(&cp.triple[t / 3], Some(&cp.crit_v0[t / 3]), lo, hi) {
                 return Err("triple-point check fails".into());
             }
             Ok(None)
         }
+        LeafKind::FaceMonotone { axis, face_axis } => match cube_face_monotone(p, open_ctx(cp, t, lo, hi), lo, hi, axis, face_axis) {
+            Some(d) => Ok(Some(d)),
+            None => Err("face-monotone test fails".into()),
+        },
         LeafKind::Apex => {
             let ap = cp.apex.as_ref().ok_or("F has terms of degree < 3 at the apex: no blow-up")?;
             if t != 0 || (0..3).any(|k| !(lo[k] <= 0.0 && hi[k] >= 0.0)) {
@@ -1687,14 +1877,26 @@ fn cube_in_space(t: usize, p: &[f64; 3]) -> bool {
 /// slab z = +-8 and the tails tau = 1/8 share their faces; cube faces share their edges, where
 /// q is the same vector, so F takes the same value).
 pub fn cube_locate_all(trees: &[Tree], t: usize, p: &[f64; 3], pref: &[i8; 3]) -> Vec<(usize, usize)> {
-    let mut out = Vec::new();
     if !cube_in_space(t, p) {
-        return out;
+        return Vec::new();
     }
+    locate_across(trees, t, p, pref, true)
+}
+
+/// [`cube_locate_all`] for a point of the closed root box that may lie on an excluded plane
+/// (tau = 0, v = 0): the leaves of the closed boxes holding it, in t and across.
+pub fn cube_locate_closed(trees: &[Tree], t: usize, p: &[f64; 3], pref: &[i8; 3]) -> Vec<(usize, usize)> {
+    locate_across(trees, t, p, pref, false)
+}
+
+fn locate_across(trees: &[Tree], t: usize, p: &[f64; 3], pref: &[i8; 3], in_space: bool) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
     if let Some(j) = trees[t].locate(p, pref) {
         out.push((t, j));
-    } else {
+    } else if in_space {
         return cube_locate_outside(trees, t, p);
+    } else {
+        return out;
     }
     let (face, part) = (t / 3, t % 3);
     let mut across: Vec<(usize, [f64; 3])> = Vec::new();
@@ -1713,7 +1915,7 @@ pub fn cube_locate_all(trees: &[Tree], t: usize, p: &[f64; 3], pref: &[i8; 3]) -
         across.push((3 * f2 + part, [p[0], others[0], others[1]]));
     }
     for (t2, p2) in across {
-        if !cube_in_space(t2, &p2) {
+        if in_space && !cube_in_space(t2, &p2) {
             continue;
         }
         if let Some(j) = trees[t2].locate(&p2, &[0, 0, 0]) {
@@ -1847,7 +2049,7 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
                     kinds[0] += 1;
                     if *s > 0 { &[1] } else { &[-1] }
                 }
-                LeafKind::Monotone { .. } => {
+                LeafKind::Monotone { .. } | LeafKind::FaceMonotone { .. } => {
                     kinds[1] += 1;
                     &[-1, 1]
                 }
@@ -1894,7 +2096,53 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
                         faces.push((k, hi[k], 1, 0, *lo, *hi));
                     }
                 }
+                LeafKind::FaceMonotone { .. } => {
+                    for k in 0..3 {
+                        faces.push((k, lo[k], -1, 0, *lo, *hi));
+                        faces.push((k, hi[k], 1, 0, *lo, *hi));
+                    }
+                }
                 _ => continue,
+            }
+            // Points of the box's edges on an excluded plane (tau = 0 or v = 0; not poses of the
+            // chart): where the sign s of the polynomial there is certified nonzero, a
+            // neighbourhood of the point has sign s, and its part in the chart is a half-ball
+            // (connected) meeting the interior of every box that holds the point; so the
+            // s-pieces of all leaves holding it are joined.
+            let of = &cp.open[t];
+            for a in (0..3).filter(|&a| of.excluded[a] && lo[a] == 0.0) {
+                for k in (0..3).filter(|&k| k != a) {
+                    let b = 3 - a - k;
+                    for (x, dir) in [(lo[k], -1i8), (hi[k], 1)] {
+                        for fb in fr {
+                            let mut p = [0.0; 3];
+                            p[a] = 0.0;
+                            p[k] = x;
+                            p[b] = lo[b] + fb * (hi[b] - lo[b]);
+                            let Some(s) = sign_of(cp.trees[t].shift(&p).range(&[0.0; 3], [0, 0, 0])) else { continue };
+                            let mine = piece_of[t][i][(s > 0) as usize].ok_or("a point of certified sign on the closure of a box of the other sign")?;
+                            let mut pref = [0i8; 3];
+                            pref[k] = dir;
+                            for (t2, j) in cube_locate_closed(trees, t, &p, &pref) {
+                                if (t2, j) == (t, i) {
+                                    continue;
+                                }
+                                if let LeafKind::Sign(s2) = trees[t2].leaves[j].2 {
+                                    if s2 != s {
+                                        return Err(format!("a point of certified sign {s} lies on the closure of a box of certified sign {s2}"));
+                                    }
+                                }
+                                if let Some(theirs) = piece_of[t2][j][(s > 0) as usize] {
+                                    let (ra, rb) = (find(&mut parent, mine), find(&mut parent, theirs));
+                                    if ra != rb {
+                                        parent[ra] = rb;
+                                        joins += 1;
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
             }
             for (k, x, dir, s0, l, h) in faces {
                 let (a, b) = ((k + 1) % 3, (k + 2) % 3);
@@ -2078,6 +2326,43 @@ pub struct TriplePoint {
     pub sigma: i32,
     pub charts3: Vec<CritPolys>,
     pub charts2: Vec<CritPolys>,
+    /// The weighted blow-up with weights (2, 1, 1) on (z, s, v) (see [`weighted_blow_up`]): per
+    /// chart (axis j, side of x_j, polynomials), when F has weighted order >= 4 there.
+    pub weighted: Vec<(usize, i8, CritPolys)>,
+    /// The weighted order of F at the point.
+    pub weighted_order: u32,
+}
+
+/// Weights of the weighted blow-up at a triple point (z, s, v): OM1's F has no terms of weighted
+/// degree < 5 there (its homogeneous cubic part is only s z^2, and F vanishes on the whole line
+/// {z = 0, u = u0}), so the homogeneous blow-up degenerates along the v direction.
+pub const TRIPLE_WEIGHTS: [u32; 3] = [2, 1, 1];
+
+/// The weighted blow-up in chart (j, side) of a (z, s, v, y) polynomial: x_j = side rho^w_j,
+/// x_i = t_i rho^w_i, divided by rho^d0, with y = sigma sqrt(1/3) enclosed; variables
+/// (rho, t_a, t_b) (a < b the other axes). None if a term has weighted degree < d0.
+fn weighted_blow_up(p: &MPoly, j: usize, side: i8, d0: u32, sigma: i32) -> Option<Poly3> {
+    let y = F64I::from_rational(&Rational::from((1, 3))).sqrt()?;
+    let y = if sigma < 0 { y.neg() } else { y };
+    let others: Vec<usize> = (0..3).filter(|&i| i != j).collect();
+    let mut terms = Vec::new();
+    for (e, c) in p.terms() {
+        let deg: u32 = (0..3).map(|i| TRIPLE_WEIGHTS[i] * e[i]).sum();
+        if deg < d0 {
+            return None;
+        }
+        let ex = [(deg - d0) as usize, e[others[0]] as usize, e[others[1]] as usize];
+        let mut iv = F64I::from_rational(c);
+        if side < 0 && e[j] % 2 == 1 {
+            iv = iv.neg();
+        }
+        if e[3] == 1 {
+            iv = iv.mul(y);
+        }
+        terms.push((ex, iv));
+    }
+    let n: [usize; 3] = std::array::from_fn(|k| terms.iter().map(|(e, _)| e[k] + 1).max().unwrap_or(1));
+    Some(poly3_from_intervals(n, &terms))
 }
 
 pub fn triple_point(f: &MPoly, dq: u32, sigma: i32) -> Option<TriplePoint> {
@@ -2102,7 +2387,25 @@ pub fn triple_point(f: &MPoly, dq: u32, sigma: i32) -> Option<TriplePoint> {
         let h: Option<Vec<Vec<Poly3>>> = ws[..2].iter().map(|r| r[..2].iter().map(|p| algebraic_blow_up(p, &[0, 1], j, 1, sigma)).collect()).collect();
         charts2.push(CritPolys { v: g?, w: h?, off_zero: Vec::new() });
     }
-    Some(TriplePoint { sigma, charts3, charts2 })
+    // Weighted: G_i = V_i / rho^(d - w_i), H_ik = W_ik / rho^(d - w_i - w_k) = (D W D)_ik with
+    // D = diag(rho^(w_i - d/2)): congruent to W for rho > 0, so the same inertia.
+    let d = fs.terms().map(|(e, _)| (0..3).map(|i| TRIPLE_WEIGHTS[i] * e[i]).sum::<u32>()).min().unwrap_or(0);
+    let mut weighted = Vec::new();
+    if d >= 4 {
+        for j in 0..3 {
+            for side in [1i8, -1] {
+                let g: Option<Vec<Poly3>> = (0..3).map(|i| weighted_blow_up(&vs[i], j, side, d - TRIPLE_WEIGHTS[i], sigma)).collect();
+                let h: Option<Vec<Vec<Poly3>>> = (0..3).map(|i| (0..3).map(|k| weighted_blow_up(&ws[i][k], j, side, d - TRIPLE_WEIGHTS[i] - TRIPLE_WEIGHTS[k], sigma)).collect()).collect();
+                if let (Some(g), Some(h)) = (g, h) {
+                    weighted.push((j, side, CritPolys { v: g, w: h, off_zero: Vec::new() }));
+                }
+            }
+        }
+        if weighted.len() != 6 {
+            weighted.clear();
+        }
+    }
+    Some(TriplePoint { sigma, charts3, charts2, weighted, weighted_order: d })
 }
 
 /// Dyadic outward rounding to multiples of 2^-40 (exact centres in the local checks).
@@ -2117,6 +2420,15 @@ fn dy_up(x: f64) -> f64 {
 /// range, on the boundary v = 0) with G of order >= 3 at p, and no extremum of G (3D charts) nor
 /// of G on v = 0 (2D charts) in the blow-up around p.
 pub fn check_triple(tp: &[Option<TriplePoint>], lo: &[f64; 3], hi: &[f64; 3]) -> bool {
+    check_triple_bounded(tp, None, lo, hi)
+}
+
+/// [`check_triple`], where the boundary part (no extremum of D restricted to v = 0) may also be
+/// proven directly on the box's face v = 0 by the boundary test of the C leaves (`v0`: the
+/// face's [`CubePolys::crit_v0`], with the z^m K split): OM1's F is z^2 K(u) on v = 0 with K
+/// vanishing simply at the triple point, so the blown-up boundary Hessian is only semidefinite
+/// along the equator line z = 0 while 2 P K_u - dq K P_u excludes 0 near it.
+pub fn check_triple_bounded(tp: &[Option<TriplePoint>], v0: Option<&CritPolys>, lo: &[f64; 3], hi: &[f64; 3]) -> bool {
     let Some(y) = F64I::from_rational(&Rational::from((1, 3))).sqrt() else { return false };
     if !(lo[0] <= 0.0 && hi[0] >= 0.0 && lo[2] == 0.0) {
         return false;
@@ -2137,15 +2449,55 @@ pub fn check_triple(tp: &[Option<TriplePoint>], lo: &[f64; 3], hi: &[f64; 3]) ->
             let (a, b) = rr(j);
             cube_no_extremum(&t.charts3[j], [a, -1.0, -1.0], [b, 1.0, 1.0], LOCAL_DEPTH + 2, false)
         });
-        let ok2 = (0..2).all(|j| {
-            let (a, b) = rr(j);
-            cube_no_extremum(&t.charts2[j], [a, -1.0, 0.0], [b, 1.0, 0.0], LOCAL_DEPTH + 2, true)
-        });
+        let direct = || {
+            v0.is_some_and(|cv| {
+                let mut h0 = *hi;
+                h0[2] = lo[2];
+                cube_no_extremum(cv, *lo, h0, LOCAL_DEPTH, true)
+            })
+        };
+        let ok2 = direct()
+            || (0..2).all(|j| {
+                let (a, b) = rr(j);
+                cube_no_extremum(&t.charts2[j], [a, -1.0, 0.0], [b, 1.0, 0.0], LOCAL_DEPTH + 2, true)
+            });
+        let ok3 = ok3 || check_weighted(t, u0, lo, hi);
         if ok3 && ok2 {
             return true;
         }
     }
     false
+}
+
+/// The weighted 3D test of a `B` leaf: every point x != p of the box has, for j the axis
+/// maximising |x_i - p_i|^(1/w_i) and side the sign of x_j - p_j, rho = |x_j - p_j|^(1/w_j) in
+/// [0, rho_j] (rho_j from the box, rounded up) and |t_i| <= 1 (restricted to [0, 1] or [-1, 0]
+/// when the box lies on one side of p along i); on that chart no cell may hold a zero of G with
+/// a semidefinite H.
+fn check_weighted(t: &TriplePoint, u0: F64I, lo: &[f64; 3], hi: &[f64; 3]) -> bool {
+    if t.weighted.is_empty() {
+        return false;
+    }
+    let p = [F64I::ZERO, u0, F64I::ZERO];
+    // Box offsets x_i - p_i enclosed: [dlo_i, dhi_i] outward.
+    let dlo: [f64; 3] = std::array::from_fn(|i| F64I::point(lo[i]).sub(p[i]).lo);
+    let dhi: [f64; 3] = std::array::from_fn(|i| F64I::point(hi[i]).sub(p[i]).hi);
+    t.weighted.iter().all(|(j, side, cps)| {
+        let (j, side) = (*j, *side);
+        let reach = if side > 0 { dhi[j] } else { -dlo[j] };
+        if !(reach > 0.0) {
+            return true; // no box point on this side of p along j
+        }
+        let rho = match TRIPLE_WEIGHTS[j] {
+            1 => dy_up(reach),
+            2 => dy_up(reach.sqrt().next_up()),
+            _ => return false,
+        };
+        let others: Vec<usize> = (0..3).filter(|&i| i != j).collect();
+        let tl: Vec<f64> = others.iter().map(|&i| if dlo[i] >= 0.0 { 0.0 } else { -1.0 }).collect();
+        let th: Vec<f64> = others.iter().map(|&i| if dhi[i] <= 0.0 { 0.0 } else { 1.0 }).collect();
+        cube_no_extremum(cps, [0.0, tl[0], tl[1]], [rho, th[0], th[1]], LOCAL_DEPTH + 2, false)
+    })
 }
 
 /// The class of a pose (z, q = (qa, qb, w), w > 0) in a checked cube cover: the pose is moved to

@@ -236,6 +236,16 @@ fn classify_cube(cp: &CubePolys, t: usize, lo: &[f64; 3], hi: &[f64; 3], depth: 
             }
         }
     }
+    // Monotone with end faces that are themselves monotone within the face (the corner lines of
+    // the side tails, where T vanishes on the excluded face v = 0 only at tau = 0).
+    for &(_, axis) in axes.iter() {
+        for face_axis in (0..3).filter(|&j| j != axis) {
+            let k = LeafKind::FaceMonotone { axis, face_axis };
+            if ok(k) {
+                return Some(k);
+            }
+        }
+    }
     let has_origin = (0..3).all(|k| lo[k] <= 0.0 && hi[k] >= 0.0);
     if t == 0 && has_origin {
         if depth >= p.a_min_depth && ok(LeafKind::Apex) {

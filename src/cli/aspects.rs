@@ -43,6 +43,19 @@ pub struct AspectsArgs {
     /// With --certify --space chart: rounds of splitting the leaves of small unjoined classes.
     #[arg(long, default_value_t = 0)]
     pub refine: usize,
+    /// An `rps3/aspects/2` certificate of this mode (e.g. certs/aspects_om1_chart.json): it is
+    /// checked and its upper bound reported in the proof ("exactly N" when it meets the lower
+    /// bound). Checking takes up to a minute (release build).
+    #[arg(long, value_name = "FILE")]
+    pub upper_bound: Option<std::path::PathBuf>,
+    /// With --certify --space chart: C (critical-free) leaves only from this depth on (larger C
+    /// leaves carry no pieces and can wall classes off from each other).
+    #[arg(long, default_value_t = 6)]
+    pub c_min_depth: usize,
+    /// With --certify --space chart --refine: classes of at most this many pieces count as
+    /// unjoined strays (their leaves and the C leaves around them are split).
+    #[arg(long, default_value_t = 8)]
+    pub stray: usize,
 }
 
 fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
@@ -104,7 +117,7 @@ fn write_certificate(file: &std::path::Path, cert: &serde_json::Value) -> Result
 /// `--space chart`: the cube-chart certificate (schema rps3/aspects/2).
 fn run_certify_cube(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     use crate::workspace::aspect_cover::{cube_certificate, CubeParams};
-    let p = CubeParams { max_depth: a.max_depth, refine_rounds: a.refine, ..CubeParams::default() };
+    let p = CubeParams { max_depth: a.max_depth, refine_rounds: a.refine, c_min_depth: a.c_min_depth, stray: a.stray, ..CubeParams::default() };
     let t0 = std::time::Instant::now();
     let res = cube_certificate(&Design::unit(), "1", "1", om, &p).map_err(CliError::invalid)?;
     let secs = t0.elapsed().as_secs_f64();
@@ -169,6 +182,11 @@ struct Proof {
     separation: Option<String>,
     /// One witness pose per proven aspect (with the wall: P1, P4 and their mirror images).
     witnesses: Vec<Witness>,
+    /// With --upper-bound: the checker's summary of the chart certificate and its bound.
+    upper_bound: Option<String>,
+    at_most: Option<usize>,
+    /// Set when the proven bounds meet.
+    exactly: Option<usize>,
     proven: String,
     not_proven: String,
 }
@@ -224,6 +242,19 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     } else {
         None
     };
+    // The upper bound: an rps3/aspects/2 certificate of this mode, checked here.
+    let upper = match &a.upper_bound {
+        None => None,
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| CliError::usage(format!("cannot read {}: {e}", path.display())))?;
+            let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| CliError::usage(format!("{}: not JSON: {e}", path.display())))?;
+            if v.get("om").and_then(|x| x.as_u64()) != Some(om.number() as u64) {
+                return Err(CliError::usage(format!("{} is not a certificate of OM{}", path.display(), om.number())));
+            }
+            let (summary, rep) = crate::verify::aspects::verify_cube_report(&v).map_err(|e| CliError::invalid(format!("{}: {e:?}", path.display())))?;
+            Some((summary, rep.classes.len()))
+        }
+    };
     let mut witnesses = Vec::new();
     if separation.is_some() {
         at_least = at_least.max(4);
@@ -269,15 +300,31 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         connected_sets_positive: sets_pos,
         separation: separation.clone(),
         witnesses,
+        upper_bound: upper.as_ref().map(|u| u.0.clone()),
+        at_most: upper.as_ref().map(|u| u.1),
+        exactly: upper.as_ref().filter(|u| u.1 == at_least).map(|u| u.1),
         proven: format!(
-            "{}at least {at_least} aspects (certified cells of {signs_seen} sign(s); opposite signs cannot be joined inside the chart without det A = 0); the certified cells of sign - form {neg} connected set(s), those of sign + form {pos}; after joining by {} certified path(s): {sets_neg} and {sets_pos}",
+            "{}{}at least {at_least} aspects (certified cells of {signs_seen} sign(s); opposite signs cannot be joined inside the chart without det A = 0); the certified cells of sign - form {neg} connected set(s), those of sign + form {pos}; after joining by {} certified path(s): {sets_neg} and {sets_pos}",
+            match &upper {
+                Some((_, n)) if *n == at_least => format!("exactly {n} aspects in the paper's chart (the chart certificate's upper bound meets the lower bound); "),
+                Some((_, n)) => format!("at most {n} aspects in the paper's chart (chart certificate); "),
+                None => String::new(),
+            },
             if separation.is_some() { "wall certificate (no path of poses from P4 to P1 avoids det A = 0; P4's component of det A > 0 is not P1's, and their mirror images (z, q2, q3) -> (-z, -q2, q3) are two components of det A < 0): " } else { "" },
             joined.len()
         ),
-        not_proven: format!(
-            "an upper bound: that no other component lies entirely in the undecided cells (near det A = 0 or the chart boundary), and whether classes of one sign join through undecided cells; so 'at most' is not proven{}",
-            if separation.is_some() { " (the paper's count of 2 per mode is refuted for OM1 by the wall)" } else { "" }
-        ),
+        not_proven: if upper.is_some() {
+            format!(
+                "by the grid cover: whether its classes of one sign join through undecided cells (the upper bound comes from the chart certificate instead){}",
+                if separation.is_some() { "; the paper's count of 2 per mode is refuted for OM1 by the wall" } else { "" }
+            )
+        } else {
+            format!(
+                "an upper bound (give --upper-bound certs/aspects_om{}_chart.json): the grid cover alone does not exclude components inside its undecided cells, nor classes of one sign joined through them{}",
+                om.number(),
+                if separation.is_some() { " (the paper's count of 2 per mode is refuted for OM1 by the wall)" } else { "" }
+            )
+        },
     };
     let named_poses = crate::workspace::named::TABLE1
         .iter()
@@ -318,6 +365,9 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         println!("undecided: {} of {} chart cells ({:.2}%)", out.proof.cells_undecided, out.proof.cells_in_chart, 100.0 * out.proof.undecided_fraction);
         if let Some(sep) = &out.proof.separation {
             println!("wall: {sep}");
+        }
+        if let Some(up) = &out.proof.upper_bound {
+            println!("upper bound: {up}");
         }
         println!("proven: {}", out.proof.proven);
         println!("not proven: {}", out.proof.not_proven);

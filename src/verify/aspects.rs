@@ -2144,10 +2144,19 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
                     }
                 }
             }
+            // A monotone leaf's sign sets on its own side faces lie towards the ends of its axis:
+            // sample those faces also near both ends (thin sign regions would be missed).
+            let mono_axis = match kind {
+                LeafKind::Monotone { axis, .. } | LeafKind::FaceMonotone { axis, .. } => Some(*axis),
+                _ => None,
+            };
+            const NEAR_ENDS: [f64; 7] = [1.0 / 1024.0, 1.0 / 64.0, 0.25, 0.5, 0.75, 63.0 / 64.0, 1023.0 / 1024.0];
             for (k, x, dir, s0, l, h) in faces {
                 let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-                for fa in fr {
-                    for fb in fr {
+                let fra: &[f64] = if s0 == 0 && mono_axis == Some(a) { &NEAR_ENDS } else { &fr };
+                let frb: &[f64] = if s0 == 0 && mono_axis == Some(b) { &NEAR_ENDS } else { &fr };
+                for &fa in fra {
+                    for &fb in frb {
                         let mut p = [0.0; 3];
                         p[k] = x;
                         p[a] = l[a] + fa * (h[a] - l[a]);

@@ -433,30 +433,41 @@ pub fn cube_certificate(design: &Design, g: &str, h: &str, om: Om, p: &CubeParam
         let Some(rep) = &best.report else { break };
         let trees = best_trees(&best)?;
         let mut added = 0;
-        for c in rep.classes.iter().filter(|c| c.pieces <= p.stray) {
-            let (t, i) = (c.leaf[0], c.leaf[1]);
-            let (l, hh, kind) = trees[t].leaves[i];
-            force[t].push((l, hh));
-            added += 1;
-            // The C leaves next to it (where its enlarged faces and own faces lead) are split too:
-            // a C leaf carries no piece, so a piece whose neighbours are C leaves stays alone.
-            let (el, eh) = match kind {
-                LeafKind::Monotone { axis, enlarge } => crate::verify::aspects::cube_enlarged(t, &l, &hh, axis, enlarge),
-                _ => (l, hh),
-            };
-            for k in 0..3 {
-                for (x, bl, bh) in [(el[k], el, eh), (eh[k], el, eh), (l[k], l, hh), (hh[k], l, hh)] {
-                    let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-                    for fa in [0.25, 0.5, 0.75] {
-                        for fb in [0.25, 0.5, 0.75] {
-                            let mut pt = [0.0; 3];
-                            pt[k] = x;
-                            pt[a] = bl[a] + fa * (bh[a] - bl[a]);
-                            pt[b] = bl[b] + fb * (bh[b] - bl[b]);
-                            for (t2, j) in crate::verify::aspects::cube_locate_all(&trees, t, &pt, &[0, 0, 0]) {
-                                let (l2, h2, k2) = trees[t2].leaves[j];
-                                if k2 == LeafKind::CriticalFree && !force[t2].contains(&(l2, h2)) {
-                                    force[t2].push((l2, h2));
+        // Every leaf with a piece in a small class: its C neighbours (where its faces and
+        // enlarged faces lead) are split, and the leaf itself when its class is tiny (its pieces
+        // were unjoined, often monotone leaves whose surface barely meets the box, which become
+        // P/N leaves when split). A C leaf carries no piece, so a class walled in by C leaves
+        // stays alone however large it is.
+        let small: Vec<bool> = rep.classes.iter().map(|c| c.pieces <= p.stray).collect();
+        for t in 0..trees.len() {
+            for (i, &(l, hh, kind)) in trees[t].leaves.iter().enumerate() {
+                let cls: Vec<usize> = rep.leaf_class[t][i].iter().flatten().copied().collect();
+                if !cls.iter().any(|&c| small[c]) {
+                    continue;
+                }
+                if cls.iter().any(|&c| rep.classes[c].pieces <= 8) && !force[t].contains(&(l, hh)) {
+                    force[t].push((l, hh));
+                    added += 1;
+                }
+                let (el, eh) = match kind {
+                    LeafKind::Monotone { axis, enlarge } => crate::verify::aspects::cube_enlarged(t, &l, &hh, axis, enlarge),
+                    _ => (l, hh),
+                };
+                for k in 0..3 {
+                    for (x, bl, bh) in [(el[k], el, eh), (eh[k], el, eh), (l[k], l, hh), (hh[k], l, hh)] {
+                        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+                        for fa in [0.25, 0.5, 0.75] {
+                            for fb in [0.25, 0.5, 0.75] {
+                                let mut pt = [0.0; 3];
+                                pt[k] = x;
+                                pt[a] = bl[a] + fa * (bh[a] - bl[a]);
+                                pt[b] = bl[b] + fb * (bh[b] - bl[b]);
+                                for (t2, j) in crate::verify::aspects::cube_locate_all(&trees, t, &pt, &[0, 0, 0]) {
+                                    let (l2, h2, k2) = trees[t2].leaves[j];
+                                    if k2 == LeafKind::CriticalFree && !force[t2].contains(&(l2, h2)) {
+                                        force[t2].push((l2, h2));
+                                        added += 1;
+                                    }
                                 }
                             }
                         }

@@ -18,7 +18,8 @@ pub struct PathArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
-    /// Write PREFIX_det.svg (det A along the path) and PREFIX_joints.svg (joint-space image).
+    /// Write PREFIX_det.svg (det A along the path) and PREFIX_joints.svg (joint-space image);
+    /// with --prove-separated (OM2): PREFIX_wall.svg, slices of the pose space with the wall.
     #[arg(long)]
     pub plot: Option<PathBuf>,
     /// Write the certificate (schema rps3/path/1) to this file.
@@ -212,6 +213,14 @@ fn run_separation(a: &PathArgs, om: Om) -> CliResult {
         .map_err(|e| CliError::undecided(format!("the independent checker rejected the wall: {e}")))?;
     if let Some(out) = &a.out {
         crate::cert::write_json_atomic(out, &cert).map_err(CliError::usage)?;
+    }
+    if let Some(prefix) = &a.plot {
+        if om != Om::Two {
+            return Err(CliError::usage("--plot with --prove-separated draws the OM2 wall only"));
+        }
+        let mut file = prefix.as_os_str().to_owned();
+        file.push("_wall.svg");
+        crate::workspace::separation_plot::plot_om2_wall(&cert["wall"], std::path::Path::new(&file)).map_err(CliError::usage)?;
     }
     let (from, to) = if om == Om::One { ("P1", "P4") } else { ("P5", "P8") };
     if a.json {

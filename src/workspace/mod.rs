@@ -8,7 +8,8 @@
 //! - [`named`]: Table 1's P1..P8 recomputed by the certified solver;
 //! - [`roadmap`]: detours around det A = 0 on a grid roadmap;
 //! - [`path`]: the planner and the `rps3/path/1` certificate;
-//! - [`separation`]: the wall proving that no non-singular path joins P1 and P4 (OM1);
+//! - [`separation`]: the walls proving that no non-singular path joins P1 and P4 (OM1), P5 and
+//!   P8 (OM2); [`separation_plot`]: the figure of the OM2 wall;
 //! - [`aspect_cover`]: subdivision trees for `rps3/aspects/1` (upper bounds on the number of
 //!   aspects; checked by `verify::aspects`).
 
@@ -23,3 +24,4 @@ pub mod aspects;
 pub mod aspect_cover;
 pub mod slice;
 pub mod separation;
+pub mod separation_plot;

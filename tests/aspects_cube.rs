@@ -329,10 +329,289 @@ fn dump_face_polys_for_analysis() {
 }
 
 #[test]
-#[ignore]
-fn explore_om1_triple() {
+fn face_monotone_leaf_needs_a_face_whose_sign_sets_are_connected() {
+    // Tail tree 4 (tau = x0 >= 0 and v = x2 >= 0 excluded), box [0, 1] x [-1, 1] x [0, 1].
+    // p = 2 v - tau u: dp/dv = 2 > 0, p > 0 on the high face v = 1, and on the excluded low face
+    // v = 0 p = -tau u changes sign at u = 0 but is monotone along u there (tau > 0): accepted as
+    // f 2 1, refused as a plain monotone leaf (its low face has no single sign).
+    let names = ["x", "y", "w"];
+    let t = 4;
+    let (lo, hi) = ([0.0, -1.0, 0.0], [1.0, 1.0, 1.0]);
+    let ctx_for = |m: &MPoly| -> (Poly3, OpenFaces, [OpenFaces; 3]) { (Poly3::from_mpoly(m), open_faces(t, m), std::array::from_fn(|k| open_faces(t, &m.derivative(k)))) };
+    let m = rps3::poly::parse_poly("2*w - x*y", &names).unwrap();
+    let (p, of, dof) = ctx_for(&m);
+    let ctx = OpenCtx { of: &of, dof: Some(&dof), null_u: 0 };
+    assert_eq!(cube_face_monotone(&p, ctx, &lo, &hi, 2, 1), Some(1));
+    assert!(cube_monotone_open_ctx(&p, ctx, &lo, &hi, 2).is_none());
+    // Wrong face axis (along tau the low face's derivative -u changes sign): refused.
+    assert!(cube_face_monotone(&p, ctx, &lo, &hi, 2, 0).is_none());
+    // p = 2 v - tau u^2: the low face's negative set {u != 0} has two parts, so the box's
+    // negative set has two components: must be refused (dp/du = -2 tau u changes sign).
+    let m2 = rps3::poly::parse_poly("2*w - x*y^2", &names).unwrap();
+    let (p2, of2, dof2) = ctx_for(&m2);
+    let ctx2 = OpenCtx { of: &of2, dof: Some(&dof2), null_u: 0 };
+    assert!(cube_face_monotone(&p2, ctx2, &lo, &hi, 2, 1).is_none());
+    // Without the derivative's open-part proof (dof) the face derivative -tau vanishes at tau = 0.
+    assert!(cube_face_monotone(&p, OpenCtx { of: &of, dof: None, null_u: 0 }, &lo, &hi, 2, 1).is_none());
+}
+
+#[test]
+fn a_null_edge_at_u_zero_counts_only_where_the_polynomial_vanishes_there() {
+    // Box [0, 1] x [0, 1] x [0, 1] of tail tree 10 (face qb = +1): p = 2 v - tau u is < 0 on the
+    // low face v = 0 except on its edge u = 0 (where p = 0 identically, exact): the monotone
+    // leaf along v holds with the null edge (its negative set is the face minus that edge).
+    let names = ["x", "y", "w"];
+    let t = 10;
+    let (lo, hi) = ([0.0, 0.0, 0.0], [1.0, 1.0, 1.0]);
+    for (text, ok) in [("2*w - x*y", true), ("2*w - x*(y - 1/1000)", false), ("2*w - x*y - x*w/4", true)] {
+        let m = rps3::poly::parse_poly(text, &names).unwrap();
+        let (p, of) = (Poly3::from_mpoly(&m), open_faces(t, &m));
+        let dof: [OpenFaces; 3] = std::array::from_fn(|k| open_faces(t, &m.derivative(k)));
+        let with = OpenCtx { of: &of, dof: Some(&dof), null_u: -1 };
+        assert_eq!(cube_monotone_open_ctx(&p, with, &lo, &hi, 2).is_some(), ok, "{text}");
+        // Without the null edge, the sign on the low face cannot be proven.
+        assert!(cube_monotone_open(&p, &of, &lo, &hi, 2).is_none(), "{text}");
+        // The null edge is only a face of the box: the same polynomial on [-1, 1] in u (where
+        // the low face changes sign) is refused.
+        let with0 = OpenCtx { of: &of, dof: Some(&dof), null_u: 0 };
+        assert!(cube_monotone_open_ctx(&p, with0, &[0.0, -1.0, 0.0], &hi, 2).is_none(), "{text}");
+    }
+}
+
+#[test]
+fn om1_triple_points_pass_the_weighted_b_check_and_c_is_refused_there() {
     let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
-    for (lo, hi) in [([-1.0 / 32.0, -0.578125, 0.0], [0.0, -0.5703125, 1.0 / 128.0]), ([-1.0 / 64.0, -0.578125, 0.0], [0.0, -0.57421875, 1.0 / 256.0]), ([-1.0 / 256.0, -0.578125, 0.0], [0.0, -0.576171875, 1.0 / 1024.0])] {
-        println!("box {lo:?} {hi:?}: none {} bounded {}", check_triple_bounded(&cp.triple[2 - 1], None, &lo, &hi), check_triple_bounded(&cp.triple[1], Some(&cp.crit_v0[1]), &lo, &hi));
+    // Weighted order 5 with weights (2, 1, 1) at all four triple points (homogeneous order 3).
+    for face in 1..=4 {
+        let tp: Vec<&TriplePoint> = cp.triple[face].iter().flatten().collect();
+        assert!(!tp.is_empty());
+        for t in tp {
+            assert_eq!(t.weighted_order, 5, "face {face}");
+            assert_eq!(t.weighted.len(), 6);
+        }
+    }
+    // Face qa = -1 (tree 6) and qa = +1 (tree 3): a box at (0, -1/sqrt3, 0) on the boundary.
+    let (lo, hi) = ([-1.0 / 32.0, -0.578125, 0.0], [0.0, -0.5703125, 1.0 / 128.0]);
+    for t in [3usize, 6] {
+        assert!(check_cube_leaf(&cp, t, &lo, &hi, LeafKind::Triple).is_ok(), "tree {t}");
+        assert!(check_cube_leaf(&cp, t, &lo, &hi, LeafKind::CriticalFree).is_err(), "tree {t}");
+        // The homogeneous blow-up alone fails there (the v direction degenerates).
+        assert!(!check_triple(&cp.triple[t / 3], &lo, &hi));
+    }
+    // Moved off the point (u in [-0.5703125, -0.5625]): no triple point inside, refused.
+    assert!(check_cube_leaf(&cp, 3, &[-1.0 / 32.0, -0.5703125, 0.0], &[0.0, -0.5625, 1.0 / 128.0], LeafKind::Triple).is_err());
+    // Faces qb = +-1 at their origin.
+    for t in [9usize, 12] {
+        assert!(check_cube_leaf(&cp, t, &[-1.0 / 32.0, -1.0 / 128.0, 0.0], &[0.0, 0.0, 1.0 / 128.0], LeafKind::Triple).is_ok(), "tree {t}");
+    }
+}
+
+#[test]
+fn om1_tail_corner_line_boxes_need_the_new_leaves() {
+    // Side tail tree 4 (qa = +1, z = 1/tau): the box at the corner line through u0 = 1/sqrt3
+    // (T = tau K(u) on v = 0 with K changing sign at u0; T = 0 on the whole corner tau = v = 0).
+    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
+    let (lo, hi) = ([0.0, 0.576171875, 0.0], [1.0 / 4096.0, 0.578125, 1.0 / 512.0]);
+    assert!(check_cube_leaf(&cp, 4, &lo, &hi, LeafKind::FaceMonotone { axis: 2, face_axis: 1 }).is_ok());
+    for k in 0..3 {
+        assert!(check_cube_leaf(&cp, 4, &lo, &hi, LeafKind::Monotone { axis: k, enlarge: 0 }).is_err());
+    }
+    assert!(check_cube_leaf(&cp, 4, &lo, &hi, LeafKind::Sign(1)).is_err() && check_cube_leaf(&cp, 4, &lo, &hi, LeafKind::Sign(-1)).is_err());
+    // Face qb = +1 (tree 10): the box with its low u edge on u = 0, where T vanishes on the
+    // whole line u = v = 0: a plain monotone leaf along v with the null edge.
+    let (lo, hi) = ([0.0, 0.0, 0.0], [1.0 / 4096.0, 1.0 / 512.0, 1.0 / 512.0]);
+    assert!(check_cube_leaf(&cp, 10, &lo, &hi, LeafKind::Monotone { axis: 2, enlarge: 0 }).is_ok());
+    // Wrong axis.
+    assert!(check_cube_leaf(&cp, 10, &lo, &hi, LeafKind::Monotone { axis: 0, enlarge: 0 }).is_err());
+}
+
+fn committed_om1() -> Value {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/aspects_om1_chart.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn committed_om1_certificate_verifies_and_agrees_with_the_wall_and_the_loop() {
+    let v = committed_om1();
+    let t0 = std::time::Instant::now();
+    let (text, rep) = verify_cube_report(&v).unwrap();
+    eprintln!("OM1 chart certificate checked in {:?}: {text}", t0.elapsed());
+    let at_most = v["claim"]["at_most"].as_u64().unwrap() as usize;
+    assert_eq!(rep.classes.len(), at_most);
+    // The wall certificate proves at least 4 components: a cover with fewer classes would
+    // contradict it (both are checked independently).
+    assert!(at_most >= 4);
+    let codes: String = v["trees"].as_array().unwrap().iter().map(|t| t.as_str().unwrap()).collect();
+    assert!(codes.contains('f') && codes.contains('B'), "face-monotone and triple-point leaves are used");
+    // P1..P4 recomputed by the certified solver, located in the classes (chart w = q4 > 0).
+    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
+    let trees: Vec<Tree> = (0..CUBE_TREES).map(|t| { let (l, h) = cube_root(t); Tree::parse_cube(v["trees"][t].as_str().unwrap(), l, h).unwrap() }).collect();
+    let mut cls = Vec::new();
+    for name in ["P1", "P2", "P3", "P4"] {
+        let np = rps3::workspace::named::resolve(&Design::unit(), Om::One, name).unwrap();
+        let [z, q2, q3, q4] = np.unknowns;
+        let (z, q) = if q4 > 0.0 { (z, [q2, q3, q4]) } else { (z, [-q2, -q3, -q4]) };
+        let r = cube_class_of(&cp, &trees, &rep, z, q).expect("located in a certified class");
+        println!("{name}: class {r:?}");
+        assert_eq!(r.1, 1, "{name} has det A > 0");
+        cls.push(r.0);
+        // Its mirror image (z, q2, q3) -> (-z, -q2, q3) has det A < 0.
+        let m = cube_class_of(&cp, &trees, &rep, -z, [-q[0], q[1], q[2]]).expect("mirror located");
+        assert_eq!(m.1, -1, "mirror of {name}");
+    }
+    // P1, P2, P3 in one class (agrees with the certified loop certs/path_om1.json); P4 in another
+    // (the wall certs/path_om1_p1p4.json proves P4's component is not P1's, so a cover joining
+    // them would be wrong).
+    assert!(cls[0] == cls[1] && cls[1] == cls[2]);
+    assert_ne!(cls[0], cls[3]);
+    // Tampered leaves are refused by their checks: a face-monotone leaf as a plain monotone one
+    // (its mixed-sign face), a B leaf as a C leaf.
+    for (from, to) in [("f21", "m20"), ("B", "C")] {
+        let (ti, pos) = (0..CUBE_TREES).find_map(|i| v["trees"][i].as_str().unwrap().find(from).map(|p| (i, p))).unwrap_or_else(|| panic!("no {from} leaf"));
+        let mut t = v["trees"][ti].as_str().unwrap().to_string();
+        t.replace_range(pos..pos + from.len(), to);
+        let (lo, hi) = cube_root(ti);
+        let (a, b) = (Tree::parse_cube(v["trees"][ti].as_str().unwrap(), lo, hi).unwrap(), Tree::parse_cube(&t, lo, hi).unwrap());
+        let i = (0..b.leaves.len()).find(|&i| a.leaves[i].2 != b.leaves[i].2).unwrap();
+        let (l, h, k) = b.leaves[i];
+        assert!(check_cube_leaf(&cp, ti, &l, &h, a.leaves[i].2).is_ok());
+        assert!(check_cube_leaf(&cp, ti, &l, &h, k).is_err(), "{from} -> {to} in tree {ti} at {l:?} {h:?}");
+    }
+    let mut w = v.clone();
+    w["claim"]["at_most"] = serde_json::json!(at_most - 1);
+    assert!(verify_cube_report(&w).is_err());
+}
+
+/// Numerical exploration only (f64 grid, not a proof): 6-connected sign components of D on a
+/// grid of (z, q2, q3) over the open disk (q4 > 0), and the component of each class sample of a
+/// cover given in RPS3_COVER (a certificate file).
+#[test]
+#[ignore]
+fn explore_grid_components_om1() {
+    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
+    let p = Poly3::from_mpoly(&cp.f[0]);
+    let eval = |x: [f64; 3]| -> f64 {
+        let mut acc = 0.0;
+        for i in (0..p.n[0]).rev() {
+            let mut a1 = 0.0;
+            for j in (0..p.n[1]).rev() {
+                let mut a2 = 0.0;
+                for k in (0..p.n[2]).rev() {
+                    a2 = a2 * x[2] + p.val[(i * p.n[1] + j) * p.n[2] + k];
+                }
+                a1 = a1 * x[1] + a2;
+            }
+            acc = acc * x[0] + a1;
+        }
+        acc
+    };
+    let (nz, nq) = (321usize, 241usize);
+    let zmax = 8.0;
+    let idx = |i: usize, j: usize, k: usize| (i * nq + j) * nq + k;
+    let mut sign = vec![0i8; nz * nq * nq];
+    for i in 0..nz {
+        let z = -zmax + 2.0 * zmax * i as f64 / (nz - 1) as f64;
+        for j in 0..nq {
+            let a = -1.0 + 2.0 * (j as f64 + 0.5) / nq as f64;
+            for k in 0..nq {
+                let b = -1.0 + 2.0 * (k as f64 + 0.5) / nq as f64;
+                let m = a * a + b * b;
+                if m >= 1.0 {
+                    continue;
+                }
+                let w = (1.0 - m).sqrt();
+                let v = eval([z, a / w, b / w]);
+                sign[idx(i, j, k)] = if v > 0.0 { 1 } else if v < 0.0 { -1 } else { 0 };
+            }
+        }
+    }
+    let mut comp = vec![usize::MAX; sign.len()];
+    let mut sizes: Vec<(usize, i8)> = Vec::new();
+    for start in 0..sign.len() {
+        if sign[start] == 0 || comp[start] != usize::MAX {
+            continue;
+        }
+        let c = sizes.len();
+        let s = sign[start];
+        let mut stack = vec![start];
+        comp[start] = c;
+        let mut n = 0;
+        while let Some(x) = stack.pop() {
+            n += 1;
+            let (i, j, k) = (x / (nq * nq), (x / nq) % nq, x % nq);
+            let mut nb = Vec::new();
+            if i > 0 { nb.push(idx(i - 1, j, k)); }
+            if i + 1 < nz { nb.push(idx(i + 1, j, k)); }
+            if j > 0 { nb.push(idx(i, j - 1, k)); }
+            if j + 1 < nq { nb.push(idx(i, j + 1, k)); }
+            if k > 0 { nb.push(idx(i, j, k - 1)); }
+            if k + 1 < nq { nb.push(idx(i, j, k + 1)); }
+            for y in nb {
+                if sign[y] == s && comp[y] == usize::MAX {
+                    comp[y] = c;
+                    stack.push(y);
+                }
+            }
+        }
+        sizes.push((n, s));
+    }
+    let mut order: Vec<usize> = (0..sizes.len()).collect();
+    order.sort_by(|a, b| sizes[*b].0.cmp(&sizes[*a].0));
+    println!("{} grid components; largest: {:?}", sizes.len(), order.iter().take(16).map(|&c| (c, sizes[c])).collect::<Vec<_>>());
+    if let Ok(path) = std::env::var("RPS3_COVER") {
+        let v: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        for c in v["classes"].as_array().unwrap().iter().take(12) {
+            let s: Vec<f64> = c["sample"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+            let (z, a, b) = (s[0], s[1], s[2]);
+            if z.abs() > zmax { continue; }
+            let i = ((z + zmax) / (2.0 * zmax) * (nz - 1) as f64).round() as usize;
+            let j = (((a + 1.0) / 2.0 * nq as f64) - 0.5).round().clamp(0.0, (nq - 1) as f64) as usize;
+            let k = (((b + 1.0) / 2.0 * nq as f64) - 0.5).round().clamp(0.0, (nq - 1) as f64) as usize;
+            let g = comp[idx(i, j, k)];
+            println!("class sign {} pieces {} sample {:?}: grid component {} {:?}", c["sign"], c["pieces"], s, g, sizes.get(g));
+        }
+    }
+}
+
+/// Exploration: for the classes 4..10 of the cover in RPS3_COVER, which kinds of leaves border
+/// their pieces (C leaves carry no piece; a same-sign piece of another class is a missed join).
+#[test]
+#[ignore]
+fn explore_class_borders() {
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(std::env::var("RPS3_COVER").unwrap()).unwrap()).unwrap();
+    let (_, rep) = verify_cube_report(&v).unwrap();
+    let trees: Vec<Tree> = (0..CUBE_TREES).map(|t| { let (l, h) = cube_root(t); Tree::parse_cube(v["trees"][t].as_str().unwrap(), l, h).unwrap() }).collect();
+    for cl in 4..rep.classes.len().min(7) {
+        let sign = rep.classes[cl].sign;
+        let slot = (sign > 0) as usize;
+        let mut border: std::collections::BTreeMap<String, usize> = Default::default();
+        let mut trees_of = std::collections::BTreeSet::new();
+        for t in 0..CUBE_TREES {
+            for (i, (lo, hi, _)) in trees[t].leaves.iter().enumerate() {
+                if rep.leaf_class[t][i][slot] != Some(cl) { continue; }
+                trees_of.insert(t);
+                for k in 0..3 {
+                    for (x, dir) in [(lo[k], -1i8), (hi[k], 1)] {
+                        let mut p = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])];
+                        p[k] = x;
+                        let mut pref = [0i8; 3];
+                        pref[k] = dir;
+                        for (t2, j) in cube_locate_all(&trees, t, &p, &pref) {
+                            if (t2, j) == (t, i) { continue; }
+                            let kind = trees[t2].leaves[j].2;
+                            let other = rep.leaf_class[t2][j][slot];
+                            if kind == LeafKind::CriticalFree && std::env::var("RPS3_SHOW_C").is_ok() && border.get("shown").copied().unwrap_or(0) < 12 {
+                                *border.entry("shown".into()).or_default() += 1;
+                                let (l2, h2, _) = trees[t2].leaves[j];
+                                println!("  class {cl}: C neighbour tree {t2} {l2:?} {h2:?} of leaf {:?} {lo:?} {hi:?}", trees[t].leaves[i].2);
+                            }
+                            let key = match other { Some(c) if c == cl => continue, Some(c) => format!("{kind:?} class {c}"), None => format!("{kind:?} no {sign} piece") };
+                            *border.entry(key).or_default() += 1;
+                        }
+                    }
+                }
+            }
+        }
+        println!("class {cl} (sign {sign}, {} pieces) trees {trees_of:?}: {border:?}", rep.classes[cl].pieces);
     }
 }

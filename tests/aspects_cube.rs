@@ -615,3 +615,56 @@ fn explore_class_borders() {
         println!("class {cl} (sign {sign}, {} pieces) trees {trees_of:?}: {border:?}", rep.classes[cl].pieces);
     }
 }
+
+/// Exploration: certified-sign points (centres of P/N leaves of slab trees) of each class of the
+/// cover in RPS3_COVER, as OM1 poses z:q2:q3:q4 (for `rps3 path --via`).
+#[test]
+#[ignore]
+fn explore_class_points() {
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(std::env::var("RPS3_COVER").unwrap()).unwrap()).unwrap();
+    let (_, rep) = verify_cube_report(&v).unwrap();
+    let trees: Vec<Tree> = (0..CUBE_TREES).map(|t| { let (l, h) = cube_root(t); Tree::parse_cube(v["trees"][t].as_str().unwrap(), l, h).unwrap() }).collect();
+    for cl in 0..rep.classes.len() {
+        let mut shown = 0;
+        for t in (0..CUBE_TREES).filter(|t| t % 3 == 0) {
+            for (i, (lo, hi, kind)) in trees[t].leaves.iter().enumerate() {
+                if let LeafKind::Sign(s) = kind {
+                    if rep.leaf_class[t][i][(*s > 0) as usize] == Some(cl) && shown < 4 && (hi[0] - lo[0]) >= 0.25 {
+                        let c = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])];
+                        let p = cube_pose(t, &c);
+                        println!("class {cl} sign {s}: {:.4}:{:.4}:{:.4}:{:.4}", p[0], p[1], p[2], p[3]);
+                        shown += 1;
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn aspects_cli_reports_the_chart_upper_bound() {
+    use std::process::Command;
+    let bin = env!("CARGO_BIN_EXE_rps3");
+    let cert = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/aspects_om1_chart.json");
+    let out = Command::new(bin).args(["aspects", "--om", "1", "--nz", "8", "--nq", "4", "--depth", "1", "--json", "--upper-bound", cert]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let at_most = committed_om1()["claim"]["at_most"].as_u64().unwrap();
+    assert_eq!(v["proof"]["at_most"], at_most);
+    assert_eq!(v["proof"]["at_least"], 4);
+    let proven = v["proof"]["proven"].as_str().unwrap();
+    if at_most == 4 {
+        assert_eq!(v["proof"]["exactly"], 4);
+        assert!(proven.contains("exactly 4"));
+    } else {
+        assert!(v["proof"]["exactly"].is_null());
+        assert!(proven.contains(&format!("at most {at_most}")), "{proven}");
+    }
+    assert!(v["proof"]["upper_bound"].as_str().unwrap().contains("OM1"));
+    // The OM2 certificate is refused for OM1 (usage error), and a missing file too.
+    let om2 = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/aspects_om2_chart.json");
+    for f in [om2, "/nonexistent/aspects.json"] {
+        let out = Command::new(bin).args(["aspects", "--om", "1", "--nz", "8", "--nq", "4", "--depth", "1", "--upper-bound", f]).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{f}: {}", String::from_utf8_lossy(&out.stderr));
+    }
+}

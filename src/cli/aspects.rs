@@ -227,6 +227,19 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     if a.nz == 0 || a.nq < 2 || a.depth > 6 || fine > 40_000_000 {
         return Err(CliError::usage("--nz >= 1, --nq >= 2, --depth <= 6 and nz * nq^2 * 8^depth <= 4e7"));
     }
+    // The upper bound: an rps3/aspects/2 certificate of this mode, checked here.
+    let upper = match &a.upper_bound {
+        None => None,
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| CliError::usage(format!("cannot read {}: {e}", path.display())))?;
+            let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| CliError::usage(format!("{}: not JSON: {e}", path.display())))?;
+            if v.get("om").and_then(|x| x.as_u64()) != Some(om.number() as u64) {
+                return Err(CliError::usage(format!("{} is not a certificate of OM{}", path.display(), om.number())));
+            }
+            let (summary, rep) = crate::verify::aspects::verify_cube_report(&v).map_err(|e| CliError::invalid(format!("{}: {e:?}", path.display())))?;
+            Some((summary, rep.classes.len()))
+        }
+    };
     let design = Design::unit();
     let sys = dkp_system(&design, om);
     let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq, depth: a.depth };
@@ -241,19 +254,6 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         crate::workspace::separation::om1_p1_p4_certificate().ok().and_then(|c| crate::verify::path::verify(&c).ok())
     } else {
         None
-    };
-    // The upper bound: an rps3/aspects/2 certificate of this mode, checked here.
-    let upper = match &a.upper_bound {
-        None => None,
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| CliError::usage(format!("cannot read {}: {e}", path.display())))?;
-            let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| CliError::usage(format!("{}: not JSON: {e}", path.display())))?;
-            if v.get("om").and_then(|x| x.as_u64()) != Some(om.number() as u64) {
-                return Err(CliError::usage(format!("{} is not a certificate of OM{}", path.display(), om.number())));
-            }
-            let (summary, rep) = crate::verify::aspects::verify_cube_report(&v).map_err(|e| CliError::invalid(format!("{}: {e:?}", path.display())))?;
-            Some((summary, rep.classes.len()))
-        }
     };
     let mut witnesses = Vec::new();
     if separation.is_some() {

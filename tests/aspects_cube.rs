@@ -319,14 +319,6 @@ fn sign_on_the_open_part_of_a_box_at_the_chart_boundary() {
     assert!(!cube_sign_open(&Poly3::from_mpoly(&m), &of, &lo, &hi, 1, 6));
 }
 
-#[test]
-#[ignore]
-fn dump_face_polys_for_analysis() {
-    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
-    for face in 0..5 {
-        println!("F{face} = {}", cp.f[face].to_string_with(&["z", "u", "v"]));
-    }
-}
 
 #[test]
 fn face_monotone_leaf_needs_a_face_whose_sign_sets_are_connected() {
@@ -482,97 +474,6 @@ fn committed_om1_certificate_verifies_and_agrees_with_the_wall_and_the_loop() {
     assert!(verify_cube_report(&w).is_err());
 }
 
-/// Numerical exploration only (f64 grid, not a proof): 6-connected sign components of D on a
-/// grid of (z, q2, q3) over the open disk (q4 > 0), and the component of each class sample of a
-/// cover given in RPS3_COVER (a certificate file).
-#[test]
-#[ignore]
-fn explore_grid_components_om1() {
-    let cp = CubePolys::new(&Design::unit(), Om::One).unwrap();
-    let p = Poly3::from_mpoly(&cp.f[0]);
-    let eval = |x: [f64; 3]| -> f64 {
-        let mut acc = 0.0;
-        for i in (0..p.n[0]).rev() {
-            let mut a1 = 0.0;
-            for j in (0..p.n[1]).rev() {
-                let mut a2 = 0.0;
-                for k in (0..p.n[2]).rev() {
-                    a2 = a2 * x[2] + p.val[(i * p.n[1] + j) * p.n[2] + k];
-                }
-                a1 = a1 * x[1] + a2;
-            }
-            acc = acc * x[0] + a1;
-        }
-        acc
-    };
-    let (nz, nq) = (321usize, 241usize);
-    let zmax = 8.0;
-    let idx = |i: usize, j: usize, k: usize| (i * nq + j) * nq + k;
-    let mut sign = vec![0i8; nz * nq * nq];
-    for i in 0..nz {
-        let z = -zmax + 2.0 * zmax * i as f64 / (nz - 1) as f64;
-        for j in 0..nq {
-            let a = -1.0 + 2.0 * (j as f64 + 0.5) / nq as f64;
-            for k in 0..nq {
-                let b = -1.0 + 2.0 * (k as f64 + 0.5) / nq as f64;
-                let m = a * a + b * b;
-                if m >= 1.0 {
-                    continue;
-                }
-                let w = (1.0 - m).sqrt();
-                let v = eval([z, a / w, b / w]);
-                sign[idx(i, j, k)] = if v > 0.0 { 1 } else if v < 0.0 { -1 } else { 0 };
-            }
-        }
-    }
-    let mut comp = vec![usize::MAX; sign.len()];
-    let mut sizes: Vec<(usize, i8)> = Vec::new();
-    for start in 0..sign.len() {
-        if sign[start] == 0 || comp[start] != usize::MAX {
-            continue;
-        }
-        let c = sizes.len();
-        let s = sign[start];
-        let mut stack = vec![start];
-        comp[start] = c;
-        let mut n = 0;
-        while let Some(x) = stack.pop() {
-            n += 1;
-            let (i, j, k) = (x / (nq * nq), (x / nq) % nq, x % nq);
-            let mut nb = Vec::new();
-            if i > 0 { nb.push(idx(i - 1, j, k)); }
-            if i + 1 < nz { nb.push(idx(i + 1, j, k)); }
-            if j > 0 { nb.push(idx(i, j - 1, k)); }
-            if j + 1 < nq { nb.push(idx(i, j + 1, k)); }
-            if k > 0 { nb.push(idx(i, j, k - 1)); }
-            if k + 1 < nq { nb.push(idx(i, j, k + 1)); }
-            for y in nb {
-                if sign[y] == s && comp[y] == usize::MAX {
-                    comp[y] = c;
-                    stack.push(y);
-                }
-            }
-        }
-        sizes.push((n, s));
-    }
-    let mut order: Vec<usize> = (0..sizes.len()).collect();
-    order.sort_by(|a, b| sizes[*b].0.cmp(&sizes[*a].0));
-    println!("{} grid components; largest: {:?}", sizes.len(), order.iter().take(16).map(|&c| (c, sizes[c])).collect::<Vec<_>>());
-    if let Ok(path) = std::env::var("RPS3_COVER") {
-        let v: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-        for c in v["classes"].as_array().unwrap().iter().take(12) {
-            let s: Vec<f64> = c["sample"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-            let (z, a, b) = (s[0], s[1], s[2]);
-            if z.abs() > zmax { continue; }
-            let i = ((z + zmax) / (2.0 * zmax) * (nz - 1) as f64).round() as usize;
-            let j = (((a + 1.0) / 2.0 * nq as f64) - 0.5).round().clamp(0.0, (nq - 1) as f64) as usize;
-            let k = (((b + 1.0) / 2.0 * nq as f64) - 0.5).round().clamp(0.0, (nq - 1) as f64) as usize;
-            let g = comp[idx(i, j, k)];
-            println!("class sign {} pieces {} sample {:?}: grid component {} {:?}", c["sign"], c["pieces"], s, g, sizes.get(g));
-        }
-    }
-}
-
 /// Exploration: for the classes 4..10 of the cover in RPS3_COVER, which kinds of leaves border
 /// their pieces (C leaves carry no piece; a same-sign piece of another class is a missed join).
 #[test]
@@ -581,7 +482,7 @@ fn explore_class_borders() {
     let v: Value = serde_json::from_str(&std::fs::read_to_string(std::env::var("RPS3_COVER").unwrap()).unwrap()).unwrap();
     let (_, rep) = verify_cube_report(&v).unwrap();
     let trees: Vec<Tree> = (0..CUBE_TREES).map(|t| { let (l, h) = cube_root(t); Tree::parse_cube(v["trees"][t].as_str().unwrap(), l, h).unwrap() }).collect();
-    for cl in 4..rep.classes.len().min(7) {
+    for cl in 4..rep.classes.len().min(10) {
         let sign = rep.classes[cl].sign;
         let slot = (sign > 0) as usize;
         let mut border: std::collections::BTreeMap<String, usize> = Default::default();

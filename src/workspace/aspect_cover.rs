@@ -428,10 +428,14 @@ pub struct CubeCertificate {
 pub fn cube_certificate(design: &Design, g: &str, h: &str, om: Om, p: &CubeParams) -> Result<CubeCertificate, String> {
     let cp = CubePolys::new(design, om)?;
     let mut force: Vec<Vec<([f64; 3], [f64; 3])>> = vec![Vec::new(); crate::verify::aspects::CUBE_TREES];
-    let mut best = cube_round(&cp, g, h, om, p, &force)?;
+    // Refinement continues from the latest cover even when a round has more classes (splitting
+    // the C leaves around a large stray class first creates small ones); the best is returned.
+    let classes = |c: &CubeCertificate| c.report.as_ref().map_or(usize::MAX, |r| r.classes.len());
+    let mut cur = cube_round(&cp, g, h, om, p, &force)?;
+    let mut best: Option<CubeCertificate> = None;
     for _ in 0..p.refine_rounds {
-        let Some(rep) = &best.report else { break };
-        let trees = best_trees(&best)?;
+        let Some(rep) = &cur.report else { break };
+        let trees = best_trees(&cur)?;
         let mut added = 0;
         // Every leaf with a piece in a small class: its C neighbours (where its faces and
         // enlarged faces lead) are split, and the leaf itself when its class is tiny (its pieces
@@ -479,15 +483,19 @@ pub fn cube_certificate(design: &Design, g: &str, h: &str, om: Om, p: &CubeParam
             break;
         }
         let next = cube_round(&cp, g, h, om, p, &force)?;
-        if let (Some(a), Some(b)) = (&next.report, &best.report) {
-            eprintln!("refinement round: {} classes (best so far {})", a.classes.len(), b.classes.len());
+        if next.report.is_none() {
+            break;
         }
-        match (&next.report, &best.report) {
-            (Some(a), Some(b)) if a.classes.len() <= b.classes.len() => best = next,
-            _ => break,
+        let prev = std::mem::replace(&mut cur, next);
+        if best.as_ref().map_or(true, |b| classes(&prev) < classes(b)) {
+            best = Some(prev);
         }
+        eprintln!("refinement round: {} classes (best before it {})", classes(&cur), best.as_ref().map_or(usize::MAX, classes));
     }
-    Ok(best)
+    match best {
+        Some(b) if classes(&b) < classes(&cur) => Ok(b),
+        _ => Ok(cur),
+    }
 }
 
 fn best_trees(c: &CubeCertificate) -> Result<Vec<Tree>, String> {

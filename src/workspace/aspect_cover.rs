@@ -487,7 +487,7 @@ pub fn cube_certificate(design: &Design, g: &str, h: &str, om: Om, p: &CubeParam
             break;
         }
         let prev = std::mem::replace(&mut cur, next);
-        if best.as_ref().map_or(true, |b| classes(&prev) < classes(b)) {
+        if best.as_ref().is_none_or(|b| classes(&prev) < classes(b)) {
             best = Some(prev);
         }
         eprintln!("refinement round: {} classes (best before it {})", classes(&cur), best.as_ref().map_or(usize::MAX, classes));

@@ -109,8 +109,36 @@ fn aspects_cli_reports_the_wall() {
     assert_eq!(w.iter().filter(|x| x["det_a_sign"] == 1).count(), 2);
     assert!(v["proof"]["separation"].as_str().unwrap().contains("from P4 to P1"));
     let v = run("2");
-    assert_eq!(v["proof"]["at_least"], 2);
-    assert!(v["proof"]["separation"].is_null());
+    assert_eq!(v["proof"]["at_least"], 4);
+    let w = v["proof"]["witnesses"].as_array().unwrap();
+    assert_eq!(w.len(), 4);
+    assert_eq!(w.iter().filter(|x| x["det_a_sign"] == 1).count(), 2);
+    assert!(v["proof"]["separation"].as_str().unwrap().contains("from P8 to P5"));
+    // the witnesses' signs are those of D at their poses (f64, far from D = 0 there)
+    let sys = rps3::robot::dkp_system(&rps3::robot::Design::unit(), rps3::robot::Om::Two);
+    for x in w {
+        let z = x["sample"]["z"].as_f64().unwrap();
+        let q: Vec<f64> = x["sample"]["q"].as_array().unwrap().iter().map(|c| c.as_f64().unwrap()).collect();
+        let pt: Vec<rug::Rational> = [z, q[0], q[1], q[2]].iter().map(|c| rug::Rational::from_f64(*c).unwrap()).collect();
+        let d = sys.jac_det.eval(&pt);
+        assert_eq!(d.cmp0() as i8, x["det_a_sign"].as_i64().unwrap() as i8, "{}", x["name"]);
+    }
+}
+
+/// OM2, exactly 4 aspects in the paper's chart: the chart certificate's upper bound (at most 4)
+/// meets the lower bound of the wall and its mirror image.
+#[test]
+fn om2_has_exactly_four_aspects() {
+    let cert = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/aspects_om2_chart.json");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
+        .args(["aspects", "--om", "2", "--nz", "8", "--nq", "4", "--depth", "1", "--json", "--upper-bound", cert])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!((v["proof"]["at_least"].as_u64(), v["proof"]["at_most"].as_u64()), (Some(4), Some(4)));
+    assert_eq!(v["proof"]["exactly"], 4);
+    assert!(v["proof"]["proven"].as_str().unwrap().starts_with("exactly 4 aspects"), "{}", v["proof"]["proven"]);
 }
 
 /// OM2: no non-singular path from P8 to P5 (graph wall through the singular half-circles).

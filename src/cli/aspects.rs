@@ -177,10 +177,11 @@ struct Proof {
     /// Connected sets after joining: classes of certified cells glued by certified paths.
     connected_sets_negative: usize,
     connected_sets_positive: usize,
-    /// OM1: the checker's summary of the wall certificate (P4's component of det A > 0 is not
-    /// P1's), when it verified.
+    /// The checker's summary of the wall certificate (OM1: P4's component of det A > 0 is not
+    /// P1's; OM2: P8's is not P5's), when it verified.
     separation: Option<String>,
-    /// One witness pose per proven aspect (with the wall: P1, P4 and their mirror images).
+    /// One witness pose per proven aspect (with the wall: P1, P4, resp. P5, P8, and their mirror
+    /// images).
     witnesses: Vec<Witness>,
     /// With --upper-bound: the checker's summary of the chart certificate and its bound.
     upper_bound: Option<String>,
@@ -247,21 +248,23 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     let has = |s: i8| cover.classes.iter().any(|c| c.det_a_sign == s);
     let signs_seen = has(1) as usize + has(-1) as usize;
     let mut at_least = signs_seen;
-    // OM1: the wall around P4 separates two components of det A > 0; the mirror
-    // (z, q2, q3) -> (-z, -q2, q3) maps D to -D (a term parity the checker verifies), so the
-    // images are two components of det A < 0.
-    let separation = if om == Om::One {
-        crate::workspace::separation::om1_p1_p4_certificate().ok().and_then(|c| crate::verify::path::verify(&c).ok())
-    } else {
-        None
+    // The walls: OM1, around P4 (P1 | P4); OM2, the graph wall through the singular
+    // half-circles (P5 | P8). Each separates two components of det A > 0; the mirror
+    // ((z, q2, q3) -> (-z, -q2, q3) in OM1, (z, q2, q3) -> (-z, q2, -q3) in OM2) maps D to -D
+    // (checked by the checker), so the images are two components of det A < 0.
+    let (cert, pair) = match om {
+        Om::One => (crate::workspace::separation::om1_p1_p4_certificate(), ["P1", "P4"]),
+        Om::Two => (crate::workspace::separation::om2_p5_p8_certificate(), ["P5", "P8"]),
     };
+    let separation = cert.ok().and_then(|c| crate::verify::path::verify(&c).ok());
+    let mirror = |p: [f64; 3]| if om == Om::One { [-p[0], -p[1], p[2]] } else { [-p[0], p[1], -p[2]] };
     let mut witnesses = Vec::new();
     if separation.is_some() {
         at_least = at_least.max(4);
-        for name in ["P1", "P4"] {
+        for name in pair {
             if let Ok(np) = crate::workspace::named::resolve(&design, om, name) {
                 let p = np.proj();
-                for (label, sign, q) in [(name.to_string(), 1i8, p), (format!("mirror of {name}"), -1, [-p[0], -p[1], p[2]])] {
+                for (label, sign, q) in [(name.to_string(), 1i8, p), (format!("mirror of {name}"), -1, mirror(p))] {
                     let u = lift_f64(om, &q).unwrap_or([f64::NAN; 4]);
                     witnesses.push(Witness { name: label, det_a_sign: sign, sample: Sample { z: u[0], q: [u[1], u[2], u[3]] } });
                 }
@@ -310,19 +313,23 @@ pub fn run(a: &AspectsArgs) -> CliResult {
                 Some((_, n)) => format!("at most {n} aspects in the paper's chart (chart certificate); "),
                 None => String::new(),
             },
-            if separation.is_some() { "wall certificate (no path of poses from P4 to P1 avoids det A = 0; P4's component of det A > 0 is not P1's, and their mirror images (z, q2, q3) -> (-z, -q2, q3) are two components of det A < 0): " } else { "" },
+            match (&separation, om) {
+                (None, _) => "",
+                (Some(_), Om::One) => "wall certificate (no path of poses from P4 to P1 avoids det A = 0; P4's component of det A > 0 is not P1's, and their mirror images (z, q2, q3) -> (-z, -q2, q3) are two components of det A < 0): ",
+                (Some(_), Om::Two) => "wall certificate (no path of poses from P8 to P5 avoids det A = 0; P8's component of det A > 0 is not P5's, and their mirror images (z, q2, q3) -> (-z, q2, -q3) are two components of det A < 0): ",
+            },
             joined.len()
         ),
         not_proven: if upper.is_some() {
             format!(
                 "by the grid cover: whether its classes of one sign join through undecided cells (the upper bound comes from the chart certificate instead){}",
-                if separation.is_some() { "; the paper's count of 2 per mode is refuted for OM1 by the wall" } else { "" }
+                if separation.is_some() { "; the paper's count of 2 per mode is refuted by the wall" } else { "" }
             )
         } else {
             format!(
                 "an upper bound (give --upper-bound certs/aspects_om{}_chart.json): the grid cover alone does not exclude components inside its undecided cells, nor classes of one sign joined through them{}",
                 om.number(),
-                if separation.is_some() { " (the paper's count of 2 per mode is refuted for OM1 by the wall)" } else { "" }
+                if separation.is_some() { " (the paper's count of 2 per mode is refuted by the wall)" } else { "" }
             )
         },
     };

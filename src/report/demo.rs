@@ -336,13 +336,38 @@ fn aspects_section(out: &Path) -> Result<(String, String), String> {
         let c = aspect_cover(&sys, &grid);
         let signs = c.classes.iter().any(|k| k.det_a_sign > 0) as usize + c.classes.iter().any(|k| k.det_a_sign < 0) as usize;
         md += &format!(
-            "**{om}**: certified cover of (z, q2, q3), |z| <= {}, grid {} x {} x {} (adaptive): {} cells in the chart, {} certified (det A enclosed away from 0), {} undecided ({:.1}%). **Proven: at least {signs} aspects** (certified cells of both signs; opposite signs cannot be joined inside the chart without crossing det A = 0). Connected sets of certified cells: {} with det A < 0, {} with det A > 0 (they may join through undecided cells: the paper's 'exactly two aspects per OM' is not proven here).\n\n",
+            "**{om}**: certified cover of (z, q2, q3), |z| <= {}, grid {} x {} x {} (adaptive): {} cells in the chart, {} certified (det A enclosed away from 0), {} undecided ({:.1}%). **Proven by this grid: at least {signs} aspects** (certified cells of both signs; opposite signs cannot be joined inside the chart without crossing det A = 0). Connected sets of certified cells: {} with det A < 0, {} with det A > 0 (they may join through undecided cells, so the grid alone bounds nothing from above).\n\n",
             grid.z_max, grid.nz, grid.nq, grid.nq, c.cells_total, c.cells_certified, c.cells_undecided, 100.0 * c.undecided_fraction, c.components[0], c.components[1]
         );
         let file = format!("aspects_om{}.svg", om.number());
         super::aspects_plot::plot_aspect_slices_svg(&out.join(&file), om, &c, ASPECT_SLICES)?;
         md += &format!("![{om}: aspects, {ASPECT_SLICES} slices z = const of the certified cover]({file})\n\n");
-        summary.push(format!("{om}: at least {signs} aspects proven, figure {file}"));
+        // The wall certificate of the mode (produced and checked here; a few seconds) and the
+        // committed chart certificate's upper bound (checked by the tests and `rps3 aspects
+        // --upper-bound`; up to a minute, so not re-run here).
+        let (wall, pair, chart_cert) = match om {
+            Om::One => (crate::workspace::separation::om1_p1_p4_certificate(), "P1 | P4", include_str!("../../certs/aspects_om1_chart.json")),
+            Om::Two => (crate::workspace::separation::om2_p5_p8_certificate(), "P5 | P8", include_str!("../../certs/aspects_om2_chart.json")),
+        };
+        // the claim of the committed certificate (embedded at build time; its check is in the tests)
+        let upper = serde_json::from_str::<serde_json::Value>(chart_cert).ok().and_then(|v| v["claim"]["at_most"].as_u64()).unwrap_or(0);
+        let checked = wall.and_then(|c| crate::verify::path::verify(&c).map_err(|e| e.to_string()));
+        let bound = match &checked {
+            Ok(_) => {
+                let n = om.number();
+                md += &format!(
+                    "**{om}, beyond the grid**: the wall certificate ({pair}, produced and checked now: `rps3 path --om {n} --via {} --prove-separated`) proves **at least 4 aspects** (two components of det A > 0 and their mirror images); the committed chart certificate `certs/aspects_om{n}_chart.json` (`rps3 aspects --om {n} --upper-bound certs/aspects_om{n}_chart.json`) proves at most {upper}. {}\n\n",
+                    pair.replace(" | ", ","),
+                    if upper == 4 { "So **exactly 4**: the paper's two aspects per operation mode are two per sign.".to_string() } else { format!("So between 4 and {upper}; the paper's two per mode is refuted.") }
+                );
+                if upper == 4 { "exactly 4 with the chart certificate".to_string() } else { format!("at least 4 (wall), at most {upper} (chart certificate)") }
+            }
+            Err(e) => {
+                md += &format!("**{om}**: the wall certificate was not accepted: {e}\n\n");
+                format!("at least {signs}")
+            }
+        };
+        summary.push(format!("{om}: {bound} aspects, figure {file}"));
     }
     Ok((md, summary.join("; ")))
 }

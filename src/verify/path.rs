@@ -715,6 +715,27 @@ fn stereo_of_box(lo: &[Rational; 3], hi: &[Rational; 3]) -> Option<(MpfrI, MpfrI
 }
 
 /// Checks a `rps3/path/separation/1` certificate.
+/// rho and the `inside` and `outside` boxes of a separation certificate, each in the open disk
+/// and holding a Krawczyk-proven DKP solution at rho (both walls need the same).
+#[allow(clippy::type_complexity)]
+fn pose_boxes(v: &Value, om: Om, f: &[MPoly; 3]) -> Result<([Rational; 3], [([Rational; 3], [Rational; 3]); 2]), VerifyError> {
+    let rho = rat3(field(v, "rho")?, "rho")?;
+    if rho.iter().any(|r| *r <= 0) {
+        return Err(mal("rho must be positive"));
+    }
+    let inside = solution_box(field(field(v, "inside")?, "solution_box")?, "inside.solution_box")?;
+    let outside = solution_box(field(field(v, "outside")?, "solution_box")?, "outside.solution_box")?;
+    for (name, (lo, hi)) in [("inside", &inside), ("outside", &outside)] {
+        if !box_in_open_disk(lo, hi) {
+            return Err(inv(format!("{name} box: not inside the open disk")));
+        }
+        if !krawczyk(om, f, &rho, lo, hi) {
+            return Err(inv(format!("{name} box: Krawczyk test fails (no proven unique DKP solution)")));
+        }
+    }
+    Ok((rho, [inside, outside]))
+}
+
 pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     let g = rat(field(v, "g")?, "g")?;
     let h = rat(field(v, "h")?, "h")?;
@@ -761,22 +782,8 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     };
     let rep = check_wall(&e, &proof).map_err(|m| inv(format!("wall: {m}")))?;
     // The two poses.
-    let rho = rat3(field(v, "rho")?, "rho")?;
-    if rho.iter().any(|r| *r <= 0) {
-        return Err(mal("rho must be positive"));
-    }
-    let inside = field(v, "inside")?;
-    let outside = field(v, "outside")?;
-    let (ilo, ihi) = solution_box(field(inside, "solution_box")?, "inside.solution_box")?;
-    let (olo, ohi) = solution_box(field(outside, "solution_box")?, "outside.solution_box")?;
-    for (name, lo, hi) in [("inside", &ilo, &ihi), ("outside", &olo, &ohi)] {
-        if !box_in_open_disk(lo, hi) {
-            return Err(inv(format!("{name} box: not inside the open disk")));
-        }
-        if !krawczyk(om, &sys.f, &rho, lo, hi) {
-            return Err(inv(format!("{name} box: Krawczyk test fails (no proven unique DKP solution)")));
-        }
-    }
+    let (_, [(ilo, ihi), (olo, _)]) = pose_boxes(v, om, &sys.f)?;
+    let (inside, outside) = (field(v, "inside")?, field(v, "outside")?);
     let u = lift(om, &ilo, &ihi).ok_or_else(|| inv("inside box outside the disk"))?;
     if sign_of(d, &u) != Some(1) {
         return Err(inv("inside box: det A not proven > 0"));
@@ -1053,21 +1060,9 @@ fn verify_separation_om2(v: &Value, design: &Design) -> Result<String, VerifyErr
         max_depth: field(w, "max_depth")?.as_u64().filter(|d| *d <= 30).ok_or_else(|| mal("max_depth <= 30"))? as u32,
     };
     let rep = check_graph_wall(&g, &wall).map_err(|m| inv(format!("wall: {m}")))?;
-    let rho = rat3(field(v, "rho")?, "rho")?;
-    if rho.iter().any(|r| *r <= 0) {
-        return Err(mal("rho must be positive"));
-    }
-    let inside = field(v, "inside")?;
-    let outside = field(v, "outside")?;
-    let (ilo, ihi) = solution_box(field(inside, "solution_box")?, "inside.solution_box")?;
-    let (olo, ohi) = solution_box(field(outside, "solution_box")?, "outside.solution_box")?;
+    let (_, [(ilo, ihi), (olo, ohi)]) = pose_boxes(v, om, &sys.f)?;
+    let (inside, outside) = (field(v, "inside")?, field(v, "outside")?);
     for (name, lo, hi) in [("inside", &ilo, &ihi), ("outside", &olo, &ohi)] {
-        if !box_in_open_disk(lo, hi) {
-            return Err(inv(format!("{name} box: not inside the open disk")));
-        }
-        if !krawczyk(om, &sys.f, &rho, lo, hi) {
-            return Err(inv(format!("{name} box: Krawczyk test fails (no proven unique DKP solution)")));
-        }
         let u = lift(om, lo, hi).ok_or_else(|| inv(format!("{name} box outside the disk")))?;
         if sign_of(d, &u) != Some(1) {
             return Err(inv(format!("{name} box: det A not proven > 0")));

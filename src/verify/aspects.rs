@@ -1428,24 +1428,42 @@ pub fn cube_monotone_open(p: &Poly3, of: &OpenFaces, lo: &[f64; 3], hi: &[f64; 3
 
 /// [`cube_monotone_open`] with the tools of [`OpenCtx`].
 pub fn cube_monotone_open_ctx(p: &Poly3, ctx: OpenCtx, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<i8> {
-    let (c, r) = exact_centre(lo, hi)?;
-    let s = p.shift(&c);
-    let mut der = [0usize; 3];
-    der[k] = 1;
-    let d = sign_of(s.range(&r, der))?;
-    let mut rf = r;
-    rf[k] = 0.0;
-    let mut az = at_zero_of(ctx.of, lo);
-    let low_mask = if az[k] { 1 << k } else { 0 };
-    az[k] = false;
-    let mut cx = ctx;
-    if k == 1 {
-        cx.null_u = 0;
-    }
-    if sign_open_ctx(&s.face(k, r[k]), &rf, az, cx, 0, d, FACE_DEPTH) && sign_open_ctx(&s.face(k, -r[k]), &rf, az, cx, low_mask, -d, FACE_DEPTH) {
-        Some(d)
-    } else {
-        None
+    let m = AlongAxis::new(p, ctx, lo, hi, k)?;
+    let (s, r, rf, az, cx, d) = (&m.s, m.r, m.rf, m.az, m.cx, m.d);
+    (sign_open_ctx(&s.face(k, r[k]), &rf, az, cx, 0, d, FACE_DEPTH) && sign_open_ctx(&s.face(k, -r[k]), &rf, az, cx, m.low_mask, -d, FACE_DEPTH)).then_some(d)
+}
+
+/// What the two monotone tests along axis k share: the expansion at the box's exact centre,
+/// the sign d of dp/dx_k on the box, the end faces' half-widths and excluded planes (the low
+/// face's own plane goes into `low_mask`), and the context for the faces (u = 0 edges are not
+/// dropped on faces normal to u).
+struct AlongAxis<'a> {
+    s: Poly3,
+    r: [f64; 3],
+    rf: [f64; 3],
+    az: [bool; 3],
+    low_mask: usize,
+    cx: OpenCtx<'a>,
+    d: i8,
+}
+
+impl<'a> AlongAxis<'a> {
+    fn new(p: &Poly3, ctx: OpenCtx<'a>, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<AlongAxis<'a>> {
+        let (c, r) = exact_centre(lo, hi)?;
+        let s = p.shift(&c);
+        let mut der = [0usize; 3];
+        der[k] = 1;
+        let d = sign_of(s.range(&r, der))?;
+        let mut rf = r;
+        rf[k] = 0.0;
+        let mut az = at_zero_of(ctx.of, lo);
+        let low_mask = if az[k] { 1 << k } else { 0 };
+        az[k] = false;
+        let mut cx = ctx;
+        if k == 1 {
+            cx.null_u = 0;
+        }
+        Some(AlongAxis { s, r, rf, az, low_mask, cx, d })
     }
 }
 
@@ -1486,20 +1504,8 @@ pub fn cube_face_monotone(p: &Poly3, ctx: OpenCtx, lo: &[f64; 3], hi: &[f64; 3],
     if k > 2 || j > 2 || j == k {
         return None;
     }
-    let (c, r) = exact_centre(lo, hi)?;
-    let s = p.shift(&c);
-    let mut der = [0usize; 3];
-    der[k] = 1;
-    let d = sign_of(s.range(&r, der))?;
-    let mut rf = r;
-    rf[k] = 0.0;
-    let mut az = at_zero_of(ctx.of, lo);
-    let low_mask = if az[k] { 1 << k } else { 0 };
-    az[k] = false;
-    let mut cx = ctx;
-    if k == 1 {
-        cx.null_u = 0;
-    }
+    let m = AlongAxis::new(p, ctx, lo, hi, k)?;
+    let (s, r, rf, az, cx, d, low_mask) = (&m.s, m.r, m.rf, m.az, m.cx, m.d, m.low_mask);
     let side = |x: f64, mask: usize, want: i8| {
         let fs = s.face(k, x);
         sign_open_ctx(&fs, &rf, az, cx, mask, want, FACE_DEPTH) || face_monotone_within(&fs, &rf, az, cx, mask, j)
@@ -2035,6 +2041,39 @@ pub struct CubeReport {
 /// A monotone leaf's own faces are also sampled: there the sign is computed (certified point
 /// enclosure, skipped when it contains 0) and the point joins the pieces of that sign of every
 /// leaf holding it (both enlarged boxes hold it).
+/// The union-find of pieces in `join_cube`, with its count of joins.
+struct Union<'a> {
+    parent: &'a mut [usize],
+    joins: &'a mut usize,
+}
+
+impl Union<'_> {
+    /// A point of certified sign s, in the s-piece `mine` of leaf `own`, lies in (or on the
+    /// closure of, as `place` says) the leaves `hits`: their s-pieces are joined to it; a leaf of
+    /// certified sign -s there is an error.
+    #[allow(clippy::too_many_arguments)]
+    fn join_at(&mut self, trees: &[Tree], piece_of: &[Vec<[Option<usize>; 2]>], own: (usize, usize), hits: Vec<(usize, usize)>, s: i8, mine: usize, place: &str) -> Result<(), String> {
+        for (t2, j) in hits {
+            if (t2, j) == own {
+                continue;
+            }
+            if let LeafKind::Sign(s2) = trees[t2].leaves[j].2 {
+                if s2 != s {
+                    return Err(format!("a point of certified sign {s} lies {place} a box of certified sign {s2}"));
+                }
+            }
+            if let Some(theirs) = piece_of[t2][j][(s > 0) as usize] {
+                let (ra, rb) = (find(self.parent, mine), find(self.parent, theirs));
+                if ra != rb {
+                    self.parent[ra] = rb;
+                    *self.joins += 1;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
 pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport, String> {
     let mut kinds = [0usize; 4];
     let mut piece_of: Vec<Vec<[Option<usize>; 2]>> = Vec::new();
@@ -2123,23 +2162,9 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
                             let mine = piece_of[t][i][(s > 0) as usize].ok_or("a point of certified sign on the closure of a box of the other sign")?;
                             let mut pref = [0i8; 3];
                             pref[k] = dir;
-                            for (t2, j) in cube_locate_closed(trees, t, &p, &pref) {
-                                if (t2, j) == (t, i) {
-                                    continue;
-                                }
-                                if let LeafKind::Sign(s2) = trees[t2].leaves[j].2 {
-                                    if s2 != s {
-                                        return Err(format!("a point of certified sign {s} lies on the closure of a box of certified sign {s2}"));
-                                    }
-                                }
-                                if let Some(theirs) = piece_of[t2][j][(s > 0) as usize] {
-                                    let (ra, rb) = (find(&mut parent, mine), find(&mut parent, theirs));
-                                    if ra != rb {
-                                        parent[ra] = rb;
-                                        joins += 1;
-                                    }
-                                }
-                            }
+                            let hits = cube_locate_closed(trees, t, &p, &pref);
+                            let mut u = Union { parent: &mut parent, joins: &mut joins };
+                            u.join_at(trees, &piece_of, (t, i), hits, s, mine, "on the closure of")?;
                         }
                     }
                 }
@@ -2172,23 +2197,9 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
                         let mine = piece_of[t][i][(s > 0) as usize].ok_or("missing piece")?;
                         let mut pref = [0i8; 3];
                         pref[k] = dir;
-                        for (t2, j) in cube_locate_all(trees, t, &p, &pref) {
-                            if (t2, j) == (t, i) {
-                                continue;
-                            }
-                            if let LeafKind::Sign(s2) = trees[t2].leaves[j].2 {
-                                if s2 != s {
-                                    return Err(format!("a point of certified sign {s} lies in a box of certified sign {s2}"));
-                                }
-                            }
-                            if let Some(theirs) = piece_of[t2][j][(s > 0) as usize] {
-                                let (ra, rb) = (find(&mut parent, mine), find(&mut parent, theirs));
-                                if ra != rb {
-                                    parent[ra] = rb;
-                                    joins += 1;
-                                }
-                            }
-                        }
+                        let hits = cube_locate_all(trees, t, &p, &pref);
+                        let mut u = Union { parent: &mut parent, joins: &mut joins };
+                        u.join_at(trees, &piece_of, (t, i), hits, s, mine, "in")?;
                     }
                 }
             }

@@ -388,17 +388,14 @@ fn split_point<'a>(rest: &'a str, short: bool, tok: &str) -> Result<(&'a str, Op
 fn parse_list_of(body: &str, ns: &[usize], pos: usize) -> Result<Vec<BigRational>, VerifyError> {
     let v: Vec<BigRational> = body.split(',').map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
     if !ns.contains(&v.len()) {
-        return Err(malformed(format!("leaf {pos}: expected {ns:?} numbers")));
+        let want = ns.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(" or ");
+        return Err(malformed(format!("leaf {pos}: expected {want} numbers")));
     }
     Ok(v)
 }
 
 fn parse_list(body: &str, n: usize, pos: usize) -> Result<Vec<BigRational>, VerifyError> {
-    let v: Vec<BigRational> = body.split(',').map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
-    if v.len() != n {
-        return Err(malformed(format!("leaf {pos}: expected {n} numbers")));
-    }
-    Ok(v)
+    parse_list_of(body, &[n], pos)
 }
 
 /// The forms with a center m (centred, Taylor, Krawczyk) bound f over X only when m lies in X

@@ -1433,6 +1433,19 @@ pub fn cube_monotone_open_ctx(p: &Poly3, ctx: OpenCtx, lo: &[f64; 3], hi: &[f64;
     (sign_open_ctx(&s.face(k, r[k]), &rf, az, cx, 0, d, FACE_DEPTH) && sign_open_ctx(&s.face(k, -r[k]), &rf, az, cx, m.low_mask, -d, FACE_DEPTH)).then_some(d)
 }
 
+/// The expansion of p at the box's exact centre, its half-widths, those of the end faces along
+/// k (0 along k), and the sign of dp/dx_k on the closed box (None when it is not certified).
+fn axis_expansion(p: &Poly3, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<(Poly3, [f64; 3], [f64; 3], i8)> {
+    let (c, r) = exact_centre(lo, hi)?;
+    let s = p.shift(&c);
+    let mut der = [0usize; 3];
+    der[k] = 1;
+    let d = sign_of(s.range(&r, der))?;
+    let mut rf = r;
+    rf[k] = 0.0;
+    Some((s, r, rf, d))
+}
+
 /// What the two monotone tests along axis k share: the expansion at the box's exact centre,
 /// the sign d of dp/dx_k on the box, the end faces' half-widths and excluded planes (the low
 /// face's own plane goes into `low_mask`), and the context for the faces (u = 0 edges are not
@@ -1449,13 +1462,7 @@ struct AlongAxis<'a> {
 
 impl<'a> AlongAxis<'a> {
     fn new(p: &Poly3, ctx: OpenCtx<'a>, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<AlongAxis<'a>> {
-        let (c, r) = exact_centre(lo, hi)?;
-        let s = p.shift(&c);
-        let mut der = [0usize; 3];
-        der[k] = 1;
-        let d = sign_of(s.range(&r, der))?;
-        let mut rf = r;
-        rf[k] = 0.0;
+        let (s, r, rf, d) = axis_expansion(p, lo, hi, k)?;
         let mut az = at_zero_of(ctx.of, lo);
         let low_mask = if az[k] { 1 << k } else { 0 };
         az[k] = false;
@@ -1522,13 +1529,7 @@ pub fn cube_sign(p: &Poly3, lo: &[f64; 3], hi: &[f64; 3], want: i8, depth: u32) 
 /// Some(d) when dp/dx_k has sign d on the closed box and p has sign d on its whole high face and
 /// -d on its whole low face.
 pub fn cube_monotone(p: &Poly3, lo: &[f64; 3], hi: &[f64; 3], k: usize) -> Option<i8> {
-    let (c, r) = exact_centre(lo, hi)?;
-    let s = p.shift(&c);
-    let mut der = [0usize; 3];
-    der[k] = 1;
-    let d = sign_of(s.range(&r, der))?;
-    let mut rf = r;
-    rf[k] = 0.0;
+    let (s, r, rf, d) = axis_expansion(p, lo, hi, k)?;
     if sign_shifted(&s.face(k, r[k]), &rf, d, FACE_DEPTH) && sign_shifted(&s.face(k, -r[k]), &rf, -d, FACE_DEPTH) {
         Some(d)
     } else {

@@ -43,6 +43,15 @@ const MAX_POWER_OF_SUM: u32 = 1000;
 const MAX_EXPANSION_TERMS: f64 = 100_000.0;
 /// Largest decimal exponent accepted in a number (`1e1000`).
 const MAX_DECIMAL_EXPONENT: u32 = 1000;
+/// Largest size (terms times coefficient bits, bounded before expanding) of a product or power:
+/// a term count alone lets `(u1 + 1e1000)^1000` (125 bytes) ask for 1001 coefficients of 3.3
+/// million bits each (found by an adversarial certificate; 2^26 bits is 8 MB of coefficients).
+const MAX_EXPANSION_BITS: f64 = (1u64 << 26) as f64;
+
+/// The largest coefficient size of `p` in bits (numerator plus denominator).
+fn max_coeff_bits(p: &MPoly) -> f64 {
+    p.terms().map(|(_, c)| (c.numer().significant_bits() + c.denom().significant_bits()) as f64).fold(0.0, f64::max)
+}
 
 /// An upper bound on the number of terms of base^k: the smaller of the dense-box bound
 /// prod_i (k deg_i + 1) and the multinomial bound C(t + k - 1, k) for t terms.
@@ -180,6 +189,11 @@ impl Parser<'_> {
                     if (acc.num_terms() as f64) * (rhs.num_terms() as f64) > 10.0 * MAX_EXPANSION_TERMS {
                         return Err(self.err(start, "expansion too large (product of more than 1000000 term pairs)"));
                     }
+                    let (ta, tb) = (acc.num_terms() as f64, rhs.num_terms() as f64);
+                    let bits = max_coeff_bits(&acc) + max_coeff_bits(&rhs) + ta.min(tb).max(1.0).log2() + 1.0;
+                    if ta * tb * bits > MAX_EXPANSION_BITS {
+                        return Err(self.err(start, "expansion too large (more than 2^26 bits of coefficients)"));
+                    }
                     acc = &acc * &rhs;
                 }
                 Some(b'/') => {
@@ -264,8 +278,15 @@ impl Parser<'_> {
                 return Err(self.err(start, &format!("degree above {MAX_DEGREE}")));
             }
         }
-        if expansion_bound(&base, k) > MAX_EXPANSION_TERMS {
+        let terms = expansion_bound(&base, k);
+        if terms > MAX_EXPANSION_TERMS {
             return Err(self.err(start, "expansion too large (more than 100000 terms)"));
+        }
+        // Each coefficient of base^k is at most t^k max|c|^k (and its denominator divides the
+        // k-th power of the lcm of the denominators).
+        let bits = k as f64 * (max_coeff_bits(&base) + (base.num_terms().max(1) as f64).log2() + 1.0);
+        if terms.max(1.0) * bits > MAX_EXPANSION_BITS {
+            return Err(self.err(start, "expansion too large (more than 2^26 bits of coefficients)"));
         }
         Ok(base.pow(k))
     }

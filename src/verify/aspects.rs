@@ -927,7 +927,7 @@ fn design_and_om(v: &Value) -> Result<(Design, Om), VerifyError> {
         field(v, k)?.as_str().and_then(|s| s.parse::<Rational>().ok()).ok_or_else(|| mal(format!("{k}: not an exact rational")))
     };
     let design = Design::new(r("g")?, r("h")?).map_err(mal)?;
-    let om = field(v, "om")?.as_u64().and_then(|n| Om::from_number(n as u8)).ok_or_else(|| mal("om must be 1 or 2"))?;
+    let om = super::input::read_om(v, "om")?;
     Ok((design, om))
 }
 

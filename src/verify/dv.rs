@@ -20,7 +20,7 @@
 
 use super::VerifyError;
 use crate::poly::{parse_poly, MPoly};
-use crate::robot::{dkp_system, Design, DkpSystem, Om};
+use crate::robot::{dkp_system, Design, DkpSystem};
 use rug::ops::Pow;
 use rug::{Integer, Rational};
 use serde_json::Value;
@@ -53,7 +53,7 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     if schema != "rps3/dv/1" {
         return Err(mal(format!("unsupported dv schema {schema:?}")));
     }
-    let om = Om::from_number(as_u64(field(v, "om")?, "om")? as u8).ok_or_else(|| mal("om must be 1 or 2"))?;
+    let om = super::input::read_om(v, "om")?;
     let vars: Vec<&str> = as_arr(field(v, "vars")?, "vars")?.iter().filter_map(|x| x.as_str()).collect();
     if vars != U {
         return Err(mal("vars must be [\"u1\", \"u2\", \"u3\"]"));

@@ -8,6 +8,7 @@ pub mod dkp;
 pub mod dkp_reduced;
 pub mod dv;
 pub mod exact;
+pub mod input;
 pub mod path;
 
 use std::path::Path;
@@ -33,6 +34,7 @@ impl std::fmt::Display for VerifyError {
 /// Verifies a parsed certificate of any known schema; Ok carries a one-line summary of what was
 /// proven.
 pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
+    input::check_limits(v)?;
     let schema = v
         .get("schema")
         .and_then(|s| s.as_str())
@@ -49,8 +51,5 @@ pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
 
 /// Reads and verifies a certificate file.
 pub fn verify_file(path: &Path) -> Result<String, VerifyError> {
-    let text = std::fs::read_to_string(path).map_err(|e| VerifyError::Malformed(format!("cannot read {}: {e}", path.display())))?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| VerifyError::Malformed(format!("{} is not JSON: {e}", path.display())))?;
-    verify_value(&v)
+    verify_value(&input::read_certificate(path)?)
 }

@@ -180,7 +180,7 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let g = rat(field(v, "g")?, "g")?;
     let h = rat(field(v, "h")?, "h")?;
     let design = Design::new(g, h).map_err(mal)?;
-    let om = field(v, "om")?.as_u64().and_then(|n| Om::from_number(n as u8)).ok_or_else(|| mal("om must be 1 or 2"))?;
+    let om = super::input::read_om(v, "om")?;
     let sys = dkp_system(&design, om);
     let d = &sys.jac_det;
     let claim = field(v, "claim")?;
@@ -740,7 +740,7 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     let g = rat(field(v, "g")?, "g")?;
     let h = rat(field(v, "h")?, "h")?;
     let design = Design::new(g, h).map_err(mal)?;
-    let om = field(v, "om")?.as_u64().and_then(|n| Om::from_number(n as u8)).ok_or_else(|| mal("om must be 1 or 2"))?;
+    let om = super::input::read_om(v, "om")?;
     if om == Om::Two {
         return verify_separation_om2(v, &design);
     }

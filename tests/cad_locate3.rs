@@ -89,33 +89,22 @@ fn outside_box_and_wrong_dv() {
     assert!(locate3(&bad, &[q(9, 4), q(2, 1), q(2, 1)]).is_err());
 }
 
+/// `rps3 locate --decomposition` answers only from a certificate the checker accepts; an
+/// `rps3/cad/2` file is a description (no checker), so the command refuses it (exit 2) instead
+/// of repeating counts that a hand-edited file could have changed.
 #[test]
-fn cli_locates_in_a_stored_3d_decomposition() {
-    let (cad, doc) = built();
+fn cli_refuses_to_locate_in_an_unverifiable_3d_description() {
+    let (_, doc) = built();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("cad3.json");
     std::fs::write(&path, serde_json::to_string(doc).unwrap()).unwrap();
-    let rho = [q(9, 4), q(2, 1), q(3, 1)];
-    let expect = cad.locate(&rho).map(|(c, _)| c).ok();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
         .args(["locate", "--om", "2", "--rho", "9/4,2,3", "--json", "--decomposition"])
         .arg(&path)
         .output()
         .unwrap();
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&out.stderr)));
-    match expect {
-        Some(c) => {
-            assert_eq!(out.status.code(), Some(if cad.cells[c].count.is_some() { 0 } else { 3 }));
-            assert_eq!(v["location"]["cell"].as_u64(), Some(c as u64));
-            assert_eq!(v["location"]["count"].as_u64().map(|n| n as usize), cad.cells[c].count);
-        }
-        None => assert_eq!(out.status.code(), Some(3)),
-    }
-    // the wrong OM is a usage error
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
-        .args(["locate", "--om", "1", "--rho", "9/4,2,3", "--decomposition"])
-        .arg(&path)
-        .output()
-        .unwrap();
     assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("not a certificate"), "{err}");
+    assert!(out.stdout.is_empty());
 }

@@ -137,7 +137,16 @@ pub fn slice_document(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value, wi
     o.insert("h".into(), json!("1"));
     o.insert("box".into(), json!(spec.bbox.iter().map(q).collect::<Vec<_>>()));
     o.insert("vars".into(), json!(vars));
-    o.insert("dv".into(), json!(dv.to_string_with(&U_NAMES)));
+    // The DV is the claim of its own certificate, embedded whole: the checker verifies it and
+    // derives slice_poly from its polynomial (a bare polynomial here could be any curve).
+    match super::dvcache::dv_certificate_value(spec.om) {
+        Ok(c) if c.get("poly").and_then(|p| p.as_str()) == Some(&dv.to_string_with(&U_NAMES)) => {
+            o.insert("dv_certificate".into(), c);
+        }
+        _ => {
+            o.insert("dv".into(), json!(dv.to_string_with(&U_NAMES)));
+        }
+    }
     o.insert("slice_poly".into(), json!(cad.poly.to_string_with(&vars)));
     o.insert("projection".into(), json!(cad.projection.combined.to_string_with("x")));
     o.insert("critical".into(), json!(critical));

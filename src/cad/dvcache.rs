@@ -52,6 +52,13 @@ fn parse_certificate(om: Om, text: &str) -> Result<DvPoly, String> {
     Ok(DvPoly { om, poly, factors })
 }
 
+/// The committed DV certificate of the unit robot's OM as JSON: slice certificates embed it, so
+/// that their checker verifies the DV it uses instead of reading a polynomial on trust.
+pub fn dv_certificate_value(om: Om) -> Result<serde_json::Value, String> {
+    let text = if om == Om::One { OM1 } else { OM2 };
+    serde_json::from_str(text).map_err(|e| format!("embedded DV certificate: {e}"))
+}
+
 /// The DV of the unit robot's OM, from the committed DV certificate (parsed once per process).
 pub fn dv_poly(om: Om) -> Result<&'static DvPoly, String> {
     static CACHE: [OnceLock<Result<DvPoly, String>>; 2] = [OnceLock::new(), OnceLock::new()];

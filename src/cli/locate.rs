@@ -28,8 +28,22 @@ pub fn run(a: &LocateArgs) -> CliResult {
     let rho = parse_rho3(&a.rho).map_err(|e| CliError::usage(format!("--rho: {e}")))?;
     let doc = match &a.decomposition {
         Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| CliError::usage(format!("cannot read {}: {e}", p.display())))?;
-            serde_json::from_str::<serde_json::Value>(&text).map_err(|e| CliError::usage(format!("{} is not JSON: {e}", p.display())))?
+            // A stored decomposition is an answer only once the independent checker accepts it:
+            // a hand-made file with a fake DV or counts must not be located in.
+            use crate::verify::VerifyError;
+            let doc = crate::verify::input::read_certificate(p).map_err(|e| CliError::usage(e.to_string()))?;
+            if doc.get("schema").and_then(|s| s.as_str()) == Some(crate::cad::doc3d::CAD3_SCHEMA) {
+                return Err(CliError::usage(format!(
+                    "{}: {} is a description, not a certificate (rps3 verify cannot check it), so rps3 locate does not answer from it; use a slice certificate (rps3 slice --out) or rps3 solve",
+                    p.display(),
+                    crate::cad::doc3d::CAD3_SCHEMA
+                )));
+            }
+            match crate::verify::verify_value(&doc) {
+                Ok(_) => doc,
+                Err(VerifyError::Malformed(m)) => return Err(CliError::usage(format!("{}: malformed: {m}", p.display()))),
+                Err(VerifyError::Invalid(m)) => return Err(CliError::invalid(format!("{}: the decomposition does not verify: {m}", p.display()))),
+            }
         }
         None => {
             let spec = SliceSpec::rho1(om, rho[0].clone());

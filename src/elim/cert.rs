@@ -14,6 +14,10 @@ pub struct DvCertificate {
     pub schema: &'static str,
     pub kind: &'static str,
     pub om: u8,
+    /// The design (circumradii of base and platform) whose DV this is: the checker rebuilds the
+    /// model from these, exact rationals written as strings.
+    pub g: String,
+    pub h: String,
     pub vars: [&'static str; 3],
     pub variables_meaning: &'static str,
     pub poly: String,
@@ -46,6 +50,8 @@ pub fn dv_certificate(dv: &Dv, rep: &ProofReport) -> DvCertificate {
         schema: DV_SCHEMA,
         kind: "rps3-dv",
         om: dv.om.number(),
+        g: "1".into(),
+        h: "1".into(),
         vars: U_NAMES,
         variables_meaning: "u_i = rho_i^2 (squared leg lengths), design g = h = 1",
         poly: dv.poly.to_string_with(&U_NAMES),

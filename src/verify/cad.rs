@@ -3,9 +3,11 @@
 //! Independent of the producer: only `crate::poly` (exact polynomials, resultants), `crate::robot`
 //! (number parsing) and `super::dkp` (the DKP checker) are used. Root counts are by this file's
 //! own Sturm sequences. The checks, in u = rho^2 of the two free legs (x, y):
-//! 1. the slice polynomial f is the square-free, primitive restriction of the given DV
-//!    polynomial P(u1, u2, u3) to u_fixed = rho^2 (recomputed exactly; P itself is the claim of
-//!    its own DV certificate);
+//! 1. the DV: the embedded `dv_certificate` is verified by `verify::dv` and must be of the same
+//!    mode and design (g, h) as the slice; its polynomial P(u1, u2, u3) is the DV, and the slice
+//!    polynomial f is recomputed as the square-free, primitive restriction of P to
+//!    u_fixed = rho^2 (nothing about the curve is read on trust; the `projection` text must be
+//!    the recomputed one up to a constant, since `rps3 locate` reads it);
 //! 2. the projection Q = sqfree(lc_y f * disc_y f * f(x, ylo) * f(x, yhi)) is recomputed; the
 //!    listed critical values are all its roots in the open x-range, each isolated (Sturm);
 //! 3. every column's sample is strictly inside its sector (Sturm count of Q) and its sections
@@ -25,7 +27,7 @@
 
 use super::VerifyError;
 use crate::poly::upoly::UPoly;
-use crate::poly::{parse_poly, MPoly};
+use crate::poly::MPoly;
 use rug::{Integer, Rational};
 use serde_json::Value;
 use std::cmp::Ordering;
@@ -214,27 +216,65 @@ fn cell_index(g: &UPoly, lo: &Rational, y: &Rational) -> Option<usize> {
     Some(Sturm::new(&g).count_open(lo, y))
 }
 
+/// Largest size of the fixed length (numerator plus denominator bits): the slice polynomial's
+/// coefficients grow with it, and every Sturm sequence after them (the committed slices fix
+/// rho1 = 3).
+const MAX_FIXED_BITS: u32 = 128;
+/// Adjacencies per cell at most (each is a Sturm count; a cylindrical decomposition of a plane
+/// has fewer than 4 per cell: the committed ones 1.6).
+const MAX_ADJACENCIES_PER_CELL: usize = 8;
+
+/// The DV polynomial of `om` and `design`: the embedded `dv_certificate`, verified here, of the
+/// same mode and design. A slice certificate without one is refused: the polynomial is what
+/// the whole decomposition rests on.
+fn verified_dv(v: &Value, om: crate::robot::Om, design: &crate::robot::Design) -> Result<MPoly, VerifyError> {
+    let cert = v.get("dv_certificate").ok_or_else(|| {
+        malformed("no dv_certificate: the slice's DV must come with its certificate (a bare polynomial is not checked)")
+    })?;
+    super::dv::verify(cert).map_err(|e| match e {
+        VerifyError::Malformed(m) => malformed(format!("dv_certificate: {m}")),
+        VerifyError::Invalid(m) => invalid(format!("dv_certificate: {m}")),
+    })?;
+    if super::input::read_om(cert, "om")? != om {
+        return Err(invalid("dv_certificate is the DV of another operation mode"));
+    }
+    if super::input::read_design(cert)? != *design {
+        return Err(invalid("dv_certificate is the DV of another design"));
+    }
+    let text = cert.get("poly").and_then(|p| p.as_str()).ok_or_else(|| malformed("dv_certificate: no poly"))?;
+    super::input::parse_poly_bounded(text, &U, "dv_certificate.poly")
+}
+
+/// p = c q for a nonzero rational c (both square-free projections, normalised differently).
+fn same_up_to_constant(p: &UPoly, q: &UPoly) -> bool {
+    if p.degree() != q.degree() {
+        return false;
+    }
+    let (Some(lp), Some(lq)) = (p.leading_coeff(), q.leading_coeff()) else {
+        return p.is_zero() && q.is_zero();
+    };
+    // lq p == lp q, coefficientwise
+    p.coeffs().iter().zip(q.coeffs()).all(|(a, b)| Integer::from(a * lq) == Integer::from(b * lp))
+}
+
 /// Checks a slice certificate; Ok carries a one-line summary.
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     let schema = get(v, "schema")?.as_str().unwrap_or("");
     if schema != "rps3/slice/1" {
         return Err(malformed(format!("schema {schema:?}: only rps3/slice/1 has a checker (rps3/cad/1 sweeps and rps3/cad/2 3D decompositions are descriptions, not certificates: certify a slice with rps3 slice --out)")));
     }
-    let om = get(v, "om")?.as_u64().ok_or_else(|| malformed("bad om"))?;
-    if om != 1 && om != 2 {
-        return Err(malformed("om must be 1 or 2"));
-    }
+    let om_mode = super::input::read_om(v, "om")?;
+    let om = om_mode.number() as u64;
     let fixed_name = get(v, "fixed")?.as_str().ok_or_else(|| malformed("bad fixed"))?;
     let fixed = RHO.iter().position(|n| *n == fixed_name).ok_or_else(|| malformed("bad fixed"))?;
     let rho = rat(get(v, fixed_name)?)?;
     if rho <= 0 {
         return Err(invalid("the fixed length is not positive"));
     }
-    for k in ["g", "h"] {
-        if get(v, k)?.as_str() != Some("1") {
-            return Err(malformed("only the unit design g = h = 1 is supported"));
-        }
+    if rho.numer().significant_bits() + rho.denom().significant_bits() > MAX_FIXED_BITS {
+        return Err(malformed(format!("{fixed_name}: above the limit of {MAX_FIXED_BITS} bits for the fixed length")));
     }
+    let design = super::input::read_design(v)?;
     let free: Vec<usize> = (0..3).filter(|&i| i != fixed).collect();
     let vars = [U[free[0]], U[free[1]]];
     let bx: Vec<Rational> = arr(v, "box")?.iter().map(rat).collect::<Result<_, _>>()?;
@@ -244,10 +284,9 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     let sq = |r: &Rational| Rational::from(r * r);
     let (xl, xh, yl, yh) = (sq(&bx[0]), sq(&bx[1]), sq(&bx[2]), sq(&bx[3]));
 
-    // 1. the slice polynomial
-    let dv = parse_poly(get(v, "dv")?.as_str().ok_or_else(|| malformed("bad dv"))?, &U).map_err(|e| malformed(format!("dv: {e}")))?;
-    let f = parse_poly(get(v, "slice_poly")?.as_str().ok_or_else(|| malformed("bad slice_poly"))?, &vars)
-        .map_err(|e| malformed(format!("slice_poly: {e}")))?;
+    // 1. the DV, from its own verified certificate of this mode and design; the slice polynomial
+    let dv = verified_dv(v, om_mode, &design)?;
+    let f = super::input::parse_poly_bounded(get(v, "slice_poly")?.as_str().ok_or_else(|| malformed("bad slice_poly"))?, &vars, "slice_poly")?;
     let r = restrict(&dv, fixed, &sq(&rho));
     if r.is_zero() {
         return Err(invalid("the DV vanishes identically on the slice"));
@@ -271,6 +310,12 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
         }
     }
     let q = sqfree_upoly(&q);
+    // read through the bounded parser: a dense reader would allocate `x^(10^12)` before refusing
+    let q_doc = super::input::parse_poly_bounded(get(v, "projection")?.as_str().ok_or_else(|| malformed("bad projection"))?, &["x"], "projection")?;
+    let q_doc = UPoly::from_mpoly(&q_doc, 0).map_err(|e| malformed(format!("projection: {e}")))?;
+    if q_doc.is_zero() || !same_up_to_constant(&q_doc, &q) {
+        return Err(invalid("projection is not the recomputed projection polynomial (up to a constant)"));
+    }
     let qst = Sturm::new(&q);
     let crit = check_roots(&q, &qst, arr(v, "critical")?, &xl, &xh, "critical value")?;
     // sector index of a rational x (None on a critical value or outside)
@@ -360,10 +405,10 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
             if cr.len() != 3 || cr[..] != joint[..] {
                 return Err(invalid(format!("cell {id}: the DKP certificate is not at the cell's sample")));
             }
-            if cert.get("om").and_then(|o| o.as_u64()) != Some(om) {
+            if super::input::read_om(cert, "om").ok() != Some(om_mode) {
                 return Err(invalid(format!("cell {id}: the DKP certificate is for another OM")));
             }
-            if cert.get("g").and_then(|o| o.as_str()) != Some("1") || cert.get("h").and_then(|o| o.as_str()) != Some("1") {
+            if super::input::read_design(cert).ok().as_ref() != Some(&design) {
                 return Err(invalid(format!("cell {id}: the DKP certificate is for another design")));
             }
             super::dkp::verify(cert).map_err(|e| invalid(format!("cell {id}: {e}")))?;
@@ -378,6 +423,9 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
 
     // 5. adjacencies
     let adjs = arr(v, "adjacencies")?;
+    if adjs.len() > MAX_ADJACENCIES_PER_CELL * cells.len().max(1) {
+        return Err(malformed(format!("{} adjacencies: above the limit of {MAX_ADJACENCIES_PER_CELL} per cell", adjs.len())));
+    }
     let mut edges: Vec<(usize, usize)> = Vec::new();
     for (k, a) in adjs.iter().enumerate() {
         let cs = arr(a, "cells")?;
@@ -470,7 +518,8 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     }
     let by: Vec<String> = summary.iter().map(|(n, k)| format!("{k} with {n} poses")).collect();
     Ok(format!(
-        "slice {fixed_name} = {rho} of OM{om}: {} critical values, {} cells ({certified} certified), {} adjacencies, {} regions ({})",
+        "slice {fixed_name} = {rho} of OM{om} ({}; DV from its verified certificate): {} critical values, {} cells ({certified} certified), {} adjacencies, {} regions ({})",
+        super::input::design_text(&design),
         crit.len(),
         cells.len(),
         adjs.len(),

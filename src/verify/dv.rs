@@ -19,8 +19,8 @@
 //! Then the product of the factors is the least polynomial vanishing on F(V).
 
 use super::VerifyError;
-use crate::poly::{parse_poly, MPoly};
-use crate::robot::{dkp_system, Design, DkpSystem};
+use crate::poly::MPoly;
+use crate::robot::{dkp_system, DkpSystem};
 use rug::ops::Pow;
 use rug::{Integer, Rational};
 use serde_json::Value;
@@ -46,6 +46,30 @@ fn as_arr<'a>(v: &'a Value, what: &str) -> Result<&'a Vec<Value>, VerifyError> {
 
 const U: [&str; 3] = ["u1", "u2", "u3"];
 
+/// Limits of this checker (its work grows with the degree: grids of about degree^2 / 2 points
+/// per prime, one prime per 20 bits of the coefficient bound). The committed DVs have total
+/// degree 12 and 8, 383 and 52 terms, one and two factors.
+const MAX_DV_DEGREE: u32 = 48;
+const MAX_DV_TERMS: usize = 5_000;
+const MAX_FACTORS: usize = 32;
+/// Witness lists longer than this are refused (each entry costs a check).
+const MAX_LIST: usize = 64;
+
+fn within_dv_limits(p: &MPoly, what: &str) -> Result<(), VerifyError> {
+    if p.degree().unwrap_or(0) > MAX_DV_DEGREE || p.num_terms() > MAX_DV_TERMS {
+        return Err(mal(format!("{what}: above the DV checker's limits (total degree {MAX_DV_DEGREE}, {MAX_DV_TERMS} terms)")));
+    }
+    Ok(())
+}
+
+fn bounded_list<'a>(v: &'a Value, what: &str) -> Result<&'a Vec<Value>, VerifyError> {
+    let a = as_arr(v, what)?;
+    if a.len() > MAX_LIST {
+        return Err(mal(format!("{what}: {} entries, above the limit of {MAX_LIST}", a.len())));
+    }
+    Ok(a)
+}
+
 /// Checks a certificate of this kind; Ok carries a one-line summary.
 pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let t = std::time::Instant::now();
@@ -58,14 +82,20 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     if vars != U {
         return Err(mal("vars must be [\"u1\", \"u2\", \"u3\"]"));
     }
-    let meaning = as_str(field(v, "variables_meaning")?, "variables_meaning")?;
-    if !meaning.contains("g = h = 1") {
-        return Err(mal("only the unit design g = h = 1 is supported"));
-    }
-    let parse = |s: &str, what: &str| parse_poly(s, &U).map_err(|e| mal(format!("{what}: {e:?}")));
+    // The design is read from g and h and the model rebuilt from it (`variables_meaning` is
+    // text for people and is not read).
+    let design = super::input::read_design(v)?;
+    let parse = |s: &str, what: &str| super::input::parse_poly_bounded(s, &U, what);
     let poly = parse(as_str(field(v, "poly")?, "poly")?, "poly")?;
-    let factors: Vec<MPoly> =
-        as_arr(field(v, "factors")?, "factors")?.iter().map(|f| parse(as_str(f, "factor")?, "factor")).collect::<Result<_, _>>()?;
+    within_dv_limits(&poly, "poly")?;
+    let factor_list = as_arr(field(v, "factors")?, "factors")?;
+    if factor_list.len() > MAX_FACTORS {
+        return Err(mal(format!("{} factors, above the limit of {MAX_FACTORS}", factor_list.len())));
+    }
+    let factors: Vec<MPoly> = factor_list.iter().map(|f| parse(as_str(f, "factor")?, "factor")).collect::<Result<_, _>>()?;
+    for f in &factors {
+        within_dv_limits(f, "factor")?;
+    }
     // 1. product, distinct, integer primitive
     if factors.is_empty() {
         return Err(inv("no factors"));
@@ -100,7 +130,7 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
         })?;
     }
     // 3.-5. membership
-    let sys = dkp_system(&Design::unit(), om);
+    let sys = dkp_system(&design, om);
     let m = field(field(v, "checks")?, "membership")?;
     if m.is_null() {
         return Err(inv("no membership proof in the certificate"));
@@ -108,7 +138,7 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let (dom, primes, grid_pts) = check_dominant(&sys, &factors, field(m, "dominant")?)?;
     let planes = check_vertical(&sys, &factors, field(m, "vertical")?)?;
     let mut covered = vec![false; factors.len()];
-    for w in as_arr(field(m, "surfaces")?, "surfaces")? {
+    for w in bounded_list(field(m, "surfaces")?, "surfaces")? {
         let i = check_surface(&sys, w, dom, &planes, factors.len())?;
         covered[i] = true;
     }
@@ -116,7 +146,8 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
         return Err(inv(format!("factor {i} has no surface witness (its zero set might not be in the DV)")));
     }
     Ok(format!(
-        "dv certificate {om}: {} irreducible factor(s), degree {}; d3^e f{dom}(F) in (N, D) checked mod {primes} primes on {grid_pts} grid points each; vertical planes {:?}; minimal; {:.2} s",
+        "dv certificate {om}, design {}: {} irreducible factor(s), degree {}; d3^e f{dom}(F) in (N, D) checked mod {primes} primes on {grid_pts} grid points each; vertical planes {:?}; minimal; {:.2} s",
+        super::input::design_text(&design),
         factors.len(),
         poly.degree().unwrap_or(0),
         planes.iter().map(|(k, f)| format!("{}=0 -> f{f}", om.unknowns()[*k])).collect::<Vec<_>>(),
@@ -442,7 +473,7 @@ fn check_irreducible(f: &MPoly, w: &Value) -> Result<(), VerifyError> {
         }
         return Ok(());
     }
-    let steps = as_arr(field(w, "content_steps")?, "content_steps")?;
+    let steps = bounded_list(field(w, "content_steps")?, "content_steps")?;
     for y in (0..3).filter(|&y| y != x) {
         if coeffs.iter().all(|c| c.degree_in(y).unwrap_or(0) == 0) {
             continue; // all coefficients free of y: the content is too
@@ -814,7 +845,7 @@ fn check_dominant(sys: &DkpSystem, factors: &[MPoly], d: &Value) -> Result<(usiz
     if as_u64(field(d, "grid_degree")?, "grid_degree")? != delta as u64 {
         return Err(inv(format!("recorded grid_degree differs from the recomputed {delta}")));
     }
-    let primes: Vec<u64> = as_arr(field(d, "primes")?, "primes")?.iter().map(|p| as_u64(p, "prime")).collect::<Result<_, _>>()?;
+    let primes: Vec<u64> = bounded_list(field(d, "primes")?, "primes")?.iter().map(|p| as_u64(p, "prime")).collect::<Result<_, _>>()?;
     let mut prod = Integer::from(1);
     for (k, &p) in primes.iter().enumerate() {
         if !is_prime(p) || p < 1 << 20 || primes[..k].contains(&p) {
@@ -884,7 +915,7 @@ fn check_vertical(sys: &DkpSystem, factors: &[MPoly], v: &Value) -> Result<Vec<(
     if g.is_zero() || !g.is_constant() {
         return Err(inv("the coefficients of D may vanish together on a curve outside the planes"));
     }
-    let recorded = as_arr(field(v, "planes")?, "vertical.planes")?;
+    let recorded = bounded_list(field(v, "planes")?, "vertical.planes")?;
     if recorded.len() != planes.len() {
         return Err(inv(format!("vertical planes: recorded {}, found {}", recorded.len(), planes.len())));
     }

@@ -245,3 +245,18 @@ pub fn rem_monic_in(p: &MPoly, m: &MPoly, var: usize) -> MPoly {
     c.truncate(dm);
     MPoly::from_coeffs_in(n, var, &c)
 }
+
+/// The methods of [`MPoly`] for exact division and remainders live here, beside their algorithms, so that
+/// `mpoly.rs` (the type) does not import the modules built on it.
+impl MPoly {
+    /// `Some(q)` with self = q * d exactly, or `None` when d does not divide self.
+    pub fn div_exact(&self, d: &MPoly) -> Option<MPoly> {
+        div_exact_lex(self, d)
+    }
+    /// Remainder of self modulo `m`, where m is monic in `var` (leading coefficient 1 as a
+    /// polynomial in var): the result has degree in var below deg_var(m). Used for N and s^2 - 3.
+    /// Panics when m is not monic in var.
+    pub fn rem_monic(&self, m: &MPoly, var: usize) -> MPoly {
+        rem_monic_in(self, m, var)
+    }
+}

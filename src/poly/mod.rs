@@ -19,6 +19,7 @@ pub mod parse;
 pub mod matrix;
 pub mod upoly;
 pub mod modgcd;
+pub mod primes;
 
 pub use mpoly::{MPoly, Monomial};
 pub use parse::{parse_poly, NamedPoly, ParseError};

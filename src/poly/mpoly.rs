@@ -243,16 +243,6 @@ impl MPoly {
         let inv = c.recip();
         self.scale(&inv)
     }
-    /// `Some(q)` with self = q * d exactly, or `None` when d does not divide self.
-    pub fn div_exact(&self, d: &MPoly) -> Option<MPoly> {
-        super::division::div_exact_lex(self, d)
-    }
-    /// Remainder of self modulo `m`, where m is monic in `var` (leading coefficient 1 as a
-    /// polynomial in var): the result has degree in var below deg_var(m). Used for N and s^2 - 3.
-    /// Panics when m is not monic in var.
-    pub fn rem_monic(&self, m: &MPoly, var: usize) -> MPoly {
-        super::division::rem_monic_in(self, m, var)
-    }
     /// Coefficients of self as a polynomial in `var`: out[k] is the coefficient of var^k
     /// (polynomials in the same nvars, free of var). The vector has deg_var(self) + 1 entries
     /// (the last one nonzero), and is empty for the zero polynomial.
@@ -285,24 +275,6 @@ impl MPoly {
             out.add_term(f, c.clone());
         }
         out
-    }
-    /// Resultant with respect to `var` (subresultant PRS, exact). It equals the determinant of
-    /// the Sylvester matrix of (self, other) in var (rows of self first), i.e.
-    /// lc(self)^deg(other) * prod other(alpha) over the roots alpha of self. Zero when either
-    /// polynomial is zero; 1 when both are free of var.
-    pub fn resultant(&self, other: &MPoly, var: usize) -> MPoly {
-        super::resultant::resultant_subresultant_prs(self, other, var)
-    }
-    /// Discriminant with respect to `var`: for p of degree n >= 1 in var with leading
-    /// coefficient a_n, disc(p) = (-1)^(n(n-1)/2) * res(p, dp/dvar) / a_n, so that
-    /// disc(a x^2 + b x + c) = b^2 - 4ac and disc = a_n^(2n-2) prod_{i<j} (alpha_i - alpha_j)^2.
-    /// By convention the discriminant of a polynomial free of var is 1 and of zero is 0.
-    pub fn discriminant(&self, var: usize) -> MPoly {
-        super::resultant::discriminant_via_resultant(self, var)
-    }
-    /// Prints with the given variable names in the parser's syntax.
-    pub fn to_string_with(&self, names: &[&str]) -> String {
-        super::parse::format_poly(self, names)
     }
 }
 

@@ -451,3 +451,12 @@ impl NamedPoly {
         parse_poly(&self.poly, &names)
     }
 }
+
+/// The methods of [`MPoly`] for printing live here, beside their algorithms, so that
+/// `mpoly.rs` (the type) does not import the modules built on it.
+impl MPoly {
+    /// Prints with the given variable names in the parser's syntax.
+    pub fn to_string_with(&self, names: &[&str]) -> String {
+        format_poly(self, names)
+    }
+}

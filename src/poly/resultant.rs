@@ -148,3 +148,22 @@ pub fn discriminant_via_resultant(p: &MPoly, var: usize) -> MPoly {
         d
     }
 }
+
+/// The methods of [`MPoly`] for resultants and discriminants live here, beside their algorithms, so that
+/// `mpoly.rs` (the type) does not import the modules built on it.
+impl MPoly {
+    /// Resultant with respect to `var` (subresultant PRS, exact). It equals the determinant of
+    /// the Sylvester matrix of (self, other) in var (rows of self first), i.e.
+    /// lc(self)^deg(other) * prod other(alpha) over the roots alpha of self. Zero when either
+    /// polynomial is zero; 1 when both are free of var.
+    pub fn resultant(&self, other: &MPoly, var: usize) -> MPoly {
+        resultant_subresultant_prs(self, other, var)
+    }
+    /// Discriminant with respect to `var`: for p of degree n >= 1 in var with leading
+    /// coefficient a_n, disc(p) = (-1)^(n(n-1)/2) * res(p, dp/dvar) / a_n, so that
+    /// disc(a x^2 + b x + c) = b^2 - 4ac and disc = a_n^(2n-2) prod_{i<j} (alpha_i - alpha_j)^2.
+    /// By convention the discriminant of a polynomial free of var is 1 and of zero is 0.
+    pub fn discriminant(&self, var: usize) -> MPoly {
+        discriminant_via_resultant(self, var)
+    }
+}

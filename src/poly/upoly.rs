@@ -663,7 +663,7 @@ fn gcd_modular_primitive(a: &UPoly, b: &UPoly) -> UPoly {
 pub(crate) mod modp {
     use super::UPoly;
 
-    /// Primes below 2^32, descending, by deterministic Miller-Rabin (bases 2, 7, 61).
+    /// Primes below 2^32, descending (primality: `crate::poly::primes`).
     pub struct PrimeIter {
         next: u64,
     }
@@ -682,6 +682,7 @@ pub(crate) mod modp {
             }
         }
     }
+    pub use crate::poly::primes::is_prime_u64 as is_prime;
     fn pow_mod(mut b: u64, mut e: u64, m: u64) -> u64 {
         let mut r = 1u64;
         b %= m;
@@ -693,36 +694,6 @@ pub(crate) mod modp {
             e >>= 1;
         }
         r
-    }
-    pub fn is_prime(n: u64) -> bool {
-        if n < 2 {
-            return false;
-        }
-        for p in [2u64, 3, 5, 7, 11, 13, 61] {
-            if n % p == 0 {
-                return n == p;
-            }
-        }
-        let mut d = n - 1;
-        let mut s = 0;
-        while d % 2 == 0 {
-            d /= 2;
-            s += 1;
-        }
-        'outer: for a in [2u64, 7, 61] {
-            let mut x = pow_mod(a, d, n);
-            if x == 1 || x == n - 1 {
-                continue;
-            }
-            for _ in 1..s {
-                x = x * x % n;
-                if x == n - 1 {
-                    continue 'outer;
-                }
-            }
-            return false;
-        }
-        true
     }
     pub fn inv(a: u64, p: u64) -> u64 {
         pow_mod(a, p - 2, p)

@@ -10,6 +10,7 @@
 //! - `sturm`: Sturm sequences and root counts, the slow obvious method the isolation is tested
 //!   against.
 
+pub mod bounds;
 pub mod descartes;
 pub mod refine;
 pub mod rational;
@@ -17,7 +18,8 @@ pub mod fastsign;
 pub mod algebraic;
 pub mod sturm;
 
-pub use descartes::{isolate_descartes, isolate_descartes_in, root_bound_pow2, IsolatedRoot};
+pub use bounds::root_bound_pow2;
+pub use descartes::{isolate_descartes, isolate_descartes_in, IsolatedRoot};
 pub use sturm::{count_real_roots_sturm, count_roots_sturm, sturm_sequence};
 pub use algebraic::{real_roots, real_roots_in, AlgebraicReal, RealRoot};
 pub use refine::refine_to_width;

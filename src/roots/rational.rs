@@ -9,7 +9,7 @@
 //! by exact evaluation, so nothing false is reported.
 
 use crate::poly::upoly::{modp, UPoly};
-use crate::roots::descartes::root_bound_pow2;
+use crate::roots::bounds::root_bound_pow2;
 use rug::{Integer, Rational};
 use std::cmp::Ordering;
 

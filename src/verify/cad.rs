@@ -516,6 +516,14 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     if counts.iter().zip(&region_of).any(|(c, r)| c.is_some() && *r == usize::MAX) {
         return Err(invalid("a certified cell is in no region"));
     }
+    // the convenience list of cells with poses, which a reader may take as a claim
+    if let Some(list) = v.get("cells_with_solutions") {
+        let listed: Vec<usize> = list.as_array().ok_or_else(|| malformed("cells_with_solutions is not an array"))?.iter().map(idx).collect::<Result<_, _>>()?;
+        let proven: Vec<usize> = (0..cells.len()).filter(|&i| counts[i].is_some_and(|n| n > 0)).collect();
+        if listed != proven {
+            return Err(invalid("cells_with_solutions is not the list of cells with a certified positive count"));
+        }
+    }
     let by: Vec<String> = summary.iter().map(|(n, k)| format!("{k} with {n} poses")).collect();
     Ok(format!(
         "slice {fixed_name} = {rho} of OM{om} ({}; DV from its verified certificate): {} critical values, {} cells ({certified} certified), {} adjacencies, {} regions ({})",

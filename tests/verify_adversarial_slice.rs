@@ -181,10 +181,14 @@ fn resource_limits_refuse_quickly() {
     let mut v = slice(1);
     v["cells"][0]["sample"][1] = json!("1".repeat(401));
     malformed(verify_value(&v), "digits");
+    // a sample of 200 digits (under the digit limit, over the slice checker's 512 bits)
+    let mut v = slice(1);
+    v["columns"][0]["sample_rho"] = json!(format!("1{}1/1{}", "0".repeat(198), "0".repeat(199)));
+    malformed(verify_value(&v), "more than 512 bits");
     // adjacencies repeated beyond the limit per cell
     let mut v = slice(1);
     let a = v["adjacencies"][0].clone();
-    let n = v["cells"].as_array().unwrap().len() * 8 + 1;
+    let n = v["cells"].as_array().unwrap().len() * 4 + 1;
     v["adjacencies"] = Value::Array(vec![a; n]);
     malformed(verify_value(&v), "adjacencies: above the limit");
     // DV witness lists beyond the limit

@@ -48,9 +48,18 @@ fn get<'a>(v: &'a Value, k: &str) -> Result<&'a Value, VerifyError> {
 fn arr<'a>(v: &'a Value, k: &str) -> Result<&'a Vec<Value>, VerifyError> {
     get(v, k)?.as_array().ok_or_else(|| malformed(format!("{k:?} is not an array")))
 }
+/// Largest size (numerator plus denominator bits) of a number of a slice certificate: every
+/// Sturm count at such a point costs in proportion (the committed slices use at most 209 bits,
+/// an adjacency segment of OM2; samples 35).
+const MAX_NUMBER_BITS: u32 = 512;
+
 fn rat(v: &Value) -> Result<Rational, VerifyError> {
     let s = v.as_str().ok_or_else(|| malformed("expected a rational written as a string"))?;
-    s.parse::<Rational>().map_err(|e| malformed(format!("bad rational {s:?}: {e}")))
+    let r = super::input::parse_rational(s, "a number")?;
+    if r.numer().significant_bits() + r.denom().significant_bits() > MAX_NUMBER_BITS {
+        return Err(malformed(format!("a number of more than {MAX_NUMBER_BITS} bits: above the slice checker's limit")));
+    }
+    Ok(r)
 }
 fn idx(v: &Value) -> Result<usize, VerifyError> {
     v.as_u64().map(|x| x as usize).ok_or_else(|| malformed("expected an index"))
@@ -220,9 +229,10 @@ fn cell_index(g: &UPoly, lo: &Rational, y: &Rational) -> Option<usize> {
 /// coefficients grow with it, and every Sturm sequence after them (the committed slices fix
 /// rho1 = 3).
 const MAX_FIXED_BITS: u32 = 128;
-/// Adjacencies per cell at most (each is a Sturm count; a cylindrical decomposition of a plane
-/// has fewer than 4 per cell: the committed ones 1.6).
-const MAX_ADJACENCIES_PER_CELL: usize = 8;
+/// Adjacencies per cell at most (each is a Sturm count; the committed slices have 1.6 per
+/// cell: a cell of a plane decomposition meets its column neighbours and at most a few cells
+/// across each critical line).
+const MAX_ADJACENCIES_PER_CELL: usize = 4;
 
 /// The DV polynomial of `om` and `design`: the embedded `dv_certificate`, verified here, of the
 /// same mode and design. A slice certificate without one is refused: the polynomial is what

@@ -13,8 +13,11 @@ pub fn verify_certificate_bytes(data: &[u8]) {
     if data.len() > 1 << 20 {
         return;
     }
-    if let Ok(v) = serde_json::from_slice::<serde_json::Value>(data) {
-        let _ = rps3::verify::verify_value(&v);
+    // the same strict reader `rps3 verify FILE` uses (duplicate keys, limits), then the checker
+    if let Ok(text) = std::str::from_utf8(data) {
+        if let Ok(v) = rps3::verify::input::parse_strict(text) {
+            let _ = rps3::verify::verify_value(&v);
+        }
     }
 }
 

@@ -6,17 +6,73 @@
 //! integer square root, and re-runs every test with its own evaluation code: first in f64
 //! outward-rounded intervals (fast), and where that does not decide, in exact rational interval
 //! arithmetic (`super::exact`, a second big-number library). Nothing from `crate::solve` is used.
+//!
+//! Bounded work: the tree's depth and length and the number of solution boxes are limited (the
+//! `MAX_*` constants below, refused as malformed beyond them); every number is one the file writes
+//! (at most `input::MAX_DIGITS` digits), so the stack of pending boxes is at most the depth times
+//! one box. [`Subject`] reads what a DKP certificate is about (design, mode, joint lengths)
+//! strictly, for both DKP checkers.
 
-use super::exact::{from_rug, parse_q, sqrt3_enclosure, sqrt_bounds_bits, to_rug, QI};
+use super::exact::{f64_inner, f64_of, f64_outer, from_rug, parse_q, sqrt3_enclosure, sqrt_bounds_bits, QI};
+use super::input::{design_text, parse_rational};
 use super::VerifyError;
 use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA, DKP_SCHEMA_V1, DKP_SCHEMA_V2};
 use crate::interval::F64I;
 use crate::poly::MPoly;
-use crate::robot::{dkp_system, parse_positive_rational, Design, Om};
+use crate::robot::{dkp_system, Design, Om};
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
+use std::cell::Cell;
 
 const NV: usize = 4;
+
+/// Deepest split of the tree. Measured: 40 (certs/, schema 1), 31 (`rps3 solve --four-unknowns`
+/// on the 402 points of tests/data/dkp_points.csv x 2 OMs), 58 (near-singular joint positions of
+/// the rho1 = 3 slice), 110 (a schema-1 cell certificate in certs/slice_rho1_3_om2.json).
+pub const MAX_TREE_DEPTH: usize = 512;
+/// Most tree tokens. Measured: 4,807 (certs/), 9,223 (the 402 points), 37,167 (a schema-1 cell
+/// certificate of certs/slice_rho1_3_om2.json).
+pub const MAX_TREE_TOKENS: usize = 200_000;
+/// Most solution boxes (the checks pair them: quadratic). At most 16 real solutions exist in a
+/// mode (Table 1 has 16).
+pub const MAX_SOLUTIONS: usize = 64;
+/// Most tests that f64 does not decide and the exact arithmetic must: about 4 ms each at
+/// ordinary joint lengths, 15 ms with 400-digit ones (f64 decides every test of the committed and
+/// the 1,600 measured certificates; the MPFR stage's certificates near the OM1 DV need 402).
+pub const MAX_EXACT_TESTS: usize = 600;
+
+/// What a DKP certificate is about, read strictly from its header: the design (g, h exact
+/// positive rationals written as "p" or "p/q"), the mode (1 or 2) with its unknowns, and the
+/// joint lengths (exact positive rationals, no decimals or exponents). Everything the checker
+/// derives starts from these, and the summary prints them.
+pub(super) struct Subject {
+    pub design: Design,
+    pub om: Om,
+    pub rho: [rug::Rational; 3],
+}
+
+impl Subject {
+    pub(super) fn read(g: &str, h: &str, rho: &[String; 3], om: u8, unknowns: &[String; 4]) -> Result<Subject, VerifyError> {
+        let design = Design::new(parse_rational(g, "g")?, parse_rational(h, "h")?).map_err(malformed)?;
+        let om = Om::from_number(om).ok_or_else(|| malformed(format!("om must be 1 or 2, not {om}")))?;
+        let mut lengths: [rug::Rational; 3] = Default::default();
+        for (i, r) in rho.iter().enumerate() {
+            lengths[i] = parse_rational(r, &format!("rho{}", i + 1))?;
+            if lengths[i] <= 0 {
+                return Err(malformed(format!("rho{} must be positive, not {r}", i + 1)));
+            }
+        }
+        if unknowns.iter().map(String::as_str).ne(om.unknowns().iter().copied()) {
+            return Err(invalid(format!("unknowns {unknowns:?} are not those of OM{}", om.number())));
+        }
+        Ok(Subject { design, om, rho: lengths })
+    }
+    /// "DKP OM1, g = 1, h = 1, rho = (39/10, 81/25, 81/25)": the claim's subject as checked.
+    pub(super) fn text(&self) -> String {
+        let [r1, r2, r3] = &self.rho;
+        format!("DKP OM{}, {}, rho = ({r1}, {r2}, {r3})", self.om.number(), design_text(&self.design))
+    }
+}
 
 fn malformed(m: impl Into<String>) -> VerifyError {
     VerifyError::Malformed(m.into())
@@ -34,14 +90,6 @@ struct Equation {
     fminus: F64I,
 }
 
-fn f64_of(q: &BigRational) -> F64I {
-    F64I::from_rational(&to_rug(q))
-}
-
-fn fi_of(q: &QI) -> F64I {
-    f64_of(&q.lo).hull(f64_of(&q.hi))
-}
-
 impl Equation {
     fn new(p: &MPoly, minus: QI) -> Equation {
         let terms: Vec<([u32; NV], BigRational)> =
@@ -50,7 +98,7 @@ impl Equation {
     }
     fn from_terms(terms: Vec<([u32; NV], BigRational)>, minus: QI) -> Equation {
         let fterms = terms.iter().map(|(e, c)| (*e, f64_of(c))).collect();
-        let fminus = fi_of(&minus);
+        let fminus = f64_outer(&minus);
         Equation { terms, minus, fterms, fminus }
     }
     fn derivative(&self, var: usize) -> Equation {
@@ -102,10 +150,22 @@ struct Instance {
     grads: Vec<Vec<Equation>>,
     /// Q(q) - (a + 2b): E = 3 z^2 + qrest, so 3 z^2 = -qrest on solutions (narrowing of z).
     qrest: Equation,
+    /// How many tests needed the exact arithmetic (f64 did not decide).
+    exact_runs: Cell<usize>,
 }
 
-fn parse_pos(s: &str, what: &str) -> Result<rug::Rational, VerifyError> {
-    parse_positive_rational(s).map_err(|e| malformed(format!("{what}: {e}")))
+impl Instance {
+    /// Runs a test in exact arithmetic, counted against [`MAX_EXACT_TESTS`].
+    fn exact<T>(&self, test: impl FnOnce() -> T) -> T {
+        self.exact_runs.set(self.exact_runs.get() + 1);
+        test()
+    }
+    fn within_budget(&self) -> Result<(), VerifyError> {
+        if self.exact_runs.get() > MAX_EXACT_TESTS {
+            return Err(malformed(format!("more than {MAX_EXACT_TESTS} tests need exact arithmetic (f64 does not decide them): above the limit")));
+        }
+        Ok(())
+    }
 }
 
 fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3], kraw: [usize; NV]) -> Result<Instance, VerifyError> {
@@ -148,7 +208,7 @@ fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3], kraw: [usiz
     ];
     let grads = eqs.iter().map(|q| (0..NV).map(|j| q.derivative(j)).collect()).collect();
     let qrest = Equation::new(&sys.sum_q, QI::point(ab2.clone()));
-    Ok(Instance { eqs, kraw, grads, qrest })
+    Ok(Instance { eqs, kraw, grads, qrest, exact_runs: Cell::new(0) })
 }
 
 /// A box with both exact and f64 (outward) forms.
@@ -160,7 +220,7 @@ struct VBox {
 
 impl VBox {
     fn new(q: [QI; NV]) -> VBox {
-        let f = std::array::from_fn(|i| F64I::new(f64_of(&q[i].lo).lo, f64_of(&q[i].hi).hi));
+        let f = std::array::from_fn(|i| f64_outer(&q[i]));
         VBox { q, f }
     }
     fn inside(&self, o: &VBox) -> bool {
@@ -281,10 +341,10 @@ fn narrowed_leaf_holds(
             }
         }
     }
-    match narrow_exact(inst, &b.q) {
+    inst.exact(|| match narrow_exact(inst, &b.q) {
         None => true,
         Some(nq) => test_exact(&nq),
-    }
+    })
 }
 
 /// Row `i` of the Krawczyk operator over the box `bf` (which must hold the center `y`) misses
@@ -359,12 +419,12 @@ fn centred_misses_exact(eq: &Equation, grads: &[Equation], x: &[QI; NV], m: &[Bi
 }
 
 /// Natural extension misses 0 (fast path, then exact).
-fn excludes(eq: &Equation, b: &VBox) -> bool {
-    !eq.eval_f64(&b.f).contains_zero() || !eq.eval_exact(&b.q).contains_zero()
+fn excludes(inst: &Instance, eq: &Equation, b: &VBox) -> bool {
+    !eq.eval_f64(&b.f).contains_zero() || inst.exact(|| !eq.eval_exact(&b.q).contains_zero())
 }
 
 /// Centred form at the exact midpoint misses 0 (fast path, then exact).
-fn excludes_centred(eq: &Equation, grads: &[Equation], b: &VBox) -> bool {
+fn excludes_centred(inst: &Instance, eq: &Equation, grads: &[Equation], b: &VBox) -> bool {
     let m: [BigRational; NV] = std::array::from_fn(|i| b.q[i].mid());
     // f64 path: the midpoint enclosed in a tiny interval is still a valid centre.
     let mf: [F64I; NV] = std::array::from_fn(|i| f64_of(&m[i]));
@@ -375,12 +435,14 @@ fn excludes_centred(eq: &Equation, grads: &[Equation], b: &VBox) -> bool {
     if !acc.contains_zero() {
         return true;
     }
-    let mq: [QI; NV] = std::array::from_fn(|i| QI::point(m[i].clone()));
-    let mut acc = eq.eval_exact(&mq);
-    for i in 0..NV {
-        acc = acc.add(&grads[i].eval_exact(&b.q).mul(&b.q[i].sub(&mq[i])));
-    }
-    !acc.contains_zero()
+    inst.exact(|| {
+        let mq: [QI; NV] = std::array::from_fn(|i| QI::point(m[i].clone()));
+        let mut acc = eq.eval_exact(&mq);
+        for i in 0..NV {
+            acc = acc.add(&grads[i].eval_exact(&b.q).mul(&b.q[i].sub(&mq[i])));
+        }
+        !acc.contains_zero()
+    })
 }
 
 /// The Krawczyk operator misses the box in some coordinate (center: the exact midpoint).
@@ -390,7 +452,7 @@ fn krawczyk_excludes(inst: &Instance, b: &VBox, yy: &[[BigRational; NV]; NV]) ->
     if (0..NV).any(|i| kf[i].hi < b.f[i].lo || kf[i].lo > b.f[i].hi) {
         return true;
     }
-    let k = krawczyk_image_exact(inst, b, &y, yy);
+    let k = inst.exact(|| krawczyk_image_exact(inst, b, &y, yy));
     (0..NV).any(|i| k[i].hi < b.q[i].lo || k[i].lo > b.q[i].hi)
 }
 
@@ -439,13 +501,15 @@ fn krawczyk_image_exact(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[
         .collect()
 }
 
-/// The Krawczyk test K(X) in int(X) with the recorded center y and preconditioner Y.
+/// The Krawczyk test K(X) in int(X) with the recorded center y and preconditioner Y. The f64
+/// image is computed over the outward box (it holds K(X)) and compared with the inward one: inside
+/// the outward box alone would prove a solution in that box, which can be an ulp larger than X.
 fn krawczyk(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> bool {
     let kf = krawczyk_image_f64(inst, b, y, yy);
-    if (0..NV).all(|i| kf[i].interior_of(b.f[i])) {
+    if (0..NV).all(|i| f64_inner(&b.q[i]).is_some_and(|inner| kf[i].interior_of(inner))) {
         return true;
     }
-    let k = krawczyk_image_exact(inst, b, y, yy);
+    let k = inst.exact(|| krawczyk_image_exact(inst, b, y, yy));
     (0..NV).all(|i| k[i].interior_of(&b.q[i]))
 }
 
@@ -459,6 +523,7 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     if schema == Some(crate::cert::DKP_SCHEMA_V4) || schema == Some(crate::cert::DKP_SCHEMA_V5) {
         return super::dkp_reduced::verify(v);
     }
+    super::input::read_om(v, "om")?;
     let cert: DkpCertificate =
         serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a DKP certificate: {e}")))?;
     verify_certificate(&cert)
@@ -479,19 +544,19 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
     if !schema2 && cert.schema != DKP_SCHEMA_V1 {
         return Err(malformed(format!("schema {:?} is none of {DKP_SCHEMA:?}, {DKP_SCHEMA_V2:?}, {DKP_SCHEMA_V1:?}", cert.schema)));
     }
-    let g = parse_pos(&cert.g, "g")?;
-    let h = parse_pos(&cert.h, "h")?;
-    let design = Design::new(g, h.clone()).map_err(malformed)?;
-    let rho: [rug::Rational; 3] = [parse_pos(&cert.rho[0], "rho1")?, parse_pos(&cert.rho[1], "rho2")?, parse_pos(&cert.rho[2], "rho3")?];
-    let om = Om::from_number(cert.om).ok_or_else(|| malformed(format!("unknown operation mode {}", cert.om)))?;
-    if cert.unknowns.iter().map(String::as_str).ne(om.unknowns().iter().copied()) {
-        return Err(invalid(format!("unknowns {:?} are not those of OM{}", cert.unknowns, cert.om)));
+    let subject = Subject::read(&cert.g, &cert.h, &cert.rho, cert.om, &cert.unknowns)?;
+    let (rho, h) = (&subject.rho, &subject.design.h);
+    if cert.solutions.len() > MAX_SOLUTIONS {
+        return Err(malformed(format!("{} solution boxes: above the limit of {MAX_SOLUTIONS}", cert.solutions.len())));
     }
-    let inst = build_instance(&design, om, &rho, if schema3 { [5, 4, 7, 3] } else { [0, 1, 2, 3] })?;
+    if cert.tree.len() > MAX_TREE_TOKENS {
+        return Err(malformed(format!("a tree of {} tokens: above the limit of {MAX_TREE_TOKENS}", cert.tree.len())));
+    }
+    let inst = build_instance(&subject.design, subject.om, rho, if schema3 { [5, 4, 7, 3] } else { [0, 1, 2, 3] })?;
 
     // 1. The domain holds every real solution: |z| <= min rho_i + h, |q_i| <= 1.
     let domain: Vec<QI> = (0..NV).map(|i| parse_pair(&cert.domain[i], "domain")).collect::<Result<_, _>>()?;
-    let zb = from_rug(rho.iter().min().expect("three")) + from_rug(&h);
+    let zb = from_rug(rho.iter().min().expect("three")) + from_rug(h);
     if domain[0].lo > -zb.clone() || domain[0].hi < zb {
         return Err(invalid("the domain does not contain |z| <= min rho_i + h"));
     }
@@ -527,6 +592,7 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
         if !krawczyk(&inst, &b, &y, &yy) {
             return Err(invalid(format!("solution {j}: the Krawczyk test fails")));
         }
+        inst.within_budget()?;
         sols.push(b);
     }
     for j in 0..n {
@@ -546,9 +612,10 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
     let root = VBox::new(std::array::from_fn(|i| domain[i].clone()));
     let mut pos = 0usize;
     let mut leaves = 0usize;
-    // explicit stack of boxes still to be covered, in preorder
-    let mut stack: Vec<VBox> = vec![root];
-    while let Some(b) = stack.pop() {
+    // explicit stack of boxes still to be covered, in preorder, with their depths
+    let mut stack: Vec<(VBox, usize)> = vec![(root, 0)];
+    while let Some((b, depth)) = stack.pop() {
+        inst.within_budget()?;
         let tok = tokens.get(pos).ok_or_else(|| invalid("the tree ends before the domain is covered"))?;
         pos += 1;
         match tok {
@@ -560,23 +627,26 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
                 if !(b.q[*d].lo < at && at < b.q[*d].hi) {
                     return Err(invalid(format!("split point {v} outside the box")));
                 }
+                if depth >= MAX_TREE_DEPTH {
+                    return Err(malformed(format!("the tree is deeper than the limit of {MAX_TREE_DEPTH} splits")));
+                }
                 let mut lo = b.q.clone();
                 let mut hi = b.q.clone();
                 lo[*d] = QI::new(b.q[*d].lo.clone(), at.clone());
                 hi[*d] = QI::new(at, b.q[*d].hi.clone());
-                stack.push(VBox::new(hi));
-                stack.push(VBox::new(lo));
+                stack.push((VBox::new(hi), depth + 1));
+                stack.push((VBox::new(lo), depth + 1));
             }
             TreeToken::Excluded(e) => {
                 let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
-                if !excludes(eq, &b) {
+                if !excludes(&inst, eq, &b) {
                     return Err(invalid(format!("leaf {pos}: equation {e} does not exclude its box")));
                 }
                 leaves += 1;
             }
             TreeToken::ExcludedCentred(e) => {
                 let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
-                if !excludes_centred(eq, &inst.grads[*e], &b) {
+                if !excludes_centred(&inst, eq, &inst.grads[*e], &b) {
                     return Err(invalid(format!("leaf {pos}: the centred form of equation {e} does not exclude its box")));
                 }
                 leaves += 1;
@@ -649,6 +719,7 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
             }
         }
     }
+    inst.within_budget()?;
     if pos != tokens.len() {
         return Err(invalid("the tree has tokens left after the domain is covered"));
     }
@@ -662,8 +733,5 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
             n / 2
         )));
     }
-    Ok(format!(
-        "DKP OM{} at rho = ({}, {}, {}): exactly {} real solutions = {} poses ({} leaves checked)",
-        cert.om, cert.rho[0], cert.rho[1], cert.rho[2], n, n / 2, leaves
-    ))
+    Ok(format!("{}: exactly {} real solutions = {} poses ({} leaves checked)", subject.text(), n, n / 2, leaves))
 }

@@ -6,14 +6,22 @@
 //! v^2 = 1 - u^2 - w^2 and z^2 = ((a + 2b) - T) / 3 for the roles the certificate names, checks the
 //! shape G1 - a = alpha z u v + R1(w^2, u^2), G3 = w (beta z u + v M(w^2, u^2)) with alpha, beta
 //! nonzero, builds C1 and C3 with its own big-rational arithmetic (num-rational), and re-runs every
-//! leaf and Krawczyk test in exact rational interval arithmetic. Nothing from `crate::solve` is
-//! used. Why the count is 4 per solution box: docs/certificates.md ("schema 4").
+//! leaf and Krawczyk test: first in outward-rounded f64 intervals (fast), and only where that does
+//! not decide, in exact rational interval arithmetic (`super::exact`) — one formula for both
+//! ([`Forms`] over [`Enclosure`]). Nothing from `crate::solve` is used. Why the count is 4 per
+//! solution box: docs/certificates.md ("schema 4").
+//!
+//! Bounded work: the trees' depth and length and the number of boxes are limited (the `MAX_*`
+//! constants below, refused as malformed beyond them); with a bounded depth the boxes' numbers
+//! stay bounded, and the stack of pending boxes holds at most one box per level.
 
-use super::exact::{from_rug, parse_q, QI};
+use super::dkp::Subject;
+use super::exact::{from_rug, parse_q, Enclosure, QI};
 use super::VerifyError;
 use crate::cert::dkp_reduced::{ReducedDkpCertificate, TreeTokens, DKP_SCHEMA_V4, DKP_SCHEMA_V5};
+use crate::interval::F64I;
 use crate::poly::MPoly;
-use crate::robot::{algebra, dkp_system, parse_positive_rational, Design, Om};
+use crate::robot::{algebra, dkp_system, Design, Om};
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 use std::collections::BTreeMap;
@@ -78,14 +86,6 @@ impl Bi {
             }
         }
         r
-    }
-    /// Exact natural interval extension over a box (W, U).
-    fn eval(&self, b: &[QI; 2]) -> QI {
-        let mut acc = QI::point(BigRational::zero());
-        for ((i, j), a) in &self.0 {
-            acc = acc.add(&b[0].powi(*i).mul(&b[1].powi(*j)).scale(a));
-        }
-        acc
     }
 }
 
@@ -194,97 +194,266 @@ fn build(design: &Design, om: Om, rho: &[rug::Rational; 3], roles: [usize; 3]) -
     Ok(Reduced { c1, c3, grads, hess, zsq, r1, m, alpha_sq, beta_sq, two_beta_over_alpha, c2, alpha, beta, c_zero, line, line_d })
 }
 
-impl Reduced {
-    fn eq(&self, k: usize) -> &Bi {
-        if k == 0 { &self.c1 } else { &self.c3 }
+
+/// Deepest split of the 2D tree and of the line tree. Measured: 16 (certs/), 32 (`rps3 batch` on
+/// tests/data/dkp_points.csv, 402 points x 2 OMs), 56 (near-singular joint positions of the
+/// rho1 = 3 slice); the producer stops near width 1e-9. A midpoint split adds one bit to the
+/// box's numbers, so the depth also bounds their size, and the stack of pending boxes holds at
+/// most one box per level (memory linear in the depth, not quadratic in the tokens).
+pub const MAX_REDUCED_DEPTH: usize = 256;
+/// Most tokens of the 2D tree, and of the line tree. Measured: 791 (batch), 533 (near-singular);
+/// the producer's own budget is 20,000 boxes.
+pub const MAX_REDUCED_TOKENS: usize = 100_000;
+/// Most solution boxes, and most line roots. Each box holds 4 (or 8) real solutions and there
+/// are at most 16; measured: 4 boxes, 2 roots.
+pub const MAX_REDUCED_SOLUTIONS: usize = 16;
+/// Most tests that f64 does not decide and the exact arithmetic must: under 1 ms each on the
+/// Table 1 certificates, up to 80 ms (a Krawczyk leaf) with 400-digit joint lengths. f64 decides
+/// every test of the committed and the 870 measured certificates.
+pub const MAX_REDUCED_EXACT_TESTS: usize = 100;
+
+/// A polynomial in (W, U) with coefficients enclosed in the interval type I.
+struct Poly2<I> {
+    terms: Vec<(u32, u32, I)>,
+    degrees: (u32, u32),
+}
+
+impl<I: Enclosure> Poly2<I> {
+    fn of(p: &Bi) -> Poly2<I> {
+        let terms: Vec<(u32, u32, I)> = p.0.iter().map(|((i, j), c)| (*i, *j, I::of(c))).collect();
+        let degrees = terms.iter().fold((0, 0), |(a, b), (i, j, _)| (a.max(*i), b.max(*j)));
+        Poly2 { terms, degrees }
     }
-    fn v(b: &[QI; 2]) -> QI {
-        QI::point(BigRational::one()).sub(&b[0]).sub(&b[1])
+    /// The natural interval extension over the box (W, U).
+    fn eval(&self, b: &[I; 2]) -> I {
+        let powers = |x: &I, n: u32| -> Vec<I> { (0..=n).map(|k| x.powi(k)).collect() };
+        let (pw, pu) = (powers(&b[0], self.degrees.0), powers(&b[1], self.degrees.1));
+        let mut terms = self.terms.iter().map(|(i, j, c)| pw[*i as usize].mul(&pu[*j as usize]).scale_by(c));
+        let first = terms.next().unwrap_or_else(|| I::of(&BigRational::zero()));
+        terms.fold(first, |acc, t| acc.add(&t))
     }
-    /// The structured form (the same formula as the producer's, in exact arithmetic).
-    fn structured(&self, b: &[QI; 2], k: usize) -> QI {
-        let v = Self::v(b);
+}
+
+/// The reduced instance's forms in one interval type: outward f64 or exact.
+struct Forms<I> {
+    /// C1, C3 (L, K when c = 0).
+    eqs: [Poly2<I>; 2],
+    grads: [[Poly2<I>; 2]; 2],
+    /// (d/dW d/dW, d/dW d/dU, d/dU d/dU) of each equation.
+    hess: [[Poly2<I>; 3]; 2],
+    zsq: Poly2<I>,
+    r1: Poly2<I>,
+    m: Poly2<I>,
+    /// C1(0, U) and its derivative (the line W = 0, c = 0 only).
+    line: Poly2<I>,
+    line_d: Poly2<I>,
+    alpha_sq: I,
+    beta_sq: I,
+    two_beta_over_alpha: I,
+    c2: I,
+    alpha: I,
+    beta: I,
+    zero: I,
+    one: I,
+    two: I,
+    half: I,
+    c_zero: bool,
+}
+
+impl<I: Enclosure> Forms<I> {
+    fn of(r: &Reduced) -> Forms<I> {
+        let q = |x: &BigRational| I::of(x);
+        let p = Poly2::of;
+        Forms {
+            eqs: [p(&r.c1), p(&r.c3)],
+            grads: r.grads.each_ref().map(|g| g.each_ref().map(p)),
+            hess: r.hess.each_ref().map(|h| h.each_ref().map(p)),
+            zsq: p(&r.zsq),
+            r1: p(&r.r1),
+            m: p(&r.m),
+            line: p(&r.line),
+            line_d: p(&r.line_d),
+            alpha_sq: q(&r.alpha_sq),
+            beta_sq: q(&r.beta_sq),
+            two_beta_over_alpha: q(&r.two_beta_over_alpha),
+            c2: q(&r.c2),
+            alpha: q(&r.alpha),
+            beta: q(&r.beta),
+            zero: q(&BigRational::zero()),
+            one: q(&BigRational::one()),
+            two: q(&BigRational::from_integer(2.into())),
+            half: q(&BigRational::new(1.into(), 2.into())),
+            c_zero: r.c_zero,
+        }
+    }
+    fn v(&self, b: &[I; 2]) -> I {
+        self.one.sub(&b[0]).sub(&b[1])
+    }
+    /// The structured form (the same formula as the producer's).
+    fn structured(&self, b: &[I; 2], k: usize) -> I {
+        let v = self.v(b);
         let pq = b[1].mul(&self.zsq.eval(b));
         let r1 = self.r1.eval(b);
         if self.c_zero {
             let m = self.m.eval(b);
-            return if k == 0 { r1.scale(&self.beta).sub(&v.mul(&m).scale(&self.alpha)) } else { pq.scale(&self.beta_sq).sub(&v.mul(&m.powi(2))) };
+            return if k == 0 { r1.scale_by(&self.beta).sub(&v.mul(&m).scale_by(&self.alpha)) } else { pq.scale_by(&self.beta_sq).sub(&v.mul(&m.powi(2))) };
         }
         if k == 0 {
-            return pq.mul(&v).scale(&self.alpha_sq).sub(&r1.powi(2));
+            return pq.mul(&v).scale_by(&self.alpha_sq).sub(&r1.powi(2));
         }
         let m = self.m.eval(b);
-        let k3 = pq.scale(&self.beta_sq).sub(&r1.mul(&m).scale(&self.two_beta_over_alpha)).add(&v.mul(&m.powi(2)));
-        b[0].mul(&k3).sub(&QI::point(self.c2.clone()))
+        let k3 = pq.scale_by(&self.beta_sq).sub(&r1.mul(&m).scale_by(&self.two_beta_over_alpha)).add(&v.mul(&m.powi(2)));
+        b[0].mul(&k3).sub(&self.c2)
     }
-    fn at(&self, k: usize, m: &[BigRational; 2]) -> QI {
-        self.eq(k).eval(&[QI::point(m[0].clone()), QI::point(m[1].clone())])
-    }
-    fn centred(&self, b: &[QI; 2], k: usize, m: &[BigRational; 2]) -> QI {
-        let mut acc = self.at(k, m);
+    /// Centred form C_k(m) + sum_d dC_k/dx_d(X) (X_d - m_d), m in X.
+    fn centred(&self, b: &[I; 2], k: usize, m: &[I; 2]) -> I {
+        let mut acc = self.eqs[k].eval(m);
         for d in 0..2 {
-            acc = acc.add(&self.grads[k][d].eval(b).mul(&b[d].sub(&QI::point(m[d].clone()))));
+            acc = acc.add(&self.grads[k][d].eval(b).mul(&b[d].sub(&m[d])));
         }
         acc
     }
     /// Taylor form C(m) + grad C(m) . d + (H00 d0^2 + 2 H01 d0 d1 + H11 d1^2) / 2, d = X - m,
     /// H over X (Taylor's theorem on the segment from m, inside the convex box).
-    fn taylor(&self, b: &[QI; 2], k: usize, m: &[BigRational; 2]) -> QI {
-        let mq = [QI::point(m[0].clone()), QI::point(m[1].clone())];
-        let d0 = b[0].sub(&mq[0]);
-        let d1 = b[1].sub(&mq[1]);
-        let h: Vec<QI> = self.hess[k].iter().map(|p| p.eval(b)).collect();
-        let two = BigRational::from_integer(2.into());
-        let half = BigRational::new(1.into(), 2.into());
-        let quad = h[0].mul(&d0.powi(2)).add(&h[1].mul(&d0.mul(&d1)).scale(&two)).add(&h[2].mul(&d1.powi(2))).scale(&half);
-        let g0 = self.grads[k][0].eval(&mq);
-        let g1 = self.grads[k][1].eval(&mq);
-        self.at(k, m).add(&g0.mul(&d0)).add(&g1.mul(&d1)).add(&quad)
+    fn taylor(&self, b: &[I; 2], k: usize, m: &[I; 2]) -> I {
+        let d0 = b[0].sub(&m[0]);
+        let d1 = b[1].sub(&m[1]);
+        let h: Vec<I> = self.hess[k].iter().map(|p| p.eval(b)).collect();
+        let quad = h[0].mul(&d0.powi(2)).add(&h[1].mul(&d0.mul(&d1)).scale_by(&self.two)).add(&h[2].mul(&d1.powi(2))).scale_by(&self.half);
+        let g0 = self.grads[k][0].eval(m);
+        let g1 = self.grads[k][1].eval(m);
+        self.eqs[k].eval(m).add(&g0.mul(&d0)).add(&g1.mul(&d1)).add(&quad)
     }
     /// K(X) = m - Y f(m) + (I - Y J(X)) (X - m), in the producer's order of operations.
-    fn krawczyk(&self, b: &[QI; 2], m: &[BigRational; 2], y: &[[BigRational; 2]; 2]) -> [QI; 2] {
-        let fm = [self.at(0, m), self.at(1, m)];
-        let j: [[QI; 2]; 2] = std::array::from_fn(|i| std::array::from_fn(|k| self.grads[i][k].eval(b)));
-        let dx: [QI; 2] = std::array::from_fn(|d| b[d].sub(&QI::point(m[d].clone())));
+    fn krawczyk(&self, b: &[I; 2], m: &[I; 2], y: &[[I; 2]; 2]) -> [I; 2] {
+        let fm = [self.eqs[0].eval(m), self.eqs[1].eval(m)];
+        let j: [[I; 2]; 2] = std::array::from_fn(|i| std::array::from_fn(|k| self.grads[i][k].eval(b)));
+        let dx: [I; 2] = std::array::from_fn(|d| b[d].sub(&m[d]));
         std::array::from_fn(|i| {
-            let mut k = QI::point(m[i].clone());
+            let mut k = m[i].clone();
             for r in 0..2 {
-                k = k.sub(&fm[r].scale(&y[i][r]));
+                k = k.sub(&fm[r].scale_by(&y[i][r]));
             }
             for c in 0..2 {
-                let mut e = QI::point(if i == c { BigRational::one() } else { BigRational::zero() });
+                let mut e = if i == c { self.one.clone() } else { self.zero.clone() };
                 for r in 0..2 {
-                    e = e.sub(&j[r][c].scale(&y[i][r]));
+                    e = e.sub(&j[r][c].scale_by(&y[i][r]));
                 }
                 k = k.add(&e.mul(&dx[c]));
             }
             k
         })
     }
-    fn in_open_region(&self, b: &[QI; 2]) -> bool {
-        b[0].lo.is_positive() && b[1].lo.is_positive() && Self::v(b).lo.is_positive() && self.zsq.eval(b).lo.is_positive()
+    fn in_open_region(&self, b: &[I; 2]) -> bool {
+        b[0].is_positive() && b[1].is_positive() && self.v(b).is_positive() && self.zsq.eval(b).is_positive()
+    }
+    /// On the line W = 0 (b[0] = 0): alpha^2 U Zsq (1 - U) - R1^2.
+    fn line_structured(&self, b: &[I; 2]) -> I {
+        let pq = b[1].mul(&self.zsq.eval(b));
+        pq.scale_by(&self.alpha_sq).mul(&self.one.sub(&b[1])).sub(&self.r1.eval(b).powi(2))
+    }
+    /// The 1D Krawczyk image of U (b[1]) with center m and preconditioner y.
+    fn line_krawczyk(&self, b: &[I; 2], m: &I, y: &I) -> I {
+        let mq = [self.zero.clone(), m.clone()];
+        let fm = self.line.eval(&mq);
+        let d = self.line_d.eval(b);
+        m.sub(&fm.scale_by(y)).add(&self.one.sub(&d.scale_by(y)).mul(&b[1].sub(m)))
     }
 }
 
-impl Reduced {
-    fn line_structured(&self, u: &QI) -> QI {
-        let b = [QI::point(BigRational::zero()), u.clone()];
-        let pq = u.mul(&self.zsq.eval(&b));
-        pq.scale(&self.alpha_sq).mul(&QI::point(BigRational::one()).sub(u)).sub(&self.r1.eval(&b).powi(2))
+/// One test on a box (W, U) (on the line W = 0 for the `Line*` tests), with the exact data of its
+/// token.
+enum Test {
+    VNegative,
+    ZsqNegative,
+    Natural(usize),
+    Structured(usize),
+    Centred(usize, [BigRational; 2]),
+    Taylor(usize, [BigRational; 2]),
+    KrawczykMisses([BigRational; 2], [[BigRational; 2]; 2]),
+    InOpenRegion,
+    /// The Krawczyk image lies in the box's interior (a solution box).
+    KrawczykInside([BigRational; 2], [[BigRational; 2]; 2]),
+    LineStructured,
+    LineNatural,
+    LineCentred(BigRational),
+    LineKrawczykMisses(BigRational, BigRational),
+    /// 0 < U < 1, Zsq > 0 and the 1D Krawczyk image in the interval's interior (a line root).
+    LineRoot(BigRational, BigRational),
+}
+
+/// Whether the test holds on `b`, an enclosure in I of the exact box `exact`.
+fn holds<I: Enclosure>(f: &Forms<I>, b: &[I; 2], exact: &[QI; 2], t: &Test) -> bool {
+    let point = |m: &[BigRational; 2]| [I::of(&m[0]), I::of(&m[1])];
+    let matrix = |y: &[[BigRational; 2]; 2]| y.each_ref().map(|row| row.each_ref().map(I::of));
+    match t {
+        Test::VNegative => f.v(b).is_negative(),
+        Test::ZsqNegative => f.zsq.eval(b).is_negative(),
+        Test::Natural(k) => !f.eqs[*k].eval(b).contains_zero(),
+        Test::Structured(k) => !f.structured(b, *k).contains_zero(),
+        Test::Centred(k, m) => !f.centred(b, *k, &point(m)).contains_zero(),
+        Test::Taylor(k, m) => !f.taylor(b, *k, &point(m)).contains_zero(),
+        Test::KrawczykMisses(m, y) => {
+            let k = f.krawczyk(b, &point(m), &matrix(y));
+            (0..2).any(|d| k[d].misses(&b[d]))
+        }
+        Test::InOpenRegion => f.in_open_region(b),
+        Test::KrawczykInside(m, y) => {
+            let k = f.krawczyk(b, &point(m), &matrix(y));
+            (0..2).all(|d| k[d].interior_of_exact(&exact[d]))
+        }
+        Test::LineStructured => !f.line_structured(b).contains_zero(),
+        Test::LineNatural => !f.line.eval(b).contains_zero(),
+        Test::LineCentred(m) => {
+            let mq = [f.zero.clone(), I::of(m)];
+            !f.line.eval(&mq).add(&f.line_d.eval(b).mul(&b[1].sub(&mq[1]))).contains_zero()
+        }
+        Test::LineKrawczykMisses(m, y) => f.line_krawczyk(b, &I::of(m), &I::of(y)).misses(&b[1]),
+        Test::LineRoot(m, y) => {
+            b[1].is_positive()
+                && f.one.sub(&b[1]).is_positive()
+                && f.zsq.eval(b).is_positive()
+                && f.line_krawczyk(b, &I::of(m), &I::of(y)).interior_of_exact(&exact[1])
+        }
     }
-    fn line_at(&self, p: &Bi, u: &QI) -> QI {
-        p.eval(&[QI::point(BigRational::zero()), u.clone()])
+}
+
+/// The tests in both arithmetics: f64 first, exact only where f64 does not decide.
+struct Checker {
+    fast: Forms<F64I>,
+    exact: Forms<QI>,
+    /// How many tests needed the exact arithmetic.
+    exact_runs: usize,
+}
+
+impl Checker {
+    /// Whether the test holds; Malformed once more than [`MAX_REDUCED_EXACT_TESTS`] needed the
+    /// exact arithmetic.
+    fn decide(&mut self, b: &[QI; 2], t: &Test) -> Result<bool, VerifyError> {
+        let bf = [F64I::of_interval(&b[0]), F64I::of_interval(&b[1])];
+        if holds(&self.fast, &bf, b, t) {
+            return Ok(true);
+        }
+        self.exact_runs += 1;
+        if self.exact_runs > MAX_REDUCED_EXACT_TESTS {
+            return Err(malformed(format!("more than {MAX_REDUCED_EXACT_TESTS} tests need exact arithmetic (f64 does not decide them): above the limit")));
+        }
+        Ok(holds(&self.exact, b, b, t))
     }
-    fn line_krawczyk(&self, u: &QI, m: &BigRational, y: &BigRational) -> QI {
-        let mq = QI::point(m.clone());
-        let fm = self.line_at(&self.line, &mq);
-        let d = self.line_at(&self.line_d, u);
-        mq.sub(&fm.scale(y)).add(&QI::point(BigRational::one()).sub(&d.scale(y)).mul(&u.sub(&mq)))
+    /// A test on the line W = 0: the box [0, 0] x u.
+    fn decide_line(&mut self, u: &QI, t: &Test) -> Result<bool, VerifyError> {
+        self.decide(&[QI::point(BigRational::zero()), u.clone()], t)
     }
 }
 
 /// Checks the tree of the line W = 0 and its root intervals (c = 0); returns the number of roots.
-fn verify_line(red: &Reduced, tree: &[&str], sols: &[crate::cert::LineSolution], short: bool) -> Result<usize, VerifyError> {
+fn verify_line(ck: &mut Checker, tree: &[&str], sols: &[crate::cert::LineSolution], short: bool) -> Result<usize, VerifyError> {
+    if sols.len() > MAX_REDUCED_SOLUTIONS {
+        return Err(malformed(format!("{} line roots: above the limit of {MAX_REDUCED_SOLUTIONS}", sols.len())));
+    }
+    if tree.len() > MAX_REDUCED_TOKENS {
+        return Err(malformed(format!("a line tree of {} tokens: above the limit of {MAX_REDUCED_TOKENS}", tree.len())));
+    }
     let mut ivs: Vec<QI> = Vec::new();
     for (j, s) in sols.iter().enumerate() {
         let u = parse_pair(&s.interval, "line root interval")?;
@@ -293,24 +462,20 @@ fn verify_line(red: &Reduced, tree: &[&str], sols: &[crate::cert::LineSolution],
         if !(u.lo <= m && m <= u.hi) {
             return Err(invalid(format!("line root {j}: the Krawczyk center is not in the interval")));
         }
-        let zsq = red.line_at(&red.zsq, &u);
-        if !(u.lo.is_positive() && u.hi < BigRational::one() && zsq.lo.is_positive()) {
-            return Err(invalid(format!("line root {j}: the interval is not inside 0 < U < 1, Zsq > 0")));
-        }
-        if !red.line_krawczyk(&u, &m, &y).interior_of(&u) {
-            return Err(invalid(format!("line root {j}: the Krawczyk test fails")));
+        if !ck.decide_line(&u, &Test::LineRoot(m, y))? {
+            return Err(invalid(format!("line root {j}: the interval is not inside 0 < U < 1, Zsq > 0, or the Krawczyk test fails")));
         }
         if ivs.iter().any(|o| o.lo < u.hi && u.lo < o.hi) {
             return Err(invalid(format!("line root {j} overlaps another")));
         }
         ivs.push(u);
     }
-    let mut stack = vec![QI::new(BigRational::zero(), BigRational::one())];
+    let mut stack = vec![(QI::new(BigRational::zero(), BigRational::one()), 0usize)];
     let mut p = 0usize;
-    while let Some(u) = stack.pop() {
+    while let Some((u, depth)) = stack.pop() {
         let tok = *tree.get(p).ok_or_else(|| invalid("the line tree ends before [0, 1] is covered"))?;
         p += 1;
-        let ok = if tok == "s" || tok.starts_with("s:") {
+        let test = if tok == "s" || tok.starts_with("s:") {
             let at = match tok.strip_prefix("s:") {
                 Some(at) => parse_q(at).map_err(malformed)?,
                 None if short => u.midpoint(),
@@ -319,15 +484,18 @@ fn verify_line(red: &Reduced, tree: &[&str], sols: &[crate::cert::LineSolution],
             if !(u.lo < at && at < u.hi) {
                 return Err(invalid(format!("line split point {at} outside the interval")));
             }
-            stack.push(QI::new(at.clone(), u.hi.clone()));
-            stack.push(QI::new(u.lo.clone(), at));
+            if depth >= MAX_REDUCED_DEPTH {
+                return Err(malformed(format!("the line tree is deeper than the limit of {MAX_REDUCED_DEPTH} splits")));
+            }
+            stack.push((QI::new(at.clone(), u.hi.clone()), depth + 1));
+            stack.push((QI::new(u.lo.clone(), at), depth + 1));
             continue;
         } else if tok == "z" {
-            red.line_at(&red.zsq, &u).hi.is_negative()
+            Test::ZsqNegative
         } else if tok == "t" {
-            !red.line_structured(&u).contains_zero()
+            Test::LineStructured
         } else if tok == "e" {
-            !red.line_at(&red.line, &u).contains_zero()
+            Test::LineNatural
         } else if tok == "c" || tok.starts_with("c:") {
             let m = match tok.strip_prefix("c:") {
                 Some(m) => parse_q(m).map_err(malformed)?,
@@ -337,8 +505,7 @@ fn verify_line(red: &Reduced, tree: &[&str], sols: &[crate::cert::LineSolution],
             if !(u.lo <= m && m <= u.hi) {
                 return Err(invalid(format!("line leaf {p}: the center is not in the interval")));
             }
-            let mq = QI::point(m);
-            !red.line_at(&red.line, &mq).add(&red.line_at(&red.line_d, &u).mul(&u.sub(&mq))).contains_zero()
+            Test::LineCentred(m)
         } else if let Some(body) = tok.strip_prefix("n:") {
             let mut v = parse_list_of(body, if short { &[2, 1] } else { &[2] }, p)?;
             if v.len() == 1 {
@@ -347,16 +514,19 @@ fn verify_line(red: &Reduced, tree: &[&str], sols: &[crate::cert::LineSolution],
             if !(u.lo <= v[0] && v[0] <= u.hi) {
                 return Err(invalid(format!("line leaf {p}: the center is not in the interval")));
             }
-            let k = red.line_krawczyk(&u, &v[0], &v[1]);
-            k.hi < u.lo || u.hi < k.lo
+            let y = v.pop().expect("two numbers");
+            Test::LineKrawczykMisses(v.pop().expect("two numbers"), y)
         } else if let Some(j) = tok.strip_prefix('l') {
             let j: usize = j.parse().map_err(|_| malformed(format!("bad line token {tok:?}")))?;
             let s = ivs.get(j).ok_or_else(|| malformed(format!("no line root {j}")))?;
-            u.subset_of(s)
+            if !u.subset_of(s) {
+                return Err(invalid(format!("line leaf {p}: the test {tok} does not hold on its interval")));
+            }
+            continue;
         } else {
             return Err(malformed(format!("bad line token {tok:?}")));
         };
-        if !ok {
+        if !ck.decide_line(&u, &test)? {
             return Err(invalid(format!("line leaf {p}: the test {tok} does not hold on its interval")));
         }
     }
@@ -394,10 +564,6 @@ fn parse_list_of(body: &str, ns: &[usize], pos: usize) -> Result<Vec<BigRational
     Ok(v)
 }
 
-fn parse_list(body: &str, n: usize, pos: usize) -> Result<Vec<BigRational>, VerifyError> {
-    parse_list_of(body, &[n], pos)
-}
-
 /// The forms with a center m (centred, Taylor, Krawczyk) bound f over X only when m lies in X
 /// (the mean value and Taylor theorems run along the segment from m).
 fn center_inside(b: &[QI; 2], m: &[BigRational], p: usize) -> Result<(), VerifyError> {
@@ -412,8 +578,13 @@ fn interiors_meet(a: &[QI; 2], b: &[QI; 2]) -> bool {
     (0..2).all(|d| a[d].lo < b[d].hi && b[d].lo < a[d].hi)
 }
 
+fn pair(v: &[BigRational]) -> [BigRational; 2] {
+    [v[0].clone(), v[1].clone()]
+}
+
 /// Checks a reduced DKP certificate (JSON value).
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
+    super::input::read_om(v, "om")?;
     let cert: ReducedDkpCertificate =
         serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a reduced DKP certificate: {e}")))?;
     verify_certificate(&cert)
@@ -434,21 +605,23 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
             return Err(malformed(format!("schema {}: the line tree is not written as that schema writes it", cert.schema)));
         }
     }
-    let pos = |s: &str, what: &str| parse_positive_rational(s).map_err(|e| malformed(format!("{what}: {e}")));
-    let design = Design::new(pos(&cert.g, "g")?, pos(&cert.h, "h")?).map_err(malformed)?;
-    let rho: [rug::Rational; 3] = [pos(&cert.rho[0], "rho1")?, pos(&cert.rho[1], "rho2")?, pos(&cert.rho[2], "rho3")?];
-    let om = Om::from_number(cert.om).ok_or_else(|| malformed(format!("unknown operation mode {}", cert.om)))?;
-    if cert.unknowns.iter().map(String::as_str).ne(om.unknowns().iter().copied()) {
-        return Err(invalid(format!("unknowns {:?} are not those of OM{}", cert.unknowns, cert.om)));
+    let subject = Subject::read(&cert.g, &cert.h, &cert.rho, cert.om, &cert.unknowns)?;
+    let om = subject.om;
+    if cert.solutions.len() > MAX_REDUCED_SOLUTIONS {
+        return Err(malformed(format!("{} solution boxes: above the limit of {MAX_REDUCED_SOLUTIONS}", cert.solutions.len())));
+    }
+    if cert.tree.len() > MAX_REDUCED_TOKENS {
+        return Err(malformed(format!("a tree of {} tokens: above the limit of {MAX_REDUCED_TOKENS}", cert.tree.len())));
     }
     let mut roles = [0usize; 3];
     for (k, name) in cert.roles.iter().enumerate() {
-        roles[k] = unknown_index(om, name).ok_or_else(|| invalid(format!("role {name:?} is not a quaternion unknown of OM{}", cert.om)))?;
+        roles[k] = unknown_index(om, name).ok_or_else(|| invalid(format!("role {name:?} is not a quaternion unknown of OM{}", om.number())))?;
     }
     if roles[0] == roles[1] || roles[0] == roles[2] || roles[1] == roles[2] {
         return Err(invalid("the roles u, v, w must be three different unknowns"));
     }
-    let red = build(&design, om, &rho, roles)?;
+    let red = build(&subject.design, om, &subject.rho, roles)?;
+    let mut ck = Checker { fast: Forms::of(&red), exact: Forms::of(&red), exact_runs: 0 };
 
     // 1. The domain: every real solution has W = w^2 and U = u^2 in [0, 1].
     let dom = [parse_pair(&cert.domain[0], "domain")?, parse_pair(&cert.domain[1], "domain")?];
@@ -470,11 +643,10 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
             [parse_q(&s.precond[0][0]).map_err(malformed)?, parse_q(&s.precond[0][1]).map_err(malformed)?],
             [parse_q(&s.precond[1][0]).map_err(malformed)?, parse_q(&s.precond[1][1]).map_err(malformed)?],
         ];
-        if !red.in_open_region(&b) {
+        if !ck.decide(&b, &Test::InOpenRegion)? {
             return Err(invalid(format!("solution {j}: the box is not inside the open region W, U, 1 - U - W, Zsq > 0")));
         }
-        let k = red.krawczyk(&b, &m, &y);
-        if !(0..2).all(|d| k[d].interior_of(&b[d])) {
+        if !ck.decide(&b, &Test::KrawczykInside(m, y))? {
             return Err(invalid(format!("solution {j}: the Krawczyk test fails")));
         }
         if let Some(i) = sols.iter().position(|o| interiors_meet(o, &b)) {
@@ -485,10 +657,10 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
 
     // 3. The tree tiles the domain; every leaf is outside the region, excluded, or covered.
     let tree = cert.tree.tokens();
-    let mut stack: Vec<[QI; 2]> = vec![dom];
+    let mut stack: Vec<([QI; 2], usize)> = vec![(dom, 0)];
     let mut p = 0usize;
     let mut leaves = 0usize;
-    while let Some(b) = stack.pop() {
+    while let Some((b, depth)) = stack.pop() {
         let tok = *tree.get(p).ok_or_else(|| invalid("the tree ends before the domain is covered"))?;
         p += 1;
         let (tag, rest) = tok.split_at(tok.char_indices().nth(1).map(|(i, _)| i).unwrap_or(tok.len()));
@@ -497,7 +669,7 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
             "1" => Ok(1usize),
             _ => Err(malformed(format!("leaf {p}: bad equation in {tok:?}"))),
         };
-        let ok = match tag {
+        let test = match tag {
             "s" => {
                 let (d, at) = split_point(rest, short, tok)?;
                 let d: usize = match d {
@@ -512,27 +684,28 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
                 if !(b[d].lo < at && at < b[d].hi) {
                     return Err(invalid(format!("split point {at} outside the box")));
                 }
+                if depth >= MAX_REDUCED_DEPTH {
+                    return Err(malformed(format!("the tree is deeper than the limit of {MAX_REDUCED_DEPTH} splits")));
+                }
                 let (mut lo, mut hi) = (b.clone(), b.clone());
                 lo[d] = QI::new(b[d].lo.clone(), at.clone());
                 hi[d] = QI::new(at, b[d].hi.clone());
-                stack.push(hi);
-                stack.push(lo);
+                stack.push((hi, depth + 1));
+                stack.push((lo, depth + 1));
                 continue;
             }
-            "v" if rest.is_empty() => Reduced::v(&b).hi.is_negative(),
-            "z" if rest.is_empty() => red.zsq.eval(&b).hi.is_negative(),
-            "e" => !red.eq(eq_of(rest)?).eval(&b).contains_zero(),
-            "t" => !red.structured(&b, eq_of(rest)?).contains_zero(),
+            "v" if rest.is_empty() => Test::VNegative,
+            "z" if rest.is_empty() => Test::ZsqNegative,
+            "e" => Test::Natural(eq_of(rest)?),
+            "t" => Test::Structured(eq_of(rest)?),
             "c" | "h" => {
                 let (k, body) = split_point(rest, short, tok)?;
                 let m = match body {
-                    Some(body) => parse_list(body, 2, p)?,
+                    Some(body) => parse_list_of(body, &[2], p)?,
                     None => vec![b[0].midpoint(), b[1].midpoint()],
                 };
                 center_inside(&b, &m, p)?;
-                let m = [m[0].clone(), m[1].clone()];
-                let form = if tag == "c" { red.centred(&b, eq_of(k)?, &m) } else { red.taylor(&b, eq_of(k)?, &m) };
-                !form.contains_zero()
+                if tag == "c" { Test::Centred(eq_of(k)?, pair(&m)) } else { Test::Taylor(eq_of(k)?, pair(&m)) }
             }
             "n" => {
                 let body = rest.strip_prefix(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
@@ -544,17 +717,20 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
                     v.splice(0..0, [b[0].midpoint(), b[1].midpoint()]);
                 }
                 center_inside(&b, &v[..2], p)?;
-                let k = red.krawczyk(&b, &[v[0].clone(), v[1].clone()], &[[v[2].clone(), v[3].clone()], [v[4].clone(), v[5].clone()]]);
-                (0..2).any(|d| k[d].hi < b[d].lo || b[d].hi < k[d].lo)
+                Test::KrawczykMisses(pair(&v[..2]), [pair(&v[2..4]), pair(&v[4..6])])
             }
             "l" => {
                 let j: usize = rest.parse().map_err(|_| malformed(format!("bad token {tok:?}")))?;
                 let s = sols.get(j).ok_or_else(|| malformed(format!("no solution box {j}")))?;
-                (0..2).all(|d| b[d].subset_of(&s[d]))
+                if !(0..2).all(|d| b[d].subset_of(&s[d])) {
+                    return Err(invalid(format!("leaf {p}: the test {tok} does not hold on its box")));
+                }
+                leaves += 1;
+                continue;
             }
             _ => return Err(malformed(format!("bad tree token {tok:?}"))),
         };
-        if !ok {
+        if !ck.decide(&b, &test)? {
             return Err(invalid(format!("leaf {p}: the test {tok} does not hold on its box")));
         }
         leaves += 1;
@@ -567,7 +743,7 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
     let n = sols.len();
     let real = match (red.c_zero, &cert.line_tree, &cert.line_solutions) {
         (false, None, None) => 4 * n,
-        (true, Some(t), Some(l)) => 8 * n + 4 * verify_line(&red, &t.tokens(), l, short)?,
+        (true, Some(t), Some(l)) => 8 * n + 4 * verify_line(&mut ck, &t.tokens(), l, short)?,
         (false, _, _) => return Err(invalid("rho2 != rho3: a line tree does not belong in this certificate")),
         (true, _, _) => return Err(invalid("rho2 = rho3 (c = 0): the certificate needs the line W = 0 (line_tree, line_solutions)")),
     };
@@ -581,8 +757,5 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
             real / 2
         )));
     }
-    Ok(format!(
-        "DKP OM{} at rho = ({}, {}, {}): exactly {} real solutions = {} poses (reduced form, {} leaves checked)",
-        cert.om, cert.rho[0], cert.rho[1], cert.rho[2], real, real / 2, leaves
-    ))
+    Ok(format!("{}: exactly {} real solutions = {} poses (reduced form, {} leaves checked)", subject.text(), real, real / 2, leaves))
 }

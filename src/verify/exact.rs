@@ -5,6 +5,7 @@
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
+use crate::interval::F64I;
 use std::str::FromStr;
 
 /// A closed interval [lo, hi] with exact rational endpoints.
@@ -139,6 +140,128 @@ pub fn to_rug(r: &BigRational) -> rug::Rational {
     let n = rug::Integer::from_str_radix(&r.numer().to_string(), 10).expect("integer text");
     let d = rug::Integer::from_str_radix(&r.denom().to_string(), 10).expect("integer text");
     rug::Rational::from((n, d))
+}
+
+/// The smallest outward-rounded f64 interval that holds the exact rational `q`.
+pub fn f64_of(q: &BigRational) -> F64I {
+    F64I::from_rational(&to_rug(q))
+}
+
+/// An outward-rounded f64 interval that holds the exact interval `x`.
+pub fn f64_outer(x: &QI) -> F64I {
+    F64I::new(f64_of(&x.lo).lo, f64_of(&x.hi).hi)
+}
+
+/// An f64 interval inside the exact interval `x` (inward rounding), or None when no f64 interval
+/// fits. A Krawczyk image in f64 that lies in its interior lies in the interior of `x`.
+pub fn f64_inner(x: &QI) -> Option<F64I> {
+    let (lo, hi) = (f64_of(&x.lo).hi, f64_of(&x.hi).lo);
+    (lo <= hi).then(|| F64I::new(lo, hi))
+}
+
+/// What the checkers' interval forms need from an interval type, so that one formula runs in
+/// outward-rounded f64 (fast, may fail to decide) and in exact rationals (slow, decides whenever
+/// the form itself does). Every operation encloses the exact result, so each test below is sound
+/// in both: a test that holds on an enclosure holds on the exact value.
+pub trait Enclosure: Clone {
+    /// An enclosure of the exact rational `q` (a point for QI, two neighbours for f64).
+    fn of(q: &BigRational) -> Self;
+    /// An enclosure of the exact interval `x`.
+    fn of_interval(x: &QI) -> Self;
+    fn add(&self, o: &Self) -> Self;
+    fn sub(&self, o: &Self) -> Self;
+    fn mul(&self, o: &Self) -> Self;
+    /// Product with a constant from [`Enclosure::of`] (exactly: two products instead of four).
+    fn scale_by(&self, k: &Self) -> Self;
+    fn powi(&self, n: u32) -> Self;
+    fn contains_zero(&self) -> bool;
+    /// Every point is positive (lo > 0).
+    fn is_positive(&self) -> bool;
+    /// Every point is negative (hi < 0).
+    fn is_negative(&self) -> bool;
+    /// The two intervals are disjoint.
+    fn misses(&self, o: &Self) -> bool;
+    /// self lies in the open interior of the exact interval `x` (decided without rounding `x`
+    /// outward: for f64, against its inward rounding).
+    fn interior_of_exact(&self, x: &QI) -> bool;
+}
+
+impl Enclosure for QI {
+    fn of(q: &BigRational) -> QI {
+        QI::point(q.clone())
+    }
+    fn of_interval(x: &QI) -> QI {
+        x.clone()
+    }
+    fn add(&self, o: &QI) -> QI {
+        QI::add(self, o)
+    }
+    fn sub(&self, o: &QI) -> QI {
+        QI::sub(self, o)
+    }
+    fn mul(&self, o: &QI) -> QI {
+        QI::mul(self, o)
+    }
+    fn scale_by(&self, k: &QI) -> QI {
+        if k.lo == k.hi { self.scale(&k.lo) } else { QI::mul(self, k) }
+    }
+    fn powi(&self, n: u32) -> QI {
+        QI::powi(self, n)
+    }
+    fn contains_zero(&self) -> bool {
+        QI::contains_zero(self)
+    }
+    fn is_positive(&self) -> bool {
+        self.lo.is_positive()
+    }
+    fn is_negative(&self) -> bool {
+        self.hi.is_negative()
+    }
+    fn misses(&self, o: &QI) -> bool {
+        self.hi < o.lo || o.hi < self.lo
+    }
+    fn interior_of_exact(&self, x: &QI) -> bool {
+        self.interior_of(x)
+    }
+}
+
+impl Enclosure for F64I {
+    fn of(q: &BigRational) -> F64I {
+        f64_of(q)
+    }
+    fn of_interval(x: &QI) -> F64I {
+        f64_outer(x)
+    }
+    fn add(&self, o: &F64I) -> F64I {
+        F64I::add(*self, *o)
+    }
+    fn sub(&self, o: &F64I) -> F64I {
+        F64I::sub(*self, *o)
+    }
+    fn mul(&self, o: &F64I) -> F64I {
+        F64I::mul(*self, *o)
+    }
+    fn scale_by(&self, k: &F64I) -> F64I {
+        F64I::mul(*self, *k)
+    }
+    fn powi(&self, n: u32) -> F64I {
+        F64I::powi(*self, n)
+    }
+    fn contains_zero(&self) -> bool {
+        F64I::contains_zero(*self)
+    }
+    fn is_positive(&self) -> bool {
+        self.lo > 0.0
+    }
+    fn is_negative(&self) -> bool {
+        self.hi < 0.0
+    }
+    fn misses(&self, o: &F64I) -> bool {
+        self.hi < o.lo || o.hi < self.lo
+    }
+    fn interior_of_exact(&self, x: &QI) -> bool {
+        f64_inner(x).is_some_and(|inner| self.interior_of(inner))
+    }
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ pub mod dkp_reduced;
 pub mod dv;
 pub mod exact;
 pub mod input;
+pub mod named_poses;
 pub mod path;
 
 use std::path::Path;

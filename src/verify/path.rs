@@ -1,31 +1,62 @@
-//! Independent checker of `rps3/path/1` certificates (trajectories free of det A = 0).
+//! Independent checker of `rps3/path/1` certificates (trajectories free of det A = 0) and of
+//! `rps3/path/separation/1` certificates (walls: *no* such trajectory joins two poses).
 //!
-//! Uses only `robot` (to re-derive D and the DKP equations from the geometry), `interval`
-//! (MPFR intervals, 128 bits; the producer used f64 intervals) and exact rationals. Checks:
+//! Uses only `robot` (to re-derive D and the DKP equations from the design and the geometry),
+//! `interval` (outward-rounded f64 first, then MPFR intervals of 128 bits where f64 does not
+//! decide; the producer used f64 intervals) and exact rationals. Checks of a path:
 //! 1. every waypoint (z, q2, q3) satisfies q2^2 + q3^2 < 1 exactly, so every segment lies in the
 //!    open disk (convexity) and its lift w = +sqrt(1 - q2^2 - q3^2) is > 0: a chart
 //!    representative, on which det A = sign D;
 //! 2. segment k joins waypoint k to k + 1; its breaks go 0 = t_0 < ... < t_m = 1 (exact);
 //! 3. on each piece [t_i, t_{i+1}] the coordinates are enclosed exactly (affine in t, endpoints
-//!    computed in rationals), w by an outward MPFR square root, and D by the natural form
+//!    computed in rationals), w by an outward square root, and D by the natural form
 //!    intersected with the centred form; the enclosure must exclude 0 with the claimed sign;
 //! 4. each solution box contains its waypoint, lies in the open disk, has D of the claimed sign on
 //!    its whole lift, and passes a Krawczyk test for the reduced DKP at `rho` (exactly one
-//!    solution inside); boxes of different labels are disjoint (distinct solutions);
-//! 5. `closed` holds exactly when the first and last waypoints are equal.
+//!    solution inside); distinct boxes are disjoint (distinct solutions), equal labels have
+//!    equal boxes;
+//! 5. `closed` holds exactly when the first and last waypoints are equal;
+//! 6. a label P1..P8 is proven to name its box's solution (`super::named_poses`: design g = h = 1,
+//!    Table 1's om and rho, the box matched with the checker's own Table 1 solutions); other
+//!    labels are descriptive and never printed.
 //!
 //! Proven then: a closed (if claimed) continuous path through the true DKP solutions in the boxes
-//! (joined to the waypoints inside the convex boxes) along which det A never vanishes.
+//! (joined to the waypoints inside the convex boxes) along which det A never vanishes. The
+//! summary states the design, the mode, rho and the proven names.
+//!
+//! # Limits
+//! Every file is decided within bounded work: at most [`MAX_WAYPOINTS`] waypoints,
+//! [`MAX_PIECES_PER_SEGMENT`] pieces per segment, [`MAX_KNOTS`] wall knots, bisection depth
+//! [`MAX_DEPTH`], and a work budget of [`MAX_WORK`] units over the whole certificate (one unit
+//! per f64 evaluation of a polynomial on a cell or piece, [`PRECISE_COST`] more when the 128-bit
+//! pass runs). Beyond a limit the certificate is refused as malformed (exit 2) with the limit
+//! named. The committed certificates use at most 10 waypoints, 174 pieces per segment, 14 knots,
+//! depth 16 and about 9,000 units (docs/trust.md has the measured times).
 
+use super::named_poses::{check_named_box, classify_label, Label};
 use super::VerifyError;
-use crate::interval::{eval_best, eval_natural, eval_partial_natural, MpfrI, Prec};
+use crate::interval::{eval_best, eval_natural, eval_partial_natural, CompiledWithGradient, Interval, MpfrI, Prec, F64I};
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design, Om};
 use rug::Rational;
 use serde_json::Value;
+use std::cell::Cell;
 
-const PREC: u32 = 128;
-const CTX: Prec = Prec(PREC);
+pub(super) const PREC: u32 = 128;
+pub(super) const CTX: Prec = Prec(PREC);
+
+/// Most waypoints of a path (the committed paths have 10 and 9).
+pub const MAX_WAYPOINTS: usize = 100;
+/// Most pieces of one segment (the committed paths use at most 174).
+pub const MAX_PIECES_PER_SEGMENT: usize = 1000;
+/// Most knots of a wall (the committed walls have 14 and 2).
+pub const MAX_KNOTS: usize = 64;
+/// Deepest bisection of a wall cell (the committed walls use 16 and 14).
+pub const MAX_DEPTH: u32 = 20;
+/// Work units of one evaluation in 128-bit MPFR, relative to the f64 pass (measured ratio).
+pub const PRECISE_COST: u64 = 5;
+/// The work budget of one certificate, in units (see the module docs, "Limits").
+pub const MAX_WORK: u64 = 60_000;
 
 fn mal(m: impl Into<String>) -> VerifyError {
     VerifyError::Malformed(m.into())
@@ -34,9 +65,113 @@ fn inv(m: impl Into<String>) -> VerifyError {
     VerifyError::Invalid(m.into())
 }
 
+/// The work budget of one certificate (module docs, "Limits"). Exhaustion is sticky: every
+/// later test fails and the caller reports the limit.
+pub struct Budget {
+    left: Cell<u64>,
+    exhausted: Cell<bool>,
+}
+
+impl Default for Budget {
+    fn default() -> Self {
+        Budget { left: Cell::new(MAX_WORK), exhausted: Cell::new(false) }
+    }
+}
+
+impl Budget {
+    /// Takes `units`; false (and exhausted from now on) when they are not left.
+    fn take(&self, units: u64) -> bool {
+        match self.left.get().checked_sub(units) {
+            Some(r) if !self.exhausted.get() => {
+                self.left.set(r);
+                true
+            }
+            _ => {
+                self.exhausted.set(true);
+                false
+            }
+        }
+    }
+    /// Err naming the limit once the budget is exhausted.
+    fn check(&self) -> Result<(), VerifyError> {
+        if self.exhausted.get() {
+            Err(mal(format!("work budget exceeded: more than MAX_WORK = {MAX_WORK} units of cell and piece evaluations")))
+        } else {
+            Ok(())
+        }
+    }
+    /// Units spent so far.
+    pub fn spent(&self) -> u64 {
+        MAX_WORK - self.left.get()
+    }
+    /// "; 1234 work units (limit 100000)" for the summaries.
+    fn used_text(&self) -> String {
+        format!("; {} work units (limit {MAX_WORK})", self.spent())
+    }
+}
+
+/// A polynomial compiled for both passes: outward-rounded f64 first (fast), MPFR only where f64
+/// does not decide. Each evaluation spends budget.
+struct TwoPass {
+    fast: CompiledWithGradient<F64I>,
+    precise: CompiledWithGradient<MpfrI>,
+}
+
+impl TwoPass {
+    fn new(p: &MPoly) -> TwoPass {
+        TwoPass { fast: CompiledWithGradient::new(p, &()), precise: CompiledWithGradient::new(p, &CTX) }
+    }
+    /// The proven sign (natural form intersected with the centred form) of p on a box given for
+    /// both passes; None when undecided (or the budget is gone).
+    fn sign<P: FnOnce() -> Option<Vec<MpfrI>>>(&self, fast: Option<&[F64I]>, precise: P, budget: &Budget) -> Option<i8> {
+        if !budget.take(1) {
+            return None;
+        }
+        if let Some(b) = fast {
+            let v = self.fast.eval_best(b);
+            if v.is_positive() {
+                return Some(1);
+            }
+            if v.is_negative() {
+                return Some(-1);
+            }
+            // 0 deep inside the f64 enclosure: 128 bits only remove rounding errors, far smaller
+            // than this margin (a guess that never decides anything: a cell left undecided is
+            // split).
+            if v.lo.is_finite() && v.hi.is_finite() && (-v.lo).min(v.hi) > 1e-6 * (v.hi - v.lo) {
+                return None;
+            }
+        }
+        if !budget.take(PRECISE_COST) {
+            return None;
+        }
+        let v = self.precise.eval_best(&precise()?);
+        if v.is_positive() {
+            Some(1)
+        } else if v.is_negative() {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+    /// p < 0 proven on the box of exact bounds.
+    fn negative_on(&self, bx: &[(Rational, Rational)], budget: &Budget) -> bool {
+        let fast: Vec<F64I> = bx.iter().map(|(l, h)| F64I::from_rational_bounds(l, h, &())).collect();
+        self.sign(Some(&fast), || Some(bx.iter().map(|(l, h)| mi(l, h)).collect()), budget) == Some(-1)
+    }
+}
+
+/// Exact range of the product of two intervals.
+fn mul_range(a: &(Rational, Rational), b: &(Rational, Rational)) -> (Rational, Rational) {
+    let p = [Rational::from(&a.0 * &b.0), Rational::from(&a.0 * &b.1), Rational::from(&a.1 * &b.0), Rational::from(&a.1 * &b.1)];
+    let lo = p.iter().min().cloned().unwrap_or_default();
+    let hi = p.iter().max().cloned().unwrap_or_default();
+    (lo, hi)
+}
+
 fn rat(v: &Value, what: &str) -> Result<Rational, VerifyError> {
     let s = v.as_str().ok_or_else(|| mal(format!("{what}: not a string")))?;
-    s.parse::<Rational>().map_err(|_| mal(format!("{what}: '{s}' is not an exact rational")))
+    super::input::parse_rational(s, what)
 }
 
 fn field<'a>(v: &'a Value, k: &str) -> Result<&'a Value, VerifyError> {
@@ -47,6 +182,15 @@ fn arr<'a>(v: &'a Value, what: &str) -> Result<&'a Vec<Value>, VerifyError> {
     v.as_array().ok_or_else(|| mal(format!("{what}: not an array")))
 }
 
+/// An array of at most `max` entries; `limit` names the limit in the error.
+fn arr_at_most<'a>(v: &'a Value, what: &str, max: usize, limit: &str) -> Result<&'a Vec<Value>, VerifyError> {
+    let a = arr(v, what)?;
+    if a.len() > max {
+        return Err(mal(format!("{what}: {} entries, above the limit {limit} = {max}", a.len())));
+    }
+    Ok(a)
+}
+
 fn rat3(v: &Value, what: &str) -> Result<[Rational; 3], VerifyError> {
     let a = arr(v, what)?;
     if a.len() != 3 {
@@ -55,7 +199,9 @@ fn rat3(v: &Value, what: &str) -> Result<[Rational; 3], VerifyError> {
     Ok([rat(&a[0], what)?, rat(&a[1], what)?, rat(&a[2], what)?])
 }
 
-fn proj_indices(om: Om) -> ([usize; 3], usize) {
+/// Indices in the mode's unknowns of the projection coordinates (z, q2, q3) and of the lifted
+/// chart coordinate (q4 in OM1, q1 in OM2).
+pub(super) fn proj_indices(om: Om) -> ([usize; 3], usize) {
     match om {
         Om::One => ([0, 1, 2], 3),
         Om::Two => ([0, 2, 3], 1),
@@ -63,17 +209,20 @@ fn proj_indices(om: Om) -> ([usize; 3], usize) {
 }
 
 /// The lifted box of a projection box given by exact bounds; None if the box misses the disk.
-fn lift(om: Om, lo: &[Rational; 3], hi: &[Rational; 3]) -> Option<[MpfrI; 4]> {
-    let p: [MpfrI; 3] = std::array::from_fn(|k| MpfrI::from_rational_bounds(&lo[k], &hi[k], PREC));
-    let one = MpfrI::one(PREC);
-    let w = one.sub(&p[1].sqr()).sub(&p[2].sqr()).sqrt()?;
+fn lift<I: Interval>(om: Om, lo: &[Rational; 3], hi: &[Rational; 3], ctx: &I::Ctx) -> Option<[I; 4]> {
+    let p: [I; 3] = std::array::from_fn(|k| I::from_rational_bounds(&lo[k], &hi[k], ctx));
+    let w = I::one(ctx).sub(&p[1].sqr()).sub(&p[2].sqr()).sqrt()?;
     let (idx, wi) = proj_indices(om);
-    let mut u: [MpfrI; 4] = std::array::from_fn(|_| MpfrI::zero(PREC));
+    let mut u: [I; 4] = std::array::from_fn(|_| I::zero(ctx));
     for k in 0..3 {
         u[idx[k]] = p[k].clone();
     }
     u[wi] = w;
     Some(u)
+}
+
+fn lift_mpfr(om: Om, lo: &[Rational; 3], hi: &[Rational; 3]) -> Option<[MpfrI; 4]> {
+    lift::<MpfrI>(om, lo, hi, &CTX)
 }
 
 /// max over the box of q2^2 + q3^2 < 1, exactly (the box lies in the open disk).
@@ -96,26 +245,79 @@ fn sign_of(d: &MPoly, u: &[MpfrI; 4]) -> Option<i8> {
     }
 }
 
-/// Krawczyk test for the reduced system G(x) = F(lift x) - (a, b, c) on the box [lo, hi].
-fn krawczyk(om: Om, f: &[MPoly; 3], rho: &[Rational; 3], lo: &[Rational; 3], hi: &[Rational; 3]) -> bool {
+/// The DKP right-hand sides at rho: a = rho1^2, b = (rho2^2 + rho3^2) / 2,
+/// c = (rho2^2 - rho3^2) sqrt3 / 6 (sqrt3 enclosed outward).
+pub(super) fn dkp_rhs(rho: &[Rational; 3]) -> Option<[MpfrI; 3]> {
     let sq = |r: &Rational| Rational::from(r * r);
     let a = sq(&rho[0]);
     let b = (sq(&rho[1]) + sq(&rho[2])) / 2u32;
     let d = sq(&rho[1]) - sq(&rho[2]);
-    let Some(sqrt3) = MpfrI::from_rational(&Rational::from(3), PREC).sqrt() else { return false };
+    let sqrt3 = MpfrI::from_rational(&Rational::from(3), PREC).sqrt()?;
     let c = MpfrI::from_rational(&(d / 6u32), PREC).mul(&sqrt3);
-    let rhs = [MpfrI::from_rational(&a, PREC), MpfrI::from_rational(&b, PREC), c];
+    Some([MpfrI::from_rational(&a, PREC), MpfrI::from_rational(&b, PREC), c])
+}
+
+/// An approximate inverse of `m` (f64 Gauss-Jordan with partial pivoting), as exact intervals:
+/// any matrix is a valid Krawczyk preconditioner, a good one makes the test pass.
+pub(super) fn approx_inverse(m: &[Vec<f64>]) -> Option<Vec<Vec<MpfrI>>> {
+    let n = m.len();
+    let mut a: Vec<Vec<f64>> = m.iter().enumerate().map(|(i, r)| r.iter().copied().chain((0..n).map(|j| if i == j { 1.0 } else { 0.0 })).collect()).collect();
+    for c in 0..n {
+        let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
+        if !(a[p][c].abs() > 1e-300) {
+            return None;
+        }
+        a.swap(c, p);
+        let piv = a[c][c];
+        a[c].iter_mut().for_each(|e| *e /= piv);
+        for r in 0..n {
+            if r != c {
+                let f = a[r][c];
+                let row_c = a[c].clone();
+                a[r].iter_mut().zip(&row_c).for_each(|(e, x)| *e -= f * x);
+            }
+        }
+    }
+    a.iter().map(|r| r[n..].iter().map(|&e| Rational::from_f64(e).map(|q| MpfrI::from_rational(&q, PREC))).collect()).collect()
+}
+
+/// The Krawczyk image K = m - Y g(m) + (I - Y J(X)) (X - m) of the box x (`m` in x, `gm` an
+/// enclosure of g at m, `jx` of the Jacobian on x): it holds every zero of g in x whatever Y;
+/// K inside the interior of x proves exactly one zero there.
+pub(super) fn krawczyk_image(x: &[MpfrI], m: &[MpfrI], gm: &[MpfrI], jx: &[Vec<MpfrI>], y: &[Vec<MpfrI>]) -> Vec<MpfrI> {
+    let n = x.len();
+    (0..n)
+        .map(|i| {
+            let mut k = m[i].clone();
+            for l in 0..n {
+                k = k.sub(&y[i][l].mul(&gm[l]));
+            }
+            for j in 0..n {
+                let mut e = if i == j { MpfrI::one(PREC) } else { MpfrI::zero(PREC) };
+                for l in 0..n {
+                    e = e.sub(&y[i][l].mul(&jx[l][j]));
+                }
+                k = k.add(&e.mul(&x[j].sub(&m[j])));
+            }
+            k
+        })
+        .collect()
+}
+
+/// Krawczyk test for the reduced system G(x) = F(lift x) - (a, b, c) on the box [lo, hi].
+fn krawczyk(om: Om, f: &[MPoly; 3], rho: &[Rational; 3], lo: &[Rational; 3], hi: &[Rational; 3]) -> bool {
+    let Some(rhs) = dkp_rhs(rho) else { return false };
     let (idx, wi) = proj_indices(om);
-    let g_at = |l: &[Rational; 3], h: &[Rational; 3]| -> Option<[MpfrI; 3]> {
-        let u = lift(om, l, h)?;
-        Some(std::array::from_fn(|i| eval_natural(&f[i], &u, &CTX).sub(&rhs[i])))
+    let g_at = |l: &[Rational; 3], h: &[Rational; 3]| -> Option<Vec<MpfrI>> {
+        let u = lift_mpfr(om, l, h)?;
+        Some((0..3).map(|i| eval_natural(&f[i], &u, &CTX).sub(&rhs[i])).collect())
     };
     let jac_at = |l: &[Rational; 3], h: &[Rational; 3]| -> Option<Vec<Vec<MpfrI>>> {
-        let u = lift(om, l, h)?;
+        let u = lift_mpfr(om, l, h)?;
         if !u[wi].is_positive() {
             return None;
         }
-        let x: [MpfrI; 3] = std::array::from_fn(|k| MpfrI::from_rational_bounds(&l[k], &h[k], PREC));
+        let x: [MpfrI; 3] = std::array::from_fn(|k| mi(&l[k], &h[k]));
         let dw = [MpfrI::zero(PREC), x[1].neg().div(&u[wi])?, x[2].neg().div(&u[wi])?];
         Some(
             (0..3)
@@ -128,44 +330,33 @@ fn krawczyk(om: Om, f: &[MPoly; 3], rho: &[Rational; 3], lo: &[Rational; 3], hi:
     };
     let m: [Rational; 3] = std::array::from_fn(|k| (Rational::from(&lo[k] + &hi[k])) / 2u32);
     let (Some(gm), Some(jm), Some(jx)) = (g_at(&m, &m), jac_at(&m, &m), jac_at(lo, hi)) else { return false };
-    // Y: an approximate inverse of the midpoint Jacobian (any matrix works; exact rationals).
     let mm: Vec<Vec<f64>> = jm.iter().map(|r| r.iter().map(|e| e.mid_rational().to_f64()).collect()).collect();
-    let cof = |i: usize, j: usize| {
-        let (i1, i2, j1, j2) = ((i + 1) % 3, (i + 2) % 3, (j + 1) % 3, (j + 2) % 3);
-        mm[i1][j1] * mm[i2][j2] - mm[i1][j2] * mm[i2][j1]
-    };
-    let det = mm[0][0] * cof(0, 0) + mm[0][1] * cof(0, 1) + mm[0][2] * cof(0, 2);
-    if !(det.is_finite() && det.abs() > 1e-300) {
-        return false;
+    let Some(y) = approx_inverse(&mm) else { return false };
+    let x: Vec<MpfrI> = (0..3).map(|k| mi(&lo[k], &hi[k])).collect();
+    let mi3: Vec<MpfrI> = m.iter().map(|r| MpfrI::from_rational(r, PREC)).collect();
+    let k = krawczyk_image(&x, &mi3, &gm, &jx, &y);
+    (0..3).all(|i| k[i].interior_of(&x[i]))
+}
+
+/// rho of a certificate: three positive exact rationals.
+fn read_rho(v: &Value) -> Result<[Rational; 3], VerifyError> {
+    let rho = rat3(field(v, "rho")?, "rho")?;
+    if rho.iter().any(|r| *r <= 0) {
+        return Err(mal("rho must be positive"));
     }
-    let mut y = vec![vec![MpfrI::zero(PREC); 3]; 3];
-    for (i, row) in y.iter_mut().enumerate() {
-        for (j, e) in row.iter_mut().enumerate() {
-            match Rational::from_f64(cof(j, i) / det) {
-                Some(r) => *e = MpfrI::from_rational(&r, PREC),
-                None => return false,
-            }
-        }
-    }
-    let x: [MpfrI; 3] = std::array::from_fn(|k| MpfrI::from_rational_bounds(&lo[k], &hi[k], PREC));
-    let mi: [MpfrI; 3] = std::array::from_fn(|k| MpfrI::from_rational(&m[k], PREC));
-    for i in 0..3 {
-        let mut k = mi[i].clone();
-        for l in 0..3 {
-            k = k.sub(&y[i][l].mul(&gm[l]));
-        }
-        for j in 0..3 {
-            let mut e = if i == j { MpfrI::one(PREC) } else { MpfrI::zero(PREC) };
-            for l in 0..3 {
-                e = e.sub(&y[i][l].mul(&jx[l][j]));
-            }
-            k = k.add(&e.mul(&x[j].sub(&mi[j])));
-        }
-        if !k.interior_of(&x[i]) {
-            return false;
-        }
-    }
-    true
+    Ok(rho)
+}
+
+fn rho_text(rho: &[Rational; 3]) -> String {
+    format!("({}, {}, {})", rho[0], rho[1], rho[2])
+}
+
+/// A solution box of a path: its label, its bounds, and the Table 1 name once proven.
+struct LabelledBox {
+    label: String,
+    name: Option<&'static str>,
+    lo: [Rational; 3],
+    hi: [Rational; 3],
 }
 
 /// Checks a `rps3/path/1` certificate; Ok carries a one-line summary.
@@ -177,49 +368,44 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     if schema != "rps3/path/1" {
         return Err(mal(format!("schema {schema:?} is not rps3/path/1")));
     }
-    let g = rat(field(v, "g")?, "g")?;
-    let h = rat(field(v, "h")?, "h")?;
-    let design = Design::new(g, h).map_err(mal)?;
+    let design = super::input::read_design(v)?;
     let om = super::input::read_om(v, "om")?;
     let sys = dkp_system(&design, om);
     let d = &sys.jac_det;
     let claim = field(v, "claim")?;
     let sign = claim.get("det_a_sign").and_then(|s| s.as_i64()).filter(|s| *s == 1 || *s == -1).ok_or_else(|| mal("claim.det_a_sign must be 1 or -1"))? as i8;
     let closed = claim.get("closed").and_then(|c| c.as_bool()).ok_or_else(|| mal("claim.closed must be a boolean"))?;
-    let distinct = claim.get("distinct_solutions").and_then(|c| c.as_u64()).ok_or_else(|| mal("claim.distinct_solutions must be a number"))? as usize;
+    let distinct = super::input::read_count(claim, "distinct_solutions", MAX_WAYPOINTS as u64)?;
+    let budget = Budget::default();
 
     // 1. Waypoints.
-    let wps = arr(field(v, "waypoints")?, "waypoints")?;
+    let wps = arr_at_most(field(v, "waypoints")?, "waypoints", MAX_WAYPOINTS, "MAX_WAYPOINTS")?;
     if wps.len() < 2 {
         return Err(mal("a path needs at least two waypoints"));
     }
     let mut points = Vec::new();
-    let mut boxes: Vec<(String, [Rational; 3], [Rational; 3])> = Vec::new();
+    let mut boxes: Vec<LabelledBox> = Vec::new();
     for (k, w) in wps.iter().enumerate() {
         let p = rat3(field(w, "point")?, &format!("waypoint {k}"))?;
         if !box_in_open_disk(&p, &p) {
             return Err(inv(format!("waypoint {k}: q2^2 + q3^2 >= 1 (outside the chart)")));
         }
-        if let Some(b) = w.get("solution_box").filter(|b| !b.is_null()) {
-            let rows = arr(b, "solution_box")?;
-            if rows.len() != 3 {
-                return Err(mal("solution_box: expected 3 rows"));
-            }
-            let mut lo: [Rational; 3] = Default::default();
-            let mut hi: [Rational; 3] = Default::default();
-            for i in 0..3 {
-                let r = arr(&rows[i], "solution_box row")?;
-                if r.len() != 2 {
-                    return Err(mal("solution_box row: expected [lo, hi]"));
-                }
-                lo[i] = rat(&r[0], "solution_box")?;
-                hi[i] = rat(&r[1], "solution_box")?;
-                if !(lo[i] <= p[i] && p[i] <= hi[i]) {
+        let label = classify_label(w.get("label"), &format!("waypoint {k}"))?;
+        match w.get("solution_box").filter(|b| !b.is_null()) {
+            Some(b) => {
+                let (lo, hi) = solution_box(b, &format!("waypoint {k}: solution_box"))?;
+                if !(0..3).all(|i| lo[i] <= p[i] && p[i] <= hi[i]) {
                     return Err(inv(format!("waypoint {k}: the point is not in its solution box")));
                 }
+                let text = w.get("label").and_then(|l| l.as_str()).unwrap_or("").to_string();
+                let name = if let Label::Pose(n) = label { Some(n) } else { None };
+                boxes.push(LabelledBox { label: text, name, lo, hi });
             }
-            let label = w.get("label").and_then(|l| l.as_str()).unwrap_or("").to_string();
-            boxes.push((label, lo, hi));
+            None => {
+                if let Label::Pose(n) = label {
+                    return Err(inv(format!("waypoint {k}: label {n} names a Table 1 pose, but there is no solution box to prove it")));
+                }
+            }
         }
         points.push(p);
     }
@@ -229,14 +415,19 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     if segs.len() != points.len() - 1 {
         return Err(mal("there must be one segment per consecutive pair of waypoints"));
     }
+    let dc = TwoPass::new(d);
     let mut pieces = 0usize;
     for (k, s) in segs.iter().enumerate() {
-        let from = field(s, "from")?.as_u64().ok_or_else(|| mal("segment.from"))? as usize;
-        let to = field(s, "to")?.as_u64().ok_or_else(|| mal("segment.to"))? as usize;
-        if from != k || to != k + 1 {
+        let from = field(s, "from")?.as_u64().ok_or_else(|| mal("segment.from"))?;
+        let to = field(s, "to")?.as_u64().ok_or_else(|| mal("segment.to"))?;
+        if from != k as u64 || to != k as u64 + 1 {
             return Err(mal(format!("segment {k} must join waypoints {k} and {}", k + 1)));
         }
-        let br: Vec<Rational> = arr(field(s, "breaks")?, "breaks")?.iter().map(|b| rat(b, "breaks")).collect::<Result<_, _>>()?;
+        let what = format!("segment {k}: breaks");
+        let br: Vec<Rational> = arr_at_most(field(s, "breaks")?, &what, MAX_PIECES_PER_SEGMENT + 1, "MAX_PIECES_PER_SEGMENT + 1")?
+            .iter()
+            .map(|b| rat(b, "breaks"))
+            .collect::<Result<_, _>>()?;
         let sg = arr(field(s, "signs")?, "signs")?;
         if br.len() < 2 || sg.len() != br.len() - 1 {
             return Err(mal(format!("segment {k}: need m + 1 breaks and m signs")));
@@ -244,7 +435,7 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
         if br[0] != 0 || br[br.len() - 1] != 1 || br.windows(2).any(|w| w[0] >= w[1]) {
             return Err(inv(format!("segment {k}: breaks must increase strictly from 0 to 1")));
         }
-        let (a, b) = (&points[from], &points[to]);
+        let (a, b) = (&points[k], &points[k + 1]);
         for i in 0..sg.len() {
             let si = sg[i].as_i64().ok_or_else(|| mal("signs: not a number"))?;
             if si != sign as i64 {
@@ -256,8 +447,14 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
             let (p0, p1) = (at(&br[i]), at(&br[i + 1]));
             let lo: [Rational; 3] = std::array::from_fn(|c| if p0[c] <= p1[c] { p0[c].clone() } else { p1[c].clone() });
             let hi: [Rational; 3] = std::array::from_fn(|c| if p0[c] <= p1[c] { p1[c].clone() } else { p0[c].clone() });
-            let u = lift(om, &lo, &hi).ok_or_else(|| inv(format!("segment {k} piece {i}: outside the disk")))?;
-            if sign_of(d, &u) != Some(sign) {
+            let fast = lift::<F64I>(om, &lo, &hi, &());
+            let mut outside = false;
+            let got = dc.sign(fast.as_ref().map(|u| &u[..]), || lift_mpfr(om, &lo, &hi).map(Vec::from).or_else(|| { outside = true; None }), &budget);
+            budget.check()?;
+            if outside {
+                return Err(inv(format!("segment {k} piece {i}: outside the disk")));
+            }
+            if got != Some(sign) {
                 return Err(inv(format!(
                     "segment {k} piece {i} [{}, {}]: det A is not proven {} there",
                     br[i],
@@ -269,62 +466,74 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
         pieces += sg.len();
     }
 
-    // 4. Solution boxes.
-    if !boxes.is_empty() {
-        let rho = rat3(field(v, "rho")?, "rho")?;
-        if rho.iter().any(|r| *r <= 0) {
-            return Err(mal("rho must be positive"));
-        }
-        for (label, lo, hi) in &boxes {
-            if !box_in_open_disk(lo, hi) {
+    // 4. Solution boxes (and 6., their names).
+    let rho = if boxes.is_empty() { None } else { Some(read_rho(v)?) };
+    if let Some(rho) = &rho {
+        for bx in &boxes {
+            let label = &bx.label;
+            if !box_in_open_disk(&bx.lo, &bx.hi) {
                 return Err(inv(format!("solution box {label}: not inside the open disk")));
             }
-            let u = lift(om, lo, hi).ok_or_else(|| inv("solution box outside the disk"))?;
+            let u = lift_mpfr(om, &bx.lo, &bx.hi).ok_or_else(|| inv("solution box outside the disk"))?;
             if sign_of(d, &u) != Some(sign) {
                 return Err(inv(format!("solution box {label}: det A not proven of the claimed sign on the box")));
             }
-            if !krawczyk(om, &sys.f, &rho, lo, hi) {
+            if !krawczyk(om, &sys.f, rho, &bx.lo, &bx.hi) {
                 return Err(inv(format!("solution box {label}: Krawczyk test fails (no proven unique DKP solution)")));
             }
-        }
-        // Distinct labels must have disjoint boxes; equal labels equal boxes.
-        let mut uniq: Vec<&(String, [Rational; 3], [Rational; 3])> = Vec::new();
-        for bx in &boxes {
-            match uniq.iter().find(|u| u.0 == bx.0) {
-                Some(u) if u.1 == bx.1 && u.2 == bx.2 => {}
-                Some(_) => return Err(inv(format!("label {} has two different solution boxes", bx.0))),
-                None => uniq.push(bx),
+            if let Some(n) = bx.name {
+                check_named_box(n, &design, om, rho, &u)?;
             }
         }
-        for i in 0..uniq.len() {
-            for j in i + 1..uniq.len() {
-                let overlap = (0..3).all(|c| uniq[i].1[c] <= uniq[j].2[c] && uniq[j].1[c] <= uniq[i].2[c]);
-                if overlap {
-                    return Err(inv(format!("solution boxes {} and {} overlap: not proven distinct", uniq[i].0, uniq[j].0)));
-                }
+    }
+    // Equal labels must have equal boxes; distinct boxes must be disjoint (distinct solutions).
+    let same = |a: &LabelledBox, b: &LabelledBox| a.lo == b.lo && a.hi == b.hi;
+    let mut uniq: Vec<&LabelledBox> = Vec::new();
+    for bx in &boxes {
+        if let Some(o) = boxes.iter().find(|o| !o.label.is_empty() && o.label == bx.label && !same(o, bx)) {
+            return Err(inv(format!("label {} has two different solution boxes", o.label)));
+        }
+        if !uniq.iter().any(|u| same(u, bx)) {
+            uniq.push(bx);
+        }
+    }
+    for i in 0..uniq.len() {
+        for j in i + 1..uniq.len() {
+            let overlap = (0..3).all(|c| uniq[i].lo[c] <= uniq[j].hi[c] && uniq[j].lo[c] <= uniq[i].hi[c]);
+            if overlap {
+                return Err(inv(format!("solution boxes {:?} and {:?} overlap: not proven distinct", uniq[i].label, uniq[j].label)));
             }
         }
-        if distinct != uniq.len() {
-            return Err(inv(format!("claim.distinct_solutions = {distinct}, but {} distinct boxes were checked", uniq.len())));
-        }
-    } else if distinct != 0 {
-        return Err(inv("claim.distinct_solutions > 0 without solution boxes"));
+    }
+    if distinct != uniq.len() {
+        return Err(inv(format!("claim.distinct_solutions = {distinct}, but {} distinct boxes were checked", uniq.len())));
     }
 
     // 5. Closed.
     if closed != (points[0] == points[points.len() - 1]) {
         return Err(inv("claim.closed does not match the first and last waypoints"));
     }
+    let visits = match &rho {
+        Some(rho) if distinct > 0 => {
+            let names: Vec<&str> = uniq.iter().filter_map(|b| b.name).collect();
+            format!(
+                "; visits {distinct} distinct DKP solutions of one joint position (Krawczyk), rho = {}{}",
+                rho_text(rho),
+                if names.is_empty() { String::new() } else { format!(", among them Table 1's {} (checked)", names.join(", ")) }
+            )
+        }
+        _ => String::new(),
+    };
     Ok(format!(
-        "path OM{}: {} waypoints, {} segments, {} pieces: det A {} along the whole path{}{}",
+        "path OM{} ({}): {} waypoints, {} segments, {} pieces: det A {} along the whole path{visits}{}",
         om.number(),
+        super::input::design_text(&design),
         points.len(),
         segs.len(),
         pieces,
         if sign > 0 { "> 0" } else { "< 0" },
-        if distinct > 0 { format!("; visits {distinct} distinct DKP solutions of one joint position (Krawczyk)") } else { String::new() },
         if closed { "; closed" } else { "" }
-    ))
+    ) + &budget.used_text())
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -417,7 +626,7 @@ pub fn om1_scaled_stereographic(d: &MPoly) -> MPoly {
 
 /// Exact range of c(t) = (1 - t^2)/(1 + t^2) and s(t) = 2t/(1 + t^2) for t in [t0, t1] within
 /// [-1, 1] (s is increasing there; c depends on t^2 only).
-fn circle_ranges(t0: &Rational, t1: &Rational) -> ([Rational; 2], [Rational; 2]) {
+fn circle_ranges(t0: &Rational, t1: &Rational) -> ((Rational, Rational), (Rational, Rational)) {
     let c = |t: &Rational| {
         let t2 = Rational::from(t * t);
         Rational::from(1 - t2.clone()) / Rational::from(1 + t2)
@@ -429,7 +638,7 @@ fn circle_ranges(t0: &Rational, t1: &Rational) -> ([Rational; 2], [Rational; 2])
     let (a0, a1) = (Rational::from(t0.abs_ref()), Rational::from(t1.abs_ref()));
     let cmax = if *t0 <= 0 && *t1 >= 0 { Rational::from(1) } else if a0 < a1 { c(t0) } else { c(t1) };
     let cmin = if a0 > a1 { c(t0) } else { c(t1) };
-    ([cmin, cmax], [s(t0), s(t1)])
+    ((cmin, cmax), (s(t0), s(t1)))
 }
 
 /// The wall sigma(Z): exact knots (Z_k, sigma_k), Z_0 = 0 > Z_1 > ..., constant below the last.
@@ -494,7 +703,9 @@ fn mi(lo: &Rational, hi: &Rational) -> MpfrI {
 }
 
 /// Bisection of the rectangle [x0, x1] x [t0, t1] until `neg` proves each cell; `skip` cells are
-/// covered elsewhere. Err(cell) on failure.
+/// covered elsewhere. Invalid(cell) on failure, Malformed when the work budget runs out (`neg`
+/// spends it). The stack holds at most 3 max_depth + 1 cells (depth first).
+#[allow(clippy::too_many_arguments)]
 fn bisect2(
     x0: Rational,
     x1: Rational,
@@ -504,18 +715,21 @@ fn bisect2(
     skip: &dyn Fn(&Rational, &Rational, &Rational, &Rational) -> bool,
     neg: &dyn Fn(&Rational, &Rational, &Rational, &Rational) -> bool,
     count: &mut usize,
-) -> Result<(), String> {
+    budget: &Budget,
+) -> Result<(), VerifyError> {
     let mut stack = vec![(x0, x1, t0, t1, 0u32)];
     while let Some((a, b, c, d, dep)) = stack.pop() {
         if skip(&a, &b, &c, &d) {
             continue;
         }
         *count += 1;
-        if neg(&a, &b, &c, &d) {
+        let proven = neg(&a, &b, &c, &d);
+        budget.check()?;
+        if proven {
             continue;
         }
         if dep >= max_depth {
-            return Err(format!("cell [{}, {}] x [{}, {}] not proven (depth {dep})", a.to_f64(), b.to_f64(), c.to_f64(), d.to_f64()));
+            return Err(inv(format!("cell [{}, {}] x [{}, {}] not proven (depth {dep})", a.to_f64(), b.to_f64(), c.to_f64(), d.to_f64())));
         }
         let mx = Rational::from(&a + &b) / 2u32;
         let mt = Rational::from(&c + &d) / 2u32;
@@ -527,34 +741,60 @@ fn bisect2(
     Ok(())
 }
 
+/// Prefixes the message of an Invalid error (a failed check) with where it failed.
+fn within(what: &str) -> impl Fn(VerifyError) -> VerifyError + '_ {
+    move |e| match e {
+        VerifyError::Invalid(m) => inv(format!("{what}: {m}")),
+        other => other,
+    }
+}
+
+/// The max_depth of a wall, at most [`MAX_DEPTH`].
+fn read_max_depth(w: &Value) -> Result<u32, VerifyError> {
+    Ok(super::input::read_count(w, "max_depth", MAX_DEPTH as u64).map_err(|e| mal(format!("wall: {e} (limit MAX_DEPTH)")))? as u32)
+}
+
+/// The knots of a wall, [a, b] pairs, at most [`MAX_KNOTS`].
+fn read_knots(w: &Value, what: &str) -> Result<Vec<(Rational, Rational)>, VerifyError> {
+    arr_at_most(field(w, "knots")?, "wall.knots", MAX_KNOTS, "MAX_KNOTS")?
+        .iter()
+        .map(|kn| {
+            let r = rat_list(kn, "knot")?;
+            if r.len() != 2 {
+                return Err(mal(format!("a knot is {what}")));
+            }
+            Ok((r[0].clone(), r[1].clone()))
+        })
+        .collect()
+}
+
 /// Checks the wall proof for E (see the section comment): E <= 0 on the whole wall, = 0 only at
 /// the apex and the singular point (and its rotations).
-pub fn check_wall(e: &MPoly, p: &WallProof) -> Result<WallReport, String> {
-    use crate::interval::CompiledWithGradient;
+pub fn check_wall(e: &MPoly, p: &WallProof, budget: &Budget) -> Result<WallReport, VerifyError> {
     let k = &p.wall.knots;
     let zero = Rational::new();
     if k.len() < 3 || k[0].0 != 0 || k[0].1 != 0 {
-        return Err("the wall must start at the apex knot (0, 0)".into());
+        return Err(inv("the wall must start at the apex knot (0, 0)"));
     }
     if k.windows(2).any(|w| w[1].0 >= w[0].0) {
-        return Err("wall knots must have strictly decreasing Z".into());
+        return Err(inv("wall knots must have strictly decreasing Z"));
     }
     if k[1..].iter().any(|(_, s)| *s <= 0 || Rational::from(s * s) >= 5) {
-        return Err("sigma must be in (0, sqrt5) below the apex (K inside the chart)".into());
+        return Err(inv("sigma must be in (0, sqrt5) below the apex (K inside the chart)"));
     }
     // Sector: 2 atan(t_max) >= 60 degrees <=> 3 t_max^2 >= 1, and t_max <= 1.
     if !(Rational::from(&p.t_max * &p.t_max) * 3u32 >= 1 && p.t_max <= 1) {
-        return Err("t_max must satisfy 1/sqrt3 <= t_max <= 1".into());
+        return Err(inv("t_max must satisfy 1/sqrt3 <= t_max <= 1"));
     }
     // Apex: knot 1 is (-mu rho0, rho0).
     let z_apex = -Rational::from(&p.mu * &p.rho0);
     if k[1].0 != z_apex || k[1].1 != p.rho0 || p.mu <= 0 || p.rho0 <= 0 {
-        return Err("the first wall piece must be the cone Z = -mu sigma up to sigma = rho0".into());
+        return Err(inv("the first wall piece must be the cone Z = -mu sigma up to sigma = rho0"));
     }
     let mut rep = WallReport::default();
     // Homogeneous parts below degree 3 vanish.
     if e.terms().any(|(ex, _)| ex.iter().sum::<u32>() < 3) {
-        return Err("E has terms of degree < 3 at the apex".into());
+        return Err(inv("E has terms of degree < 3 at the apex"));
     }
     // P(rho, c, s) = sum over terms of coef (-mu)^i rho^{deg-3} c^j s^k.
     let mut papex = MPoly::zero(3);
@@ -563,7 +803,7 @@ pub fn check_wall(e: &MPoly, p: &WallProof) -> Result<WallReport, String> {
         let coef = Rational::from(c * q_pow(&Rational::from(-&p.mu), ex[0]));
         papex.add_term(vec![deg - 3, ex[1], ex[2]], coef);
     }
-    let papex_c = CompiledWithGradient::<MpfrI>::new(&papex, &CTX);
+    let papex_c = TwoPass::new(&papex);
     let tneg = Rational::from(-&p.t_max);
     bisect2(
         zero.clone(),
@@ -574,42 +814,43 @@ pub fn check_wall(e: &MPoly, p: &WallProof) -> Result<WallReport, String> {
         &|_, _, _, _| false,
         &|r0, r1, t0, t1| {
             let (c, s) = circle_ranges(t0, t1);
-            papex_c.eval_best(&[mi(r0, r1), mi(&c[0], &c[1]), mi(&s[0], &s[1])]).is_negative()
+            papex_c.negative_on(&[(r0.clone(), r1.clone()), c, s], budget)
         },
         &mut rep.apex_cells,
+        budget,
     )
-    .map_err(|m| format!("apex: {m}"))?;
+    .map_err(within("apex"))?;
     // Singular point.
     let [zs, a_s, bs] = &p.point;
     if *bs != 0 || *a_s <= 0 || *zs >= z_apex {
-        return Err("the singular point must be (Z*, A* > 0, 0) below the apex piece".into());
+        return Err(inv("the singular point must be (Z*, A* > 0, 0) below the apex piece"));
     }
     let (zlo, zhi) = (Rational::from(zs - &p.du), Rational::from(zs + &p.du));
     for (zz, want) in [(zlo.clone(), Rational::from(a_s - Rational::from(&p.kappa * &p.du))), (zhi.clone(), Rational::from(a_s + Rational::from(&p.kappa * &p.du)))] {
         if !k.iter().any(|(zk, sk)| *zk == zz && *sk == want) {
-            return Err(format!("no wall knot (Z* -+ du, A* -+ kappa du) at Z = {zz}"));
+            return Err(inv(format!("no wall knot (Z* -+ du, A* -+ kappa du) at Z = {zz}")));
         }
     }
     if k.iter().any(|(zk, sk)| *zk > zlo && *zk < zhi && (*zk != *zs || sk != a_s)) {
-        return Err("the wall is not the line sigma = A* + kappa (Z - Z*) on [Z* - du, Z* + du]".into());
+        return Err(inv("the wall is not the line sigma = A* + kappa (Z - Z*) on [Z* - du, Z* + du]"));
     }
     if p.du <= 0 || p.dt <= 0 || p.dt >= p.t_max || zlo <= *k.last().map(|x| &x.0).unwrap_or(&zero) {
-        return Err("bad du or dt".into());
+        return Err(inv("bad du or dt"));
     }
     let g = wall_local_polynomial(e, p);
     let origin = [Rational::new(), Rational::new()];
     if g.eval(&origin) != 0 || g.derivative(0).eval(&origin) != 0 || g.derivative(1).eval(&origin) != 0 {
-        return Err("the singular point is not a critical zero of E along the wall".into());
+        return Err(inv("the singular point is not a critical zero of E along the wall"));
     }
     let v = [mi(&Rational::from(-&p.du), &p.du), mi(&Rational::from(-&p.dt), &p.dt)];
     let guu = eval_best(&g.derivative(0).derivative(0), &v, &CTX);
     let gut = eval_best(&g.derivative(0).derivative(1), &v, &CTX);
     let gtt = eval_best(&g.derivative(1).derivative(1), &v, &CTX);
     if !(guu.is_negative() && guu.mul(&gtt).sub(&gut.sqr()).is_positive()) {
-        return Err("the Hessian along the wall is not proven negative definite near the singular point".into());
+        return Err(inv("the Hessian along the wall is not proven negative definite near the singular point"));
     }
     // Regular part.
-    let ec = CompiledWithGradient::<MpfrI>::new(e, &CTX);
+    let ec = TwoPass::new(e);
     let wall = &p.wall;
     let dt = p.dt.clone();
     let (zlo2, zhi2) = (zlo.clone(), zhi.clone());
@@ -617,16 +858,12 @@ pub fn check_wall(e: &MPoly, p: &WallProof) -> Result<WallReport, String> {
         *z0 >= zlo2 && *z1 <= zhi2 && *t0 >= Rational::from(-&dt) && *t1 <= dt
     };
     let negf = |z0: &Rational, z1: &Rational, t0: &Rational, t1: &Rational| -> bool {
-        let (smin, smax) = wall.range(z0, z1);
-        let sg = mi(&smin, &smax);
+        let sg = wall.range(z0, z1);
         let (c, s) = circle_ranges(t0, t1);
-        let a = sg.mul(&mi(&c[0], &c[1]));
-        let b = sg.mul(&mi(&s[0], &s[1]));
-        ec.eval_best(&[mi(z0, z1), a, b]).is_negative()
+        ec.negative_on(&[(z0.clone(), z1.clone()), mul_range(&sg, &c), mul_range(&sg, &s)], budget)
     };
     for w in k[1..].windows(2) {
-        bisect2(w[1].0.clone(), w[0].0.clone(), tneg.clone(), p.t_max.clone(), p.max_depth, &skip, &negf, &mut rep.cells)
-            .map_err(|m| format!("wall: {m}"))?;
+        bisect2(w[1].0.clone(), w[0].0.clone(), tneg.clone(), p.t_max.clone(), p.max_depth, &skip, &negf, &mut rep.cells, budget)?;
     }
     // Tail.
     let zmin = &k[k.len() - 1].0;
@@ -640,9 +877,9 @@ pub fn check_wall(e: &MPoly, p: &WallProof) -> Result<WallReport, String> {
             tail.add_term(vec![dz - i as u32, ex[1], ex[2]], Rational::from(c * &sgn));
         }
     }
-    let tail_c = CompiledWithGradient::<MpfrI>::new(&tail, &CTX);
+    let tail_c = TwoPass::new(&tail);
     let tau_max = Rational::from(-Rational::from(1) / zmin.clone());
-    let sg = mi(smin, smin);
+    let sg = (smin.clone(), smin.clone());
     bisect2(
         zero,
         tau_max,
@@ -652,11 +889,12 @@ pub fn check_wall(e: &MPoly, p: &WallProof) -> Result<WallReport, String> {
         &|_, _, _, _| false,
         &|u0, u1, t0, t1| {
             let (c, s) = circle_ranges(t0, t1);
-            tail_c.eval_best(&[mi(u0, u1), sg.mul(&mi(&c[0], &c[1])), sg.mul(&mi(&s[0], &s[1]))]).is_negative()
+            tail_c.negative_on(&[(u0.clone(), u1.clone()), mul_range(&sg, &c), mul_range(&sg, &s)], budget)
         },
         &mut rep.tail_cells,
+        budget,
     )
-    .map_err(|m| format!("tail: {m}"))?;
+    .map_err(within("tail"))?;
     Ok(rep)
 }
 
@@ -706,7 +944,7 @@ fn solution_box(v: &Value, what: &str) -> Result<([Rational; 3], [Rational; 3]),
 /// Upper bound of m = A^2 + B^2 = 5 r^2 / (1 + q4)^2 (r^2 = q2^2 + q3^2) and the Z range of a
 /// projection box (z, q2, q3), as MPFR intervals.
 fn stereo_of_box(lo: &[Rational; 3], hi: &[Rational; 3]) -> Option<(MpfrI, MpfrI)> {
-    let u = lift(Om::One, lo, hi)?;
+    let u = lift_mpfr(Om::One, lo, hi)?;
     let r2 = u[1].sqr().add(&u[2].sqr());
     let five = MpfrI::from_rational(&Rational::from(5), PREC);
     let m = five.mul(&r2).div(&MpfrI::one(PREC).add(&u[3]).sqr())?;
@@ -714,35 +952,71 @@ fn stereo_of_box(lo: &[Rational; 3], hi: &[Rational; 3]) -> Option<(MpfrI, MpfrI
     Some((m, z))
 }
 
-/// Checks a `rps3/path/separation/1` certificate.
-/// rho and the `inside` and `outside` boxes of a separation certificate, each in the open disk
-/// and holding a Krawczyk-proven DKP solution at rho (both walls need the same).
-#[allow(clippy::type_complexity)]
-fn pose_boxes(v: &Value, om: Om, f: &[MPoly; 3]) -> Result<([Rational; 3], [([Rational; 3], [Rational; 3]); 2]), VerifyError> {
-    let rho = rat3(field(v, "rho")?, "rho")?;
-    if rho.iter().any(|r| *r <= 0) {
-        return Err(mal("rho must be positive"));
-    }
-    let inside = solution_box(field(field(v, "inside")?, "solution_box")?, "inside.solution_box")?;
-    let outside = solution_box(field(field(v, "outside")?, "solution_box")?, "outside.solution_box")?;
-    for (name, (lo, hi)) in [("inside", &inside), ("outside", &outside)] {
-        if !box_in_open_disk(lo, hi) {
-            return Err(inv(format!("{name} box: not inside the open disk")));
-        }
-        if !krawczyk(om, f, &rho, lo, hi) {
-            return Err(inv(format!("{name} box: Krawczyk test fails (no proven unique DKP solution)")));
-        }
-    }
-    Ok((rho, [inside, outside]))
+/// One of the two poses of a separation certificate.
+struct SeparatedPose {
+    lo: [Rational; 3],
+    hi: [Rational; 3],
+    /// Its Table 1 name, proven (None: unlabelled or a descriptive label, never printed).
+    name: Option<&'static str>,
 }
 
+/// The `inside` and `outside` poses of a separation certificate at rho: each box lies in the open
+/// disk, holds a Krawczyk-proven DKP solution, has det A > 0 (D > 0) on its whole lift and, when
+/// labelled P1..P8, is proven to hold that Table 1 pose (both walls need the same).
+fn separated_poses(v: &Value, design: &Design, om: Om, sys: &crate::robot::DkpSystem, rho: &[Rational; 3]) -> Result<[SeparatedPose; 2], VerifyError> {
+    let one = |key: &str| -> Result<SeparatedPose, VerifyError> {
+        let obj = field(v, key)?;
+        let label = classify_label(obj.get("label"), key)?;
+        let (lo, hi) = solution_box(field(obj, "solution_box")?, &format!("{key}.solution_box"))?;
+        if let Some(p) = obj.get("point").filter(|p| !p.is_null()) {
+            let p = rat3(p, &format!("{key}.point"))?;
+            if !(0..3).all(|i| lo[i] <= p[i] && p[i] <= hi[i]) {
+                return Err(inv(format!("{key}: the point is not in its solution box")));
+            }
+        }
+        if !box_in_open_disk(&lo, &hi) {
+            return Err(inv(format!("{key} box: not inside the open disk")));
+        }
+        if !krawczyk(om, &sys.f, rho, &lo, &hi) {
+            return Err(inv(format!("{key} box: Krawczyk test fails (no proven unique DKP solution)")));
+        }
+        let u = lift_mpfr(om, &lo, &hi).ok_or_else(|| inv(format!("{key} box outside the disk")))?;
+        if sign_of(&sys.jac_det, &u) != Some(1) {
+            return Err(inv(format!("{key} box: det A not proven > 0")));
+        }
+        let name = match label {
+            Label::Pose(n) => {
+                check_named_box(n, design, om, rho, &u).map_err(within(key))?;
+                Some(n)
+            }
+            _ => None,
+        };
+        Ok(SeparatedPose { lo, hi, name })
+    };
+    Ok([one("inside")?, one("outside")?])
+}
+
+/// "separation OM1 (g = 1, h = 1), rho = (...): every path of poses from P4 to P1 meets det A = 0":
+/// the names only where proven.
+fn separation_claim(om: Om, design: &Design, rho: &[Rational; 3], poses: &[SeparatedPose; 2]) -> String {
+    format!(
+        "separation OM{} ({}), rho = {}: every path of poses from {} to {} meets det A = 0",
+        om.number(),
+        super::input::design_text(design),
+        rho_text(rho),
+        poses[0].name.unwrap_or("the DKP solution in the inside box"),
+        poses[1].name.unwrap_or("the one in the outside box")
+    )
+}
+
+/// Checks a `rps3/path/separation/1` certificate.
 pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
-    let g = rat(field(v, "g")?, "g")?;
-    let h = rat(field(v, "h")?, "h")?;
-    let design = Design::new(g, h).map_err(mal)?;
+    let design = super::input::read_design(v)?;
     let om = super::input::read_om(v, "om")?;
+    let rho = read_rho(v)?;
+    let budget = Budget::default();
     if om == Om::Two {
-        return verify_separation_om2(v, &design);
+        return verify_separation_om2(v, &design, &rho, &budget);
     }
     let sys = dkp_system(&design, om);
     let d = &sys.jac_det;
@@ -754,16 +1028,7 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     }
     let e = om1_scaled_stereographic(d);
     let w = field(v, "wall")?;
-    let knots = arr(field(w, "knots")?, "knots")?
-        .iter()
-        .map(|kn| {
-            let r = rat_list(kn, "knot")?;
-            if r.len() != 2 {
-                return Err(mal("a knot is [Z, sigma]"));
-            }
-            Ok((r[0].clone(), r[1].clone()))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let knots = read_knots(w, "[Z, sigma]")?;
     let sp = field(w, "singular_point")?;
     let pt = rat_list(field(sp, "point")?, "singular_point.point")?;
     if pt.len() != 3 {
@@ -778,18 +1043,13 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
         du: rat(field(sp, "du")?, "du")?,
         dt: rat(field(sp, "dt")?, "dt")?,
         t_max: rat(field(w, "t_max")?, "t_max")?,
-        max_depth: field(w, "max_depth")?.as_u64().filter(|d| *d <= 30).ok_or_else(|| mal("max_depth <= 30"))? as u32,
+        max_depth: read_max_depth(w)?,
     };
-    let rep = check_wall(&e, &proof).map_err(|m| inv(format!("wall: {m}")))?;
-    // The two poses.
-    let (_, [(ilo, ihi), (olo, _)]) = pose_boxes(v, om, &sys.f)?;
-    let (inside, outside) = (field(v, "inside")?, field(v, "outside")?);
-    let u = lift(om, &ilo, &ihi).ok_or_else(|| inv("inside box outside the disk"))?;
-    if sign_of(d, &u) != Some(1) {
-        return Err(inv("inside box: det A not proven > 0"));
-    }
+    let rep = check_wall(&e, &proof, &budget).map_err(within("wall"))?;
+    let poses = separated_poses(v, &design, om, &sys, &rho)?;
+    let [inside, outside] = &poses;
     // Inside K: Z < 0 and m < sigma(Z)^2 on the whole box.
-    let (m, z) = stereo_of_box(&ilo, &ihi).ok_or_else(|| inv("inside box: no lift"))?;
+    let (m, z) = stereo_of_box(&inside.lo, &inside.hi).ok_or_else(|| inv("inside box: no lift"))?;
     let (Some(z0), Some(z1)) = (z.lo_rational(), z.hi_rational()) else { return Err(inv("inside box: unbounded")) };
     if z1 >= 0 {
         return Err(inv("inside box: not below z = 0"));
@@ -799,18 +1059,17 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
         return Err(inv("inside box: not proven inside the wall"));
     }
     // Outside K: z > 0 on the whole box.
-    if olo[0] <= 0 {
+    if outside.lo[0] <= 0 {
         return Err(inv("outside box: not proven above z = 0 (outside the wall)"));
     }
-    let il = inside.get("label").and_then(|l| l.as_str()).unwrap_or("inside");
-    let ol = outside.get("label").and_then(|l| l.as_str()).unwrap_or("outside");
     Ok(format!(
-        "separation OM1: every path of poses from {il} to {ol} meets det A = 0 (wall of {} knots: {} wall cells, {} apex cells, {} tail cells, D <= 0 on the wall, = 0 only at the apex and a conical point)",
+        "{} (wall of {} knots: {} wall cells, {} apex cells, {} tail cells, D <= 0 on the wall, = 0 only at the apex and a conical point)",
+        separation_claim(om, &design, &rho, &poses),
         proof.wall.knots.len(),
         rep.cells,
         rep.apex_cells,
         rep.tail_cells
-    ))
+    ) + &budget.used_text())
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -982,15 +1241,15 @@ pub fn om2_wall_polynomial(g: &MPoly, delta: &Rational) -> Option<(MPoly, bool)>
 }
 
 /// Checks the graph wall for Ghat: D <= 0 on the whole graph (see the section comment).
-pub fn check_graph_wall(g: &MPoly, wall: &GraphWall) -> Result<GraphWallReport, String> {
+pub fn check_graph_wall(g: &MPoly, wall: &GraphWall, budget: &Budget) -> Result<GraphWallReport, VerifyError> {
     let k = &wall.knots;
     if k.len() < 2 || k[0].0 != 0 || k[k.len() - 1].0 != 1 {
-        return Err("the knots must run from t = 0 to t = 1".into());
+        return Err(inv("the knots must run from t = 0 to t = 1"));
     }
     if k.windows(2).any(|p| p[1].0 <= p[0].0) {
-        return Err("knot parameters must increase strictly".into());
+        return Err(inv("knot parameters must increase strictly"));
     }
-    let (h, through) = om2_wall_polynomial(g, &wall.delta).ok_or("Ghat on the wall is not divisible by t^3 (no apex of order 3)")?;
+    let (h, through) = om2_wall_polynomial(g, &wall.delta).ok_or_else(|| inv("Ghat on the wall is not divisible by t^3 (no apex of order 3)"))?;
     let mut rep = GraphWallReport { through_circles: through, h_terms: h.num_terms(), ..Default::default() };
     let one = Rational::from(1);
     let minus_one = Rational::from(-1);
@@ -1002,18 +1261,18 @@ pub fn check_graph_wall(g: &MPoly, wall: &GraphWall) -> Result<GraphWallReport, 
         let (tv, wv) = (MPoly::var(2, 0), MPoly::var(2, 1));
         let sig = &MPoly::constant(2, s0 - Rational::from(&slope * t0)) + &tv.scale(&slope);
         let hk = h.compose(&[tv.clone(), wv.clone(), sig]);
-        let hc = crate::interval::CompiledWithGradient::<MpfrI>::new(&hk, &CTX);
+        let two_pass = TwoPass::new(&hk);
+        let hc = &two_pass.precise;
         let at_corner = *t1 == one;
         let corner_value_ok = !at_corner || hk.eval(&[one.clone(), minus_one.clone()]) <= 0;
         let corners = std::cell::Cell::new(0usize);
         let neg = |a: &Rational, b: &Rational, c: &Rational, d: &Rational| -> bool {
-            let bx = [mi(a, b), mi(c, d)];
-            if hc.eval_best(&bx).is_negative() {
+            if two_pass.negative_on(&[(a.clone(), b.clone()), (c.clone(), d.clone())], budget) {
                 return true;
             }
-            if at_corner && *b == one && *c == minus_one && corner_value_ok {
+            if at_corner && *b == one && *c == minus_one && corner_value_ok && budget.take(2 * PRECISE_COST) {
                 // Monotone towards the corner: dH/dt >= 0 on the cell, dH/dw <= 0 on the edge t = 1.
-                let gt = hc.gradient(&bx)[0].clone();
+                let gt = hc.gradient(&[mi(a, b), mi(c, d)])[0].clone();
                 let gw = hc.gradient(&[mi(&one, &one), mi(c, d)])[1].clone();
                 let t_ok = gt.lo_rational().is_some_and(|l| l >= 0);
                 let w_ok = gw.hi_rational().is_some_and(|u| u <= 0);
@@ -1025,8 +1284,8 @@ pub fn check_graph_wall(g: &MPoly, wall: &GraphWall) -> Result<GraphWallReport, 
             false
         };
         let mut count = 0usize;
-        bisect2(t0.clone(), t1.clone(), minus_one.clone(), one.clone(), wall.max_depth, &|_, _, _, _| false, &neg, &mut count)
-            .map_err(|m| format!("piece t in [{}, {}]: {m}", t0, t1))?;
+        bisect2(t0.clone(), t1.clone(), minus_one.clone(), one.clone(), wall.max_depth, &|_, _, _, _| false, &neg, &mut count, budget)
+            .map_err(|e| within(&format!("piece t in [{}, {}]", t0, t1))(e))?;
         rep.corner_cells += corners.get();
         rep.cells += count;
     }
@@ -1034,7 +1293,7 @@ pub fn check_graph_wall(g: &MPoly, wall: &GraphWall) -> Result<GraphWallReport, 
 }
 
 /// Checks an OM2 `rps3/path/separation/1` certificate (graph wall; see the section comment).
-fn verify_separation_om2(v: &Value, design: &Design) -> Result<String, VerifyError> {
+fn verify_separation_om2(v: &Value, design: &Design, rho: &[Rational; 3], budget: &Budget) -> Result<String, VerifyError> {
     let om = Om::Two;
     let sys = dkp_system(design, om);
     let d = &sys.jac_det;
@@ -1044,45 +1303,24 @@ fn verify_separation_om2(v: &Value, design: &Design) -> Result<String, VerifyErr
     if field(w, "kind")?.as_str() != Some("graph") {
         return Err(mal("OM2 walls are of kind \"graph\""));
     }
-    let knots = arr(field(w, "knots")?, "knots")?
-        .iter()
-        .map(|kn| {
-            let r = rat_list(kn, "knot")?;
-            if r.len() != 2 {
-                return Err(mal("a knot is [t, sigma]"));
-            }
-            Ok((r[0].clone(), r[1].clone()))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    let wall = GraphWall {
-        delta: rat(field(w, "delta")?, "delta")?,
-        knots,
-        max_depth: field(w, "max_depth")?.as_u64().filter(|d| *d <= 30).ok_or_else(|| mal("max_depth <= 30"))? as u32,
-    };
-    let rep = check_graph_wall(&g, &wall).map_err(|m| inv(format!("wall: {m}")))?;
-    let (_, [(ilo, ihi), (olo, ohi)]) = pose_boxes(v, om, &sys.f)?;
-    let (inside, outside) = (field(v, "inside")?, field(v, "outside")?);
-    for (name, lo, hi) in [("inside", &ilo, &ihi), ("outside", &olo, &ohi)] {
-        let u = lift(om, lo, hi).ok_or_else(|| inv(format!("{name} box outside the disk")))?;
-        if sign_of(d, &u) != Some(1) {
-            return Err(inv(format!("{name} box: det A not proven > 0")));
-        }
-    }
+    let wall = GraphWall { delta: rat(field(w, "delta")?, "delta")?, knots: read_knots(w, "[t, sigma]")?, max_depth: read_max_depth(w)? };
+    let rep = check_graph_wall(&g, &wall, budget).map_err(within("wall"))?;
+    let poses = separated_poses(v, design, om, &sys, rho)?;
+    let [inside, outside] = &poses;
     let b = wall.height_bound();
-    if ihi[0] >= Rational::from(-&b) {
+    if inside.hi[0] >= Rational::from(-&b) {
         return Err(inv(format!("inside box: not proven below the wall (z < -{b})")));
     }
-    if olo[0] <= b {
+    if outside.lo[0] <= b {
         return Err(inv(format!("outside box: not proven above the wall (z > {b})")));
     }
-    let il = inside.get("label").and_then(|l| l.as_str()).unwrap_or("inside");
-    let ol = outside.get("label").and_then(|l| l.as_str()).unwrap_or("outside");
     Ok(format!(
-        "separation OM2: every path of poses from {il} to {ol} meets det A = 0 (D = q1 Ghat(z, q1, |q|^2, Im (q2 + i q3)^3) mod N, so the equator q1 = 0 is singular; graph wall through the three singular half-circles{}: {} knots, {} cells ({} corner cells), D <= 0 on the wall){}",
+        "{} (D = q1 Ghat(z, q1, |q|^2, Im (q2 + i q3)^3) mod N, so the equator q1 = 0 is singular; graph wall through the three singular half-circles{}: {} knots, {} cells ({} corner cells), D <= 0 on the wall){}",
+        separation_claim(om, design, rho, &poses),
         if rep.through_circles { "" } else { " (NOT through them)" },
         wall.knots.len(),
         rep.cells,
         rep.corner_cells,
         if mirror { "; mirror (z, q2, q3) -> (-z, q2, -q3) maps D to -D: with the mirror images, at least 4 components of det A != 0 in OM2" } else { "" }
-    ))
+    ) + &budget.used_text())
 }

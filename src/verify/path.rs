@@ -26,12 +26,16 @@
 //!
 //! # Limits
 //! Every file is decided within bounded work: at most [`MAX_WAYPOINTS`] waypoints,
-//! [`MAX_PIECES_PER_SEGMENT`] pieces per segment, [`MAX_KNOTS`] wall knots, bisection depth
-//! [`MAX_DEPTH`], and a work budget of [`MAX_WORK`] units over the whole certificate (one unit
-//! per f64 evaluation of a polynomial on a cell or piece, [`PRECISE_COST`] more when the 128-bit
-//! pass runs). Beyond a limit the certificate is refused as malformed (exit 2) with the limit
-//! named. The committed certificates use at most 10 waypoints, 174 pieces per segment, 14 knots,
-//! depth 16 and about 9,000 units (docs/trust.md has the measured times).
+//! [`MAX_PIECES_PER_SEGMENT`] pieces per segment, [`MAX_KNOTS`] wall knots of at most
+//! [`MAX_WALL_BITS`] bits per number, bisection depth [`MAX_DEPTH`], and a work budget of
+//! [`MAX_WORK`] units over the whole certificate (one unit per f64 evaluation of a polynomial on
+//! a cell or piece, [`PRECISE_COST`] more when the 128-bit pass runs). Beyond a limit the
+//! certificate is refused as malformed (exit 2) with the limit named. The committed certificates
+//! use at most 10 waypoints, 174 pieces per segment, 14 knots of 20 bits, depth 16 and 8,166
+//! units; the worst files constructed (docs/trust.md) take a few seconds. Cell and piece
+//! evaluations are the only work that grows with the file; the rest (Krawczyk tests, the
+//! polynomial algebra of the walls) is bounded by the limits above and the 400-digit limit on
+//! numbers (`super::input`).
 
 use super::named_poses::{check_named_box, classify_label, Label};
 use super::VerifyError;
@@ -53,6 +57,10 @@ pub const MAX_PIECES_PER_SEGMENT: usize = 1000;
 pub const MAX_KNOTS: usize = 64;
 /// Deepest bisection of a wall cell (the committed walls use 16 and 14).
 pub const MAX_DEPTH: u32 = 20;
+/// Largest exact number of a wall (knots, apex, singular point, sector, delta), in bits of
+/// numerator plus denominator: every wall cell computes with them exactly, so their size
+/// multiplies the cost of a cell (the committed walls use at most 20 bits).
+pub const MAX_WALL_BITS: u32 = 256;
 /// Work units of one evaluation in 128-bit MPFR, relative to the f64 pass (measured ratio).
 pub const PRECISE_COST: u64 = 5;
 /// The work budget of one certificate, in units (see the module docs, "Limits").
@@ -128,13 +136,10 @@ impl TwoPass {
             return None;
         }
         if let Some(b) = fast {
-            let v = self.fast.eval_best(b);
-            if v.is_positive() {
-                return Some(1);
-            }
-            if v.is_negative() {
-                return Some(-1);
-            }
+            let v = match best_form(&self.fast, b) {
+                Ok(s) => return Some(s),
+                Err(v) => v,
+            };
             // 0 deep inside the f64 enclosure: 128 bits only remove rounding errors, far smaller
             // than this margin (a guess that never decides anything: a cell left undecided is
             // split).
@@ -145,20 +150,26 @@ impl TwoPass {
         if !budget.take(PRECISE_COST) {
             return None;
         }
-        let v = self.precise.eval_best(&precise()?);
-        if v.is_positive() {
-            Some(1)
-        } else if v.is_negative() {
-            Some(-1)
-        } else {
-            None
-        }
+        best_form(&self.precise, &precise()?).ok()
     }
     /// p < 0 proven on the box of exact bounds.
     fn negative_on(&self, bx: &[(Rational, Rational)], budget: &Budget) -> bool {
         let fast: Vec<F64I> = bx.iter().map(|(l, h)| F64I::from_rational_bounds(l, h, &())).collect();
         self.sign(Some(&fast), || Some(bx.iter().map(|(l, h)| mi(l, h)).collect()), budget) == Some(-1)
     }
+}
+
+/// The sign of p on the box from the natural form, or where it does not decide, from the natural
+/// form intersected with the centred form (the centred form costs about three natural forms);
+/// Err(the enclosure) when neither excludes 0.
+fn best_form<I: Interval>(p: &CompiledWithGradient<I>, bx: &[I]) -> Result<i8, I> {
+    let decided = |v: &I| if v.is_positive() { Some(1) } else if v.is_negative() { Some(-1) } else { None };
+    let n = p.eval(bx);
+    if let Some(s) = decided(&n) {
+        return Ok(s);
+    }
+    let v = n.intersect(&p.eval_centered(bx)).unwrap_or(n);
+    decided(&v).ok_or(v)
 }
 
 /// Exact range of the product of two intervals.
@@ -749,6 +760,16 @@ fn within(what: &str) -> impl Fn(VerifyError) -> VerifyError + '_ {
     }
 }
 
+/// An exact number of a wall, at most [`MAX_WALL_BITS`] bits.
+fn wall_rat(v: &Value, what: &str) -> Result<Rational, VerifyError> {
+    let r = rat(v, what)?;
+    let bits = r.numer().significant_bits() + r.denom().significant_bits();
+    if bits > MAX_WALL_BITS {
+        return Err(mal(format!("{what}: a number of {bits} bits, above the limit MAX_WALL_BITS = {MAX_WALL_BITS}")));
+    }
+    Ok(r)
+}
+
 /// The max_depth of a wall, at most [`MAX_DEPTH`].
 fn read_max_depth(w: &Value) -> Result<u32, VerifyError> {
     Ok(super::input::read_count(w, "max_depth", MAX_DEPTH as u64).map_err(|e| mal(format!("wall: {e} (limit MAX_DEPTH)")))? as u32)
@@ -758,12 +779,9 @@ fn read_max_depth(w: &Value) -> Result<u32, VerifyError> {
 fn read_knots(w: &Value, what: &str) -> Result<Vec<(Rational, Rational)>, VerifyError> {
     arr_at_most(field(w, "knots")?, "wall.knots", MAX_KNOTS, "MAX_KNOTS")?
         .iter()
-        .map(|kn| {
-            let r = rat_list(kn, "knot")?;
-            if r.len() != 2 {
-                return Err(mal(format!("a knot is {what}")));
-            }
-            Ok((r[0].clone(), r[1].clone()))
+        .map(|kn| match arr(kn, "knot")?.as_slice() {
+            [a, b] => Ok((wall_rat(a, "knot")?, wall_rat(b, "knot")?)),
+            _ => Err(mal(format!("a knot is {what}"))),
         })
         .collect()
 }
@@ -1030,19 +1048,19 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     let w = field(v, "wall")?;
     let knots = read_knots(w, "[Z, sigma]")?;
     let sp = field(w, "singular_point")?;
-    let pt = rat_list(field(sp, "point")?, "singular_point.point")?;
+    let pt = arr(field(sp, "point")?, "singular_point.point")?;
     if pt.len() != 3 {
         return Err(mal("singular_point.point: 3 entries"));
     }
     let proof = WallProof {
         wall: Wall { knots },
-        mu: rat(field(field(w, "apex")?, "mu")?, "mu")?,
-        rho0: rat(field(field(w, "apex")?, "rho0")?, "rho0")?,
-        point: [pt[0].clone(), pt[1].clone(), pt[2].clone()],
-        kappa: rat(field(sp, "kappa")?, "kappa")?,
-        du: rat(field(sp, "du")?, "du")?,
-        dt: rat(field(sp, "dt")?, "dt")?,
-        t_max: rat(field(w, "t_max")?, "t_max")?,
+        mu: wall_rat(field(field(w, "apex")?, "mu")?, "mu")?,
+        rho0: wall_rat(field(field(w, "apex")?, "rho0")?, "rho0")?,
+        point: [wall_rat(&pt[0], "singular_point.point")?, wall_rat(&pt[1], "singular_point.point")?, wall_rat(&pt[2], "singular_point.point")?],
+        kappa: wall_rat(field(sp, "kappa")?, "kappa")?,
+        du: wall_rat(field(sp, "du")?, "du")?,
+        dt: wall_rat(field(sp, "dt")?, "dt")?,
+        t_max: wall_rat(field(w, "t_max")?, "t_max")?,
         max_depth: read_max_depth(w)?,
     };
     let rep = check_wall(&e, &proof, &budget).map_err(within("wall"))?;
@@ -1303,7 +1321,7 @@ fn verify_separation_om2(v: &Value, design: &Design, rho: &[Rational; 3], budget
     if field(w, "kind")?.as_str() != Some("graph") {
         return Err(mal("OM2 walls are of kind \"graph\""));
     }
-    let wall = GraphWall { delta: rat(field(w, "delta")?, "delta")?, knots: read_knots(w, "[t, sigma]")?, max_depth: read_max_depth(w)? };
+    let wall = GraphWall { delta: wall_rat(field(w, "delta")?, "delta")?, knots: read_knots(w, "[t, sigma]")?, max_depth: read_max_depth(w)? };
     let rep = check_graph_wall(&g, &wall, budget).map_err(within("wall"))?;
     let poses = separated_poses(v, design, om, &sys, rho)?;
     let [inside, outside] = &poses;

@@ -6,12 +6,13 @@
 //! 3.24) (P5..P8), rounded coordinates of DKP solutions with det A > 0 (design g = h = 1, the
 //! chart representative: q4 > 0 in OM1, q1 > 0 in OM2). Here **Pk is the unique real DKP solution
 //! of its mode at Table 1's rho (exactly), with chart coordinate > 0 and D > 0 (det A > 0), within
-//! max-norm distance [`NAME_TOLERANCE`] = 1/20 of Pk's printed row**. Seven rows lie within the
-//! paper's rounding of their solution; P6's printed q2 = 0.586 is 0.008 from the only candidate,
-//! 0.5782 (a misprint: P6 is P5 = (3.04, 0.35, -0.58, -0.74) mirrored in q2), so the rounding
-//! alone cannot name P6 and the tolerance is 1/20 (`workspace::named::resolve` picks the same
-//! poses with the same tolerance). Every other solution is proven either of det A < 0 or farther
-//! than 1/20 from the row, so the name is unambiguous.
+//! max-norm distance [`NAME_TOLERANCE`] = 1/20 of Pk's printed row**. Every printed number but two
+//! is within half a unit of its last digit of the solution; P4's q2 is -0.3565 (printed -0.35)
+//! and P6's q2 is 0.5782 (printed 0.586, a misprint: P6 is P5 = (3.04, 0.35, -0.58, -0.74)
+//! mirrored in q2), so the rounding alone cannot name P4 and P6 and the tolerance is 1/20
+//! (`workspace::named::resolve` picks the same poses with the same tolerance). Every other
+//! solution is proven either of det A < 0 or farther than 1/20 from the row, so the name is
+//! unambiguous (tests/verify_adversarial_path.rs checks the distances).
 //!
 //! # How the checker establishes Table 1 (once per process and mode)
 //! It embeds the committed schema-3 DKP certificates `certs/dkp_table1_om{1,2}.json` (compiled

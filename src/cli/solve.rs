@@ -88,6 +88,10 @@ pub fn outcome_json(o: &OmOutcome) -> Value {
         })
         .collect();
     let mut v = json!({ "count": o.real_solutions / 2, "real_solutions": o.real_solutions, "poses": poses, "boxes_searched": o.stats.boxes });
+    if let Some(r) = &o.reach {
+        v["proof"] = json!("reach");
+        v["legs"] = json!(r.legs);
+    }
     if let Status::Undecided { reason } = &o.status {
         v = json!({
             "count": Value::Null,
@@ -104,13 +108,21 @@ pub fn run(a: &SolveArgs) -> CliResult {
     let rho = parse_rho(&a.rho)?;
     let oms = parse_oms(&a.om)?;
     let design = parse_design(&a.g, &a.h)?;
+    if let Some(why) = crate::solve::range::out_of_range(&design, &rho) {
+        if crate::robot::reach::separated_legs(&design, &rho).is_none() {
+            return Err(CliError::usage(why));
+        }
+    }
     let opts = SolveOptions { skip_certificate: a.cert.is_none(), four_unknowns: a.four_unknowns, ..SolveOptions::default() };
     let outcomes: Vec<OmOutcome> = oms.iter().map(|&om| solve_om(&design, om, &rho, &opts)).collect();
     let undecided = outcomes.iter().any(|o| o.status != Status::Certified);
     if let Some(base) = &a.cert {
         for o in &outcomes {
+            let path = cert_path(base, o.om, oms.len() > 1);
             if let Some(c) = &o.certificate {
-                crate::cert::write_json_atomic(&cert_path(base, o.om, oms.len() > 1), c).map_err(CliError::usage)?;
+                crate::cert::write_json_atomic(&path, c).map_err(CliError::usage)?;
+            } else if let Some(r) = &o.reach {
+                crate::cert::write_json_atomic(&path, r).map_err(CliError::usage)?;
             }
         }
     }
@@ -133,6 +145,10 @@ pub fn run(a: &SolveArgs) -> CliResult {
         println!("rho = ({}), g = {}, h = {}", rho_text.join(", "), design.g, design.h);
         for o in &outcomes {
             match &o.status {
+                Status::Certified if o.reach.is_some() => {
+                    let (i, j) = o.reach.as_ref().map(|r| (r.legs[0], r.legs[1])).unwrap_or_default();
+                    println!("OM{}: 0 poses (certified exactly: |rho{i} - rho{j}| > |A{i}A{j}| + |b{i}b{j}| = sqrt3 (g + h), legs {i} and {j} cannot both close)", o.om.number());
+                }
                 Status::Certified => {
                     println!("OM{}: {} poses (certified; {} real solutions, q and -q paired)", o.om.number(), o.real_solutions / 2, o.real_solutions);
                     for (k, p) in o.poses.iter().enumerate() {

@@ -18,6 +18,7 @@ pub mod chart;
 pub mod geometry;
 pub mod kinematics;
 pub mod parse;
+pub mod reach;
 pub mod system;
 
 pub use chart::{chart_order, chart_orientation, chart_orientation_exact, chart_representative};

@@ -10,13 +10,16 @@ pub mod krawczyk;
 pub mod lift;
 pub mod linalg;
 pub mod narrow;
+pub mod range;
 pub mod reduced;
 pub mod reduced_form;
 pub mod system;
+pub mod unit_system;
+mod unit_tables;
 
 use crate::cert::{DkpCert, DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 use crate::interval::F64I;
-use crate::robot::{chart_orientation, dkp_system, z_abs_bound, Design, DkpSystem, Om};
+use crate::robot::{chart_orientation, z_abs_bound, Design, DkpSystem, Om};
 use bnb::{Node, SearchLimits, SearchResult, SearchStats, SolutionBox};
 use compiled::{Box4, CompiledPoly, PowerTable};
 use rug::Rational;
@@ -56,6 +59,9 @@ pub struct OmOutcome {
     pub poses: Vec<PoseSolution>,
     /// Schema rps3/dkp/5 (reduced search) when rho2 != rho3 and it decides, else rps3/dkp/3.
     pub certificate: Option<DkpCert>,
+    /// Lengths beyond the search's range at which two legs cannot close: the exact proof of
+    /// "no pose" (schema rps3/reach/1), written instead of a DKP certificate.
+    pub reach: Option<range::ReachCertificate>,
     pub unresolved: Vec<Box4>,
     pub stats: SearchStats,
 }
@@ -82,12 +88,23 @@ pub fn search_system(sys: &DkpSystem, rho: &[Rational; 3]) -> SearchSystem {
 /// Certified DKP of one operation mode; `sys` is `dkp_system(design, om)` (pass it in to reuse it
 /// across many joint positions).
 pub fn solve_with_system(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> OmOutcome {
+    if let Some(why) = range::out_of_range(&sys.design, rho) {
+        return beyond_range(sys, rho, why);
+    }
     if !opts.four_unknowns {
         if let Some(o) = solve_reduced(sys, rho, opts) {
             return o;
         }
     }
     solve_four_unknowns(sys, rho, opts)
+}
+
+/// Lengths above the search's range: no pose when two legs cannot close (exact), else undecided
+/// with the range as the reason (`rps3 solve` refuses such input before solving).
+fn beyond_range(sys: &DkpSystem, rho: &[Rational; 3], why: String) -> OmOutcome {
+    let reach = range::reach_certificate(&sys.design, sys.om, rho);
+    let status = if reach.is_some() { Status::Certified } else { Status::Undecided { reason: why } };
+    OmOutcome { om: sys.om, status, real_solutions: 0, poses: Vec::new(), certificate: None, reach, unresolved: Vec::new(), stats: SearchStats::default() }
 }
 
 /// The reduced search in (W, U) (`reduced`, schema 5): None when it does not apply (rho2 = rho3,
@@ -112,7 +129,7 @@ fn solve_reduced(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> O
     let poses = lift::poses(sys, &form, &rs, &res, line.as_ref());
     let certificate = if opts.skip_certificate { None } else { Some(DkpCert::Reduced(lift::certificate(sys, &form, rho, &res, line.as_ref()))) };
     let stats = SearchStats { boxes: res.boxes + line.as_ref().map(|l| l.boxes).unwrap_or(0), ..SearchStats::default() };
-    Some(OmOutcome { om: sys.om, status: Status::Certified, real_solutions: real, poses, certificate, unresolved: Vec::new(), stats })
+    Some(OmOutcome { om: sys.om, status: Status::Certified, real_solutions: real, poses, certificate, reach: None, unresolved: Vec::new(), stats })
 }
 
 /// The search in all four unknowns (schema 3), for every joint position.
@@ -130,42 +147,57 @@ pub fn solve_four_unknowns(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOpt
         c_hi: &p.c_hi,
     };
     let res = bnb::search_with_highprec(&ss, &opts.limits, Some(&spec));
-    outcome(sys, rho, &res, opts.skip_certificate)
+    outcome(sys, rho, &res, opts)
 }
 
 /// Certified DKP of one operation mode.
 pub fn solve_om(design: &Design, om: Om, rho: &[Rational; 3], opts: &SolveOptions) -> OmOutcome {
-    solve_with_system(&dkp_system(design, om), rho, opts)
+    solve_with_system(&unit_system::system(design, om), rho, opts)
 }
 
-fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult, skip_certificate: bool) -> OmOutcome {
+/// Why a search ended with unresolved boxes, in words that are true: what ran out, then whether
+/// a singular solution can be in those boxes. D (the Jacobian determinant of the system) is
+/// evaluated over each unresolved box; where its enclosure excludes 0 no solution in the box is
+/// singular, so the discriminant variety is blamed only for boxes where it does not.
+fn undecided_reason(sys: &DkpSystem, res: &SearchResult, lim: &SearchLimits) -> String {
+    let hp = format!(
+        "; the MPFR stage (up to {} bits, at most {} boxes, given up after 2 failures) did not resolve them",
+        highprec::MAX_PREC_BITS,
+        lim.max_highprec_boxes
+    );
+    let n = res.unresolved.len();
+    let what = if res.stats.boxes > lim.max_boxes {
+        format!("box budget of {} exhausted with {n} box(es) unresolved{hp}", lim.max_boxes)
+    } else {
+        format!("{n} box(es) neither excluded nor isolated down to width {:e} in f64{hp}", lim.min_width)
+    };
+    let d = CompiledPoly::new(&sys.jac_det, F64I::ZERO);
+    let maybe_singular = res
+        .unresolved
+        .iter()
+        .filter(|b| {
+            let v = d.eval(&PowerTable::new(b, &d.maxdeg()));
+            !(v.lo > 0.0 || v.hi < 0.0)
+        })
+        .count();
+    if maybe_singular == 0 {
+        format!("{what}: the Jacobian determinant is nonzero on every one of them, so none holds a singular solution: the search's interval arithmetic could not decide them at these lengths")
+    } else {
+        format!("{what}: on {maybe_singular} of them the Jacobian determinant's enclosure contains 0, so a singular or nearly singular solution there (joint position on or very near the discriminant variety) is not ruled out")
+    }
+}
+
+fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult, opts: &SolveOptions) -> OmOutcome {
+    let skip_certificate = opts.skip_certificate;
     if !res.unresolved.is_empty() {
-        let lim = SearchLimits::default();
-        let budget = res.stats.boxes > lim.max_boxes;
-        let hp = format!(
-            "; the MPFR stage (up to {} bits, at most {} boxes, given up after 2 failures) did not resolve them",
-            highprec::MAX_PREC_BITS,
-            lim.max_highprec_boxes
-        );
-        let reason = if budget {
-            format!(
-                "box budget of {} exhausted with {} box(es) unresolved{hp}: typically a singular solution (joint position on or very near the discriminant variety)",
-                lim.max_boxes,
-                res.unresolved.len()
-            )
-        } else {
-            format!(
-                "{} box(es) neither excluded nor isolated down to width {:e} in f64{hp}: a singular or nearly singular solution (joint position on or very near the discriminant variety)",
-                res.unresolved.len(),
-                lim.min_width
-            )
-        };
+        let reason = undecided_reason(sys, res, &opts.limits);
         return OmOutcome {
             om: sys.om,
             status: Status::Undecided { reason },
             real_solutions: 0,
             poses: Vec::new(),
             certificate: None,
+            reach: None,
             unresolved: res.unresolved.clone(),
             stats: res.stats.clone(),
         };
@@ -178,6 +210,7 @@ fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult, skip_certif
             real_solutions: res.solutions.len(),
             poses,
             certificate: None,
+            reach: None,
             unresolved: Vec::new(),
             stats: res.stats.clone(),
         };
@@ -195,6 +228,7 @@ fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult, skip_certif
                 real_solutions: 0,
                 poses: Vec::new(),
                 certificate: None,
+                reach: None,
                 unresolved: res.highprec.iter().map(|_| res.domain).take(1).collect(),
                 stats: res.stats.clone(),
             };
@@ -206,6 +240,7 @@ fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult, skip_certif
         real_solutions: res.solutions.len(),
         poses,
         certificate: Some(DkpCert::Search(cert)),
+        reach: None,
         unresolved: Vec::new(),
         stats: res.stats.clone(),
     }

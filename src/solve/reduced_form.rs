@@ -30,7 +30,7 @@ use rug::Rational;
 pub type BiTerms = Vec<((u32, u32), Rational)>;
 
 /// The structure of one (design, OM), parameter-free.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ReducedForm {
     pub om: Om,
     /// Indices (into the unknowns z, .., ..) of u, v, w.
@@ -133,7 +133,7 @@ pub fn form_for(sys: &DkpSystem) -> Option<std::sync::Arc<ReducedForm>> {
             return f.clone();
         }
     }
-    let f = derive(sys).map(std::sync::Arc::new);
+    let f = super::unit_system::unit_form(sys).or_else(|| derive(sys)).map(std::sync::Arc::new);
     if let Ok(mut list) = FORMS.lock() {
         if list.len() >= 8 {
             list.remove(0);

@@ -9,7 +9,7 @@
 
 use super::input::{read_points, BatchPoint};
 use super::record::*;
-use crate::robot::{dkp_system, Design, DkpSystem, Om};
+use crate::robot::{Design, DkpSystem, Om};
 use crate::solve::{solve_with_system, SolveOptions, Status};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -62,26 +62,34 @@ pub fn parse_shard(s: &str) -> Result<(usize, usize), String> {
 /// The two (or one) systems, built once per batch.
 fn systems(oms: &[Om]) -> Vec<DkpSystem> {
     let design = Design::unit();
-    oms.iter().map(|om| dkp_system(&design, *om)).collect()
+    oms.iter().map(|om| (*crate::solve::unit_system::system(&design, *om)).clone()).collect()
 }
 
 /// Solves one row and writes its certificates (not its row file).
 pub fn solve_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool) -> Result<RowRecord, String> {
     let t0 = Instant::now();
+    let error_row = |e: &str| RowRecord {
+        row: p.row,
+        id: p.id.clone(),
+        rho: p.rho_text.clone(),
+        status: "error".into(),
+        oms: Vec::new(),
+        error: Some(e.to_string()),
+        time_ms: 0.0,
+    };
     let rho = match &p.rho {
-        Err(e) => {
-            return Ok(RowRecord {
-                row: p.row,
-                id: p.id.clone(),
-                rho: p.rho_text.clone(),
-                status: "error".into(),
-                oms: Vec::new(),
-                error: Some(e.clone()),
-                time_ms: 0.0,
-            })
-        }
+        Err(e) => return Ok(error_row(e)),
         Ok(r) => r,
     };
+    // As `rps3 solve`: lengths beyond the search's range are an input error unless two legs
+    // cannot close (then every mode answers 0 poses exactly, with a reach certificate).
+    if let Some(d) = systems.first().map(|s| &s.design) {
+        if let Some(why) = crate::solve::range::out_of_range(d, rho) {
+            if crate::robot::reach::separated_legs(d, rho).is_none() {
+                return Ok(error_row(&why));
+            }
+        }
+    }
     let opts = SolveOptions::default();
     let mut oms = Vec::new();
     for sys in systems {
@@ -90,9 +98,12 @@ pub fn solve_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool)
         let certified = out.status == Status::Certified;
         let mut cert = None;
         if certified && certs {
+            let rel = cert_rel_path(p.row, k);
             if let Some(c) = &out.certificate {
-                let rel = cert_rel_path(p.row, k);
                 crate::cert::write_json_atomic(&dir.join(&rel), c)?;
+                cert = Some(rel);
+            } else if let Some(r) = &out.reach {
+                crate::cert::write_json_atomic(&dir.join(&rel), r)?;
                 cert = Some(rel);
             }
         }

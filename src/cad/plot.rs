@@ -1,85 +1,226 @@
-//! SVG figure of a slice decomposition: open cells filled by pose count (4 red, 8 green,
-//! 0 light grey, undecided black), the DV curve as the cell boundaries, singular-point
-//! candidates marked (cusp candidates as blue triangles, nodes as circles).
-//! Drawn in lengths rho (not squared); cell outlines are sampled from exact fibre roots.
+//! SVG figure of a slice decomposition, drawn from its cells: every open cell is filled with the
+//! colour of its certified pose count (0, 4, 8; undecided cells in their own colour and ringed),
+//! over the DV curve (the cells' boundaries) and the cusps, with a legend.
+//!
+//! Why from the cells and not from a grid of solves: the figure then shows exactly what is
+//! proven. For each sector (column) of the decomposition the fibre x = const is taken at the
+//! sector's separators and at every other pixel column inside it; its sections (exact real roots
+//! of the slice polynomial, as in the decomposition) bound the cells of the cylinder, and the
+//! k-th gap is filled with the count of the column's k-th cell. A fibre whose number of sections
+//! differs from the column's is skipped (it cannot happen inside a sector, by delineability).
+//! `tests/slice_figure.rs` parses the SVG and checks every filled polygon against the cell that
+//! contains it. Drawn in lengths rho (not squared).
 
-use super::cusps::singular_candidates;
 use super::slice::{at_x, roots_inside, SliceCad};
 use plotters::prelude::*;
 use rug::Rational;
 use std::path::Path;
 
-fn colour(count: Option<usize>) -> RGBColor {
+/// Fill colour of a cell with this certified count (None: undecided).
+pub fn count_colour(count: Option<usize>) -> RGBColor {
     match count {
-        Some(4) => RGBColor(230, 60, 50),
-        Some(8) => RGBColor(60, 170, 80),
-        Some(0) => RGBColor(235, 235, 235),
-        Some(_) => RGBColor(60, 60, 200),
-        None => RGBColor(0, 0, 0),
+        Some(0) => RGBColor(225, 225, 225),
+        Some(4) => RGBColor(90, 130, 230),
+        Some(8) => RGBColor(225, 70, 60),
+        Some(_) => RGBColor(150, 90, 200),
+        None => RGBColor(255, 190, 0),
     }
 }
 
-/// Writes the figure to `path`.
-pub fn plot_slice(cad: &SliceCad, path: &Path) -> Result<(), String> {
+fn count_label(count: Option<usize>) -> String {
+    match count {
+        Some(n) => format!("{n} poses"),
+        None => "undecided".to_string(),
+    }
+}
+
+/// Side of the square figure in pixels.
+pub const FIGURE_PX: u32 = 720;
+/// Pixels between two fibres inside a sector.
+const FIBRE_STEP_PX: f64 = 2.0;
+
+/// Where the plotting area sits in the SVG: pixel corners (left, top, right, bottom) and the
+/// ranges of rho_x (left to right) and rho_y (bottom to top) it shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    pub px: [i32; 4],
+    pub x: (f64, f64),
+    pub y: (f64, f64),
+}
+
+impl Frame {
+    /// The point (rho_x, rho_y) at pixel (px, py) (affine, as plotters maps it).
+    pub fn data_at(&self, px: f64, py: f64) -> (f64, f64) {
+        let [l, t, r, b] = self.px.map(f64::from);
+        (self.x.0 + (px - l) / (r - l) * (self.x.1 - self.x.0), self.y.0 + (b - py) / (b - t) * (self.y.1 - self.y.0))
+    }
+    /// Data units per pixel along y.
+    pub fn y_per_px(&self) -> f64 {
+        (self.y.1 - self.y.0) / f64::from(self.px[3] - self.px[1])
+    }
+}
+
+/// One fibre of a column: rho_x and the sections' rho_y, bottom to top.
+struct Fibre {
+    x: f64,
+    ys: Vec<f64>,
+}
+
+/// The fibre at u_x = `u` (rational, inside the column's sector), or None when its number of
+/// sections is not the column's.
+fn fibre(cad: &SliceCad, sections: usize, u: &Rational) -> Option<Fibre> {
+    let [_, _, yl, yh] = cad.spec.ubox();
+    let width = Rational::from(Rational::from(&yh - &yl) >> 24u32);
+    let mut roots = roots_inside(&at_x(&cad.poly, u), &yl, &yh);
+    if roots.len() != sections {
+        return None;
+    }
+    let ys = roots
+        .iter_mut()
+        .map(|r| {
+            r.refine_to_width(&width);
+            r.to_f64().max(0.0).sqrt()
+        })
+        .collect();
+    Some(Fibre { x: u.to_f64().sqrt(), ys })
+}
+
+/// The fibre at a boundary of column `c`: at the separator `sep` itself, else moved towards
+/// `other` by 2^-24, 2^-12, 2^-6 of the sector's width (a separator is the critical value
+/// itself when that is rational, and the box edges are not in the open box).
+fn boundary_fibre(cad: &SliceCad, sections: usize, sep: &Rational, other: &Rational) -> Option<Fibre> {
+    let w = Rational::from(other - sep);
+    std::iter::once(sep.clone())
+        .chain([24u32, 12, 6].map(|k| Rational::from(sep + Rational::from(&w >> k))))
+        .find_map(|u| fibre(cad, sections, &u))
+}
+
+/// The fibres of column `c`, left to right: at both boundaries and at every pixel column
+/// (`rho_per_fibre` apart in rho_x) strictly between them.
+fn column_fibres(cad: &SliceCad, c: usize, rho_per_fibre: f64) -> Vec<Fibre> {
+    let col = &cad.columns[c];
+    let n = col.sections.len();
+    let (Some(first), Some(last)) = (boundary_fibre(cad, n, &col.sep_lo, &col.sep_hi), boundary_fibre(cad, n, &col.sep_hi, &col.sep_lo)) else {
+        return Vec::new();
+    };
+    let (a, b) = (first.x, last.x);
+    let mut out = vec![first];
+    let mut k = (a / rho_per_fibre).floor() as i64 + 1;
+    while (k as f64) * rho_per_fibre < b {
+        if let Some(r) = Rational::from_f64(k as f64 * rho_per_fibre) {
+            let u = Rational::from(&r * &r);
+            if u > col.sep_lo && u < col.sep_hi {
+                out.extend(fibre(cad, n, &u));
+            }
+        }
+        k += 1;
+    }
+    out.push(last);
+    out
+}
+
+/// Writes the figure with the slice curve's cusps (certified isolating boxes, `crate::elim`).
+pub fn plot_slice(cad: &SliceCad, path: &Path) -> Result<Frame, String> {
+    let cusps = certified_cusps(cad);
+    let caption = format!(
+        "OM{}: slice rho{} = {}, CAD cells by certified pose count, DV curve, cusps",
+        cad.spec.om.number(),
+        cad.spec.fixed + 1,
+        cad.spec.rho
+    );
+    plot_slice_marked(cad, path, &cusps, &caption)
+}
+
+/// The cusps of the slice curve in (rho_x, rho_y): centres of certified isolating boxes.
+pub fn certified_cusps(cad: &SliceCad) -> Vec<(f64, f64)> {
+    use crate::elim::cusps::{singular_points, sqrt_box, SingularKind};
+    let mid = |b: (Rational, Rational)| (b.0.to_f64() + b.1.to_f64()) / 2.0;
+    singular_points(&cad.poly, 40)
+        .into_iter()
+        .filter(|p| p.kind == SingularKind::Cusp)
+        .map(|p| (mid(sqrt_box(&p.x, 20)), mid(sqrt_box(&p.y, 20))))
+        .collect()
+}
+
+/// Writes the figure with the given cusps (rho coordinates) and caption; returns its frame.
+pub fn plot_slice_marked(cad: &SliceCad, path: &Path, cusps: &[(f64, f64)], caption: &str) -> Result<Frame, String> {
+    let e = |x: &dyn std::fmt::Display| format!("plot {}: {x}", path.display());
     let [i, j] = cad.spec.free();
     let b: Vec<f64> = cad.spec.bbox.iter().map(|r| r.to_f64()).collect();
-    let [_, _, yl, yh] = cad.spec.ubox();
-    let root = SVGBackend::new(path, (800, 800)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let title = format!("OM{}: slice rho{} = {} (4 red, 8 green, 0 grey)", cad.spec.om.number(), cad.spec.fixed + 1, cad.spec.rho);
+    let root = SVGBackend::new(path, (FIGURE_PX, FIGURE_PX)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(15)
+        .caption(caption, ("sans-serif", 15))
+        .margin(14)
         .x_label_area_size(40)
-        .y_label_area_size(40)
+        .y_label_area_size(45)
         .build_cartesian_2d(b[0]..b[1], b[2]..b[3])
-        .map_err(|e| e.to_string())?;
+        .map_err(|x| e(&x))?;
     chart
         .configure_mesh()
+        .disable_mesh()
         .x_desc(format!("rho{}", i + 1))
         .y_desc(format!("rho{}", j + 1))
         .draw()
-        .map_err(|e| e.to_string())?;
-    const STEPS: usize = 24;
+        .map_err(|x| e(&x))?;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let frame = Frame { px: [xr.start, yr.start, xr.end, yr.end], x: (b[0], b[1]), y: (b[2], b[3]) };
+    let rho_per_fibre = (b[1] - b[0]) * FIBRE_STEP_PX / f64::from(xr.end - xr.start);
+    let mut curves: Vec<Vec<(f64, f64)>> = Vec::new();
     for (c, col) in cad.columns.iter().enumerate() {
-        // x samples strictly inside the sector: between the rational separators
-        let xs: Vec<Rational> = (0..=STEPS)
-            .map(|k| Rational::from(&col.sep_lo + Rational::from(Rational::from(&col.sep_hi - &col.sep_lo) * Rational::from((k as i64, STEPS as i64)))))
-            .collect();
-        let mut fibres: Vec<(f64, Vec<f64>)> = Vec::new();
-        for (k, x) in xs.iter().enumerate() {
-            // the separators are inside the sector except at the box edges (k = 0 or STEPS there)
-            let x = if k == 0 && c == 0 || k == STEPS && c + 1 == cad.columns.len() {
-                Rational::from(&col.sep_lo + Rational::from(Rational::from(&col.sep_hi - &col.sep_lo) * Rational::from((if k == 0 { 1 } else { 4 * STEPS as i64 - 1 }, 4 * STEPS as i64))))
-            } else {
-                x.clone()
-            };
-            let roots = roots_inside(&at_x(&cad.poly, &x), &yl, &yh);
-            if roots.len() != col.sections.len() {
-                continue;
-            }
-            fibres.push((x.to_f64().sqrt(), roots.iter().map(|r| r.to_f64().max(0.0).sqrt()).collect()));
+        let n = col.sections.len();
+        let fibres = column_fibres(cad, c, rho_per_fibre);
+        if fibres.len() < 2 {
+            continue;
         }
         for (k, &cell) in col.cells.iter().enumerate() {
-            let lower = |f: &(f64, Vec<f64>)| if k == 0 { b[2] } else { f.1[k - 1] };
-            let upper = |f: &(f64, Vec<f64>)| if k == col.sections.len() { b[3] } else { f.1[k] };
-            let mut poly: Vec<(f64, f64)> = fibres.iter().map(|f| (f.0, lower(f))).collect();
-            poly.extend(fibres.iter().rev().map(|f| (f.0, upper(f))));
-            let fill = colour(cad.cells[cell].count);
-            chart.draw_series(std::iter::once(Polygon::new(poly, fill.filled()))).map_err(|e| e.to_string())?;
+            let lower = |f: &Fibre| if k == 0 { b[2] } else { f.ys[k - 1] };
+            let upper = |f: &Fibre| if k == n { b[3] } else { f.ys[k] };
+            let mut outline: Vec<(f64, f64)> = fibres.iter().map(|f| (f.x, lower(f))).collect();
+            outline.extend(fibres.iter().rev().map(|f| (f.x, upper(f))));
+            let fill = count_colour(cad.cells[cell].count);
+            // the outline in the same colour closes the hairline seams between neighbours
+            let mut closed = outline.clone();
+            closed.push(outline[0]);
+            chart.draw_series(std::iter::once(Polygon::new(outline, fill.filled()))).map_err(|x| e(&x))?;
+            chart.draw_series(std::iter::once(PathElement::new(closed, fill.stroke_width(1)))).map_err(|x| e(&x))?;
         }
-        for k in 0..col.sections.len() {
-            let line: Vec<(f64, f64)> = fibres.iter().map(|f| (f.0, f.1[k])).collect();
-            chart.draw_series(LineSeries::new(line, BLACK.stroke_width(1))).map_err(|e| e.to_string())?;
-        }
+        curves.extend((0..n).map(|k| fibres.iter().map(|f| (f.x, f.ys[k])).collect()));
     }
-    for s in singular_candidates(cad) {
-        let p = (((s.x.0.to_f64() + s.x.1.to_f64()) / 2.0).sqrt(), ((s.y.0.to_f64() + s.y.1.to_f64()) / 2.0).sqrt());
-        if s.kind == "cusp candidate" {
-            chart.draw_series(std::iter::once(TriangleMarker::new(p, 7, BLUE.filled()))).map_err(|e| e.to_string())?;
-        } else {
-            chart.draw_series(std::iter::once(Circle::new(p, 4, BLACK.filled()))).map_err(|e| e.to_string())?;
-        }
+    let mut counts: Vec<Option<usize>> = cad.cells.iter().map(|c| c.count).collect();
+    counts.sort_by_key(|c| c.map_or(usize::MAX, |n| n));
+    counts.dedup();
+    for count in counts {
+        let col = count_colour(count);
+        let cells = cad.cells.iter().filter(|c| c.count == count).count();
+        let label = if count.is_some() { count_label(count) } else { format!("undecided ({cells} cells, ringed)") };
+        chart
+            .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
+            .map_err(|x| e(&x))?
+            .label(label)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], col.filled()));
     }
-    root.present().map_err(|e| e.to_string())
+    chart
+        .draw_series(curves.into_iter().map(|line| PathElement::new(line, BLACK.stroke_width(2))))
+        .map_err(|x| e(&x))?
+        .label("DV slice curve")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], BLACK.stroke_width(2)));
+    let undecided: Vec<(f64, f64)> = cad.cells.iter().filter(|c| c.count.is_none()).map(|c| (c.sample[0].to_f64(), c.sample[1].to_f64())).collect();
+    chart.draw_series(undecided.into_iter().map(|p| Circle::new(p, 7, BLACK.stroke_width(2)))).map_err(|x| e(&x))?;
+    if !cusps.is_empty() {
+        chart
+            .draw_series(cusps.iter().map(|&p| Cross::new(p, 7, RGBColor(0, 0, 160).stroke_width(3))))
+            .map_err(|x| e(&x))?
+            .label("cusp (certified box)")
+            .legend(|(x, y)| Cross::new((x + 7, y), 5, RGBColor(0, 0, 160).stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    Ok(frame)
 }

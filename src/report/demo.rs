@@ -177,80 +177,6 @@ fn singularity_section(out: &Path, t1: &[Table1Om]) -> Result<(String, String), 
 }
 
 /// f64 value of an integer polynomial at a point (for plots only).
-fn eval_plot(p: &crate::poly::MPoly, x: &[f64]) -> f64 {
-    crate::robot::algebra::eval_f64(p, x)
-}
-
-fn slice_figure(path: &Path, om: Om, poly: &crate::poly::MPoly, cusps: &[(f64, f64)], cells: &[(f64, f64, Option<usize>)]) -> Result<(), String> {
-    use plotters::prelude::*;
-    let e = |x: &dyn std::fmt::Display| format!("plot {}: {x}", path.display());
-    let (lo, hi, n) = (0.5f64, 6.0f64, 300usize);
-    let h = (hi - lo) / n as f64;
-    let val: Vec<f64> = (0..=n)
-        .flat_map(|i| (0..=n).map(move |j| (i, j)))
-        .map(|(i, j)| {
-            let (x, y) = (lo + h * i as f64, lo + h * j as f64);
-            eval_plot(poly, &[x * x, y * y])
-        })
-        .collect();
-    let at = |i: usize, j: usize| val[i * (n + 1) + j];
-    let mut segs = Vec::new();
-    for i in 0..n {
-        for j in 0..n {
-            let c = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
-            let mut pts = Vec::new();
-            for k in 0..4 {
-                let (a, b) = (c[k], c[(k + 1) % 4]);
-                let (va, vb) = (at(a.0, a.1), at(b.0, b.1));
-                if va.is_finite() && vb.is_finite() && (va > 0.0) != (vb > 0.0) {
-                    let t = va / (va - vb);
-                    let pa = (lo + h * a.0 as f64, lo + h * a.1 as f64);
-                    let pb = (lo + h * b.0 as f64, lo + h * b.1 as f64);
-                    pts.push((pa.0 + t * (pb.0 - pa.0), pa.1 + t * (pb.1 - pa.1)));
-                }
-            }
-            for p in pts.chunks(2).filter(|p| p.len() == 2) {
-                segs.push(vec![p[0], p[1]]);
-            }
-        }
-    }
-    let root = SVGBackend::new(path, (620, 620)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(&x))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{om}: DV slice rho1 = 3 (plot), cusps (certified boxes), CAD cell samples by pose count"), ("sans-serif", 13))
-        .margin(12)
-        .x_label_area_size(35)
-        .y_label_area_size(45)
-        .build_cartesian_2d(lo..hi, lo..hi)
-        .map_err(|x| e(&x))?;
-    chart.configure_mesh().x_desc("rho2").y_desc("rho3").draw().map_err(|x| e(&x))?;
-    chart.draw_series(segs.into_iter().map(|s| PathElement::new(s, BLACK.stroke_width(1)))).map_err(|x| e(&x))?;
-    let colour = |c: Option<usize>| match c {
-        Some(0) => RGBColor(150, 150, 150),
-        Some(4) => RGBColor(220, 60, 60),
-        Some(8) => RGBColor(40, 160, 60),
-        Some(_) => RGBColor(60, 60, 220),
-        None => RGBColor(250, 170, 0),
-    };
-    for (cnt, label) in [(Some(0), "0 poses"), (Some(4), "4 poses"), (Some(8), "8 poses"), (None, "undecided")] {
-        let pts: Vec<(f64, f64)> = cells.iter().filter(|c| c.2 == cnt && c.0 <= hi && c.1 <= hi).map(|c| (c.0, c.1)).collect();
-        let col = colour(cnt);
-        chart
-            .draw_series(pts.into_iter().map(move |p| Circle::new(p, 3, col.filled())))
-            .map_err(|x| e(&x))?
-            .label(label)
-            .legend(move |(x, y)| Circle::new((x + 5, y), 4, col.filled()));
-    }
-    chart
-        .draw_series(cusps.iter().map(|&p| Cross::new(p, 7, BLUE.stroke_width(3))))
-        .map_err(|x| e(&x))?
-        .label("cusp")
-        .legend(|(x, y)| Cross::new((x + 5, y), 5, BLUE.stroke_width(2)));
-    chart.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).draw().map_err(|x| e(&x))?;
-    root.present().map_err(|x| e(&x))?;
-    Ok(())
-}
-
 /// DV, its slice rho1 = 3, the cusps (elim) and the slice CAD with certified counts (cad).
 fn slice_section(out: &Path) -> Result<(String, String), String> {
     use crate::elim::cusps::{singular_points, sqrt_box, SingularKind};
@@ -289,7 +215,8 @@ fn slice_section(out: &Path) -> Result<(String, String), String> {
         // The CAD of the slice with a certified count per cell.
         let sys = dkp_system(&Design::unit(), om);
         let spec = crate::cad::SliceSpec::rho1(om, three.clone());
-        let (cells, cad_line) = match crate::cad::decompose(&spec, &s.poly) {
+        let file = format!("slice_rho1_3_om{}.svg", om.number());
+        let cad_line = match crate::cad::decompose(&spec, &s.poly) {
             Ok(mut cad) => {
                 cad.count(&sys, &crate::solve::SolveOptions::default(), 3);
                 let und = cad.undecided().len();
@@ -298,23 +225,20 @@ fn slice_section(out: &Path) -> Result<(String, String), String> {
                     *by_count.entry(r.count).or_insert(0usize) += 1;
                 }
                 let regions = by_count.iter().map(|(k, v)| format!("{v} region(s) with {k} poses")).collect::<Vec<_>>().join(", ");
-                let cells: Vec<(f64, f64, Option<usize>)> =
-                    cad.cells.iter().map(|c| (c.sample[0].to_f64(), c.sample[1].to_f64(), c.count)).collect();
-                let line = format!(
+                let caption = format!("{om}: slice rho1 = 3, CAD cells by certified pose count, DV curve, cusps (certified boxes)");
+                crate::cad::plot::plot_slice_marked(&cad, &out.join(&file), &cusps, &caption)?;
+                format!(
                     "CAD of the slice in [0.01, 6]^2: {} critical values, {} cells ({} with an undecided count), {} adjacencies; {regions}; inconsistencies: {}.",
                     cad.critical.len(),
                     cad.cells.len(),
                     und,
                     cad.adjacencies.len(),
                     cad.inconsistencies.len()
-                );
-                (cells, line)
+                )
             }
-            Err(e) => (Vec::new(), format!("CAD of the slice failed: {e}")),
+            Err(e) => return Err(format!("CAD of the slice failed: {e}")),
         };
-        md += &format!("\n{cad_line}\n\n");
-        let file = format!("slice_rho1_3_om{}.svg", om.number());
-        slice_figure(&out.join(&file), om, &s.poly, &cusps, &cells)?;
+        md += &format!("\n{cad_line}\n\nThe figure fills every cell of this decomposition with the colour of its certified count (0, 4 or 8 poses; undecided cells would be ringed), drawn between the exact sections of the DV curve over each sector; the crosses are the cusps above.\n\n");
         md += &format!("![{om} joint-space slice rho1 = 3]({file})\n\n");
         summary.push(format!("{om}: {} cusps, {}", cusps.len(), cad_line.split(';').next().unwrap_or("")));
     }

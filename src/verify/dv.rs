@@ -100,6 +100,12 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     if factors.is_empty() {
         return Err(inv("no factors"));
     }
+    // Degrees add up in a product: refusing a mismatch first keeps a list of many large factors
+    // from being multiplied out (a product of degree far above the limit).
+    let degree_sum: u32 = factors.iter().map(|f| f.degree().unwrap_or(0)).sum();
+    if degree_sum != poly.degree().unwrap_or(0) {
+        return Err(inv("poly is not the primitive product of the factors (the degrees do not add up)"));
+    }
     let mut prod = MPoly::one(3);
     for (i, f) in factors.iter().enumerate() {
         if f.is_constant() {

@@ -11,6 +11,7 @@ pub mod exact;
 pub mod input;
 pub mod named_poses;
 pub mod path;
+pub mod range;
 
 use std::path::Path;
 
@@ -46,6 +47,7 @@ pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
         Some("path") => path::verify(v),
         Some("dv") => dv::verify(v),
         Some("cad") | Some("slice") => cad::verify(v),
+        Some("reach") => range::verify(v),
         _ => Err(VerifyError::Malformed(format!("unknown certificate schema {schema:?}"))),
     }
 }

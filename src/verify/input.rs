@@ -158,7 +158,7 @@ pub fn read_om(v: &Value, key: &str) -> Result<Om, VerifyError> {
     let x = v.get(key).ok_or_else(|| VerifyError::Malformed(format!("missing field {key:?}")))?;
     x.as_u64()
         .and_then(|n| if n <= 2 { Om::from_number(n as u8) } else { None })
-        .ok_or_else(|| VerifyError::Malformed(format!("{key} must be the integer 1 or 2, not {x}")))
+        .ok_or_else(|| VerifyError::Malformed(format!("{key} must be the integer 1 or 2 (the operation mode), not {x}")))
 }
 
 /// An index or count in field `key`, at most `max` (refuses what does not fit, never wraps).

@@ -13,7 +13,7 @@
 //! one box. [`Subject`] reads what a DKP certificate is about (design, mode, joint lengths)
 //! strictly, for both DKP checkers.
 
-use super::exact::{f64_inner, f64_of, f64_outer, from_rug, parse_q, sqrt3_enclosure, sqrt_bounds_bits, QI};
+use super::exact::{f64_of, f64_outer, from_rug, parse_q, sqrt3_enclosure, sqrt_bounds_bits, QI};
 use super::input::{design_text, parse_rational};
 use super::VerifyError;
 use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA, DKP_SCHEMA_V1, DKP_SCHEMA_V2};
@@ -501,12 +501,10 @@ fn krawczyk_image_exact(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[
         .collect()
 }
 
-/// The Krawczyk test K(X) in int(X) with the recorded center y and preconditioner Y. The f64
-/// image is computed over the outward box (it holds K(X)) and compared with the inward one: inside
-/// the outward box alone would prove a solution in that box, which can be an ulp larger than X.
+/// The Krawczyk test K(X) in int(X) with the recorded center y and preconditioner Y.
 fn krawczyk(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> bool {
     let kf = krawczyk_image_f64(inst, b, y, yy);
-    if (0..NV).all(|i| f64_inner(&b.q[i]).is_some_and(|inner| kf[i].interior_of(inner))) {
+    if (0..NV).all(|i| kf[i].interior_of(b.f[i])) {
         return true;
     }
     let k = inst.exact(|| krawczyk_image_exact(inst, b, y, yy));
@@ -734,4 +732,31 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
         )));
     }
     Ok(format!("{}: exactly {} real solutions = {} poses ({} leaves checked)", subject.text(), n, n / 2, leaves))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A test that f64 cannot decide and the exact arithmetic can: N = q2^2 + q3^2 + q4^2 - 1 > 0
+    /// on a box whose q2 starts at 1 + 2^-80 (which rounds down to 1 in f64).
+    #[test]
+    fn exact_tests_beyond_the_budget_are_refused() {
+        let rho = [rug::Rational::from((39, 10)), rug::Rational::from((81, 25)), rug::Rational::from((81, 25))];
+        let inst = build_instance(&Design::unit(), Om::One, &rho, [5, 4, 7, 3]).unwrap();
+        let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+        let above_one = BigRational::one() + BigRational::new(1.into(), num_bigint::BigInt::from(1) << 80);
+        let b = VBox::new([QI::new(q(-1, 1), q(1, 1)), QI::new(above_one, q(2, 1)), QI::new(q(0, 1), q(1, 2)), QI::new(q(0, 1), q(1, 2))]);
+        let n = &inst.eqs[3];
+        assert!(n.eval_f64(&b.f).contains_zero(), "f64 must not decide this test");
+        for _ in 0..MAX_EXACT_TESTS {
+            assert!(excludes(&inst, n, &b));
+        }
+        assert!(inst.within_budget().is_ok());
+        assert!(excludes(&inst, n, &b));
+        match inst.within_budget() {
+            Err(VerifyError::Malformed(m)) => assert!(m.contains(&format!("more than {MAX_EXACT_TESTS} tests need exact arithmetic")), "{m}"),
+            other => panic!("{other:?}"),
+        }
+    }
 }

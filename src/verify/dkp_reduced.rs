@@ -759,3 +759,53 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
     }
     Ok(format!("{}: exactly {} real solutions = {} poses (reduced form, {} leaves checked)", subject.text(), real, real / 2, leaves))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A test that f64 cannot decide and the exact arithmetic can: V = 1 - W - U < 0 on a box whose
+    /// corner is 2^-80 past the line W + U = 1 (f64 rounds the corner to below the line).
+    #[test]
+    fn exact_tests_beyond_the_budget_are_refused() {
+        let rho = [rug::Rational::from((39, 10)), rug::Rational::from((81, 25)), rug::Rational::from((81, 25))];
+        let red = build(&Design::unit(), Om::One, &rho, [3, 1, 2]).unwrap();
+        let mut ck = Checker { fast: Forms::of(&red), exact: Forms::of(&red), exact_runs: 0 };
+        let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+        let past = q(2, 3) + BigRational::new(1.into(), num_bigint::BigInt::from(1) << 80);
+        let b = [QI::new(q(1, 3), q(1, 2)), QI::new(past, q(1, 1))];
+        let bf = [F64I::of_interval(&b[0]), F64I::of_interval(&b[1])];
+        assert!(!holds(&ck.fast, &bf, &b, &Test::VNegative), "f64 must not decide this test");
+        for _ in 0..MAX_REDUCED_EXACT_TESTS {
+            assert_eq!(ck.decide(&b, &Test::VNegative), Ok(true));
+        }
+        match ck.decide(&b, &Test::VNegative) {
+            Err(VerifyError::Malformed(m)) => assert!(m.contains(&format!("more than {MAX_REDUCED_EXACT_TESTS} tests need exact arithmetic")), "{m}"),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    /// The f64 pass and the exact one agree wherever f64 decides (it never accepts more).
+    #[test]
+    fn f64_decisions_are_exact_decisions() {
+        let rho = [rug::Rational::from((37, 10)), rug::Rational::from((31, 10)), rug::Rational::from((7, 2))];
+        let red = build(&Design::unit(), Om::One, &rho, [3, 1, 2]).unwrap();
+        let ck = Checker { fast: Forms::of(&red), exact: Forms::of(&red), exact_runs: 0 };
+        let (mut decided, mut total) = (0, 0);
+        for i in 0..8i64 {
+            for j in 0..8i64 {
+                let b = [QI::new(BigRational::new(i.into(), 8.into()), BigRational::new((i + 1).into(), 8.into())), QI::new(BigRational::new(j.into(), 8.into()), BigRational::new((j + 1).into(), 8.into()))];
+                let bf = [F64I::of_interval(&b[0]), F64I::of_interval(&b[1])];
+                let m = [b[0].midpoint(), b[1].midpoint()];
+                for t in [Test::VNegative, Test::ZsqNegative, Test::Natural(0), Test::Natural(1), Test::Structured(0), Test::Structured(1), Test::Centred(1, m.clone()), Test::Taylor(0, m.clone()), Test::InOpenRegion] {
+                    let fast = holds(&ck.fast, &bf, &b, &t);
+                    let exact = holds(&ck.exact, &b, &b, &t);
+                    assert!(!fast || exact, "box ({i}, {j}): f64 decides a test the exact arithmetic refutes");
+                    decided += usize::from(fast);
+                    total += 1;
+                }
+            }
+        }
+        assert!(decided > total / 10, "f64 decided only {decided} of {total}");
+    }
+}

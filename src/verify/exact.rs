@@ -295,6 +295,26 @@ mod tests {
         assert_eq!(p.hi, parse_q("4").unwrap());
     }
     #[test]
+    fn f64_outer_holds_and_f64_inner_is_held() {
+        let exact = |x: f64| BigRational::from_float(x).unwrap();
+        for (lo, hi) in [("1/3", "2/3"), ("-2/7", "5"), ("1/1024", "3/4"), ("-1/10", "-1/11")] {
+            let x = QI::new(parse_q(lo).unwrap(), parse_q(hi).unwrap());
+            let o = f64_outer(&x);
+            assert!(exact(o.lo) <= x.lo && x.hi <= exact(o.hi), "{lo}, {hi}");
+            let i = f64_inner(&x).unwrap();
+            assert!(x.lo <= exact(i.lo) && exact(i.hi) <= x.hi, "{lo}, {hi}");
+        }
+        // dyadic endpoints are f64 numbers: both roundings are exact
+        let x = QI::new(parse_q("1/1024").unwrap(), parse_q("3/4").unwrap());
+        assert_eq!(f64_outer(&x), f64_inner(&x).unwrap());
+        // no f64 interval lies inside a non-dyadic point
+        assert!(f64_inner(&QI::point(parse_q("1/3").unwrap())).is_none());
+        // interior in f64 is decided against the exact interval
+        let x = QI::new(parse_q("1/3").unwrap(), parse_q("2/3").unwrap());
+        assert!(F64I::new(0.34, 0.66).interior_of_exact(&x));
+        assert!(!F64I::new(1.0 / 3.0 - 1e-17, 0.5).interior_of_exact(&x));
+    }
+    #[test]
     fn parse_rejects_junk() {
         assert!(parse_q("1/0").is_err() || parse_q("1/0").is_ok_and(|_| false));
         assert!(parse_q("abc").is_err());

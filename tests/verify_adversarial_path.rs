@@ -119,9 +119,21 @@ fn mislabelled_modes_are_refused() {
         let e = verify_value(&changed(file, |v| v["om"] = om.into())).expect_err(file);
         assert!(matches!(e, VerifyError::Invalid(_)), "{file}: {e}");
     }
-    // The OM1 wall read as an OM2 one and back: not of that kind.
-    malformed(&changed("path_om1_p1p4.json", |v| v["om"] = 2.into()), "missing field \"kind\"");
-    malformed(&changed("path_om2_p5p8.json", |v| v["om"] = 1.into()), "missing field \"singular_point\"");
+    // A wall certificate of the other mode: its claim names the mode; without the claim, the
+    // wall is not of that mode's kind.
+    invalid(&changed("path_om1_p1p4.json", |v| v["om"] = 2.into()), "claim is");
+    invalid(&changed("path_om2_p5p8.json", |v| v["om"] = 1.into()), "claim is");
+    let unclaimed = |v: &mut Value, om: u8| {
+        v.as_object_mut().unwrap().remove("claim");
+        v["om"] = om.into();
+        v["wall"].as_object_mut().unwrap().remove("coordinates");
+    };
+    malformed(&changed("path_om1_p1p4.json", |v| unclaimed(v, 2)), "missing field \"kind\"");
+    malformed(&changed("path_om2_p5p8.json", |v| unclaimed(v, 1)), "missing field \"singular_point\"");
+    // The texts a certificate states name the mode too.
+    invalid(&changed("path_om1_p1p4.json", |v| v["claim"] = v["claim"].as_str().unwrap().replace("OM1", "OM2").into()), "claim is");
+    invalid(&changed("path_om1.json", |v| v["lift"] = "q1 = +sqrt(1 - q2^2 - q3^2)".into()), "lift is");
+    invalid(&changed("path_om2_p5p8.json", |v| v["wall"]["coordinates"] = "z = sqrt5 Z".into()), "wall: coordinates is");
     // No wrapping: 257 is not OM1.
     malformed(&changed("path_om1_p1p4.json", |v| v["om"] = 257.into()), "om must be the integer 1 or 2");
     malformed(&changed("path_om1.json", |v| v["om"] = 257.into()), "om must be the integer 1 or 2");

@@ -18,7 +18,9 @@
 //! 5. `closed` holds exactly when the first and last waypoints are equal;
 //! 6. a label P1..P8 is proven to name its box's solution (`super::named_poses`: design g = h = 1,
 //!    Table 1's om and rho, the box matched with the checker's own Table 1 solutions); other
-//!    labels are descriptive and never printed.
+//!    labels are descriptive and never printed;
+//! 7. the texts a certificate states (`coordinates`, `lift`; a separation's `claim` and wall
+//!    `coordinates`) are absent or exactly what is checked for its mode.
 //!
 //! Proven then: a closed (if claimed) continuous path through the true DKP solutions in the boxes
 //! (joined to the waypoints inside the convex boxes) along which det A never vanishes. The
@@ -349,6 +351,31 @@ fn krawczyk(om: Om, f: &[MPoly; 3], rho: &[Rational; 3], lo: &[Rational; 3], hi:
     (0..3).all(|i| k[i].interior_of(&x[i]))
 }
 
+/// How a path certificate says it lifts (z, q2, q3): "q4 = +sqrt(1 - q2^2 - q3^2)" in OM1.
+pub fn lift_text(om: Om) -> String {
+    format!("{} = +sqrt(1 - q2^2 - q3^2)", if om == Om::One { "q4" } else { "q1" })
+}
+
+/// The claim a separation certificate states in words, for its mode.
+pub fn separation_claim_text(om: Om) -> String {
+    format!("every continuous path of OM{} poses from the DKP solution in the inside box to the one in the outside box meets det A = 0", om.number())
+}
+
+/// The coordinates of the OM1 wall, as its certificate states them.
+pub const OM1_WALL_COORDINATES: &str = "z = sqrt5 Z; (q2, q3, q4) = (2 sqrt5 A, 2 sqrt5 B, 5 - m) / (5 + m), m = A^2 + B^2; wall m = sigma(Z)^2";
+/// The coordinates of the OM2 wall, as its certificate states them.
+pub const OM2_WALL_COORDINATES: &str = "chart q1 = +sqrt(1 - r^2), zeta = q2 + i q3 = r e^(i phi), w = sin 3 phi, t = r / (1 + q1); wall z = r (delta - q1 + (w + 1) sigma(t)), sigma piecewise linear through knots [t, sigma]";
+
+/// A descriptive field (`key` of `v`) may be absent; present, it must say exactly `want`, what
+/// the checker proves for this mode: a reader of the file is not shown another claim.
+fn check_text(v: &Value, key: &str, want: &Value) -> Result<(), VerifyError> {
+    match v.get(key) {
+        None => Ok(()),
+        Some(x) if x == want => Ok(()),
+        Some(x) => Err(inv(format!("{key} is {x}, but what is checked is {want}"))),
+    }
+}
+
 /// rho of a certificate: three positive exact rationals.
 fn read_rho(v: &Value) -> Result<[Rational; 3], VerifyError> {
     let rho = rat3(field(v, "rho")?, "rho")?;
@@ -388,6 +415,8 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let closed = claim.get("closed").and_then(|c| c.as_bool()).ok_or_else(|| mal("claim.closed must be a boolean"))?;
     let distinct = super::input::read_count(claim, "distinct_solutions", MAX_WAYPOINTS as u64)?;
     let budget = Budget::default();
+    check_text(v, "coordinates", &serde_json::json!(["z", "q2", "q3"]))?;
+    check_text(v, "lift", &Value::from(lift_text(om)))?;
 
     // 1. Waypoints.
     let wps = arr_at_most(field(v, "waypoints")?, "waypoints", MAX_WAYPOINTS, "MAX_WAYPOINTS")?;
@@ -1033,6 +1062,9 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     let om = super::input::read_om(v, "om")?;
     let rho = read_rho(v)?;
     let budget = Budget::default();
+    check_text(v, "claim", &Value::from(separation_claim_text(om)))?;
+    let wall_coordinates = if om == Om::One { OM1_WALL_COORDINATES } else { OM2_WALL_COORDINATES };
+    check_text(field(v, "wall")?, "coordinates", &Value::from(wall_coordinates)).map_err(within("wall"))?;
     if om == Om::Two {
         return verify_separation_om2(v, &design, &rho, &budget);
     }

@@ -329,7 +329,7 @@ impl PathPlan {
             h: self.design.h.to_string(),
             om: self.om.number(),
             coordinates: ["z".into(), "q2".into(), "q3".into()],
-            lift: format!("{} = +sqrt(1 - q2^2 - q3^2)", om_chart_name(self.om)),
+            lift: crate::verify::path::lift_text(self.om),
             rho: self.rho.as_ref().map(|r| r.clone().map(|x| x.to_string())),
             waypoints,
             segments,

@@ -52,7 +52,7 @@ pub fn om1_wall_json() -> Value {
     .map(|(a, b)| [q(a), q(b)])
     .collect();
     json!({
-        "coordinates": "z = sqrt5 Z; (q2, q3, q4) = (2 sqrt5 A, 2 sqrt5 B, 5 - m) / (5 + m), m = A^2 + B^2; wall m = sigma(Z)^2",
+        "coordinates": crate::verify::path::OM1_WALL_COORDINATES,
         "knots": knots,
         "apex": {"mu": "3/5", "rho0": "1/10"},
         "singular_point": {"point": ["-16/9", "1", "0"], "kappa": "-3/20", "du": "1/20", "dt": "3/80"},
@@ -89,7 +89,7 @@ pub fn om1_p1_p4_certificate() -> Result<Value, String> {
         "inside": inside,
         "outside": outside,
         "wall": om1_wall_json(),
-        "claim": "every continuous path of OM1 poses from the DKP solution in the inside box to the one in the outside box meets det A = 0"
+        "claim": crate::verify::path::separation_claim_text(Om::One)
     }))
 }
 
@@ -102,7 +102,7 @@ pub fn om1_p1_p4_certificate() -> Result<Value, String> {
 pub fn om2_wall_json() -> Value {
     json!({
         "kind": "graph",
-        "coordinates": "chart q1 = +sqrt(1 - r^2), zeta = q2 + i q3 = r e^(i phi), w = sin 3 phi, t = r / (1 + q1); wall z = r (delta - q1 + (w + 1) sigma(t)), sigma piecewise linear through knots [t, sigma]",
+        "coordinates": crate::verify::path::OM2_WALL_COORDINATES,
         "delta": "0",
         "knots": [["0", "1/2"], ["1", "-1/10"]],
         "max_depth": 14
@@ -127,6 +127,6 @@ pub fn om2_p5_p8_certificate() -> Result<Value, String> {
         "inside": inside,
         "outside": outside,
         "wall": om2_wall_json(),
-        "claim": "every continuous path of OM2 poses from the DKP solution in the inside box to the one in the outside box meets det A = 0"
+        "claim": crate::verify::path::separation_claim_text(Om::Two)
     }))
 }

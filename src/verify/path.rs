@@ -63,8 +63,9 @@ pub const MAX_DEPTH: u32 = 20;
 /// numerator plus denominator: every wall cell computes with them exactly, so their size
 /// multiplies the cost of a cell (the committed walls use at most 20 bits).
 pub const MAX_WALL_BITS: u32 = 256;
-/// Work units of one evaluation in 128-bit MPFR, relative to the f64 pass (measured ratio).
-pub const PRECISE_COST: u64 = 5;
+/// Work units of one evaluation in 128-bit MPFR, relative to the f64 pass (measured: 0.53 ms
+/// against 0.056 ms for the natural and centred forms of the OM1 wall polynomial, 167 terms).
+pub const PRECISE_COST: u64 = 10;
 /// The work budget of one certificate, in units (see the module docs, "Limits").
 pub const MAX_WORK: u64 = 60_000;
 

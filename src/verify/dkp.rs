@@ -51,10 +51,19 @@ pub(super) struct Subject {
     pub rho: [rug::Rational; 3],
 }
 
+/// The mode field of a certificate, read strictly (`input::read_om`: the integer 1 or 2), before
+/// the typed reading would report a u8 overflow instead.
+pub(super) fn read_mode(v: &serde_json::Value) -> Result<Om, VerifyError> {
+    super::input::read_om(v, "om").map_err(|e| match e {
+        VerifyError::Malformed(m) => malformed(format!("unknown operation mode: {m}")),
+        other => other,
+    })
+}
+
 impl Subject {
     pub(super) fn read(g: &str, h: &str, rho: &[String; 3], om: u8, unknowns: &[String; 4]) -> Result<Subject, VerifyError> {
         let design = Design::new(parse_rational(g, "g")?, parse_rational(h, "h")?).map_err(malformed)?;
-        let om = Om::from_number(om).ok_or_else(|| malformed(format!("om must be 1 or 2, not {om}")))?;
+        let om = Om::from_number(om).ok_or_else(|| malformed(format!("unknown operation mode: om must be 1 or 2, not {om}")))?;
         let mut lengths: [rug::Rational; 3] = Default::default();
         for (i, r) in rho.iter().enumerate() {
             lengths[i] = parse_rational(r, &format!("rho{}", i + 1))?;
@@ -521,7 +530,7 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     if schema == Some(crate::cert::DKP_SCHEMA_V4) || schema == Some(crate::cert::DKP_SCHEMA_V5) {
         return super::dkp_reduced::verify(v);
     }
-    super::input::read_om(v, "om")?;
+    read_mode(v)?;
     let cert: DkpCertificate =
         serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a DKP certificate: {e}")))?;
     verify_certificate(&cert)

@@ -15,7 +15,7 @@
 //! constants below, refused as malformed beyond them); with a bounded depth the boxes' numbers
 //! stay bounded, and the stack of pending boxes holds at most one box per level.
 
-use super::dkp::Subject;
+use super::dkp::{read_mode, Subject};
 use super::exact::{from_rug, parse_q, Enclosure, QI};
 use super::VerifyError;
 use crate::cert::dkp_reduced::{ReducedDkpCertificate, TreeTokens, DKP_SCHEMA_V4, DKP_SCHEMA_V5};
@@ -556,12 +556,12 @@ fn split_point<'a>(rest: &'a str, short: bool, tok: &str) -> Result<(&'a str, Op
 
 /// A comma-separated list with one of the lengths `ns`.
 fn parse_list_of(body: &str, ns: &[usize], pos: usize) -> Result<Vec<BigRational>, VerifyError> {
-    let v: Vec<BigRational> = body.split(',').map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
-    if !ns.contains(&v.len()) {
+    // the count first: a long list is refused before any of it is parsed
+    if !ns.contains(&body.split(',').count()) {
         let want = ns.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(" or ");
         return Err(malformed(format!("leaf {pos}: expected {want} numbers")));
     }
-    Ok(v)
+    body.split(',').map(|t| parse_q(t).map_err(malformed)).collect()
 }
 
 /// The forms with a center m (centred, Taylor, Krawczyk) bound f over X only when m lies in X
@@ -584,7 +584,7 @@ fn pair(v: &[BigRational]) -> [BigRational; 2] {
 
 /// Checks a reduced DKP certificate (JSON value).
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
-    super::input::read_om(v, "om")?;
+    read_mode(v)?;
     let cert: ReducedDkpCertificate =
         serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a reduced DKP certificate: {e}")))?;
     verify_certificate(&cert)

@@ -28,8 +28,9 @@ pub struct BatchConfig {
     pub shard: (usize, usize),
     pub oms: Vec<Om>,
     pub certs: bool,
-    /// Draw a progress bar (only honoured when stderr is a terminal).
-    pub progress: bool,
+    /// The progress bar to advance, one step per row (the caller decides whether it is drawn:
+    /// `cli::progress`; `ProgressBar::hidden()` for none). Its length is set here.
+    pub progress: indicatif::ProgressBar,
 }
 
 /// What a run did.
@@ -134,20 +135,6 @@ pub fn solve_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool)
     })
 }
 
-fn progress_bar(n: u64, wanted: bool) -> indicatif::ProgressBar {
-    use std::io::IsTerminal;
-    if !wanted || !std::io::stderr().is_terminal() {
-        return indicatif::ProgressBar::hidden();
-    }
-    let pb = indicatif::ProgressBar::new(n);
-    if let Ok(style) =
-        indicatif::ProgressStyle::with_template("{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} rows  {per_sec}  ETA {eta}")
-    {
-        pb.set_style(style);
-    }
-    pb
-}
-
 /// Checks or creates the folder and its manifest.
 fn prepare_dir(cfg: &BatchConfig, manifest: &Manifest) -> Result<(), String> {
     let mpath = cfg.out.join("manifest.json");
@@ -216,7 +203,8 @@ pub fn run_batch(cfg: &BatchConfig) -> Result<BatchReport, String> {
         .num_threads(cfg.jobs)
         .build()
         .map_err(|e| format!("cannot start {} threads: {e}", cfg.jobs))?;
-    let pb = progress_bar(pending.len() as u64, cfg.progress);
+    let pb = cfg.progress.clone();
+    pb.set_length(pending.len() as u64);
     let failed = AtomicBool::new(false);
     let first_error: Mutex<Option<String>> = Mutex::new(None);
     let t0 = Instant::now();

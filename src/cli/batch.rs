@@ -52,6 +52,7 @@ pub fn run(a: &BatchArgs) -> CliResult {
         None => (1, 1),
     };
     let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let progress = super::progress::Progress::bar(a.quiet, 0, "rows");
     let cfg = BatchConfig {
         input: a.input.clone(),
         out: a.out.clone(),
@@ -60,9 +61,11 @@ pub fn run(a: &BatchArgs) -> CliResult {
         shard,
         oms: parse_oms(&a.om)?,
         certs: !a.no_certs,
-        progress: !a.quiet,
+        progress: progress.handle(),
     };
-    let r = run_batch(&cfg).map_err(CliError::usage)?;
+    let r = run_batch(&cfg).map_err(CliError::usage);
+    drop(progress);
+    let r = r?;
     let rate = if r.seconds > 0.0 { r.solved_now as f64 / r.seconds } else { 0.0 };
     eprintln!(
         "rps3 batch: {} rows in shard {}/{} ({} resumed, {} solved now in {:.2} s, {:.1} rows/s, {} jobs): {} certified, {} undecided, {} malformed; summary in {}",

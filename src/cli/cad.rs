@@ -3,6 +3,7 @@
 //! is described by one sample slice (see src/cad/cad3d.rs); when the projection does not fit
 //! `--budget`, the measured steps are printed and, with `--sweep N`, a sweep of N rational
 //! slices is done instead (counts per slice only, no claim between slices).
+use super::progress::Progress;
 use super::{CliError, CliResult};
 use crate::cad::cad3d::{decompose3, Cad3Spec};
 use crate::cad::slice::SliceSpec;
@@ -33,9 +34,12 @@ pub struct CadArgs {
     pub out: Option<std::path::PathBuf>,
     #[arg(long)]
     pub json: bool,
-    /// Print the projection steps to stderr as they run.
+    /// Print the projection steps to stderr as they run (instead of the spinner).
     #[arg(long)]
     pub progress: bool,
+    /// No spinner or progress bar (they are never drawn when stderr is not a terminal).
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 fn parse_box6(s: Option<&String>) -> Result<[Rational; 6], CliError> {
@@ -56,14 +60,18 @@ pub fn run(a: &CadArgs) -> CliResult {
     let om = super::slice::parse_om(a.om)?;
     let b = parse_box6(a.bbox.as_ref())?;
     if let Some(n) = a.sweep.or(a.slices) {
-        return sweep(om, &b, n, a.json);
+        return sweep(om, &b, n, a.json, a.quiet);
     }
     if !(a.budget > 0.0 && a.budget.is_finite()) {
         return Err(CliError::usage("--budget must be a positive number of seconds"));
     }
     let spec = Cad3Spec { om, bbox: b, budget: std::time::Duration::from_secs_f64(a.budget), tries: 3, progress: a.progress };
     let t0 = std::time::Instant::now();
-    let cad = match decompose3(&spec) {
+    let spinner = if a.progress { Progress::hidden() } else { Progress::spinner(a.quiet) };
+    spinner.step(format!("OM{}: exact 3D projection, then one sample slice with certified counts per rho1 interval", om.number()));
+    let cad = decompose3(&spec);
+    drop(spinner);
+    let cad = match cad {
         Ok(c) => c,
         Err(Err(e)) => return Err(CliError::invalid(e)),
         Err(Ok(aborted)) => {
@@ -124,25 +132,29 @@ pub fn run(a: &CadArgs) -> CliResult {
 }
 
 /// Rational rho1 slices, counts per slice only.
-fn sweep(om: crate::robot::Om, b: &[Rational; 6], n: usize, json_out: bool) -> CliResult {
+fn sweep(om: crate::robot::Om, b: &[Rational; 6], n: usize, json_out: bool, quiet: bool) -> CliResult {
     if n == 0 || n > 200 {
         return Err(CliError::usage("--sweep must be in 1..=200"));
     }
     let mut out = Vec::new();
     let mut undecided = 0usize;
     let t0 = std::time::Instant::now();
+    let bar = Progress::bar(quiet, n as u64, "slices");
     for k in 0..n {
         let r = Rational::from(&b[0] + Rational::from(&b[1] - &b[0]) * Rational::from((2 * k as i64 + 1, 2 * n as i64)));
         let spec = SliceSpec { om, fixed: 0, rho: r.clone(), bbox: [b[2].clone(), b[3].clone(), b[4].clone(), b[5].clone()] };
         let t = std::time::Instant::now();
+        bar.message(format!("slice rho1 = {r}"));
         let (cad, _) = crate::cad::slice_with_counts(&spec, 3).map_err(CliError::invalid)?;
+        bar.inc(1);
         undecided += cad.undecided().len();
         let s = crate::cad::doc::summary(&cad);
         if !json_out {
-            println!("rho1 = {r}: {} cells, regions by count {}, undecided {}, {:.2} s", cad.cells.len(), s["regions_by_count"], cad.undecided().len(), t.elapsed().as_secs_f64());
+            bar.handle().suspend(|| println!("rho1 = {r}: {} cells, regions by count {}, undecided {}, {:.2} s", cad.cells.len(), s["regions_by_count"], cad.undecided().len(), t.elapsed().as_secs_f64()));
         }
         out.push(json!({"rho1": r.to_string(), "summary": s, "seconds": t.elapsed().as_secs_f64()}));
     }
+    drop(bar);
     if json_out {
         println!("{}", serde_json::to_string_pretty(&json!({"schema": "rps3/cad/1", "om": om.number(), "kind": "rho1 sweep at rational slices (no 3D projection)", "slices": out, "seconds": t0.elapsed().as_secs_f64()})).unwrap_or_default());
     } else {

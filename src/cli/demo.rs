@@ -4,7 +4,8 @@
 //! `--check`: run the demo into a temporary folder and compare it with the report in `--out`
 //! (`crate::report::check`); exit 0 when current, 1 when stale (the differences on stderr).
 use super::{exit, CliError, CliResult};
-use crate::report::{run_demo, SectionState};
+use super::progress::Progress;
+use crate::report::{run_demo_with, SectionState, SECTIONS};
 use std::path::PathBuf;
 
 /// println! that ignores a closed stdout (`rps3 ... | head`) instead of panicking.
@@ -24,6 +25,15 @@ pub struct DemoArgs {
     /// for byte, report.md line by line, committed certificates verified).
     #[arg(long)]
     pub check: bool,
+    /// No progress lines (they are never drawn when stderr is not a terminal).
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// The demo into `out`, its sections shown as progress steps.
+fn demo_into(out: &std::path::Path, quiet: bool) -> Result<crate::report::DemoReport, String> {
+    let progress = Progress::spinner(quiet);
+    run_demo_with(out, &mut |k, title| progress.step(format!("[{k}/{SECTIONS}] {title}")))
 }
 
 fn check(a: &DemoArgs) -> CliResult {
@@ -31,7 +41,7 @@ fn check(a: &DemoArgs) -> CliResult {
         return Err(CliError::usage(format!("--check: no report.md in {}", a.out.display())));
     }
     let tmp = std::env::temp_dir().join(format!("rps3-demo-check-{}", std::process::id()));
-    let r = run_demo(&tmp).map_err(CliError::usage);
+    let r = demo_into(&tmp, a.quiet).map_err(CliError::usage);
     let d = r.and_then(|r| Ok((r.all_certificates_valid(), crate::report::compare_reports(&a.out, &tmp).map_err(CliError::usage)?)));
     let _ = std::fs::remove_dir_all(&tmp);
     let (fresh_valid, d) = d?;
@@ -53,7 +63,7 @@ pub fn run(a: &DemoArgs) -> CliResult {
     if a.check {
         return check(a);
     }
-    let r = run_demo(&a.out).map_err(CliError::usage)?;
+    let r = demo_into(&a.out, a.quiet).map_err(CliError::usage)?;
     say!("rps3 demo: the 3-RPS paper on g = h = 1, {:.1} s", r.seconds);
     for (i, s) in r.sections.iter().enumerate() {
         let tag = match &s.state {

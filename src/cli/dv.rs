@@ -31,6 +31,9 @@ pub struct DvArgs {
     /// Also run the checks and write the certificate JSON to this path (full DV only).
     #[arg(long)]
     pub cert: Option<String>,
+    /// No spinner (it is never drawn when stderr is not a terminal).
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 #[derive(serde::Serialize)]
@@ -69,13 +72,17 @@ pub fn parse_rho(name: &str, text: &str) -> Result<rug::Rational, CliError> {
 /// square) are usage errors (exit 2); a computation that does not finish is undecided (exit 3).
 /// The status line says "proven" only when every check of `elim::user_proof` passed, else
 /// "probabilistic".
-fn run_system(path: &str, json: bool) -> CliResult {
+fn run_system(path: &str, json: bool, quiet: bool) -> CliResult {
     use crate::elim::user::{parse_system, user_dv, validate_system};
     let one_line = |s: String| s.replace('\n', " ");
     let text = std::fs::read_to_string(path).map_err(|e| CliError::usage(one_line(format!("cannot read {path}: {e}"))))?;
     let sys = parse_system(&text).map_err(|e| CliError::usage(one_line(format!("{path}: {e}"))))?;
     validate_system(&sys).map_err(|e| CliError::usage(one_line(format!("{path}: {e}"))))?;
-    let dv = user_dv(&sys).map_err(|e| CliError::undecided(one_line(format!("{path}: DV not computed: {e}"))))?;
+    let progress = super::progress::Progress::spinner(quiet);
+    progress.step(format!("{path}: discriminant variety (elimination, factors, checks)"));
+    let dv = user_dv(&sys);
+    drop(progress);
+    let dv = dv.map_err(|e| CliError::undecided(one_line(format!("{path}: DV not computed: {e}"))))?;
     let names: Vec<&str> = dv.parameters.iter().map(|s| s.as_str()).collect();
     let poly = dv.poly.to_string_with(&names);
     let factors: Vec<String> = dv.factors.iter().map(|f| f.to_string_with(&names)).collect();
@@ -114,7 +121,7 @@ fn run_system(path: &str, json: bool) -> CliResult {
 
 pub fn run(a: &DvArgs) -> CliResult {
     if let Some(path) = &a.system {
-        return run_system(path, a.json);
+        return run_system(path, a.json, a.quiet);
     }
     let om = parse_om(a.om.ok_or_else(|| CliError::usage("give --om 1|2 or --system FILE"))?)?;
     let fixed = match (&a.rho1, &a.rho2, &a.rho3) {
@@ -127,6 +134,8 @@ pub fn run(a: &DvArgs) -> CliResult {
     if fixed.is_some() && a.cert.is_some() {
         return Err(CliError::usage("--cert is for the full DV (no --rho*)"));
     }
+    let progress = super::progress::Progress::spinner(a.quiet);
+    progress.step(format!("{om}: discriminant variety (modular implicitization)"));
     let dv = discriminant_variety(om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
     let (vars, poly, factors, fixed_json): (Vec<String>, String, Vec<String>, Option<FixedJson>) = match &fixed {
         None => (
@@ -146,6 +155,7 @@ pub fn run(a: &DvArgs) -> CliResult {
         }
     };
     if let Some(path) = &a.cert {
+        progress.step(format!("{om}: the checks of the DV certificate"));
         let rep = check_dv(&dv);
         let cert = crate::elim::cert::dv_certificate(&dv, &rep);
         let text = serde_json::to_string_pretty(&cert).map_err(|e| CliError::invalid(e.to_string()))?;
@@ -154,6 +164,7 @@ pub fn run(a: &DvArgs) -> CliResult {
             return Err(CliError::invalid(format!("DV checks failed: {:?}", rep.failures)));
         }
     }
+    drop(progress);
     if a.json {
         let val = |k: usize| fixed.as_ref().filter(|(i, _)| *i == k).map(|(_, r)| r.to_string());
         let j = DvJson { om: om.number(), rho1: val(0), rho2: val(1), rho3: val(2), vars, poly, factors };

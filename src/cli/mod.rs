@@ -26,6 +26,7 @@ pub mod demo;
 pub mod batch;
 pub mod merge;
 pub mod bench;
+pub mod progress;
 
 /// Exit codes, one place.
 pub mod exit {

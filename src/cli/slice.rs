@@ -32,6 +32,9 @@ pub struct SliceArgs {
     /// Samples tried per cell before it is reported undecided.
     #[arg(long, default_value_t = 3)]
     pub tries: usize,
+    /// No spinner (it is never drawn when stderr is not a terminal).
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 /// Parses "lo,hi,lo,hi" into four positive rationals.
@@ -72,7 +75,10 @@ pub fn run(a: &SliceArgs) -> CliResult {
     }
     let spec = SliceSpec { om, fixed, rho, bbox };
     let t = std::time::Instant::now();
+    let progress = super::progress::Progress::spinner(a.quiet);
+    progress.step(format!("OM{}: DV slice, decomposition, certified count per cell", om.number()));
     let (cad, dv, mut times) = crate::cad::slice_with_counts_timed(&spec, a.tries).map_err(CliError::invalid)?;
+    progress.step(format!("singular points of the curve ({} cells certified)", cad.cells.iter().filter(|c| c.count.is_some()).count()));
     let clock = std::time::Instant::now();
     let cusps = crate::cad::cusps::cusps_json(&cad);
     times.cusps = clock.elapsed().as_secs_f64();
@@ -83,8 +89,10 @@ pub fn run(a: &SliceArgs) -> CliResult {
         crate::cert::write_text_atomic(p, &(text + "\n")).map_err(CliError::usage)?;
     }
     if let Some(p) = &a.plot {
+        progress.step("figure");
         crate::cad::plot::plot_slice(&cad, p).map_err(CliError::usage)?;
     }
+    drop(progress);
     if a.json {
         let doc = slice_document(&cad, &dv, &cusps, false);
         println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());

@@ -417,41 +417,57 @@ fn cusp_curves_section(out: &Path, planned: &[PlannedPath]) -> Result<(String, S
     Ok((md, summary.join("; ")))
 }
 
+/// Number of sections of the report.
+pub const SECTIONS: usize = 8;
+
 /// Runs the demo into `out` (created if needed).
 pub fn run_demo(out: &Path) -> Result<DemoReport, String> {
+    run_demo_with(out, &mut |_, _| {})
+}
+
+/// [`run_demo`], calling `on_section(k, title)` as section k (1-based, of [`SECTIONS`]) starts
+/// (the CLI shows it as progress).
+pub fn run_demo_with(out: &Path, on_section: &mut dyn FnMut(usize, &str)) -> Result<DemoReport, String> {
     let t_all = Instant::now();
     std::fs::create_dir_all(out.join("certs")).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let mut certs = Vec::new();
     let mut sections = Vec::new();
+    let mut started = 0;
+    let mut begin = |title: &'static str| {
+        started += 1;
+        on_section(started, title);
+        (title, Instant::now())
+    };
 
-    let t = Instant::now();
-    sections.push(section("The model and S_OM (crate::robot)", t, model_section()));
+    let (title, t) = begin("The model and S_OM (crate::robot)");
+    sections.push(section(title, t, model_section()));
 
-    let t = Instant::now();
+    let (title, t) = begin("Table 1 with certificates (crate::solve, crate::verify)");
     let (t1_section, t1) = match table1_section(out, &mut certs) {
-        Ok((md, s, t1)) => (section("Table 1 with certificates (crate::solve, crate::verify)", t, Ok((md, s))), t1),
-        Err(e) => (section("Table 1 with certificates (crate::solve, crate::verify)", t, Err(e)), Vec::new()),
+        Ok((md, s, t1)) => (section(title, t, Ok((md, s))), t1),
+        Err(e) => (section(title, t, Err(e)), Vec::new()),
     };
     sections.push(t1_section);
 
-    let t = Instant::now();
-    sections.push(section("Singularity curves at z = 3", t, singularity_section(out, &t1)));
+    let (title, t) = begin("Singularity curves at z = 3");
+    sections.push(section(title, t, singularity_section(out, &t1)));
 
-    let t = Instant::now();
-    sections.push(section("Joint-space slice rho1 = 3: DV, cusps, CAD (crate::elim, crate::cad)", t, slice_section(out)));
+    let (title, t) = begin("Joint-space slice rho1 = 3: DV, cusps, CAD (crate::elim, crate::cad)");
+    sections.push(section(title, t, slice_section(out)));
 
-    let t = Instant::now();
-    sections.push(section("Aspects (crate::workspace::aspects)", t, aspects_section(out)));
+    let (title, t) = begin("Aspects (crate::workspace::aspects)");
+    sections.push(section(title, t, aspects_section(out)));
 
-    let t = Instant::now();
-    sections.push(section("Basic regions of the workspace slice z = 3 (crate::workspace::slice)", t, basic_regions_section(out)));
+    let (title, t) = begin("Basic regions of the workspace slice z = 3 (crate::workspace::slice)");
+    sections.push(section(title, t, basic_regions_section(out)));
 
-    let t = Instant::now();
+    let (title, t) = begin("Non-singular assembly-mode changing trajectories (crate::workspace::path)");
     let mut planned = Vec::new();
-    sections.push(section("Non-singular assembly-mode changing trajectories (crate::workspace::path)", t, paths_section(out, &mut certs, &mut planned)));
+    sections.push(section(title, t, paths_section(out, &mut certs, &mut planned)));
 
-    let t = Instant::now();
-    sections.push(section("The trajectories in joint space with the cusp curves (the paper's last figure)", t, cusp_curves_section(out, &planned)));
+    let (title, t) = begin("The trajectories in joint space with the cusp curves (the paper's last figure)");
+    sections.push(section(title, t, cusp_curves_section(out, &planned)));
+    debug_assert_eq!(sections.len(), SECTIONS);
 
     let report = DemoReport { out: out.to_path_buf(), sections, certs, seconds: t_all.elapsed().as_secs_f64() };
     crate::cert::write_text_atomic(&out.join("report.md"), &markdown(&report))?;

@@ -16,5 +16,5 @@ pub mod singularity;
 pub mod table1;
 
 pub use check::{compare_reports, ReportDiff};
-pub use demo::{markdown, numbers_block, run_demo, DemoReport, Section, SectionState, NUMBERS_BEGIN, NUMBERS_END};
+pub use demo::{markdown, numbers_block, run_demo, run_demo_with, DemoReport, SECTIONS, Section, SectionState, NUMBERS_BEGIN, NUMBERS_END};
 pub use table1::{numbers_markdown, printed_table1, reproduce_table1, Table1Om, TABLE1_JSON};

@@ -18,6 +18,11 @@ pub const MAX_FILE_BYTES: u64 = 64 << 20;
 /// Longest run of decimal digits in any string of a certificate (numbers, polynomial
 /// coefficients, tree tokens). The committed certificates use at most 107 (a DV coefficient).
 pub const MAX_DIGITS: usize = 400;
+/// Longest digit run in a DKP solution box's `center` and `precond`: free data (any value is
+/// sound, they only decide whether the Krawczyk test passes), which the high-precision stage
+/// writes exactly from MPFR (up to 1,107 digits near the OM1 DV, tests/solve_highprec.rs). The
+/// DKP checkers' exact-test budgets bound the work they cause.
+pub const MAX_DIGITS_FREE: usize = 1_500;
 /// Largest number of bits of a coefficient (numerator plus denominator) in a parsed polynomial:
 /// `1e1000` or `(x + 1e100)^50` written compactly still ends here. The committed DV
 /// polynomials use about 360 bits; projections of slices about 500.
@@ -110,24 +115,26 @@ pub fn check_limits(v: &Value) -> Result<(), VerifyError> {
         }
         best
     }
-    let mut stack = vec![v];
-    while let Some(x) = stack.pop() {
+    // (value, limit): the free data of a DKP solution box may be longer (see MAX_DIGITS_FREE)
+    let mut stack = vec![(v, MAX_DIGITS)];
+    while let Some((x, limit)) = stack.pop() {
         match x {
             Value::String(s) => {
                 let n = longest_digit_run(s);
-                if n > MAX_DIGITS {
+                if n > limit {
                     return Err(VerifyError::Malformed(format!(
-                        "a number of {n} digits: above the limit of {MAX_DIGITS} digits per number"
+                        "a number of {n} digits: above the limit of {limit} digits per number"
                     )));
                 }
             }
-            Value::Array(a) => stack.extend(a.iter()),
+            Value::Array(a) => stack.extend(a.iter().map(|y| (y, limit))),
             Value::Object(m) => {
                 for (k, x) in m {
                     if longest_digit_run(k) > MAX_DIGITS {
                         return Err(VerifyError::Malformed(format!("a key with more than {MAX_DIGITS} digits")));
                     }
-                    stack.push(x);
+                    let lim = if k == "center" || k == "precond" { MAX_DIGITS_FREE } else { limit };
+                    stack.push((x, lim));
                 }
             }
             _ => {}

@@ -284,7 +284,12 @@ impl Parser<'_> {
         }
         // Each coefficient of base^k is at most t^k max|c|^k (and its denominator divides the
         // k-th power of the lcm of the denominators).
-        let bits = k as f64 * (max_coeff_bits(&base) + (base.num_terms().max(1) as f64).log2() + 1.0);
+        // (A single term c m: c^k alone, whose size is k times that of c, nothing for c = +-1.)
+        let bits = if base.num_terms() <= 1 {
+            k as f64 * (max_coeff_bits(&base) - 2.0).max(0.0)
+        } else {
+            k as f64 * (max_coeff_bits(&base) + (base.num_terms() as f64).log2() + 1.0)
+        };
         if terms.max(1.0) * bits > MAX_EXPANSION_BITS {
             return Err(self.err(start, "expansion too large (more than 2^26 bits of coefficients)"));
         }

@@ -51,13 +51,133 @@ pub const SCHEMA: &str = "rps3/aspects/1";
 /// Half height of the slab chart: |z| <= 8 (a power of two: every tree coordinate is dyadic).
 pub const Z_SLAB: f64 = 8.0;
 /// Largest accepted tree (characters), subdivision depth and local-check depth.
-pub const MAX_TREE: usize = 20_000_000;
+pub const MAX_TREE: usize = 4_000_000;
 const MAX_DEPTH: usize = 40;
 const FACE_DEPTH: u32 = 6;
 const SIGN_DEPTH: u32 = 4;
 const LOCAL_DEPTH: u32 = 8;
 /// Most cells one C or A check may bisect into.
 const LOCAL_CELLS: usize = 4000;
+
+// ---- Bounded checking: limits and the work budget ----
+//
+// Every file is decided (accepted or refused) in bounded time and memory: the trees are parsed
+// only up to MAX_LEAVES leaves in all, and the leaf checks are charged for their arithmetic in
+// *work units*, one unit per coefficient update of a Taylor shift (the inner step of
+// [`Poly3::shift`] / [`Dense::shift`]) or per coefficient read by a range, face or point
+// bound. One leaf may use MAX_LEAF_WORK units, all leaves together MAX_WORK. When a limit
+// runs out the certificate is refused as malformed (exit 2), with the limit named; the checks
+// themselves are unchanged (a limit never turns a failed check into a pass). The limits are
+// a few times what the committed chart certificates need (docs/trust.md, "Limits").
+
+/// Largest number of leaves in all trees of one certificate (the committed chart certificates
+/// have 22 402 (OM1) and 28 912 (OM2)).
+pub const MAX_LEAVES: usize = 120_000;
+/// Largest work (units above) of one leaf check (the largest committed leaf, an OM1 `B` leaf,
+/// uses about 1/8 of it).
+pub const MAX_LEAF_WORK: u64 = 400_000_000;
+/// Largest work of all leaf checks of one certificate (the committed OM1 certificate uses
+/// about 1/4 of it, OM2 about 1/8).
+pub const MAX_WORK: u64 = 4_000_000_000;
+
+thread_local! {
+    /// Work units spent on this thread (never reset; differences are what count).
+    static WORK: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+    /// The value of WORK at which the current leaf check must stop (u64::MAX: no limit, as
+    /// for the producer's trial checks).
+    static WORK_LIMIT: std::cell::Cell<u64> = const { std::cell::Cell::new(u64::MAX) };
+}
+
+fn add_work(n: u64) {
+    WORK.with(|w| w.set(w.get().saturating_add(n)));
+}
+
+/// Whether the current leaf check has used up its allowance: the recursive proofs then fail at
+/// once, and the caller reports the limit rather than a failed check.
+fn work_exhausted() -> bool {
+    WORK.with(|w| WORK_LIMIT.with(|l| w.get() > l.get()))
+}
+
+/// Runs `f` with at most `allowance` work units on this thread: (its result, the work it used,
+/// whether the allowance ran out).
+fn with_allowance<T>(allowance: u64, f: impl FnOnce() -> T) -> (T, u64, bool) {
+    let start = WORK.with(|w| w.get());
+    let old = WORK_LIMIT.with(|l| l.replace(start.saturating_add(allowance)));
+    let r = f();
+    let used = WORK.with(|w| w.get()) - start;
+    let out = work_exhausted();
+    WORK_LIMIT.with(|l| l.set(old));
+    (r, used, out)
+}
+
+/// The shared work budget of one certificate's leaf checks (all threads).
+pub struct WorkBudget {
+    used: std::sync::atomic::AtomicU64,
+}
+
+impl Default for WorkBudget {
+    fn default() -> Self {
+        WorkBudget { used: std::sync::atomic::AtomicU64::new(0) }
+    }
+}
+
+/// Why a leaf was not accepted: its check failed (the certificate is invalid), or a limit ran
+/// out first (malformed: the file asks for more work than the checker gives).
+#[derive(Clone, Debug, PartialEq)]
+pub enum LeafError {
+    Failed(String),
+    Limit(String),
+}
+
+impl From<LeafError> for VerifyError {
+    fn from(e: LeafError) -> VerifyError {
+        match e {
+            LeafError::Failed(m) => VerifyError::Invalid(m),
+            LeafError::Limit(m) => VerifyError::Malformed(m),
+        }
+    }
+}
+
+impl From<String> for LeafError {
+    fn from(m: String) -> LeafError {
+        LeafError::Failed(m)
+    }
+}
+
+impl std::fmt::Display for LeafError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LeafError::Failed(m) | LeafError::Limit(m) => f.write_str(m),
+        }
+    }
+}
+
+impl WorkBudget {
+    /// Runs one leaf check `f` within MAX_LEAF_WORK and what is left of MAX_WORK (with several
+    /// threads the total may pass MAX_WORK by at most one leaf's allowance per thread).
+    pub fn run<T>(&self, what: impl Fn() -> String, f: impl FnOnce() -> Result<T, String>) -> Result<T, LeafError> {
+        use std::sync::atomic::Ordering::Relaxed;
+        let used = self.used.load(Relaxed);
+        let global = format!("work above the limit of MAX_WORK = {MAX_WORK} units for all leaf checks");
+        if used >= MAX_WORK {
+            return Err(LeafError::Limit(format!("{}: {global}", what())));
+        }
+        let allowance = MAX_LEAF_WORK.min(MAX_WORK - used);
+        let (r, spent, out) = with_allowance(allowance, f);
+        self.used.fetch_add(spent, Relaxed);
+        match r {
+            // A check that passed is a proof whatever it cost.
+            Ok(x) => Ok(x),
+            Err(_) if out && allowance < MAX_LEAF_WORK => Err(LeafError::Limit(format!("{}: {global}", what()))),
+            Err(_) if out => Err(LeafError::Limit(format!("{}: work above the limit of MAX_LEAF_WORK = {MAX_LEAF_WORK} units for one leaf check", what()))),
+            Err(m) => Err(LeafError::Failed(format!("{}: {m}", what()))),
+        }
+    }
+    /// Work units used so far.
+    pub fn used(&self) -> u64 {
+        self.used.load(std::sync::atomic::Ordering::Relaxed)
+    }
+}
 
 fn mal(m: impl Into<String>) -> VerifyError {
     VerifyError::Malformed(m.into())
@@ -211,6 +331,7 @@ impl Dense {
                     if len <= 1 {
                         continue;
                     }
+                    add_work((len * (len - 1) / 2) as u64);
                     for i in 0..len.saturating_sub(1) {
                         for j in (i..len - 1).rev() {
                             line[j] = line[j].add(cv.mul(line[j + 1]));
@@ -228,6 +349,7 @@ impl Dense {
     /// derivative of multi-order `der` (applied to the shifted polynomial, evaluated at h).
     pub fn range(&self, s: &[F64I], r: &[f64; 3], der: [usize; 3]) -> F64I {
         let n = self.n;
+        add_work(s.len() as u64);
         let pw: Vec<Vec<F64I>> = (0..3)
             .map(|k| {
                 (0..n[k])
@@ -288,7 +410,7 @@ pub fn sign_proof(c: &Dense, lo: [f64; 3], hi: [f64; 3], want: i8, depth: u32) -
     if sign_of(c.range(&sh, &r, [0, 0, 0])) == Some(want) {
         return true;
     }
-    if depth == 0 {
+    if depth == 0 || work_exhausted() {
         return false;
     }
     for k in 0..3 {
@@ -360,13 +482,18 @@ fn hessian_indefinite(h: &[[F64I; 3]; 3]) -> bool {
 /// No local extremum of a function with gradient `g` and Hessian `h` on the box: by bisection,
 /// each cell has a gradient component excluding 0 or an indefinite Hessian.
 fn no_extremum(g: &[CompiledWithGradient<F64I>], h: &[Vec<CompiledPoly<F64I>>], lo: [f64; 3], hi: [f64; 3], depth: u32) -> bool {
+    // Work of one cell: the terms read (eval_best: natural and centred forms of each gradient
+    // component, the natural form of each Hessian entry), counted as in the cube checks.
+    let terms = |c: &CompiledPoly<F64I>| c.num_terms() as u64;
+    let cell_work = g.iter().map(|gi| 2 * terms(&gi.f) + gi.grad.iter().map(terms).sum::<u64>()).sum::<u64>() + h.iter().flatten().map(terms).sum::<u64>();
     let mut stack = vec![(lo, hi, 0u32)];
     let mut cells = 0usize;
     while let Some((l, u, d)) = stack.pop() {
         cells += 1;
-        if cells > LOCAL_CELLS {
+        if cells > LOCAL_CELLS || work_exhausted() {
             return false;
         }
+        add_work(cell_work);
         let bx = ibox(&l, &u);
         if g.iter().any(|gi| !gi.eval_best(&bx).contains_zero()) {
             continue;
@@ -499,18 +626,24 @@ pub struct Tree {
 
 impl Tree {
     pub fn parse(code: &str, lo: [f64; 3], hi: [f64; 3]) -> Result<Tree, String> {
-        Tree::parse_with(code, lo, hi, false)
+        Tree::parse_with(code, lo, hi, false, MAX_LEAVES)
     }
 
     /// A cube-chart tree (schema 2): split codes also `U` (axis 1) and `V` (axis 2), no `O`.
     pub fn parse_cube(code: &str, lo: [f64; 3], hi: [f64; 3]) -> Result<Tree, String> {
-        Tree::parse_with(code, lo, hi, true)
+        Tree::parse_with(code, lo, hi, true, MAX_LEAVES)
     }
 
-    fn parse_with(code: &str, lo: [f64; 3], hi: [f64; 3], cube: bool) -> Result<Tree, String> {
+    /// Parses a tree of either schema with at most `max_leaves` leaves (the rest of the
+    /// certificate's [`MAX_LEAVES`]): memory stays proportional to the leaves allowed.
+    pub fn parse_limited(code: &str, lo: [f64; 3], hi: [f64; 3], cube: bool, max_leaves: usize) -> Result<Tree, String> {
+        Tree::parse_with(code, lo, hi, cube, max_leaves)
+    }
+
+    fn parse_with(code: &str, lo: [f64; 3], hi: [f64; 3], cube: bool, max_leaves: usize) -> Result<Tree, String> {
         let splits = if cube { split_axes_cube } else { split_axes };
         if code.len() > MAX_TREE {
-            return Err("tree too large".into());
+            return Err(format!("a tree of {} characters, above the limit of MAX_TREE = {MAX_TREE}", code.len()));
         }
         let b = code.as_bytes();
         let mut pos = 0usize;
@@ -520,7 +653,10 @@ impl Tree {
         let mut stack = vec![(0usize, 0usize)];
         while let Some((ni, depth)) = stack.pop() {
             if depth > MAX_DEPTH {
-                return Err("tree deeper than the limit".into());
+                return Err(format!("tree deeper than the limit of MAX_DEPTH = {MAX_DEPTH} levels"));
+            }
+            if t.leaves.len() >= max_leaves {
+                return Err(format!("more leaves than the limit of MAX_LEAVES = {MAX_LEAVES} in all trees"));
             }
             let c = *b.get(pos).ok_or("tree string ends early")?;
             pos += 1;
@@ -748,14 +884,15 @@ pub fn to_zab(chart: usize, p: &[f64; 3]) -> [f64; 3] {
     }
 }
 
-/// Checks all leaves of the three trees and computes the classes.
-pub fn check_cover(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Result<CoverReport, String> {
+/// Checks all leaves of the three trees (within the work limits) and computes the classes.
+pub fn check_cover(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Result<CoverReport, LeafError> {
+    let budget = WorkBudget::default();
     for (ch, t) in trees.iter().enumerate() {
         for (i, (lo, hi, kind)) in t.leaves.iter().enumerate() {
-            check_leaf(cp, ch, lo, hi, *kind, chart_space).map_err(|m| format!("tree {ch} leaf {i} [{lo:?}, {hi:?}]: {m}"))?;
+            budget.run(|| format!("tree {ch} leaf {i} [{lo:?}, {hi:?}]"), || check_leaf(cp, ch, lo, hi, *kind, chart_space))?;
         }
     }
-    join_pieces(cp, trees, chart_space)
+    Ok(join_pieces(cp, trees, chart_space)?)
 }
 
 /// The classes of joined pieces of the leaves *as claimed* (the leaf checks are
@@ -921,51 +1058,108 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     Ok(text)
 }
 
-/// The robot (g, h as exact rationals) and the operation mode of an aspects certificate.
-fn design_and_om(v: &Value) -> Result<(Design, Om), VerifyError> {
-    let r = |k: &str| -> Result<Rational, VerifyError> {
-        field(v, k)?.as_str().and_then(|s| s.parse::<Rational>().ok()).ok_or_else(|| mal(format!("{k}: not an exact rational")))
-    };
-    let design = Design::new(r("g")?, r("h")?).map_err(mal)?;
-    let om = super::input::read_om(v, "om")?;
-    Ok((design, om))
+/// What the checker reads of an aspects certificate besides its trees: the design and mode
+/// (strictly, the model is rebuilt from them), the claim, and the descriptive fields, which
+/// must say what the checker finds or be absent.
+struct Header {
+    design: Design,
+    om: Om,
+    at_most: usize,
 }
+
+fn read_header(v: &Value, schema: &str) -> Result<Header, VerifyError> {
+    if field(v, "schema")?.as_str() != Some(schema) {
+        return Err(mal(format!("schema is not {schema}")));
+    }
+    let design = super::input::read_design(v)?;
+    let om = super::input::read_om(v, "om")?;
+    let at_most = super::input::read_count(field(v, "claim")?, "at_most", 2 * MAX_LEAVES as u64).map_err(|e| match e {
+        VerifyError::Malformed(m) => mal(format!("claim: {m}")),
+        other => other,
+    })?;
+    Ok(Header { design, om, at_most })
+}
+
+/// Parses the trees of a certificate (`roots.len()` strings), within MAX_LEAVES in all.
+fn read_trees(v: &Value, roots: &[([f64; 3], [f64; 3])], cube: bool) -> Result<Vec<Tree>, VerifyError> {
+    let n = roots.len();
+    let trees_v = field(v, "trees")?.as_array().ok_or_else(|| mal(format!("trees: an array of {n} strings")))?;
+    if trees_v.len() != n {
+        return Err(mal(format!("trees: an array of {n} strings, not {}", trees_v.len())));
+    }
+    let mut trees = Vec::with_capacity(n);
+    let mut left = MAX_LEAVES;
+    for (t, (tv, (lo, hi))) in trees_v.iter().zip(roots).enumerate() {
+        let s = tv.as_str().ok_or_else(|| mal("trees: strings"))?;
+        let tree = Tree::parse_limited(s, *lo, *hi, cube, left).map_err(|m| mal(format!("tree {t}: {m}")))?;
+        left -= tree.leaves.len();
+        trees.push(tree);
+    }
+    Ok(trees)
+}
+
+/// The claim and the descriptive fields against what the checker found: `at_most` must be the
+/// number of classes; `classes` (if present) must list exactly the classes computed, and
+/// `coordinates` (if present) must be the text of the schema, so that a reader of the file is
+/// not shown anything the checker did not establish.
+fn check_claim<C: serde::Serialize>(v: &Value, h: &Header, classes: &[C], coordinates: &str) -> Result<(), VerifyError> {
+    if classes.len() != h.at_most {
+        return Err(inv(format!("the cover has {} classes of joined pieces, the claim says {}", classes.len(), h.at_most)));
+    }
+    if let Some(c) = v.get("coordinates") {
+        if c.as_str() != Some(coordinates) {
+            return Err(inv("coordinates: not the text of this schema (the trees are read in the schema's coordinates)"));
+        }
+    }
+    if let Some(listed) = v.get("classes") {
+        let found = serde_json::to_value(classes).map_err(|e| mal(e.to_string()))?;
+        if !same_json(listed, &found) {
+            return Err(inv("classes: the listed classes are not those of the cover (sign, pieces, sample leaf and pose)"));
+        }
+    }
+    Ok(())
+}
+
+/// JSON equality, numbers that are not both integers compared as f64 within 1e-9 relative
+/// (the file's samples went through decimal text).
+fn same_json(a: &Value, b: &Value) -> bool {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => match (x.as_i64(), y.as_i64()) {
+            (Some(i), Some(j)) => i == j,
+            _ => match (x.as_f64(), y.as_f64()) {
+                (Some(p), Some(q)) => (p - q).abs() <= 1e-9 * p.abs().max(q.abs()).max(1.0),
+                _ => false,
+            },
+        },
+        (Value::Array(x), Value::Array(y)) => x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same_json(p, q)),
+        (Value::Object(x), Value::Object(y)) => x.len() == y.len() && x.iter().all(|(k, p)| y.get(k).is_some_and(|q| same_json(p, q))),
+        _ => a == b,
+    }
+}
+
+/// What schema 1's trees mean (the `coordinates` text of its certificates).
+pub const COORDINATES1: &str = "stereographic chart (qa, qb, w) = (2A, 2B, 1 - m)/(1 + m), m = A^2 + B^2, w the chart coordinate (q4 in OM1, q1 in OM2), (qa, qb) = (q2, q3); trees: slab z in [-8, 8] x [-1, 1]^2 in (z, A, B); tails z = +1/tau and z = -1/tau, tau in [0, 1/8]";
 
 /// Checks a certificate and returns the summary and the cover report.
 pub fn verify_report(v: &Value) -> Result<(String, CoverReport), VerifyError> {
-    if field(v, "schema")?.as_str() != Some(SCHEMA) {
-        return Err(mal(format!("schema is not {SCHEMA}")));
-    }
-    let (design, om) = design_and_om(v)?;
+    let h = read_header(v, SCHEMA)?;
     let space = field(v, "space")?.as_str().ok_or_else(|| mal("space: a string"))?;
     let chart_space = match space {
         "pose" => false,
         "chart" => true,
         _ => return Err(mal("space must be \"pose\" or \"chart\"")),
     };
-    let trees_v = field(v, "trees")?.as_array().ok_or_else(|| mal("trees: an array of 3 strings"))?;
-    if trees_v.len() != 3 {
-        return Err(mal("trees: an array of 3 strings (slab, tail z = +1/tau, tail z = -1/tau)"));
-    }
-    let mut trees = Vec::new();
-    for (ch, t) in trees_v.iter().enumerate() {
-        let s = t.as_str().ok_or_else(|| mal("trees: strings"))?;
-        let (lo, hi) = chart_root(ch);
-        trees.push(Tree::parse(s, lo, hi).map_err(|m| mal(format!("tree {ch}: {m}")))?);
-    }
-    let trees: [Tree; 3] = trees.try_into().map_err(|_| mal("three trees"))?;
-    let claim = field(v, "claim")?;
-    let at_most = claim.get("at_most").and_then(|c| c.as_u64()).ok_or_else(|| mal("claim.at_most: a number"))? as usize;
-    let cp = ChartPolys::new(&design, om).map_err(inv)?;
-    let rep = check_cover(&cp, &trees, chart_space).map_err(inv)?;
-    if rep.classes.len() != at_most {
-        return Err(inv(format!("the cover has {} classes of joined pieces, the claim says {at_most}", rep.classes.len())));
-    }
+    let roots: Vec<_> = (0..3).map(chart_root).collect();
+    let trees: [Tree; 3] = read_trees(v, &roots, false)?.try_into().map_err(|_| mal("three trees"))?;
+    let cp = ChartPolys::new(&h.design, h.om).map_err(inv)?;
+    let rep = check_cover(&cp, &trees, chart_space)?;
+    check_claim(v, &h, &rep.classes, COORDINATES1)?;
     let text = format!(
-        "aspects OM{}: {{det A != 0}} in the {} has at most {} connected components ({} + {} + {} leaves, {} pieces, {} joins)",
-        om.number(),
+        "aspects OM{} ({}): {{det A != 0}} in the {} has at most {} connected components ({} + {} + {} leaves, {} pieces, {} joins)",
+        h.om.number(),
+        super::input::design_text(&h.design),
         if chart_space { "chart (z, open hemisphere)" } else { "pose space (z in R, q ~ -q)" },
-        at_most,
+        h.at_most,
         rep.leaves[0],
         rep.leaves[1],
         rep.leaves[2],
@@ -1005,12 +1199,25 @@ pub const CUBE_FACES: [(usize, i8); 5] = [(2, 1), (0, 1), (0, -1), (1, 1), (1, -
 /// Number of trees: 5 faces x (slab, tail z = +1/tau, tail z = -1/tau); tree = 3 face + part.
 pub const CUBE_TREES: usize = 15;
 /// Relative error bound of one Taylor shift or face restriction (>= gamma_K for the at most
-/// 2 (n0 + n1 + n2) + 2 <= 80 roundings along any path of the triangular schemes used, n <= 13).
+/// K = 2 (n0 + n1 + n2) <= 240 roundings along any path of the triangular schemes used, see
+/// [`MAX_POLY3_LEN_SUM`]).
 const REL: f64 = 1e-13;
-/// Relative slack for the sums of a range bound (<= 2000 terms: gamma_2000 < 2.3e-13).
+/// Relative slack for the sums of a range bound (<= MAX_POLY3_TERMS terms, products of at most
+/// 4 rounded factors and powers: gamma_5100 < 5.7e-13).
 const REL_SUM: f64 = 1e-12;
 /// Absolute slack per coefficient (underflow: every rounding adds at most 2^-1074).
 const TINY: f64 = 1e-280;
+/// Largest n0 + n1 + n2 (degree + 1 per axis) and n0 n1 n2 of a dense chart polynomial: the
+/// error model of [`Poly3::shift`] counts on at most K = 2 (n0 + n1 + n2) <= 240 roundings per
+/// path (gamma_240 < 2.7e-14 < REL), that of [`Poly3::range`] on at most 5000 terms per sum
+/// (gamma_5100 < 5.7e-13 < REL_SUM). The design decides the shapes, so
+/// [`CubePolys::new`] checks them; the committed chart polynomials reach 15 + 13 + 14 = 42 and
+/// 15 * 13 * 14 = 2730.
+pub const MAX_POLY3_LEN_SUM: usize = 120;
+pub const MAX_POLY3_TERMS: usize = 5000;
+/// Absolute slack per step of a Taylor shift (two underflowing products, 2^-1075 each; see
+/// [`Poly3::shift`]).
+const ETA: f64 = f64::from_bits(4); // 4 * 2^-1074 = 2^-1072
 
 /// q = (qa, qb, w) of the point (u, v) of a face.
 pub fn face_point(face: usize, u: f64, v: f64) -> [f64; 3] {
@@ -1042,6 +1249,55 @@ pub struct Poly3 {
     pub err: Vec<f64>,
 }
 
+/// One axis of [`Poly3::shift`] on `len` consecutive rows of `row` coefficients starting at
+/// `base` (row t holds the coefficients of degree t along the axis): the synthetic division
+/// `row_j += c row_(j+1)` for the values `a` and, with `BOUNDS`, `|c|` for the bounds `b` plus
+/// ETA per step; trailing zero rows are trimmed first. Returns the coefficient updates done.
+#[inline]
+fn shift_rows<const BOUNDS: bool>(a: &mut [f64], b: &mut [f64], base: usize, len: usize, row: usize, cv: f64, ca: f64) -> u64 {
+    let zero_row = |t: usize| (base + t * row..base + (t + 1) * row).all(|x| a[x] == 0.0 && (!BOUNDS || b[x] == 0.0));
+    let mut len = len;
+    while len > 0 && zero_row(len - 1) {
+        len -= 1;
+    }
+    if len < 2 {
+        return 0;
+    }
+    if row == 1 {
+        let a = &mut a[base..base + len];
+        for i in 0..len - 1 {
+            for j in (i..len - 1).rev() {
+                a[j] += cv * a[j + 1];
+            }
+        }
+        if BOUNDS {
+            let b = &mut b[base..base + len];
+            for i in 0..len - 1 {
+                for j in (i..len - 1).rev() {
+                    b[j] += ca * b[j + 1] + ETA;
+                }
+            }
+        }
+    } else {
+        for i in 0..len - 1 {
+            for j in (i..len - 1).rev() {
+                let at = base + j * row;
+                let (lo_a, hi_a) = a[at..at + 2 * row].split_at_mut(row);
+                for (x, y) in lo_a.iter_mut().zip(hi_a.iter()) {
+                    *x += cv * y;
+                }
+                if BOUNDS {
+                    let (lo_b, hi_b) = b[at..at + 2 * row].split_at_mut(row);
+                    for (x, y) in lo_b.iter_mut().zip(hi_b.iter()) {
+                        *x += ca * y + ETA;
+                    }
+                }
+            }
+        }
+    }
+    (len * (len - 1) / 2 * row) as u64
+}
+
 impl Poly3 {
     pub fn from_mpoly(p: &MPoly) -> Poly3 {
         let n: [usize; 3] = std::array::from_fn(|k| p.degree_in(k).unwrap_or(0) as usize + 1);
@@ -1060,51 +1316,188 @@ impl Poly3 {
         (i * self.n[1] + j) * self.n[2] + k
     }
     /// Coefficients of p(c + h) in h (Taylor shift by repeated synthetic division along each
-    /// axis). Error: every computed coefficient is the exact sum of its elementary terms, each
-    /// perturbed by a factor (1 + theta), |theta| <= gamma_K; so its error is at most REL times
-    /// the same scheme run on |coefficients| and |c| (computed alongside, all terms >= 0), plus
-    /// the input errors carried through that positive scheme.
+    /// axis, `a[j] += c a[j + 1]`, lines trimmed after their last nonzero entry: the skipped
+    /// steps add exact zeros, so the result is the same).
+    ///
+    /// Error model (why the result is an enclosure). Let L be the same scheme run on
+    /// nonnegative numbers with |c| in place of c: linear, positive, monotone.
+    /// - Rounding: on any path from an input coefficient to an output one, an elementary term
+    ///   is rounded at most twice per pass (the product that moves it, the sum at the position
+    ///   it sits in; each pass writes a position once), so at most K = 2 (n0 + n1 + n2 - 3)
+    ///   times; K <= 2 MAX_POLY3_LEN_SUM (checked by [`CubePolys::new`]) keeps gamma_K below
+    ///   1e-13 = REL. With normal results the computed coefficient is sum_t t (1 + theta_t), |theta_t|
+    ///   <= gamma_K, so its error is at most REL L(|a0|), a0 the input values. A product that
+    ///   underflows has instead an absolute error <= 2^-1075 (a sum that underflows is exact).
+    /// - Input errors: the exact coefficients lie within e0 of a0; the shift moves those
+    ///   errors by at most L(e0).
+    /// - So `b` runs L on b0 = e0 + REL |a0| + ETA and adds ETA = 2^-1072 at every step: that
+    ///   covers the absolute error of this step's product in `a` and of the product in `b`
+    ///   itself (each <= 2^-1075, then carried on by L like an input error). Every other
+    ///   rounding of `b` is relative (at most 3 per pass and 2 at the start: 2K + 2 in all), so the
+    ///   computed b is at least (1 - gamma_(2K+2)) times the exact bound; the factor 1 + REL_SUM
+    ///   (1e-12 > gamma_(2K+2) for K <= 2000) and one ulp up restore it.
+    /// Overflow gives inf (then no sign is certified); a NaN makes every later range entire.
     pub fn shift(&self, c: &[f64; 3]) -> Poly3 {
         let n = self.n;
+        let moved: Vec<usize> = (0..3).filter(|&ax| c[ax] != 0.0 && n[ax] >= 2).collect();
+        if moved.is_empty() {
+            return self.clone();
+        }
         let mut a = self.val.clone();
-        let mut m: Vec<f64> = a.iter().map(|x| x.abs()).collect();
-        let mut e = self.err.clone();
-        let mut moved = false;
-        let stride = [n[1] * n[2], n[2], 1];
-        for ax in 0..3 {
+        let mut b: Vec<f64> = a
+            .iter()
+            .zip(&self.err)
+            .map(|(x, e)| if *x == 0.0 && *e == 0.0 { 0.0 } else { e + REL * x.abs() + ETA })
+            .collect();
+        let work = self.synthetic::<true>(c, &mut a, &mut b);
+        let e = b.iter().map(|x| if *x == 0.0 { 0.0 } else { (x * (1.0 + REL_SUM)).next_up() }).collect();
+        add_work(work + a.len() as u64);
+        Poly3 { n, val: a, err: e }
+    }
+    /// The synthetic divisions of [`Poly3::shift`] on the values `a` (and with `BOUNDS` the
+    /// bounds `b`): axis 2 first, line by line (its lines are contiguous and, on the sparse
+    /// chart polynomials, mostly short), then axes 1 and 0, whose steps add whole contiguous rows
+    /// (of n2, resp. n1 n2 coefficients) at once. Returns the coefficient updates done.
+    fn synthetic<const BOUNDS: bool>(&self, c: &[f64; 3], a: &mut [f64], b: &mut [f64]) -> u64 {
+        let n = self.n;
+        let mut work = 0u64;
+        for ax in [2, 1, 0] {
             if c[ax] == 0.0 || n[ax] < 2 {
                 continue;
             }
-            moved = true;
             let (cv, ca) = (c[ax], c[ax].abs());
-            let (o1, o2) = ((ax + 1) % 3, (ax + 2) % 3);
-            let len = n[ax];
-            let st = stride[ax];
-            for p1 in 0..n[o1] {
-                for p2 in 0..n[o2] {
-                    let base = p1 * stride[o1] + p2 * stride[o2];
-                    for i in 0..len - 1 {
-                        for j in (i..len - 1).rev() {
-                            let (x, y) = (base + j * st, base + (j + 1) * st);
-                            a[x] += cv * a[y];
-                            m[x] += ca * m[y];
-                            e[x] += ca * e[y];
-                        }
+            match ax {
+                2 => {
+                    for line in 0..n[0] * n[1] {
+                        work += shift_rows::<BOUNDS>(a, b, line * n[2], n[2], 1, cv, ca);
+                    }
+                }
+                1 => {
+                    for i in 0..n[0] {
+                        work += shift_rows::<BOUNDS>(a, b, i * n[1] * n[2], n[1], n[2], cv, ca);
+                    }
+                }
+                _ => work += shift_rows::<BOUNDS>(a, b, 0, n[0], n[1] * n[2], cv, ca),
+            }
+        }
+        work
+    }
+
+    /// The range of the polynomial over the box c + [-r, r] (c, r as from [`exact_centre`]),
+    /// as `self.shift(c).range(r, [0, 0, 0])` bounds it but at half the cost: only the values
+    /// are shifted, and their error is bounded at once over the box instead of per coefficient.
+    ///
+    /// Why that bound holds. With L the positive scheme of [`Poly3::shift`] (|c| for c), the
+    /// computed shifted values err by at most REL L(|a0|) + L(e0) + U coefficientwise (same
+    /// rounding and input-error analysis; U the carried underflow errors). Over |h_k| <= r_k,
+    /// sum_alpha L(x)_alpha r^alpha = sum_beta x_beta (|c| + r)^beta (binomial theorem, per axis),
+    /// so the values' error moves the range by at most B(|c| + r), B = REL |a0| + e0 >= 0,
+    /// evaluated upwards at x = |c| + r rounded up (B increases with x >= 0): powers by
+    /// repeated products, each (and each product of powers) raised to at least 2^-999 (one
+    /// below that may have underflowed and is at most 2^-999 exactly), then a sum of nonnegative terms: all of it at most
+    /// gamma_(N + 2 n) low (hence the factor 1 + REL_SUM), plus 2^-1075 per underflowing
+    /// product of a coefficient (within TINY). U: each of the S steps may lose
+    /// 2^-1075 to underflow, carried by L to at most 2^-1075 max(1, x)^(n - 1) per axis at the
+    /// range (x = |c| + r again), so U <= S 2^-1074 prod_k max(1, x_k)^(n_k - 1).
+    pub fn range_at(&self, c: &[f64; 3], r: &[f64; 3]) -> F64I {
+        let n = self.n;
+        let mut a = self.val.clone();
+        let steps = self.synthetic::<false>(c, &mut a, &mut []);
+        add_work(steps + a.len() as u64);
+        let x: [f64; 3] = std::array::from_fn(|k| (c[k].abs() + r[k]).next_up());
+        // Powers of x rounded to nearest, each kept >= 2^-999: an upper bound of the exact power
+        // within a relative gamma_t (2^-999 is one when the power underflows).
+        let floor = f64::from_bits(0x018 << 52); // 2^-999
+        let pw: Vec<Vec<f64>> = (0..3)
+            .map(|k| {
+                let mut v = vec![1.0f64; n[k]];
+                for t in 1..n[k] {
+                    v[t] = (v[t - 1] * x[k]).max(floor);
+                }
+                v
+            })
+            .collect();
+        let mut bound = 0.0f64;
+        for i in 0..n[0] {
+            for j in 0..n[1] {
+                let pij = (pw[0][i] * pw[1][j]).max(floor);
+                let row = self.at(i, j, 0);
+                for (k, (v, e)) in self.val[row..row + n[2]].iter().zip(&self.err[row..row + n[2]]).enumerate() {
+                    if *v != 0.0 || *e != 0.0 {
+                        bound += (REL * v.abs() + e) * (pij * pw[2][k]).max(floor);
                     }
                 }
             }
         }
-        if moved {
-            for i in 0..a.len() {
-                e[i] = (e[i] * (1.0 + REL_SUM) + REL * m[i] + TINY).next_up();
+        let grow: f64 = (0..3).map(|k| x[k].max(1.0).powi(n[k] as i32 - 1)).product();
+        let under = steps as f64 * f64::from_bits(2) * grow * 2.0;
+        let values = Poly3 { n, val: a, err: Vec::new() };
+        let rv = values.range_values(r);
+        let slack = ((bound * (1.0 + REL_SUM) + TINY) * (1.0 + REL_SUM) + under).next_up();
+        rv.add(F64I::new(-slack, slack))
+    }
+
+    /// The value at the point x (exact f64 coordinates), enclosed. Error model: with every
+    /// power and partial product of powers normal (`smallest` far above 2^-1022), each term
+    /// v x^beta is computed with at most n0 + n1 + n2 + 1 roundings and the sum adds at most N
+    /// more, so the computed sum errs by at most gamma_(N + 121) sum |v x^beta| < REL_SUM `mag`;
+    /// the coefficients' own errors add at most sum err |x^beta|; an underflowing product v p
+    /// errs by at most 2^-1075 (within TINY). Otherwise (a tiny coordinate) the value is
+    /// computed in outward-rounded intervals.
+    pub fn value_at(&self, x: &[f64; 3]) -> F64I {
+        let n = self.n;
+        add_work(self.val.len() as u64);
+        let smallest: f64 = (0..3).map(|k| if x[k] == 0.0 { 1.0 } else { x[k].abs().min(1.0).powi(n[k] as i32 - 1) }).product();
+        if !(smallest >= 1e-290) {
+            let pw: Vec<Vec<F64I>> = (0..3).map(|k| (0..n[k]).map(|t| F64I::point(x[k]).powi(t as u32)).collect()).collect();
+            let mut acc = F64I::ZERO;
+            for i in 0..n[0] {
+                for j in 0..n[1] {
+                    for k in 0..n[2] {
+                        let idx = self.at(i, j, k);
+                        let (v, e) = (self.val[idx], self.err[idx]);
+                        if v != 0.0 || e != 0.0 {
+                            acc = acc.add(F64I::point(v).add(F64I::new(-e, e)).mul(pw[0][i]).mul(pw[1][j]).mul(pw[2][k]));
+                        }
+                    }
+                }
+            }
+            return acc;
+        }
+        let pw: Vec<Vec<f64>> = (0..3)
+            .map(|k| {
+                let mut v = vec![1.0f64; n[k]];
+                for t in 1..n[k] {
+                    v[t] = v[t - 1] * x[k];
+                }
+                v
+            })
+            .collect();
+        let (mut sum, mut mag, mut er) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..n[0] {
+            for j in 0..n[1] {
+                let pij = pw[0][i] * pw[1][j];
+                let row = self.at(i, j, 0);
+                for (k, (v, e)) in self.val[row..row + n[2]].iter().zip(&self.err[row..row + n[2]]).enumerate() {
+                    if *v != 0.0 || *e != 0.0 {
+                        let p = pij * pw[2][k];
+                        let t = v * p;
+                        sum += t;
+                        mag += t.abs();
+                        er += e * p.abs();
+                    }
+                }
             }
         }
-        Poly3 { n, val: a, err: e }
+        let slack = ((er + REL_SUM * mag) * (1.0 + REL_SUM) + TINY).next_up();
+        F64I::point(sum).add(F64I::new(-slack, slack))
     }
+
     /// The partial derivative along axis k: each coefficient times its exponent (at most 13,
     /// one rounding, covered by REL relative), moved down one degree.
     pub fn derivative(&self, k: usize) -> Poly3 {
         let n = self.n;
+        add_work(self.val.len() as u64);
         let mut nn = n;
         nn[k] = (n[k] - 1).max(1);
         let len = nn[0] * nn[1] * nn[2];
@@ -1131,6 +1524,7 @@ impl Poly3 {
     /// The polynomial with h_k fixed to t (degree 0 in axis k afterwards).
     pub fn face(&self, k: usize, t: f64) -> Poly3 {
         let n = self.n;
+        add_work(self.val.len() as u64);
         let mut nn = n;
         nn[k] = 1;
         let pw: Vec<f64> = (0..n[k]).map(|i| t.powi(i as i32)).collect();
@@ -1144,6 +1538,13 @@ impl Poly3 {
                     d[k] = 0;
                     let dst = out.at(d[0], d[1], d[2]);
                     let p = pw[ijk[k]];
+                    if t != 0.0 && p.abs() < f64::MIN_POSITIVE {
+                        // t^i may have underflowed (lost its relative accuracy): the term is
+                        // only bounded, by an outward power.
+                        let p_hi = F64I::point(t.abs()).powi(ijk[k] as u32).hi;
+                        out.err[dst] += (self.val[src].abs() + self.err[src]) * p_hi;
+                        continue;
+                    }
                     out.val[dst] += self.val[src] * p;
                     // |p| error <= REL relative; the magnitude term covers the sums' rounding.
                     out.err[dst] += self.err[src] * p.abs() + REL * (self.val[src] * p).abs();
@@ -1158,55 +1559,108 @@ impl Poly3 {
     /// Range of the partial derivative of order `der` of the polynomial over h in [-r, r]
     /// (componentwise, r >= 0). Each term s_alpha d^der h^alpha is bounded by |s| ff r^(alpha -
     /// der), with sign information when every exponent of alpha - der is even; rounding of the
-    /// sums and products is covered by REL_SUM relative slack.
+    /// sums and products is covered by REL_SUM relative slack (all factors and partial products
+    /// normal: relative errors only). A term whose factors may have underflowed is only bounded,
+    /// by (|s| + err) times an outward-rounded power (`uf`); an underflowing product s p or
+    /// err p errs by at most 2^-1075 each, within TINY.
     pub fn range(&self, r: &[f64; 3], der: [usize; 3]) -> F64I {
         let n = self.n;
         if (0..3).any(|k| der[k] >= n[k]) {
             return F64I::ZERO;
         }
+        add_work(self.val.len() as u64);
         let pw: Vec<Vec<f64>> = (0..3).map(|k| (0..n[k]).map(|t| r[k].powi(t as i32)).collect()).collect();
+        // No factor or partial product can underflow when the product of the smallest powers
+        // per axis (each <= 1) is far above 2^-1022 (computed to within a few ulps).
+        let smallest: f64 = (0..3).map(|k| if r[k] == 0.0 { 1.0 } else { pw[k][n[k] - 1 - der[k]].min(1.0) }).product();
+        match (smallest >= 1e-290, self.err.is_empty()) {
+            (true, false) => self.range_terms::<false, true>(r, der, &pw),
+            (false, false) => self.range_terms::<true, true>(r, der, &pw),
+            (true, true) => self.range_terms::<false, false>(r, der, &pw),
+            (false, true) => self.range_terms::<true, false>(r, der, &pw),
+        }
+    }
+
+    /// [`Poly3::range`] of a polynomial whose coefficients are exactly its values (`err`
+    /// empty: the caller accounts for their errors).
+    fn range_values(&self, r: &[f64; 3]) -> F64I {
+        debug_assert!(self.err.is_empty());
+        self.range(r, [0, 0, 0])
+    }
+
+    /// The sums of [`Poly3::range`]; with `CHECK`, terms whose factors may have underflowed are
+    /// only bounded (`uf`); without `ERR`, the coefficients are exact (no `err`).
+    fn range_terms<const CHECK: bool, const ERR: bool>(&self, r: &[f64; 3], der: [usize; 3], pw: &[Vec<f64>]) -> F64I {
+        let n = self.n;
         let ff = |a: usize, d: usize| -> f64 { (0..d).map(|t| (a - t) as f64).product() };
-        let (mut lo, mut hi, mut er, mut mag) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let fk: Vec<f64> = (0..n[2]).map(|k| if k >= der[2] { ff(k, der[2]) * pw[2][k - der[2]] } else { 0.0 }).collect();
+        // pos / neg: sums of the positive / negative even terms (h^alpha >= 0); sym: of |t| for
+        // the others (h^alpha takes both signs).
+        let (mut pos, mut neg, mut sym, mut er, mut mag, mut uf) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
         let mut centre = 0.0;
+        // h_k^e vanishes exactly on [-0, 0] for e > 0.
+        let zero = |k: usize, e: usize| e > 0 && r[k] == 0.0;
+        let low = |x: f64| x < f64::MIN_POSITIVE;
+        let k_end = if r[2] == 0.0 { der[2] + 1 } else { n[2] };
         for i in der[0]..n[0] {
             let (ei, fi) = (i - der[0], ff(i, der[0]));
+            if zero(0, ei) {
+                continue;
+            }
             for j in der[1]..n[1] {
                 let (ej, fj) = (j - der[1], ff(j, der[1]));
-                let pij = pw[0][ei] * pw[1][ej] * fi * fj;
-                if pij == 0.0 {
+                if zero(1, ej) {
                     continue;
                 }
-                for k in der[2]..n[2] {
+                let pa = pw[0][ei] * pw[1][ej];
+                let pij = pa * fi * fj;
+                let row = self.at(i, j, 0);
+                let vals = &self.val[row..row + n[2]];
+                let errs = if ERR { &self.err[row..row + n[2]] } else { vals };
+                let err_of = |k: usize| if ERR { errs[k] } else { 0.0 };
+                if CHECK && (low(pw[0][ei]) || low(pw[1][ej]) || low(pa)) {
+                    for k in der[2]..k_end {
+                        uf += self.underflow_term(r, [ei, ej, k - der[2]], fi * fj * ff(k, der[2]), vals[k], err_of(k));
+                    }
+                    continue;
+                }
+                let even_ij = ei % 2 == 0 && ej % 2 == 0;
+                for k in der[2]..k_end {
                     let ek = k - der[2];
-                    let idx = self.at(i, j, k);
-                    let (s, se) = (self.val[idx], self.err[idx]);
-                    if s == 0.0 && se == 0.0 {
+                    let (s, se) = (vals[k], err_of(k));
+                    if CHECK && (low(pw[2][ek]) || low(pij * pw[2][ek])) {
+                        uf += self.underflow_term(r, [ei, ej, ek], fi * fj * ff(k, der[2]), s, se);
                         continue;
                     }
-                    let p = pij * pw[2][ek] * ff(k, der[2]);
-                    if p == 0.0 {
-                        continue;
+                    let p = pij * fk[k];
+                    if ERR {
+                        er += se * p;
                     }
-                    er += se * p;
                     let t = s * p;
-                    if ei == 0 && ej == 0 && ek == 0 {
-                        centre = t;
-                    } else if ei % 2 == 0 && ej % 2 == 0 && ek % 2 == 0 {
-                        if t > 0.0 {
-                            hi += t;
+                    mag += t.abs();
+                    if even_ij && ek % 2 == 0 {
+                        if ei == 0 && ej == 0 && ek == 0 {
+                            centre = t;
                         } else {
-                            lo += t;
+                            pos += t.max(0.0);
+                            neg += t.min(0.0);
                         }
                     } else {
-                        lo -= t.abs();
-                        hi += t.abs();
+                        sym += t.abs();
                     }
-                    mag += t.abs();
                 }
             }
         }
-        let slack = ((er + REL_SUM * mag) * (1.0 + REL_SUM) + TINY).next_up();
+        let (lo, hi) = (neg - sym, pos + sym);
+        let slack = ((er + REL_SUM * mag + uf) * (1.0 + REL_SUM) + TINY).next_up();
         F64I::point(centre).add(F64I::new(lo.next_down(), hi.next_up())).add(F64I::new(-slack, slack))
+    }
+
+    /// A bound of |term| for a term of [`Poly3::range`] whose power of r may have underflowed:
+    /// (|s| + err) times the outward-rounded power.
+    fn underflow_term(&self, r: &[f64; 3], e: [usize; 3], factor: f64, s: f64, se: f64) -> f64 {
+        let pow = |k: usize| F64I::point(r[k]).powi(e[k] as u32);
+        (s.abs() + se) * pow(0).mul(pow(1)).mul(pow(2)).scale(factor).hi
     }
 }
 
@@ -1229,7 +1683,7 @@ pub fn sign_shifted(s: &Poly3, r: &[f64; 3], want: i8, depth: u32) -> bool {
     if sign_of(s.range(r, [0, 0, 0])) == Some(want) {
         return true;
     }
-    if depth == 0 {
+    if depth == 0 || work_exhausted() {
         return false;
     }
     for k in 0..3 {
@@ -1319,7 +1773,7 @@ pub fn sign_open_ctx(s: &Poly3, r: &[f64; 3], at_zero: [bool; 3], ctx: OpenCtx, 
     if sign_of(s.range(r, [0, 0, 0])) == Some(want) {
         return true;
     }
-    if depth == 0 {
+    if depth == 0 || work_exhausted() {
         return false;
     }
     let of = ctx.of;
@@ -1592,22 +2046,22 @@ fn cube_no_extremum(cp: &CritPolys, lo: [f64; 3], hi: [f64; 3], depth: u32, face
     let mut cells = 0usize;
     while let Some((l, u, d)) = stack.pop() {
         cells += 1;
-        if cells > LOCAL_CELLS {
+        if cells > LOCAL_CELLS || work_exhausted() {
             return false;
         }
         let Some((c, r)) = exact_centre(&l, &u) else { return false };
-        let sh = |p: &Poly3| p.shift(&c);
-        if axes.iter().any(|&i| !sh(&cp.v[i]).range(&r, [0, 0, 0]).contains_zero()) {
+        let range = |p: &Poly3| p.range_at(&c, &r);
+        if axes.iter().any(|&i| !range(&cp.v[i]).contains_zero()) {
             continue;
         }
-        if face2d && cp.off_zero.iter().any(|p| !sh(p).range(&r, [0, 0, 0]).contains_zero()) {
+        if face2d && cp.off_zero.iter().any(|p| !range(p).contains_zero()) {
             continue;
         }
         let mut hm = [[F64I::ZERO; 3]; 3];
         for &i in axes {
             for &j in axes {
                 if j >= i {
-                    hm[i][j] = sh(&cp.w[i][j]).range(&r, [0, 0, 0]);
+                    hm[i][j] = range(&cp.w[i][j]);
                     hm[j][i] = hm[i][j];
                 }
             }
@@ -1783,7 +2237,36 @@ impl CubePolys {
             }
         }
         let triple = f.iter().enumerate().map(|(face, fp)| if face == 0 { vec![] } else { vec![triple_point(fp, dq, 0), triple_point(fp, dq, 1), triple_point(fp, dq, -1)] }).collect();
-        Ok(CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex, triple, open, deriv_open })
+        let cp = CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex, triple, open, deriv_open };
+        cp.check_shapes()?;
+        Ok(cp)
+    }
+}
+
+impl CubePolys {
+    /// The certified sign of tree t's polynomial at the point p (None when its enclosure
+    /// holds 0).
+    pub fn point_sign(&self, t: usize, p: &[f64; 3]) -> Option<i8> {
+        sign_of(self.trees[t].value_at(p))
+    }
+
+    /// The error models of [`Poly3`] need the shapes within [`MAX_POLY3_LEN_SUM`] and
+    /// [`MAX_POLY3_TERMS`]; the design decides the degrees, so they are checked, not assumed.
+    fn check_shapes(&self) -> Result<(), String> {
+        let crit = |c: &CritPolys| c.v.iter().chain(c.w.iter().flatten()).chain(c.off_zero.iter()).map(|p| p.n).collect::<Vec<_>>();
+        let mut shapes: Vec<[usize; 3]> = self.trees.iter().map(|p| p.n).collect();
+        for c in self.crit.iter().chain(&self.crit_v0).chain(self.apex.iter().flatten()) {
+            shapes.extend(crit(c));
+        }
+        for tp in self.triple.iter().flatten().flatten() {
+            for c in tp.charts3.iter().chain(&tp.charts2).chain(tp.weighted.iter().map(|w| &w.2)) {
+                shapes.extend(crit(c));
+            }
+        }
+        match shapes.iter().find(|n| n.iter().sum::<usize>() > MAX_POLY3_LEN_SUM || n.iter().product::<usize>() > MAX_POLY3_TERMS) {
+            Some(n) => Err(format!("a chart polynomial of shape {n:?}: above the limits of the f64 error model (n0 + n1 + n2 <= {MAX_POLY3_LEN_SUM}, n0 n1 n2 <= {MAX_POLY3_TERMS})")),
+            None => Ok(()),
+        }
     }
 }
 
@@ -2032,6 +2515,29 @@ pub struct CubeReport {
     pub leaf_class: Vec<Vec<[Option<usize>; 2]>>,
 }
 
+/// The joins found at one point of certified sign s, in the s-piece `mine` of leaf `own`, that
+/// lies in (or on the closure of, as `place` says) the leaves `hits`: their s-pieces are
+/// joined to it (pairs pushed to `out`); a leaf of certified sign -s there is an error.
+#[allow(clippy::too_many_arguments)]
+fn joins_at(trees: &[Tree], piece_of: &[Vec<[Option<usize>; 2]>], own: (usize, usize), hits: Vec<(usize, usize)>, s: i8, mine: usize, place: &str, out: &mut Vec<(usize, usize)>) -> Result<(), String> {
+    for (t2, j) in hits {
+        if (t2, j) == own {
+            continue;
+        }
+        if let LeafKind::Sign(s2) = trees[t2].leaves[j].2 {
+            if s2 != s {
+                return Err(format!("a point of certified sign {s} lies {place} a box of certified sign {s2}"));
+            }
+        }
+        if let Some(theirs) = piece_of[t2][j][(s > 0) as usize] {
+            if out.last() != Some(&(mine, theirs)) {
+                out.push((mine, theirs));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Joins the pieces of checked leaves (`mono[t][i]`: the derivative sign of a monotone leaf).
 /// Every join is at a point whose sign is certified by a leaf check, so no evaluation is needed:
 /// a point of a closed P/N box has that box's sign; a point of the high (low) face of a monotone
@@ -2042,39 +2548,7 @@ pub struct CubeReport {
 /// A monotone leaf's own faces are also sampled: there the sign is computed (certified point
 /// enclosure, skipped when it contains 0) and the point joins the pieces of that sign of every
 /// leaf holding it (both enlarged boxes hold it).
-/// The union-find of pieces in `join_cube`, with its count of joins.
-struct Union<'a> {
-    parent: &'a mut [usize],
-    joins: &'a mut usize,
-}
-
-impl Union<'_> {
-    /// A point of certified sign s, in the s-piece `mine` of leaf `own`, lies in (or on the
-    /// closure of, as `place` says) the leaves `hits`: their s-pieces are joined to it; a leaf of
-    /// certified sign -s there is an error.
-    #[allow(clippy::too_many_arguments)]
-    fn join_at(&mut self, trees: &[Tree], piece_of: &[Vec<[Option<usize>; 2]>], own: (usize, usize), hits: Vec<(usize, usize)>, s: i8, mine: usize, place: &str) -> Result<(), String> {
-        for (t2, j) in hits {
-            if (t2, j) == own {
-                continue;
-            }
-            if let LeafKind::Sign(s2) = trees[t2].leaves[j].2 {
-                if s2 != s {
-                    return Err(format!("a point of certified sign {s} lies {place} a box of certified sign {s2}"));
-                }
-            }
-            if let Some(theirs) = piece_of[t2][j][(s > 0) as usize] {
-                let (ra, rb) = (find(self.parent, mine), find(self.parent, theirs));
-                if ra != rb {
-                    self.parent[ra] = rb;
-                    *self.joins += 1;
-                }
-            }
-        }
-        Ok(())
-    }
-}
-
+/// The joins are found per leaf in parallel ([`leaf_joins`]) and applied in leaf order.
 pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Result<CubeReport, String> {
     let mut kinds = [0usize; 4];
     let mut piece_of: Vec<Vec<[Option<usize>; 2]>> = Vec::new();
@@ -2111,98 +2585,19 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
         }
         piece_of.push(v);
     }
+    // The joins of each leaf, found in parallel (chunks bound the memory) and applied in leaf
+    // order, so the classes do not depend on the threads.
     let mut parent: Vec<usize> = (0..sample.len()).collect();
     let mut joins = 0usize;
-    let fr = [0.25, 0.5, 0.75];
-    for t in 0..trees.len() {
-        for (i, (lo, hi, kind)) in trees[t].leaves.iter().enumerate() {
-            // (axis, face coordinate, outward direction, sign there (0: evaluate), box spanned in
-            // the others)
-            let mut faces: Vec<(usize, f64, i8, i8, [f64; 3], [f64; 3])> = Vec::new();
-            match kind {
-                LeafKind::Sign(s) => {
-                    for k in 0..3 {
-                        faces.push((k, lo[k], -1, *s, *lo, *hi));
-                        faces.push((k, hi[k], 1, *s, *lo, *hi));
-                    }
-                }
-                LeafKind::Monotone { axis, enlarge } => {
-                    let d = mono[t][i].ok_or("a monotone leaf without its checked derivative sign")?;
-                    let (l, h) = cube_enlarged(t, lo, hi, *axis, *enlarge);
-                    faces.push((*axis, h[*axis], 1, d, l, h));
-                    faces.push((*axis, l[*axis], -1, -d, l, h));
-                    for k in 0..3 {
-                        faces.push((k, lo[k], -1, 0, *lo, *hi));
-                        faces.push((k, hi[k], 1, 0, *lo, *hi));
-                    }
-                }
-                LeafKind::FaceMonotone { .. } => {
-                    for k in 0..3 {
-                        faces.push((k, lo[k], -1, 0, *lo, *hi));
-                        faces.push((k, hi[k], 1, 0, *lo, *hi));
-                    }
-                }
-                _ => continue,
-            }
-            // Points of the box's edges on an excluded plane (tau = 0 or v = 0; not poses of the
-            // chart): where the sign s of the polynomial there is certified nonzero, a
-            // neighbourhood of the point has sign s, and its part in the chart is a half-ball
-            // (connected) meeting the interior of every box that holds the point; so the
-            // s-pieces of all leaves holding it are joined.
-            let of = &cp.open[t];
-            for a in (0..3).filter(|&a| of.excluded[a] && lo[a] == 0.0) {
-                for k in (0..3).filter(|&k| k != a) {
-                    let b = 3 - a - k;
-                    for (x, dir) in [(lo[k], -1i8), (hi[k], 1)] {
-                        for fb in fr {
-                            let mut p = [0.0; 3];
-                            p[a] = 0.0;
-                            p[k] = x;
-                            p[b] = lo[b] + fb * (hi[b] - lo[b]);
-                            let Some(s) = sign_of(cp.trees[t].shift(&p).range(&[0.0; 3], [0, 0, 0])) else { continue };
-                            let mine = piece_of[t][i][(s > 0) as usize].ok_or("a point of certified sign on the closure of a box of the other sign")?;
-                            let mut pref = [0i8; 3];
-                            pref[k] = dir;
-                            let hits = cube_locate_closed(trees, t, &p, &pref);
-                            let mut u = Union { parent: &mut parent, joins: &mut joins };
-                            u.join_at(trees, &piece_of, (t, i), hits, s, mine, "on the closure of")?;
-                        }
-                    }
-                }
-            }
-            // A monotone leaf's sign sets on its own side faces lie towards the ends of its axis:
-            // sample those faces also near both ends (thin sign regions would be missed).
-            let mono_axis = match kind {
-                LeafKind::Monotone { axis, .. } | LeafKind::FaceMonotone { axis, .. } => Some(*axis),
-                _ => None,
-            };
-            const NEAR_ENDS: [f64; 7] = [1.0 / 1024.0, 1.0 / 64.0, 0.25, 0.5, 0.75, 63.0 / 64.0, 1023.0 / 1024.0];
-            for (k, x, dir, s0, l, h) in faces {
-                let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-                let fra: &[f64] = if s0 == 0 && mono_axis == Some(a) { &NEAR_ENDS } else { &fr };
-                let frb: &[f64] = if s0 == 0 && mono_axis == Some(b) { &NEAR_ENDS } else { &fr };
-                for &fa in fra {
-                    for &fb in frb {
-                        let mut p = [0.0; 3];
-                        p[k] = x;
-                        p[a] = l[a] + fa * (h[a] - l[a]);
-                        p[b] = l[b] + fb * (h[b] - l[b]);
-                        let s = if s0 != 0 {
-                            s0
-                        } else {
-                            match sign_of(cp.trees[t].shift(&p).range(&[0.0; 3], [0, 0, 0])) {
-                                Some(s) => s,
-                                None => continue,
-                            }
-                        };
-                        let mine = piece_of[t][i][(s > 0) as usize].ok_or("missing piece")?;
-                        let mut pref = [0i8; 3];
-                        pref[k] = dir;
-                        let hits = cube_locate_all(trees, t, &p, &pref);
-                        let mut u = Union { parent: &mut parent, joins: &mut joins };
-                        u.join_at(trees, &piece_of, (t, i), hits, s, mine, "in")?;
-                    }
-                }
+    let all: Vec<(usize, usize)> = trees.iter().enumerate().flat_map(|(t, tr)| (0..tr.leaves.len()).map(move |i| (t, i))).collect();
+    for chunk in all.chunks(JOIN_CHUNK) {
+        use rayon::prelude::*;
+        let found: Result<Vec<Vec<(usize, usize)>>, String> = chunk.par_iter().map(|&(t, i)| leaf_joins(cp, trees, mono, &piece_of, t, i)).collect();
+        for (a, b) in found?.into_iter().flatten() {
+            let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+            if ra != rb {
+                parent[ra] = rb;
+                joins += 1;
             }
         }
     }
@@ -2221,51 +2616,145 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
     Ok(CubeReport { leaves: trees.iter().map(|t| t.leaves.len()).sum(), pieces: sample.len(), joins, kinds, classes, leaf_class })
 }
 
-/// Checks every leaf (in parallel) and joins the pieces.
-pub fn check_cube_cover(cp: &CubePolys, trees: &[Tree]) -> Result<CubeReport, String> {
+/// Leaves per parallel batch of [`join_cube`] (the pairs of a batch are kept until applied).
+const JOIN_CHUNK: usize = 4096;
+
+/// The pairs of pieces joined at the sample points of leaf i of tree t (see [`join_cube`]).
+fn leaf_joins(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>], piece_of: &[Vec<[Option<usize>; 2]>], t: usize, i: usize) -> Result<Vec<(usize, usize)>, String> {
+    let (lo, hi, kind) = &trees[t].leaves[i];
+    let fr = [0.25, 0.5, 0.75];
+    let mut out = Vec::new();
+    // (axis, face coordinate, outward direction, sign there (0: evaluate), box spanned in
+    // the others)
+    let mut faces: Vec<(usize, f64, i8, i8, [f64; 3], [f64; 3])> = Vec::new();
+    match kind {
+        LeafKind::Sign(s) => {
+            for k in 0..3 {
+                faces.push((k, lo[k], -1, *s, *lo, *hi));
+                faces.push((k, hi[k], 1, *s, *lo, *hi));
+            }
+        }
+        LeafKind::Monotone { axis, enlarge } => {
+            let d = mono[t][i].ok_or("a monotone leaf without its checked derivative sign")?;
+            let (l, h) = cube_enlarged(t, lo, hi, *axis, *enlarge);
+            faces.push((*axis, h[*axis], 1, d, l, h));
+            faces.push((*axis, l[*axis], -1, -d, l, h));
+            for k in 0..3 {
+                faces.push((k, lo[k], -1, 0, *lo, *hi));
+                faces.push((k, hi[k], 1, 0, *lo, *hi));
+            }
+        }
+        LeafKind::FaceMonotone { .. } => {
+            for k in 0..3 {
+                faces.push((k, lo[k], -1, 0, *lo, *hi));
+                faces.push((k, hi[k], 1, 0, *lo, *hi));
+            }
+        }
+        _ => return Ok(out),
+    }
+    // Points of the box's edges on an excluded plane (tau = 0 or v = 0; not poses of the
+    // chart): where the sign s of the polynomial there is certified nonzero, a
+    // neighbourhood of the point has sign s, and its part in the chart is a half-ball
+    // (connected) meeting the interior of every box that holds the point; so the
+    // s-pieces of all leaves holding it are joined.
+    let of = &cp.open[t];
+    for a in (0..3).filter(|&a| of.excluded[a] && lo[a] == 0.0) {
+        for k in (0..3).filter(|&k| k != a) {
+            let b = 3 - a - k;
+            for (x, dir) in [(lo[k], -1i8), (hi[k], 1)] {
+                for fb in fr {
+                    let mut p = [0.0; 3];
+                    p[a] = 0.0;
+                    p[k] = x;
+                    p[b] = lo[b] + fb * (hi[b] - lo[b]);
+                    let Some(s) = cp.point_sign(t, &p) else { continue };
+                    let mine = piece_of[t][i][(s > 0) as usize].ok_or("a point of certified sign on the closure of a box of the other sign")?;
+                    let mut pref = [0i8; 3];
+                    pref[k] = dir;
+                    let hits = cube_locate_closed(trees, t, &p, &pref);
+                    joins_at(trees, piece_of, (t, i), hits, s, mine, "on the closure of", &mut out)?;
+                }
+            }
+        }
+    }
+    // A monotone leaf's sign sets on its own side faces lie towards the ends of its axis:
+    // sample those faces also near both ends (thin sign regions would be missed).
+    let mono_axis = match kind {
+        LeafKind::Monotone { axis, .. } | LeafKind::FaceMonotone { axis, .. } => Some(*axis),
+        _ => None,
+    };
+    const NEAR_ENDS: [f64; 7] = [1.0 / 1024.0, 1.0 / 64.0, 0.25, 0.5, 0.75, 63.0 / 64.0, 1023.0 / 1024.0];
+    for (k, x, dir, s0, l, h) in faces {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        let fra: &[f64] = if s0 == 0 && mono_axis == Some(a) { &NEAR_ENDS } else { &fr };
+        let frb: &[f64] = if s0 == 0 && mono_axis == Some(b) { &NEAR_ENDS } else { &fr };
+        for &fa in fra {
+            for &fb in frb {
+                let mut p = [0.0; 3];
+                p[k] = x;
+                p[a] = l[a] + fa * (h[a] - l[a]);
+                p[b] = l[b] + fb * (h[b] - l[b]);
+                let s = if s0 != 0 {
+                    s0
+                } else {
+                    match cp.point_sign(t, &p) {
+                        Some(s) => s,
+                        None => continue,
+                    }
+                };
+                let mine = piece_of[t][i][(s > 0) as usize].ok_or("missing piece")?;
+                let mut pref = [0i8; 3];
+                pref[k] = dir;
+                let hits = cube_locate_all(trees, t, &p, &pref);
+                joins_at(trees, piece_of, (t, i), hits, s, mine, "in", &mut out)?;
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Checks every leaf (in parallel, within the work limits) and joins the pieces.
+pub fn check_cube_cover(cp: &CubePolys, trees: &[Tree]) -> Result<CubeReport, LeafError> {
     use rayon::prelude::*;
+    let budget = WorkBudget::default();
     let mut mono = Vec::new();
     for (t, tr) in trees.iter().enumerate() {
-        let res: Result<Vec<Option<i8>>, String> = tr
+        let res: Result<Vec<Option<i8>>, LeafError> = tr
             .leaves
             .par_iter()
             .enumerate()
-            .map(|(i, (lo, hi, kind))| check_cube_leaf(cp, t, lo, hi, *kind).map_err(|m| format!("tree {t} leaf {i} [{lo:?}, {hi:?}]: {m}")))
+            .map(|(i, (lo, hi, kind))| budget.run(|| format!("tree {t} leaf {i} [{lo:?}, {hi:?}]"), || check_cube_leaf(cp, t, lo, hi, *kind)))
             .collect();
         mono.push(res?);
     }
-    join_cube(cp, trees, &mono)
+    Ok(join_cube(cp, trees, &mono)?)
 }
+
+impl From<LeafError> for String {
+    fn from(e: LeafError) -> String {
+        e.to_string()
+    }
+}
+
+/// What schema 2's trees mean (the `coordinates` text of its certificates).
+pub const COORDINATES2: &str = "cube charts of the open hemisphere w > 0 (w = q4 in OM1, q1 in OM2; (qa, qb) = (q2, q3)): tree 3 f + p, face f: 0 top w = 1 with (u, v) = (qa, qb) in [-1, 1]^2; 1, 2: qa = +1, -1 with (u, v) = (qb, w) in [-1, 1] x [0, 1]; 3, 4: qb = +1, -1 with (u, v) = (qa, w); part p: 0 slab z in [-8, 8], 1 tail z = 1/tau, 2 tail z = -1/tau, tau in [0, 1/8]";
 
 /// Checks a `rps3/aspects/2` certificate; Ok carries the summary and the report.
 pub fn verify_cube_report(v: &Value) -> Result<(String, CubeReport), VerifyError> {
-    if field(v, "schema")?.as_str() != Some(SCHEMA2) {
-        return Err(mal(format!("schema is not {SCHEMA2}")));
-    }
-    let (design, om) = design_and_om(v)?;
+    let h = read_header(v, SCHEMA2)?;
     if field(v, "space")?.as_str() != Some("chart") {
         return Err(mal("schema 2 covers the chart space only (space: \"chart\")"));
     }
-    let trees_v = field(v, "trees")?.as_array().ok_or_else(|| mal("trees: an array of 15 strings"))?;
-    if trees_v.len() != CUBE_TREES {
-        return Err(mal("trees: an array of 15 strings (5 faces x slab, tail +, tail -)"));
-    }
-    let mut trees = Vec::new();
-    for (t, tv) in trees_v.iter().enumerate() {
-        let s = tv.as_str().ok_or_else(|| mal("trees: strings"))?;
-        let (lo, hi) = cube_root(t);
-        trees.push(Tree::parse_cube(s, lo, hi).map_err(|m| mal(format!("tree {t}: {m}")))?);
-    }
-    let at_most = field(v, "claim")?.get("at_most").and_then(|c| c.as_u64()).ok_or_else(|| mal("claim.at_most: a number"))? as usize;
-    let cp = CubePolys::new(&design, om).map_err(inv)?;
-    let rep = check_cube_cover(&cp, &trees).map_err(inv)?;
-    if rep.classes.len() != at_most {
-        return Err(inv(format!("the cover has {} classes of joined pieces, the claim says {at_most}", rep.classes.len())));
-    }
+    let roots: Vec<_> = (0..CUBE_TREES).map(cube_root).collect();
+    let trees = read_trees(v, &roots, true)?;
+    let cp = CubePolys::new(&h.design, h.om).map_err(inv)?;
+    let rep = check_cube_cover(&cp, &trees)?;
+    check_claim(v, &h, &rep.classes, COORDINATES2)?;
     let text = format!(
-        "aspects OM{}: {{det A != 0}} in the paper's chart (z in R, open hemisphere) has at most {} connected components (cube charts: {} leaves, {} pieces, {} joins)",
-        om.number(),
-        at_most,
+        "aspects OM{} ({}): {{det A != 0}} in the paper's chart (z in R, open hemisphere) has at most {} connected components (cube charts: {} leaves, {} pieces, {} joins)",
+        h.om.number(),
+        super::input::design_text(&h.design),
+        h.at_most,
         rep.leaves,
         rep.pieces,
         rep.joins
@@ -2466,10 +2955,12 @@ pub fn check_triple_bounded(tp: &[Option<TriplePoint>], v0: Option<&CritPolys>, 
         // r-range of chart j: [lo_j - p_j, hi_j - p_j], outward.
         let p = [F64I::ZERO, u0, F64I::ZERO];
         let rr = |j: usize| (dy_down(F64I::point(lo[j]).sub(p[j]).lo), dy_up(F64I::point(hi[j]).sub(p[j]).hi));
-        let ok3 = (0..3).all(|j| {
-            let (a, b) = rr(j);
-            cube_no_extremum(&t.charts3[j], [a, -1.0, -1.0], [b, 1.0, 1.0], LOCAL_DEPTH + 2, false)
-        });
+        let ok3 = || {
+            (0..3).all(|j| {
+                let (a, b) = rr(j);
+                cube_no_extremum(&t.charts3[j], [a, -1.0, -1.0], [b, 1.0, 1.0], LOCAL_DEPTH + 2, false)
+            })
+        };
         let direct = || {
             v0.is_some_and(|cv| {
                 let mut h0 = *hi;
@@ -2482,8 +2973,9 @@ pub fn check_triple_bounded(tp: &[Option<TriplePoint>], v0: Option<&CritPolys>, 
                 let (a, b) = rr(j);
                 cube_no_extremum(&t.charts2[j], [a, -1.0, 0.0], [b, 1.0, 0.0], LOCAL_DEPTH + 2, true)
             });
-        let ok3 = ok3 || check_weighted(t, u0, lo, hi);
-        if ok3 && ok2 {
+        // Either 3D test will do; the weighted one first: where it exists (OM1) the homogeneous
+        // one runs out of cells, and where it does not (OM2) it costs nothing.
+        if ok2 && (check_weighted(t, u0, lo, hi) || ok3()) {
             return true;
         }
     }
@@ -2545,7 +3037,7 @@ pub fn cube_class_of(cp: &CubePolys, trees: &[Tree], rep: &CubeReport, z: f64, q
     let j = trees[t].locate(&p, &[0, 0, 0])?;
     let s = match trees[t].leaves[j].2 {
         LeafKind::Sign(s) => s,
-        LeafKind::Monotone { .. } => sign_of(cp.trees[t].shift(&p).range(&[0.0; 3], [0, 0, 0]))?,
+        LeafKind::Monotone { .. } => cp.point_sign(t, &p)?,
         _ => return None,
     };
     rep.leaf_class[t][j][(s > 0) as usize].map(|k| (k, s))

@@ -44,8 +44,9 @@ pub struct AspectsArgs {
     #[arg(long, default_value_t = 0)]
     pub refine: usize,
     /// An `rps3/aspects/2` certificate of this mode (e.g. certs/aspects_om1_chart.json): it is
-    /// checked and its upper bound reported in the proof ("exactly N" when it meets the lower
-    /// bound). Checking takes up to a minute (release build).
+    /// checked (its mode and design must be these: OM of --om, g = h = 1) and its upper bound
+    /// reported in the proof ("exactly N" when it meets the lower bound). Checking takes a few
+    /// seconds (release build).
     #[arg(long, value_name = "FILE")]
     pub upper_bound: Option<std::path::PathBuf>,
     /// With --certify --space chart: C (critical-free) leaves only from this depth on (larger C
@@ -216,6 +217,32 @@ struct AspectsJson {
     proof: Proof,
 }
 
+/// The upper bound of an `rps3/aspects/2` certificate, paired with the lower bound of `design`
+/// and `om` only when the file is about exactly that design and mode (read strictly; the
+/// checker then rebuilds the model from the same g, h and om): its summary and bound.
+fn checked_upper_bound(path: &std::path::Path, design: &Design, om: Om) -> Result<(String, usize), CliError> {
+    use crate::verify::{input, VerifyError};
+    let err = |e: VerifyError| match e {
+        VerifyError::Malformed(m) => CliError::usage(format!("{}: {m}", path.display())),
+        VerifyError::Invalid(m) => CliError::invalid(format!("{}: invalid: {m}", path.display())),
+    };
+    let v = input::read_certificate(path).map_err(err)?;
+    let file_om = input::read_om(&v, "om").map_err(err)?;
+    let file_design = input::read_design(&v).map_err(err)?;
+    if file_om != om || file_design != *design {
+        return Err(CliError::usage(format!(
+            "{} is a certificate of OM{} with {}, not of OM{} with {} (the lower bound it would be paired with)",
+            path.display(),
+            file_om.number(),
+            input::design_text(&file_design),
+            om.number(),
+            input::design_text(design)
+        )));
+    }
+    let (summary, rep) = crate::verify::aspects::verify_cube_report(&v).map_err(err)?;
+    Ok((summary, rep.classes.len()))
+}
+
 pub fn run(a: &AspectsArgs) -> CliResult {
     let om = Om::from_number(a.om).ok_or_else(|| CliError::usage("--om must be 1 or 2"))?;
     if let Some(file) = &a.certify {
@@ -231,15 +258,7 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     // The upper bound: an rps3/aspects/2 certificate of this mode, checked here.
     let upper = match &a.upper_bound {
         None => None,
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| CliError::usage(format!("cannot read {}: {e}", path.display())))?;
-            let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| CliError::usage(format!("{}: not JSON: {e}", path.display())))?;
-            if v.get("om").and_then(|x| x.as_u64()) != Some(om.number() as u64) {
-                return Err(CliError::usage(format!("{} is not a certificate of OM{}", path.display(), om.number())));
-            }
-            let (summary, rep) = crate::verify::aspects::verify_cube_report(&v).map_err(|e| CliError::invalid(format!("{}: {e:?}", path.display())))?;
-            Some((summary, rep.classes.len()))
-        }
+        Some(path) => Some(checked_upper_bound(path, &Design::unit(), om)?),
     };
     let design = Design::unit();
     let sys = dkp_system(&design, om);

@@ -39,6 +39,19 @@
 //! strictly inside the slab and the open disk, so it is a bounded open set with f = 0 on its
 //! boundary and |f| takes its maximum inside, at a critical point with a semidefinite Hessian,
 //! which the C and A checks exclude. So components <= classes.
+//!
+//! What the checker takes from the file: the trees (every leaf is checked), g, h and om (read
+//! strictly; every polynomial is rebuilt from them) and the claim (compared with the classes it
+//! computes). `classes` and `coordinates` are descriptive but checked too (the classes
+//! computed, the schema's text); any other field is refused ([`FIELDS`]). Names of poses are
+//! neither read nor printed.
+//!
+//! Bounded checking (see the limits below [`LOCAL_CELLS`]): at most [`MAX_LEAVES`] leaves are
+//! parsed, each leaf check may spend [`MAX_LEAF_WORK`] work units and all of them
+//! [`MAX_WORK`]; schema 1's joins fall back to exact arithmetic at most [`MAX_EXACT_POINTS`]
+//! times. Past a limit the file is refused as malformed, naming the limit. All arithmetic of
+//! the checks is f64 with proven error bounds ([`Poly3::shift`], [`Poly3::range`],
+//! [`Poly3::range_at`], [`Poly3::value_at`]) or outward-rounded intervals ([`F64I`]).
 
 use super::VerifyError;
 use crate::interval::{CompiledPoly, CompiledWithGradient, F64I};
@@ -70,6 +83,10 @@ const LOCAL_CELLS: usize = 4000;
 // themselves are unchanged (a limit never turns a failed check into a pass). The limits are
 // a few times what the committed chart certificates need (docs/trust.md, "Limits").
 
+/// Most join points of a schema-1 cover whose sign the f64 enclosure leaves open and exact
+/// rational arithmetic decides (each costs up to a millisecond; the small covers of the tests
+/// need a few).
+pub const MAX_EXACT_POINTS: usize = 20_000;
 /// Largest number of leaves in all trees of one certificate (the committed chart certificates
 /// have 22 402 (OM1) and 28 912 (OM2)).
 pub const MAX_LEAVES: usize = 120_000;
@@ -112,12 +129,18 @@ fn with_allowance<T>(allowance: u64, f: impl FnOnce() -> T) -> (T, u64, bool) {
 
 /// The shared work budget of one certificate's leaf checks (all threads).
 pub struct WorkBudget {
+    /// The limits: per leaf check and in all (MAX_LEAF_WORK and MAX_WORK unless a test asks
+    /// for less).
+    pub max_leaf: u64,
+    pub max_all: u64,
     used: std::sync::atomic::AtomicU64,
+    /// The most one leaf check used.
+    most: std::sync::atomic::AtomicU64,
 }
 
 impl Default for WorkBudget {
     fn default() -> Self {
-        WorkBudget { used: std::sync::atomic::AtomicU64::new(0) }
+        WorkBudget::new(MAX_LEAF_WORK, MAX_WORK)
     }
 }
 
@@ -153,29 +176,35 @@ impl std::fmt::Display for LeafError {
 }
 
 impl WorkBudget {
+    pub fn new(max_leaf: u64, max_all: u64) -> WorkBudget {
+        WorkBudget { max_leaf, max_all, used: std::sync::atomic::AtomicU64::new(0), most: std::sync::atomic::AtomicU64::new(0) }
+    }
+
     /// Runs one leaf check `f` within MAX_LEAF_WORK and what is left of MAX_WORK (with several
     /// threads the total may pass MAX_WORK by at most one leaf's allowance per thread).
     pub fn run<T>(&self, what: impl Fn() -> String, f: impl FnOnce() -> Result<T, String>) -> Result<T, LeafError> {
         use std::sync::atomic::Ordering::Relaxed;
         let used = self.used.load(Relaxed);
-        let global = format!("work above the limit of MAX_WORK = {MAX_WORK} units for all leaf checks");
-        if used >= MAX_WORK {
+        let global = format!("work above the limit of {} units for all leaf checks (MAX_WORK)", self.max_all);
+        if used >= self.max_all {
             return Err(LeafError::Limit(format!("{}: {global}", what())));
         }
-        let allowance = MAX_LEAF_WORK.min(MAX_WORK - used);
+        let allowance = self.max_leaf.min(self.max_all - used);
         let (r, spent, out) = with_allowance(allowance, f);
         self.used.fetch_add(spent, Relaxed);
+        self.most.fetch_max(spent, Relaxed);
         match r {
             // A check that passed is a proof whatever it cost.
             Ok(x) => Ok(x),
-            Err(_) if out && allowance < MAX_LEAF_WORK => Err(LeafError::Limit(format!("{}: {global}", what()))),
-            Err(_) if out => Err(LeafError::Limit(format!("{}: work above the limit of MAX_LEAF_WORK = {MAX_LEAF_WORK} units for one leaf check", what()))),
+            Err(_) if out && allowance < self.max_leaf => Err(LeafError::Limit(format!("{}: {global}", what()))),
+            Err(_) if out => Err(LeafError::Limit(format!("{}: work above the limit of {} units for one leaf check (MAX_LEAF_WORK)", what(), self.max_leaf))),
             Err(m) => Err(LeafError::Failed(format!("{}: {m}", what()))),
         }
     }
-    /// Work units used so far.
-    pub fn used(&self) -> u64 {
-        self.used.load(std::sync::atomic::Ordering::Relaxed)
+    /// Work units used so far, in all and by the most expensive leaf.
+    pub fn used(&self) -> (u64, u64) {
+        use std::sync::atomic::Ordering::Relaxed;
+        (self.used.load(Relaxed), self.most.load(Relaxed))
     }
 }
 
@@ -830,10 +859,15 @@ fn find(p: &mut [usize], mut x: usize) -> usize {
 }
 
 /// Certified sign of f at an exact point (f64 point interval, exact rational fallback).
-fn point_sign(c: &Compiled, p: &[Rational; 3]) -> Option<i8> {
+/// `exact` counts the exact evaluations (the slow path, bounded by [`MAX_EXACT_POINTS`]).
+fn point_sign(c: &Compiled, p: &[Rational; 3], exact: &mut usize) -> Option<i8> {
     let bx: [F64I; 3] = std::array::from_fn(|k| F64I::from_rational(&p[k]));
     if let Some(s) = sign_of(c.f.eval(&bx)) {
         return Some(s);
+    }
+    *exact += 1;
+    if *exact > MAX_EXACT_POINTS {
+        return None;
     }
     let v = c.poly.eval(p);
     match v.cmp0() {
@@ -873,6 +907,10 @@ pub struct CoverReport {
     pub classes: Vec<ClassInfo>,
     /// Leaves per kind: O, P/N, monotone, C, A.
     pub kinds: [usize; 5],
+    /// Work units of the leaf checks: in all, and of the most expensive leaf (0 when the leaves
+    /// were not checked here).
+    #[serde(skip)]
+    pub work: [u64; 2],
 }
 
 /// (z, A, B) of a sub-chart point.
@@ -886,19 +924,35 @@ pub fn to_zab(chart: usize, p: &[f64; 3]) -> [f64; 3] {
 
 /// Checks all leaves of the three trees (within the work limits) and computes the classes.
 pub fn check_cover(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Result<CoverReport, LeafError> {
-    let budget = WorkBudget::default();
+    check_cover_within(cp, trees, chart_space, &WorkBudget::default())
+}
+
+/// [`check_cover`] within the limits of `budget`.
+pub fn check_cover_within(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool, budget: &WorkBudget) -> Result<CoverReport, LeafError> {
     for (ch, t) in trees.iter().enumerate() {
         for (i, (lo, hi, kind)) in t.leaves.iter().enumerate() {
             budget.run(|| format!("tree {ch} leaf {i} [{lo:?}, {hi:?}]"), || check_leaf(cp, ch, lo, hi, *kind, chart_space))?;
         }
     }
-    Ok(join_pieces(cp, trees, chart_space)?)
+    let mut rep = join_pieces(cp, trees, chart_space)?;
+    let (all, most) = budget.used();
+    rep.work = [all, most];
+    Ok(rep)
 }
 
 /// The classes of joined pieces of the leaves *as claimed* (the leaf checks are
 /// [`check_cover`]'s first step): pieces per leaf kind, joined through face samples (and
 /// antipodes in the pose space) where E has the pieces' sign.
-pub fn join_pieces(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Result<CoverReport, String> {
+pub fn join_pieces(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Result<CoverReport, LeafError> {
+    let mut exact = 0usize;
+    let rep = join_pieces_counted(cp, trees, chart_space, &mut exact)?;
+    if exact > MAX_EXACT_POINTS {
+        return Err(LeafError::Limit(format!("more than {MAX_EXACT_POINTS} join points whose sign needs exact arithmetic (MAX_EXACT_POINTS)")));
+    }
+    Ok(rep)
+}
+
+fn join_pieces_counted(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool, exact: &mut usize) -> Result<CoverReport, String> {
     let mut kinds = [0usize; 5];
     // Pieces: per (chart, leaf) its piece ids for sign -1 and +1.
     let mut piece_of: Vec<Vec<[Option<usize>; 2]>> = Vec::new();
@@ -990,11 +1044,11 @@ pub fn join_pieces(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Res
                             if theirs == [None, None] {
                                 continue;
                             }
-                            let Some(s) = point_sign(&cp.charts[ch], &pr) else { continue };
+                            let Some(s) = point_sign(&cp.charts[ch], &pr, exact) else { continue };
                             if och != ch {
                                 // Same point, the other chart's polynomial: the sign must agree.
                                 let qr: [Rational; 3] = std::array::from_fn(|j| rat(q[j]));
-                                if point_sign(&cp.charts[och], &qr) != Some(s) {
+                                if point_sign(&cp.charts[och], &qr, exact) != Some(s) && *exact <= MAX_EXACT_POINTS {
                                     return Err("slab and tail polynomials disagree in sign at z = +-8".into());
                                 }
                             }
@@ -1022,7 +1076,7 @@ pub fn join_pieces(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Res
                             if !in_box(&ar, jl, jh) {
                                 continue;
                             }
-                            let (Some(s1), Some(s2)) = (point_sign(&cp.charts[ch], &pr), point_sign(&cp.charts[ch], &ar)) else { continue };
+                            let (Some(s1), Some(s2)) = (point_sign(&cp.charts[ch], &pr, exact), point_sign(&cp.charts[ch], &ar, exact)) else { continue };
                             if s1 != -s2 {
                                 return Err("E(antipode) does not have the opposite sign: D is not odd in q".into());
                             }
@@ -1042,7 +1096,7 @@ pub fn join_pieces(cp: &ChartPolys, trees: &[Tree; 3], chart_space: bool) -> Res
     }
     let mut classes: Vec<ClassInfo> = roots.into_values().collect();
     classes.sort_by(|a, b| b.pieces.cmp(&a.pieces));
-    Ok(CoverReport { leaves: [trees[0].leaves.len(), trees[1].leaves.len(), trees[2].leaves.len()], pieces: npieces, joins, classes, kinds })
+    Ok(CoverReport { leaves: [trees[0].leaves.len(), trees[1].leaves.len(), trees[2].leaves.len()], pieces: npieces, joins, classes, kinds, work: [0, 0] })
 }
 
 fn field<'a>(v: &'a Value, k: &str) -> Result<&'a Value, VerifyError> {
@@ -1067,9 +1121,24 @@ struct Header {
     at_most: usize,
 }
 
-fn read_header(v: &Value, schema: &str) -> Result<Header, VerifyError> {
+/// The fields of an aspects certificate (both schemas); any other is refused, so that a file
+/// cannot carry a claim the checker does not look at.
+pub const FIELDS: [&str; 9] = ["schema", "g", "h", "om", "space", "coordinates", "trees", "classes", "claim"];
+
+fn read_header(v: &Value, schema: &str, coordinates: &str) -> Result<Header, VerifyError> {
     if field(v, "schema")?.as_str() != Some(schema) {
         return Err(mal(format!("schema is not {schema}")));
+    }
+    let obj = v.as_object().ok_or_else(|| mal("a certificate is a JSON object"))?;
+    if let Some(k) = obj.keys().find(|k| !FIELDS.contains(&k.as_str())) {
+        return Err(mal(format!("unknown field {k:?} (an aspects certificate has only {})", FIELDS.join(", "))));
+    }
+    let claim = field(v, "claim")?;
+    if claim.as_object().is_none_or(|c| c.len() != 1 || !c.contains_key("at_most")) {
+        return Err(mal("claim: an object with the one field \"at_most\""));
+    }
+    if v.get("coordinates").is_some_and(|c| c.as_str() != Some(coordinates)) {
+        return Err(mal("coordinates: not the text of this schema (the trees are read in the schema's coordinates)"));
     }
     let design = super::input::read_design(v)?;
     let om = super::input::read_om(v, "om")?;
@@ -1099,17 +1168,12 @@ fn read_trees(v: &Value, roots: &[([f64; 3], [f64; 3])], cube: bool) -> Result<V
 }
 
 /// The claim and the descriptive fields against what the checker found: `at_most` must be the
-/// number of classes; `classes` (if present) must list exactly the classes computed, and
-/// `coordinates` (if present) must be the text of the schema, so that a reader of the file is
-/// not shown anything the checker did not establish.
-fn check_claim<C: serde::Serialize>(v: &Value, h: &Header, classes: &[C], coordinates: &str) -> Result<(), VerifyError> {
+/// number of classes, and `classes` (if present) must list exactly the classes computed, so
+/// that a reader of the file is not shown anything the checker did not establish (the
+/// `coordinates` text, if present, must be the schema's: [`read_header`]).
+fn check_claim<C: serde::Serialize>(v: &Value, h: &Header, classes: &[C]) -> Result<(), VerifyError> {
     if classes.len() != h.at_most {
         return Err(inv(format!("the cover has {} classes of joined pieces, the claim says {}", classes.len(), h.at_most)));
-    }
-    if let Some(c) = v.get("coordinates") {
-        if c.as_str() != Some(coordinates) {
-            return Err(inv("coordinates: not the text of this schema (the trees are read in the schema's coordinates)"));
-        }
     }
     if let Some(listed) = v.get("classes") {
         let found = serde_json::to_value(classes).map_err(|e| mal(e.to_string()))?;
@@ -1142,7 +1206,7 @@ pub const COORDINATES1: &str = "stereographic chart (qa, qb, w) = (2A, 2B, 1 - m
 
 /// Checks a certificate and returns the summary and the cover report.
 pub fn verify_report(v: &Value) -> Result<(String, CoverReport), VerifyError> {
-    let h = read_header(v, SCHEMA)?;
+    let h = read_header(v, SCHEMA, COORDINATES1)?;
     let space = field(v, "space")?.as_str().ok_or_else(|| mal("space: a string"))?;
     let chart_space = match space {
         "pose" => false,
@@ -1153,7 +1217,7 @@ pub fn verify_report(v: &Value) -> Result<(String, CoverReport), VerifyError> {
     let trees: [Tree; 3] = read_trees(v, &roots, false)?.try_into().map_err(|_| mal("three trees"))?;
     let cp = ChartPolys::new(&h.design, h.om).map_err(inv)?;
     let rep = check_cover(&cp, &trees, chart_space)?;
-    check_claim(v, &h, &rep.classes, COORDINATES1)?;
+    check_claim(v, &h, &rep.classes)?;
     let text = format!(
         "aspects OM{} ({}): {{det A != 0}} in the {} has at most {} connected components ({} + {} + {} leaves, {} pieces, {} joins)",
         h.om.number(),
@@ -1437,62 +1501,10 @@ impl Poly3 {
         rv.add(F64I::new(-slack, slack))
     }
 
-    /// The value at the point x (exact f64 coordinates), enclosed. Error model: with every
-    /// power and partial product of powers normal (`smallest` far above 2^-1022), each term
-    /// v x^beta is computed with at most n0 + n1 + n2 + 1 roundings and the sum adds at most N
-    /// more, so the computed sum errs by at most gamma_(N + 121) sum |v x^beta| < REL_SUM `mag`;
-    /// the coefficients' own errors add at most sum err |x^beta|; an underflowing product v p
-    /// errs by at most 2^-1075 (within TINY). Otherwise (a tiny coordinate) the value is
-    /// computed in outward-rounded intervals.
+    /// The value at the point x (exact f64 coordinates), enclosed ([`SparsePoly3::value_at`]).
     pub fn value_at(&self, x: &[f64; 3]) -> F64I {
-        let n = self.n;
-        add_work(self.val.len() as u64);
-        let smallest: f64 = (0..3).map(|k| if x[k] == 0.0 { 1.0 } else { x[k].abs().min(1.0).powi(n[k] as i32 - 1) }).product();
-        if !(smallest >= 1e-290) {
-            let pw: Vec<Vec<F64I>> = (0..3).map(|k| (0..n[k]).map(|t| F64I::point(x[k]).powi(t as u32)).collect()).collect();
-            let mut acc = F64I::ZERO;
-            for i in 0..n[0] {
-                for j in 0..n[1] {
-                    for k in 0..n[2] {
-                        let idx = self.at(i, j, k);
-                        let (v, e) = (self.val[idx], self.err[idx]);
-                        if v != 0.0 || e != 0.0 {
-                            acc = acc.add(F64I::point(v).add(F64I::new(-e, e)).mul(pw[0][i]).mul(pw[1][j]).mul(pw[2][k]));
-                        }
-                    }
-                }
-            }
-            return acc;
-        }
-        let pw: Vec<Vec<f64>> = (0..3)
-            .map(|k| {
-                let mut v = vec![1.0f64; n[k]];
-                for t in 1..n[k] {
-                    v[t] = v[t - 1] * x[k];
-                }
-                v
-            })
-            .collect();
-        let (mut sum, mut mag, mut er) = (0.0f64, 0.0f64, 0.0f64);
-        for i in 0..n[0] {
-            for j in 0..n[1] {
-                let pij = pw[0][i] * pw[1][j];
-                let row = self.at(i, j, 0);
-                for (k, (v, e)) in self.val[row..row + n[2]].iter().zip(&self.err[row..row + n[2]]).enumerate() {
-                    if *v != 0.0 || *e != 0.0 {
-                        let p = pij * pw[2][k];
-                        let t = v * p;
-                        sum += t;
-                        mag += t.abs();
-                        er += e * p.abs();
-                    }
-                }
-            }
-        }
-        let slack = ((er + REL_SUM * mag) * (1.0 + REL_SUM) + TINY).next_up();
-        F64I::point(sum).add(F64I::new(-slack, slack))
+        SparsePoly3::new(self).value_at(x)
     }
-
     /// The partial derivative along axis k: each coefficient times its exponent (at most 13,
     /// one rounding, covered by REL relative), moved down one degree.
     pub fn derivative(&self, k: usize) -> Poly3 {
@@ -1661,6 +1673,75 @@ impl Poly3 {
     fn underflow_term(&self, r: &[f64; 3], e: [usize; 3], factor: f64, s: f64, se: f64) -> f64 {
         let pow = |k: usize| F64I::point(r[k]).powi(e[k] as u32);
         (s.abs() + se) * pow(0).mul(pow(1)).mul(pow(2)).scale(factor).hi
+    }
+}
+
+/// The nonzero coefficients of a [`Poly3`] (value, error, exponents), for point values: the
+/// joins evaluate the tree polynomials (a tenth of their dense coefficients are nonzero) at
+/// about a hundred points per leaf.
+#[derive(Clone, Debug)]
+pub struct SparsePoly3 {
+    n: [usize; 3],
+    terms: Vec<([usize; 3], f64, f64)>,
+}
+
+impl SparsePoly3 {
+    pub fn new(p: &Poly3) -> SparsePoly3 {
+        let mut terms = Vec::new();
+        for i in 0..p.n[0] {
+            for j in 0..p.n[1] {
+                for k in 0..p.n[2] {
+                    let idx = p.at(i, j, k);
+                    if p.val[idx] != 0.0 || p.err[idx] != 0.0 {
+                        terms.push(([i, j, k], p.val[idx], p.err[idx]));
+                    }
+                }
+            }
+        }
+        SparsePoly3 { n: p.n, terms }
+    }
+
+    /// The value at the point x (exact f64 coordinates), enclosed. Error model: with every
+    /// power and product of powers normal (`smallest` far above 2^-1022), each term v x^beta is
+    /// computed with at most n0 + n1 + n2 + 1 roundings and the sum adds at most N (terms)
+    /// more, so the computed sum errs by at most gamma_(N + 121) sum |v x^beta| < REL_SUM `mag`
+    /// (N <= MAX_POLY3_TERMS); the coefficients' own errors (exact value within err of v) add
+    /// at most sum err |x^beta|; an underflowing product v p errs by at most 2^-1075 (within
+    /// TINY). Otherwise (a tiny coordinate) the value is computed in outward-rounded intervals.
+    pub fn value_at(&self, x: &[f64; 3]) -> F64I {
+        let n = self.n;
+        add_work(self.terms.len() as u64);
+        let smallest: f64 = (0..3).map(|k| if x[k] == 0.0 { 1.0 } else { x[k].abs().min(1.0).powi(n[k] as i32 - 1) }).product();
+        if !(smallest >= 1e-290) {
+            let pw = |k: usize, t: usize| F64I::point(x[k]).powi(t as u32);
+            return self.terms.iter().fold(F64I::ZERO, |acc, (e, v, err)| acc.add(F64I::point(*v).add(F64I::new(-*err, *err)).mul(pw(0, e[0])).mul(pw(1, e[1])).mul(pw(2, e[2]))));
+        }
+        // Powers x_k^t at off[k] + t of one buffer (on the stack for the chart polynomials).
+        let off = [0, n[0], n[0] + n[1]];
+        let mut stack = [1.0f64; MAX_POLY3_LEN_SUM];
+        let mut heap = Vec::new();
+        let pw: &mut [f64] = if off[2] + n[2] <= MAX_POLY3_LEN_SUM {
+            &mut stack
+        } else {
+            heap.resize(off[2] + n[2], 1.0);
+            &mut heap
+        };
+        for k in 0..3 {
+            pw[off[k]] = 1.0;
+            for t in 1..n[k] {
+                pw[off[k] + t] = pw[off[k] + t - 1] * x[k];
+            }
+        }
+        let (mut sum, mut mag, mut er) = (0.0f64, 0.0f64, 0.0f64);
+        for (e, v, err) in &self.terms {
+            let p = pw[e[0]] * pw[off[1] + e[1]] * pw[off[2] + e[2]];
+            let t = v * p;
+            sum += t;
+            mag += t.abs();
+            er += err * p.abs();
+        }
+        let slack = ((er + REL_SUM * mag) * (1.0 + REL_SUM) + TINY).next_up();
+        F64I::point(sum).add(F64I::new(-slack, slack))
     }
 }
 
@@ -2128,6 +2209,8 @@ pub struct CubePolys {
     pub f: Vec<MPoly>,
     /// Per tree: F (slab) or T (tails).
     pub trees: Vec<Poly3>,
+    /// The same, nonzero coefficients only (point values in the joins).
+    pub points: Vec<SparsePoly3>,
     /// Per face: V, W of g in (z, u, v) (slab trees only).
     pub crit: Vec<CritPolys>,
     /// Per face: V, W restricted to v = 0 (the chart boundary; side faces).
@@ -2237,7 +2320,8 @@ impl CubePolys {
             }
         }
         let triple = f.iter().enumerate().map(|(face, fp)| if face == 0 { vec![] } else { vec![triple_point(fp, dq, 0), triple_point(fp, dq, 1), triple_point(fp, dq, -1)] }).collect();
-        let cp = CubePolys { om, dq, w_power, f, trees, crit, crit_v0, apex, triple, open, deriv_open };
+        let points = trees.iter().map(SparsePoly3::new).collect();
+        let cp = CubePolys { om, dq, w_power, f, trees, points, crit, crit_v0, apex, triple, open, deriv_open };
         cp.check_shapes()?;
         Ok(cp)
     }
@@ -2247,7 +2331,7 @@ impl CubePolys {
     /// The certified sign of tree t's polynomial at the point p (None when its enclosure
     /// holds 0).
     pub fn point_sign(&self, t: usize, p: &[f64; 3]) -> Option<i8> {
-        sign_of(self.trees[t].value_at(p))
+        sign_of(self.points[t].value_at(p))
     }
 
     /// The error models of [`Poly3`] need the shapes within [`MAX_POLY3_LEN_SUM`] and
@@ -2513,6 +2597,10 @@ pub struct CubeReport {
     /// Per tree and leaf: the index in `classes` of its (sign -1, sign +1) pieces.
     #[serde(skip)]
     pub leaf_class: Vec<Vec<[Option<usize>; 2]>>,
+    /// Work units of the leaf checks: in all, and of the most expensive leaf (0 when the leaves
+    /// were not checked here).
+    #[serde(skip)]
+    pub work: [u64; 2],
 }
 
 /// The joins found at one point of certified sign s, in the s-piece `mine` of leaf `own`, that
@@ -2613,7 +2701,7 @@ pub fn join_cube(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>]) -> Re
     let index: std::collections::HashMap<usize, usize> = order.iter().enumerate().map(|(i, (r, _))| (*r, i)).collect();
     let classes: Vec<CubeClass> = order.into_iter().map(|(_, c)| c).collect();
     let leaf_class = piece_of.iter().map(|v| v.iter().map(|sl| [sl[0].map(|p| index[&find(&mut parent, p)]), sl[1].map(|p| index[&find(&mut parent, p)])]).collect()).collect();
-    Ok(CubeReport { leaves: trees.iter().map(|t| t.leaves.len()).sum(), pieces: sample.len(), joins, kinds, classes, leaf_class })
+    Ok(CubeReport { leaves: trees.iter().map(|t| t.leaves.len()).sum(), pieces: sample.len(), joins, kinds, classes, leaf_class, work: [0, 0] })
 }
 
 /// Leaves per parallel batch of [`join_cube`] (the pairs of a batch are kept until applied).
@@ -2715,8 +2803,12 @@ fn leaf_joins(cp: &CubePolys, trees: &[Tree], mono: &[Vec<Option<i8>>], piece_of
 
 /// Checks every leaf (in parallel, within the work limits) and joins the pieces.
 pub fn check_cube_cover(cp: &CubePolys, trees: &[Tree]) -> Result<CubeReport, LeafError> {
+    check_cube_cover_within(cp, trees, &WorkBudget::default())
+}
+
+/// [`check_cube_cover`] within the limits of `budget`.
+pub fn check_cube_cover_within(cp: &CubePolys, trees: &[Tree], budget: &WorkBudget) -> Result<CubeReport, LeafError> {
     use rayon::prelude::*;
-    let budget = WorkBudget::default();
     let mut mono = Vec::new();
     for (t, tr) in trees.iter().enumerate() {
         let res: Result<Vec<Option<i8>>, LeafError> = tr
@@ -2727,7 +2819,10 @@ pub fn check_cube_cover(cp: &CubePolys, trees: &[Tree]) -> Result<CubeReport, Le
             .collect();
         mono.push(res?);
     }
-    Ok(join_cube(cp, trees, &mono)?)
+    let mut rep = join_cube(cp, trees, &mono)?;
+    let (all, most) = budget.used();
+    rep.work = [all, most];
+    Ok(rep)
 }
 
 impl From<LeafError> for String {
@@ -2741,7 +2836,7 @@ pub const COORDINATES2: &str = "cube charts of the open hemisphere w > 0 (w = q4
 
 /// Checks a `rps3/aspects/2` certificate; Ok carries the summary and the report.
 pub fn verify_cube_report(v: &Value) -> Result<(String, CubeReport), VerifyError> {
-    let h = read_header(v, SCHEMA2)?;
+    let h = read_header(v, SCHEMA2, COORDINATES2)?;
     if field(v, "space")?.as_str() != Some("chart") {
         return Err(mal("schema 2 covers the chart space only (space: \"chart\")"));
     }
@@ -2749,7 +2844,7 @@ pub fn verify_cube_report(v: &Value) -> Result<(String, CubeReport), VerifyError
     let trees = read_trees(v, &roots, true)?;
     let cp = CubePolys::new(&h.design, h.om).map_err(inv)?;
     let rep = check_cube_cover(&cp, &trees)?;
-    check_claim(v, &h, &rep.classes, COORDINATES2)?;
+    check_claim(v, &h, &rep.classes)?;
     let text = format!(
         "aspects OM{} ({}): {{det A != 0}} in the paper's chart (z in R, open hemisphere) has at most {} connected components (cube charts: {} leaves, {} pieces, {} joins)",
         h.om.number(),

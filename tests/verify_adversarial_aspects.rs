@@ -260,3 +260,26 @@ fn limits_are_refused_with_their_name() {
     let rep = check_cube_cover(&cp, &trees).unwrap();
     assert!(rep.work[0] < MAX_WORK / 2 && rep.work[1] < MAX_LEAF_WORK / 2, "{:?}", rep.work);
 }
+
+#[test]
+fn upper_bound_of_another_mode_or_design_is_not_paired_with_the_lower_bound() {
+    // `rps3 aspects --upper-bound FILE` pairs the file's bound with the g = h = 1 lower bound of
+    // --om: a file of another design or mode is refused (exit 2) before it is checked.
+    let s = Scratch::new("upper");
+    let run = |om: &str, file: &PathBuf| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3")).args(["aspects", "--om", om, "--upper-bound"]).arg(file).output().unwrap();
+        (out.status.code(), String::from_utf8_lossy(&out.stderr).to_string())
+    };
+    let mut v = committed(2);
+    v["h"] = json!("3/2");
+    let (code, err) = run("2", &s.write_text("design.json", &serde_json::to_string(&v).unwrap()));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("OM2 with g = 1, h = 3/2") && err.lines().count() == 1, "{err}");
+    let (code, err) = run("1", &s.write_text("mode.json", &serde_json::to_string(&committed(2)).unwrap()));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("not of OM1"), "{err}");
+    let dup = serde_json::to_string(&committed(2)).unwrap().replacen("\"om\":2", "\"om\":2,\"om\":1", 1);
+    let (code, err) = run("2", &s.write_text("dup.json", &dup));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("duplicate key"), "{err}");
+}

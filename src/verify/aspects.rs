@@ -90,12 +90,12 @@ pub const MAX_EXACT_POINTS: usize = 20_000;
 /// Largest number of leaves in all trees of one certificate (the committed chart certificates
 /// have 22 402 (OM1) and 28 912 (OM2)).
 pub const MAX_LEAVES: usize = 120_000;
-/// Largest work (units above) of one leaf check (the largest committed leaf, an OM1 `B` leaf,
-/// uses about 1/8 of it).
+/// Largest work (units above) of one leaf check (the largest committed leaf, an OM1 leaf,
+/// uses 147 M units, about 3/8 of it).
 pub const MAX_LEAF_WORK: u64 = 400_000_000;
 /// Largest work of all leaf checks of one certificate (the committed OM1 certificate uses
-/// about 1/4 of it, OM2 about 1/8).
-pub const MAX_WORK: u64 = 4_000_000_000;
+/// 2.93 G units, about half of it, OM2 1.03 G; 1 G units take about 1 s on the 2-core box).
+pub const MAX_WORK: u64 = 6_000_000_000;
 
 thread_local! {
     /// Work units spent on this thread (never reset; differences are what count).

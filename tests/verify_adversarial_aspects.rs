@@ -210,10 +210,10 @@ fn duplicate_keys_and_unknown_fields_are_refused() {
     // A field the checker would not read, or a claim with more than the bound.
     let mut v = committed(2);
     v["joins"] = json!([[0, 1]]);
-    malformed(&s.verify("extra.json", &v), "unknown field \"joins\"");
+    malformed(&s.verify("extra.json", &v), "unknown field `joins`");
     let mut v = committed(2);
     v["claim"]["exactly"] = json!(4);
-    malformed(&s.verify("claim.json", &v), "claim: an object with the one field");
+    malformed(&s.verify("claim.json", &v), "unknown field `exactly`");
     let mut v = committed(2);
     v["coordinates"] = json!("stereographic chart");
     malformed(&s.verify("coords.json", &v), "coordinates");

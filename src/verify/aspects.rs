@@ -43,7 +43,8 @@
 //! What the checker takes from the file: the trees (every leaf is checked), g, h and om (read
 //! strictly; every polynomial is rebuilt from them) and the claim (compared with the classes it
 //! computes). `classes` and `coordinates` are descriptive but checked too (the classes
-//! computed, the schema's text); any other field is refused ([`FIELDS`]). Names of poses are
+//! computed, the schema's text); any other field is refused (the typed form of
+//! `crate::cert::aspects` denies unknown fields). Names of poses are
 //! neither read nor printed.
 //!
 //! Bounded checking (see the limits below [`LOCAL_CELLS`]): at most [`MAX_LEAVES`] leaves are
@@ -59,8 +60,9 @@ use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design, Om};
 use rug::Rational;
 use serde_json::Value;
+use crate::cert::aspects::{AspectsCertificate, Space};
 
-pub const SCHEMA: &str = "rps3/aspects/1";
+pub const SCHEMA: &str = crate::cert::aspects::ASPECTS_SCHEMA_V1;
 /// Half height of the slab chart: |z| <= 8 (a power of two: every tree coordinate is dyadic).
 pub const Z_SLAB: f64 = 8.0;
 /// Largest accepted tree (characters), subdivision depth and local-check depth.
@@ -888,15 +890,8 @@ fn rat(x: f64) -> Rational {
     Rational::from_f64(x).unwrap_or_default()
 }
 
-/// One class of joined pieces.
-#[derive(Clone, Debug, serde::Serialize)]
-pub struct ClassInfo {
-    /// Sign of E (= sign of D in the chart) at the sample.
-    pub sign: i8,
-    pub pieces: usize,
-    /// A point of the class: (sub-chart, coordinates), converted to (z, A, B).
-    pub sample_zab: [f64; 3],
-}
+/// One class of joined pieces (the certificate's row type).
+pub use crate::cert::aspects::ChartClass as ClassInfo;
 
 /// What the cover proves.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -1113,53 +1108,42 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
 }
 
 /// What the checker reads of an aspects certificate besides its trees: the design and mode
-/// (strictly, the model is rebuilt from them), the claim, and the descriptive fields, which
-/// must say what the checker finds or be absent.
+/// (strictly, the model is rebuilt from them) and the claim.
 struct Header {
     design: Design,
     om: Om,
     at_most: usize,
 }
 
-/// The fields of an aspects certificate (both schemas); any other is refused, so that a file
-/// cannot carry a claim the checker does not look at.
-pub const FIELDS: [&str; 9] = ["schema", "g", "h", "om", "space", "coordinates", "trees", "classes", "claim"];
-
-fn read_header(v: &Value, schema: &str, coordinates: &str) -> Result<Header, VerifyError> {
+/// Reads a certificate of `schema` into its typed form (`crate::cert::aspects`: serde refuses
+/// an unknown field, so a file cannot carry a claim the checker does not look at), with its
+/// design, mode and claim read strictly; `coordinates`, if present, must be the schema's text.
+fn read_typed<C: serde::de::DeserializeOwned>(v: &Value, schema: &str, coordinates: &str) -> Result<(Header, AspectsCertificate<C>), VerifyError> {
     if field(v, "schema")?.as_str() != Some(schema) {
         return Err(mal(format!("schema is not {schema}")));
     }
-    let obj = v.as_object().ok_or_else(|| mal("a certificate is a JSON object"))?;
-    if let Some(k) = obj.keys().find(|k| !FIELDS.contains(&k.as_str())) {
-        return Err(mal(format!("unknown field {k:?} (an aspects certificate has only {})", FIELDS.join(", "))));
-    }
-    let claim = field(v, "claim")?;
-    if claim.as_object().is_none_or(|c| c.len() != 1 || !c.contains_key("at_most")) {
-        return Err(mal("claim: an object with the one field \"at_most\""));
-    }
-    if v.get("coordinates").is_some_and(|c| c.as_str() != Some(coordinates)) {
-        return Err(mal("coordinates: not the text of this schema (the trees are read in the schema's coordinates)"));
-    }
     let design = super::input::read_design(v)?;
     let om = super::input::read_om(v, "om")?;
-    let at_most = super::input::read_count(field(v, "claim")?, "at_most", 2 * MAX_LEAVES as u64).map_err(|e| match e {
-        VerifyError::Malformed(m) => mal(format!("claim: {m}")),
-        other => other,
-    })?;
-    Ok(Header { design, om, at_most })
+    let cert: AspectsCertificate<C> = super::input::typed(v, "aspects certificate")?;
+    if cert.coordinates.as_deref().is_some_and(|c| c != coordinates) {
+        return Err(mal("coordinates: not the text of this schema (the trees are read in the schema's coordinates)"));
+    }
+    let max = 2 * MAX_LEAVES as u64;
+    if cert.claim.at_most > max {
+        return Err(mal(format!("claim: at_most must be an integer from 0 to {max}, not {}", cert.claim.at_most)));
+    }
+    Ok((Header { design, om, at_most: cert.claim.at_most as usize }, cert))
 }
 
 /// Parses the trees of a certificate (`roots.len()` strings), within MAX_LEAVES in all.
-fn read_trees(v: &Value, roots: &[([f64; 3], [f64; 3])], cube: bool) -> Result<Vec<Tree>, VerifyError> {
+fn read_trees(trees_s: &[String], roots: &[([f64; 3], [f64; 3])], cube: bool) -> Result<Vec<Tree>, VerifyError> {
     let n = roots.len();
-    let trees_v = field(v, "trees")?.as_array().ok_or_else(|| mal(format!("trees: an array of {n} strings")))?;
-    if trees_v.len() != n {
-        return Err(mal(format!("trees: an array of {n} strings, not {}", trees_v.len())));
+    if trees_s.len() != n {
+        return Err(mal(format!("trees: an array of {n} strings, not {}", trees_s.len())));
     }
     let mut trees = Vec::with_capacity(n);
     let mut left = MAX_LEAVES;
-    for (t, (tv, (lo, hi))) in trees_v.iter().zip(roots).enumerate() {
-        let s = tv.as_str().ok_or_else(|| mal("trees: strings"))?;
+    for (t, (s, (lo, hi))) in trees_s.iter().zip(roots).enumerate() {
         let tree = Tree::parse_limited(s, *lo, *hi, cube, left).map_err(|m| mal(format!("tree {t}: {m}")))?;
         left -= tree.leaves.len();
         trees.push(tree);
@@ -1167,17 +1151,16 @@ fn read_trees(v: &Value, roots: &[([f64; 3], [f64; 3])], cube: bool) -> Result<V
     Ok(trees)
 }
 
-/// The claim and the descriptive fields against what the checker found: `at_most` must be the
+/// The claim and the listed classes against what the checker found: `at_most` must be the
 /// number of classes, and `classes` (if present) must list exactly the classes computed, so
-/// that a reader of the file is not shown anything the checker did not establish (the
-/// `coordinates` text, if present, must be the schema's: [`read_header`]).
-fn check_claim<C: serde::Serialize>(v: &Value, h: &Header, classes: &[C]) -> Result<(), VerifyError> {
+/// that a reader of the file is not shown anything the checker did not establish.
+fn check_claim<C: serde::Serialize>(h: &Header, listed: Option<&Vec<C>>, classes: &[C]) -> Result<(), VerifyError> {
     if classes.len() != h.at_most {
         return Err(inv(format!("the cover has {} classes of joined pieces, the claim says {}", classes.len(), h.at_most)));
     }
-    if let Some(listed) = v.get("classes") {
-        let found = serde_json::to_value(classes).map_err(|e| mal(e.to_string()))?;
-        if !same_json(listed, &found) {
+    if let Some(listed) = listed {
+        let (listed, found) = (serde_json::to_value(listed).map_err(|e| mal(e.to_string()))?, serde_json::to_value(classes).map_err(|e| mal(e.to_string()))?);
+        if !same_json(&listed, &found) {
             return Err(inv("classes: the listed classes are not those of the cover (sign, pieces, sample leaf and pose)"));
         }
     }
@@ -1206,18 +1189,13 @@ pub const COORDINATES1: &str = "stereographic chart (qa, qb, w) = (2A, 2B, 1 - m
 
 /// Checks a certificate and returns the summary and the cover report.
 pub fn verify_report(v: &Value) -> Result<(String, CoverReport), VerifyError> {
-    let h = read_header(v, SCHEMA, COORDINATES1)?;
-    let space = field(v, "space")?.as_str().ok_or_else(|| mal("space: a string"))?;
-    let chart_space = match space {
-        "pose" => false,
-        "chart" => true,
-        _ => return Err(mal("space must be \"pose\" or \"chart\"")),
-    };
+    let (h, cert) = read_typed::<ClassInfo>(v, SCHEMA, COORDINATES1)?;
+    let chart_space = cert.space == Space::Chart;
     let roots: Vec<_> = (0..3).map(chart_root).collect();
-    let trees: [Tree; 3] = read_trees(v, &roots, false)?.try_into().map_err(|_| mal("three trees"))?;
+    let trees: [Tree; 3] = read_trees(&cert.trees, &roots, false)?.try_into().map_err(|_| mal("three trees"))?;
     let cp = ChartPolys::new(&h.design, h.om).map_err(inv)?;
     let rep = check_cover(&cp, &trees, chart_space)?;
-    check_claim(v, &h, &rep.classes)?;
+    check_claim(&h, cert.classes.as_ref(), &rep.classes)?;
     let text = format!(
         "aspects OM{} ({}): {{det A != 0}} in the {} has at most {} connected components ({} + {} + {} leaves, {} pieces, {} joins)",
         h.om.number(),
@@ -1256,7 +1234,7 @@ pub fn verify_report(v: &Value) -> Result<(String, CoverReport), VerifyError> {
 //   Hess g, everywhere. So the C/A checks exclude local extrema of D itself, in any chart.
 
 /// Schema of the cube-chart certificate (chart space).
-pub const SCHEMA2: &str = "rps3/aspects/2";
+pub const SCHEMA2: &str = crate::cert::aspects::ASPECTS_SCHEMA_V2;
 /// The five faces of the cube chart of the open hemisphere: (fixed coordinate in (qa, qb, w),
 /// its value). Face 0 is the top w = 1; faces 1..=4 are the sides, with v = w >= 0.
 pub const CUBE_FACES: [(usize, i8); 5] = [(2, 1), (0, 1), (0, -1), (1, 1), (1, -1)];
@@ -2573,17 +2551,8 @@ pub fn cube_pose(t: usize, p: &[f64; 3]) -> [f64; 4] {
     [z, q[0] / n, q[1] / n, q[2] / n]
 }
 
-/// One class of joined pieces of a cube-chart cover.
-#[derive(Clone, Debug, serde::Serialize)]
-pub struct CubeClass {
-    /// Sign of D on the class.
-    pub sign: i8,
-    pub pieces: usize,
-    /// A pose of the class near a piece: (z, qa, qb, w), |q| = 1.
-    pub sample: [f64; 4],
-    /// The tree and leaf index of that piece.
-    pub leaf: [usize; 2],
-}
+/// One class of joined pieces of a cube-chart cover (the certificate's row type).
+pub use crate::cert::aspects::CubeClass;
 
 /// What a cube-chart cover proves.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -2836,15 +2805,15 @@ pub const COORDINATES2: &str = "cube charts of the open hemisphere w > 0 (w = q4
 
 /// Checks a `rps3/aspects/2` certificate; Ok carries the summary and the report.
 pub fn verify_cube_report(v: &Value) -> Result<(String, CubeReport), VerifyError> {
-    let h = read_header(v, SCHEMA2, COORDINATES2)?;
-    if field(v, "space")?.as_str() != Some("chart") {
+    let (h, cert) = read_typed::<CubeClass>(v, SCHEMA2, COORDINATES2)?;
+    if cert.space != Space::Chart {
         return Err(mal("schema 2 covers the chart space only (space: \"chart\")"));
     }
     let roots: Vec<_> = (0..CUBE_TREES).map(cube_root).collect();
-    let trees = read_trees(v, &roots, true)?;
+    let trees = read_trees(&cert.trees, &roots, true)?;
     let cp = CubePolys::new(&h.design, h.om).map_err(inv)?;
     let rep = check_cube_cover(&cp, &trees)?;
-    check_claim(v, &h, &rep.classes)?;
+    check_claim(&h, cert.classes.as_ref(), &rep.classes)?;
     let text = format!(
         "aspects OM{} ({}): {{det A != 0}} in the paper's chart (z in R, open hemisphere) has at most {} connected components (cube charts: {} leaves, {} pieces, {} joins)",
         h.om.number(),

@@ -226,3 +226,9 @@ pub fn parse_poly_bounded(text: &str, names: &[&str], what: &str) -> Result<crat
     check_poly_size(&p, what)?;
     Ok(p)
 }
+
+/// `v` read into the typed certificate `T` of `crate::cert` (whose structs deny unknown
+/// fields): the shape of a file is checked by serde, and a mismatch is malformed (exit 2).
+pub fn typed<T: serde::de::DeserializeOwned>(v: &Value, what: &str) -> Result<T, VerifyError> {
+    T::deserialize(v).map_err(|e| VerifyError::Malformed(format!("{what}: {e}")))
+}

@@ -7,7 +7,7 @@
 
 use crate::robot::{Design, Om};
 use crate::verify::aspects::{chart_root, check_cover, check_leaf, split_axes, ChartPolys, CoverReport, LeafKind, Tree, SCHEMA};
-use serde_json::{json, Value};
+use serde_json::Value;
 
 /// Search limits of the producer.
 #[derive(Clone, Copy, Debug)]
@@ -152,17 +152,18 @@ pub fn aspect_certificate(design: &Design, g: &str, h: &str, om: Om, p: &CoverPa
         .collect::<Result<_, _>>()?;
     let trees: [Tree; 3] = trees.try_into().map_err(|_| "three trees".to_string())?;
     let rep = check_cover(&cp, &trees, p.chart_space)?;
-    let cert = json!({
-        "schema": SCHEMA,
-        "g": g,
-        "h": h,
-        "om": om.number(),
-        "space": if p.chart_space { "chart" } else { "pose" },
-        "coordinates": crate::verify::aspects::COORDINATES1,
-        "trees": built.iter().map(|b| b.code.clone()).collect::<Vec<_>>(),
-        "classes": rep.classes,
-        "claim": {"at_most": rep.classes.len()},
-    });
+    let cert = crate::cert::aspects::AspectsCertificate {
+        schema: SCHEMA.into(),
+        g: g.to_string(),
+        h: h.to_string(),
+        om: om.number(),
+        space: if p.chart_space { crate::cert::aspects::Space::Chart } else { crate::cert::aspects::Space::Pose },
+        coordinates: Some(crate::verify::aspects::COORDINATES1.into()),
+        trees: built.iter().map(|b| b.code.clone()).collect(),
+        claim: crate::cert::aspects::AspectsClaim { at_most: rep.classes.len() as u64 },
+        classes: Some(rep.classes.clone()),
+    };
+    let cert = serde_json::to_value(&cert).map_err(|e| e.to_string())?;
     Ok(AspectCertificate { certificate: Some(cert), report: Some(rep), undecided, leaves })
 }
 
@@ -534,16 +535,17 @@ fn cube_round(cp: &CubePolys, g: &str, h: &str, om: Om, p: &CubeParams, force: &
         })
         .collect::<Result<_, _>>()?;
     let rep = check_cube_cover(cp, &trees)?;
-    let cert = json!({
-        "schema": SCHEMA2,
-        "g": g,
-        "h": h,
-        "om": om.number(),
-        "space": "chart",
-        "coordinates": crate::verify::aspects::COORDINATES2,
-        "trees": built.iter().map(|b| b.code.clone()).collect::<Vec<_>>(),
-        "classes": rep.classes,
-        "claim": {"at_most": rep.classes.len()},
-    });
+    let cert = crate::cert::aspects::AspectsCertificate {
+        schema: SCHEMA2.into(),
+        g: g.to_string(),
+        h: h.to_string(),
+        om: om.number(),
+        space: crate::cert::aspects::Space::Chart,
+        coordinates: Some(crate::verify::aspects::COORDINATES2.into()),
+        trees: built.iter().map(|b| b.code.clone()).collect(),
+        claim: crate::cert::aspects::AspectsClaim { at_most: rep.classes.len() as u64 },
+        classes: Some(rep.classes.clone()),
+    };
+    let cert = serde_json::to_value(&cert).map_err(|e| e.to_string())?;
     Ok(CubeCertificate { certificate: Some(cert), report: Some(rep), undecided, leaves, per_depth })
 }

@@ -128,8 +128,8 @@ fn mislabelled_modes_are_refused() {
         v["om"] = om.into();
         v["wall"].as_object_mut().unwrap().remove("coordinates");
     };
-    malformed(&changed("path_om1_p1p4.json", |v| unclaimed(v, 2)), "missing field \"kind\"");
-    malformed(&changed("path_om2_p5p8.json", |v| unclaimed(v, 1)), "missing field \"singular_point\"");
+    malformed(&changed("path_om1_p1p4.json", |v| unclaimed(v, 2)), "wall (OM2: a graph)");
+    malformed(&changed("path_om2_p5p8.json", |v| unclaimed(v, 1)), "wall (OM1: a surface of revolution)");
     // The texts a certificate states name the mode too.
     invalid(&changed("path_om1_p1p4.json", |v| v["claim"] = v["claim"].as_str().unwrap().replace("OM1", "OM2").into()), "claim is");
     invalid(&changed("path_om1.json", |v| v["lift"] = "q1 = +sqrt(1 - q2^2 - q3^2)".into()), "lift is");

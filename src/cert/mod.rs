@@ -5,6 +5,7 @@
 pub mod dkp;
 pub mod dkp_reduced;
 pub mod aspects;
+pub mod path;
 
 pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 pub use dkp_reduced::{DkpCert, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V4, DKP_SCHEMA_V5};

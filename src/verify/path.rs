@@ -409,12 +409,20 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     }
     let design = super::input::read_design(v)?;
     let om = super::input::read_om(v, "om")?;
+    // The shape (every field, no unknown one) is the typed certificate's; the proof steps below
+    // read the values.
+    let cert: crate::cert::path::PathCertificate = super::input::typed(v, "path certificate")?;
     let sys = dkp_system(&design, om);
     let d = &sys.jac_det;
-    let claim = field(v, "claim")?;
-    let sign = claim.get("det_a_sign").and_then(|s| s.as_i64()).filter(|s| *s == 1 || *s == -1).ok_or_else(|| mal("claim.det_a_sign must be 1 or -1"))? as i8;
-    let closed = claim.get("closed").and_then(|c| c.as_bool()).ok_or_else(|| mal("claim.closed must be a boolean"))?;
-    let distinct = super::input::read_count(claim, "distinct_solutions", MAX_WAYPOINTS as u64)?;
+    let sign = cert.claim.det_a_sign;
+    if sign != 1 && sign != -1 {
+        return Err(mal("claim.det_a_sign must be 1 or -1"));
+    }
+    let closed = cert.claim.closed;
+    let distinct = cert.claim.distinct_solutions;
+    if distinct > MAX_WAYPOINTS {
+        return Err(mal(format!("claim.distinct_solutions must be an integer from 0 to {MAX_WAYPOINTS}, not {distinct}")));
+    }
     let budget = Budget::default();
     check_text(v, "coordinates", &serde_json::json!(["z", "q2", "q3"]))?;
     check_text(v, "lift", &Value::from(lift_text(om)))?;
@@ -606,7 +614,7 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
 // - elsewhere on Z in [Z_min, -mu rho0]: E < 0 on every cell (MPFR interval bisection);
 // - tail Z <= Z_min: with tau = -1/Z, tau^deg E is a polynomial in tau; < 0 on [0, -1/Z_min].
 
-pub const SEPARATION_SCHEMA: &str = "rps3/path/separation/1";
+pub use crate::cert::path::SEPARATION_SCHEMA;
 
 fn qr(n: i64, d: i64) -> Rational {
     Rational::from((n, d))
@@ -1066,6 +1074,17 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     check_text(v, "claim", &Value::from(separation_claim_text(om)))?;
     let wall_coordinates = if om == Om::One { OM1_WALL_COORDINATES } else { OM2_WALL_COORDINATES };
     check_text(field(v, "wall")?, "coordinates", &Value::from(wall_coordinates)).map_err(within("wall"))?;
+    // The shape (every field, no unknown one) is the typed certificate's; the proof steps below
+    // read the values.
+    {
+        use crate::cert::path::{GraphWall, RevolutionWall, SeparationCertificate};
+        let wall = field(v, "wall")?;
+        match om {
+            Om::One => drop(super::input::typed::<RevolutionWall>(wall, "wall (OM1: a surface of revolution)")?),
+            Om::Two => drop(super::input::typed::<GraphWall>(wall, "wall (OM2: a graph)")?),
+        }
+        super::input::typed::<SeparationCertificate>(v, "separation certificate")?;
+    }
     if om == Om::Two {
         return verify_separation_om2(v, &design, &rho, &budget);
     }

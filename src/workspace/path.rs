@@ -13,7 +13,7 @@ use crate::robot::{dkp_system, inverse_kinematics, Design, Om};
 use crate::solve::exact;
 use rug::Rational;
 
-pub const PATH_SCHEMA: &str = "rps3/path/1";
+pub use crate::cert::path::PATH_SCHEMA;
 
 /// A waypoint as the user gives it.
 #[derive(Clone, Debug, PartialEq)]
@@ -251,52 +251,7 @@ fn sgn(s: i8) -> &'static str {
 // ---------------------------------------------------------------------------------------------
 // The certificate.
 
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
-pub struct PathCertificate {
-    pub schema: String,
-    pub g: String,
-    pub h: String,
-    pub om: u8,
-    /// Always ["z", "q2", "q3"].
-    pub coordinates: [String; 3],
-    /// How the fourth unknown is recovered.
-    pub lift: String,
-    /// Joint position of the named waypoints (exact), when there are any.
-    pub rho: Option<[String; 3]>,
-    pub waypoints: Vec<WaypointCert>,
-    pub segments: Vec<SegmentCert>,
-    pub claim: PathClaim,
-}
-
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
-pub struct WaypointCert {
-    pub label: String,
-    /// (z, q2, q3), exact rationals.
-    pub point: [String; 3],
-    /// For named waypoints: [lo, hi] per coordinate of a box that holds exactly one DKP solution
-    /// at `rho` (Krawczyk), and contains `point`.
-    pub solution_box: Option<[[String; 2]; 3]>,
-}
-
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
-pub struct SegmentCert {
-    pub from: usize,
-    pub to: usize,
-    /// 0 = t_0 < t_1 < ... < t_m = 1, exact rationals.
-    pub breaks: Vec<String>,
-    /// Sign of det A on [t_i, t_{i+1}].
-    pub signs: Vec<i8>,
-}
-
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
-pub struct PathClaim {
-    /// det A keeps this sign along the whole path (including the solution boxes).
-    pub det_a_sign: i8,
-    /// The path ends where it starts.
-    pub closed: bool,
-    /// Number of pairwise distinct DKP solutions of `rho` the path visits (solution boxes).
-    pub distinct_solutions: usize,
-}
+pub use crate::cert::path::{PathCertificate, PathClaim, SegmentCert, WaypointCert};
 
 impl PathPlan {
     pub fn certificate(&self) -> PathCertificate {
@@ -328,8 +283,8 @@ impl PathPlan {
             g: self.design.g.to_string(),
             h: self.design.h.to_string(),
             om: self.om.number(),
-            coordinates: ["z".into(), "q2".into(), "q3".into()],
-            lift: crate::verify::path::lift_text(self.om),
+            coordinates: Some(["z".into(), "q2".into(), "q3".into()]),
+            lift: Some(crate::verify::path::lift_text(self.om)),
             rho: self.rho.as_ref().map(|r| r.clone().map(|x| x.to_string())),
             waypoints,
             segments,

@@ -24,7 +24,8 @@ use super::named::resolve;
 use crate::robot::{dkp_system, Design, Om};
 use crate::solve::exact;
 use rug::Rational;
-use serde_json::{json, Value};
+use crate::cert::path::{Apex, GraphKind, GraphWall, NamedBox, RevolutionWall, SeparationCertificate, SingularPoint, Wall};
+use serde_json::Value;
 
 fn q(s: &str) -> String {
     s.to_string()
@@ -51,24 +52,28 @@ pub fn om1_wall_json() -> Value {
     .iter()
     .map(|(a, b)| [q(a), q(b)])
     .collect();
-    json!({
-        "coordinates": crate::verify::path::OM1_WALL_COORDINATES,
-        "knots": knots,
-        "apex": {"mu": "3/5", "rho0": "1/10"},
-        "singular_point": {"point": ["-16/9", "1", "0"], "kappa": "-3/20", "du": "1/20", "dt": "3/80"},
-        "t_max": "3/5",
-        "max_depth": 16
-    })
+    to_json(&Wall::Revolution(RevolutionWall {
+        coordinates: Some(crate::verify::path::OM1_WALL_COORDINATES.into()),
+        knots,
+        apex: Apex { mu: q("3/5"), rho0: q("1/10") },
+        singular_point: SingularPoint { point: [q("-16/9"), q("1"), q("0")], kappa: q("-3/20"), du: q("1/20"), dt: q("3/80") },
+        t_max: q("3/5"),
+        max_depth: 16,
+    }))
+}
+
+fn to_json<T: serde::Serialize>(x: &T) -> Value {
+    serde_json::to_value(x).expect("certificate types serialize")
 }
 
 /// A box holding exactly one DKP solution around a named pose, as certificate rows.
-fn named_box(design: &Design, om: Om, name: &str) -> Result<(Value, [Rational; 3]), String> {
+fn named_box(design: &Design, om: Om, name: &str) -> Result<(NamedBox, [Rational; 3]), String> {
     let sys = dkp_system(design, om);
     let np = resolve(design, om, name)?;
     let red = ReducedSystem::new(&sys, &np.rho);
     let (c, r) = red.isolating_box(&np.proj()).ok_or_else(|| format!("no isolating box around {name}"))?;
-    let rows: Vec<[String; 2]> = (0..3).map(|i| [exact(c[i] - r), exact(c[i] + r)]).collect();
-    Ok((json!({"label": name, "point": c.map(exact), "solution_box": rows}), np.rho))
+    let rows: [[String; 2]; 3] = std::array::from_fn(|i| [exact(c[i] - r), exact(c[i] + r)]);
+    Ok((NamedBox { label: name.into(), point: c.map(exact), solution_box: rows }, np.rho))
 }
 
 /// The separation certificate P4 | P1 (OM1, unit design), unchecked: run
@@ -80,16 +85,17 @@ pub fn om1_p1_p4_certificate() -> Result<Value, String> {
     if rho != rho1 {
         return Err("P1 and P4 are not of one joint position".into());
     }
-    Ok(json!({
-        "schema": crate::verify::path::SEPARATION_SCHEMA,
-        "g": "1",
-        "h": "1",
-        "om": 1,
-        "rho": rho.map(|r| r.to_string()),
-        "inside": inside,
-        "outside": outside,
-        "wall": om1_wall_json(),
-        "claim": crate::verify::path::separation_claim_text(Om::One)
+    let wall = serde_json::from_value(om1_wall_json()).map_err(|e| e.to_string())?;
+    Ok(to_json(&SeparationCertificate {
+        schema: crate::verify::path::SEPARATION_SCHEMA.into(),
+        g: design.g.to_string(),
+        h: design.h.to_string(),
+        om: Om::One.number(),
+        rho: rho.map(|r| r.to_string()),
+        inside,
+        outside,
+        wall,
+        claim: Some(crate::verify::path::separation_claim_text(Om::One)),
     }))
 }
 
@@ -100,13 +106,13 @@ pub fn om1_p1_p4_certificate() -> Result<Value, String> {
 /// Found by an f64 scan of the negative z-intervals of D over (r, w) (see
 /// docs/workspace-separation-om2.md); a hint: the checker proves it.
 pub fn om2_wall_json() -> Value {
-    json!({
-        "kind": "graph",
-        "coordinates": crate::verify::path::OM2_WALL_COORDINATES,
-        "delta": "0",
-        "knots": [["0", "1/2"], ["1", "-1/10"]],
-        "max_depth": 14
-    })
+    to_json(&Wall::Graph(GraphWall {
+        kind: GraphKind::Graph,
+        coordinates: Some(crate::verify::path::OM2_WALL_COORDINATES.into()),
+        delta: q("0"),
+        knots: vec![[q("0"), q("1/2")], [q("1"), q("-1/10")]],
+        max_depth: 14,
+    }))
 }
 
 /// The separation certificate P8 | P5 (OM2, unit design), unchecked: run
@@ -118,15 +124,16 @@ pub fn om2_p5_p8_certificate() -> Result<Value, String> {
     if rho != rho5 {
         return Err("P5 and P8 are not of one joint position".into());
     }
-    Ok(json!({
-        "schema": crate::verify::path::SEPARATION_SCHEMA,
-        "g": "1",
-        "h": "1",
-        "om": 2,
-        "rho": rho.map(|r| r.to_string()),
-        "inside": inside,
-        "outside": outside,
-        "wall": om2_wall_json(),
-        "claim": crate::verify::path::separation_claim_text(Om::Two)
+    let wall = serde_json::from_value(om2_wall_json()).map_err(|e| e.to_string())?;
+    Ok(to_json(&SeparationCertificate {
+        schema: crate::verify::path::SEPARATION_SCHEMA.into(),
+        g: design.g.to_string(),
+        h: design.h.to_string(),
+        om: Om::Two.number(),
+        rho: rho.map(|r| r.to_string()),
+        inside,
+        outside,
+        wall,
+        claim: Some(crate::verify::path::separation_claim_text(Om::Two)),
     }))
 }

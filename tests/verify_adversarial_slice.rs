@@ -226,3 +226,12 @@ fn strict_reading_refuses_duplicate_keys_and_wrapped_modes() {
     dv.as_object_mut().unwrap().remove("g");
     malformed(verify_value(&dv), "missing field \"g\"");
 }
+
+#[test]
+fn swapped_free_variables_are_refused() {
+    // `rps3 locate` reads the coordinates' names from `vars`: swapped, it would answer for
+    // (rho3, rho2) instead of (rho2, rho3).
+    let mut v = slice(1);
+    v["vars"] = json!(["u3", "u2"]);
+    invalid(verify_value(&v), "vars must be");
+}

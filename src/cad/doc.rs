@@ -9,59 +9,71 @@
 use super::slice::{Adjacency, CountStatus, SliceCad};
 use crate::roots::AlgebraicReal;
 use rug::Rational;
+use crate::cert::dv::DvCertificate;
+use crate::cert::slice::{AlgebraicValue, ExactValue, IsolatedRoot, SamplePose, SliceAdjacency, SliceCell, SliceCertificate, SliceColumn, SliceRegion};
 use serde_json::{json, Value};
 
-pub const SLICE_SCHEMA: &str = "rps3/slice/1";
+pub use crate::cert::slice::SLICE_SCHEMA;
 
 /// Names of the leg lengths and squared lengths.
 pub const RHO_NAMES: [&str; 3] = ["rho1", "rho2", "rho3"];
 pub const U_NAMES: [&str; 3] = ["u1", "u2", "u3"];
 
-fn q(r: &Rational) -> Value {
-    Value::String(r.to_string())
-}
-
 /// An algebraic number as {"exact": r} or {"lo": a, "hi": b} (open isolating interval of a
 /// root of the polynomial named by the context).
-pub fn algebraic_json(a: &AlgebraicReal) -> Value {
+pub fn algebraic_value(a: &AlgebraicReal) -> AlgebraicValue {
     match a.as_rational() {
-        Some(r) => json!({ "exact": r.to_string() }),
+        Some(r) => AlgebraicValue::Exact(ExactValue { exact: r.to_string() }),
         None => {
             let (lo, hi) = a.enclosure();
-            json!({ "lo": lo.to_string(), "hi": hi.to_string() })
+            AlgebraicValue::Isolated(IsolatedRoot { lo: lo.to_string(), hi: hi.to_string() })
         }
     }
+}
+
+/// The same as JSON.
+pub fn algebraic_json(a: &AlgebraicReal) -> Value {
+    serde_json::to_value(algebraic_value(a)).expect("certificate types serialize")
 }
 
 fn sqrt_f64(r: &Rational) -> f64 {
     r.to_f64().max(0.0).sqrt()
 }
 
+/// Sets the field of `names[k]` ("rho1", "rho2", "rho3") among three optional fields.
+fn by_leg<T>(k: usize, x: T) -> [Option<T>; 3] {
+    let mut out = [None, None, None];
+    out[k] = Some(x);
+    out
+}
+
 /// The full document. `dv` is the DV polynomial in (u1, u2, u3) the slice was taken from;
 /// `with_certificates` embeds each cell's DKP certificate (the certificate form).
 pub fn slice_document(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value, with_certificates: bool) -> Value {
+    serde_json::to_value(slice_certificate(cad, dv, cusps, with_certificates)).expect("certificate types serialize")
+}
+
+/// [`slice_document`] as the typed certificate.
+pub fn slice_certificate(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value, with_certificates: bool) -> SliceCertificate {
     let spec = &cad.spec;
     let [i, j] = spec.free();
     let vars = [U_NAMES[i], U_NAMES[j]];
     let [xl, xh, yl, yh] = spec.ubox();
-    let critical: Vec<Value> = cad.critical.iter().map(algebraic_json).collect();
-    let columns: Vec<Value> = cad
+    let columns = cad
         .columns
         .iter()
         .enumerate()
-        .map(|(c, col)| {
-            json!({
-                "id": c,
-                "sep": [q(&col.sep_lo), q(&col.sep_hi)],
-                "sample_rho": q(&col.sample_rho),
-                "sample_u": q(&col.sample_u),
-                "sections": col.sections.iter().map(algebraic_json).collect::<Vec<_>>(),
-                "cells": col.cells,
-            })
+        .map(|(c, col)| SliceColumn {
+            id: Some(c),
+            sep: Some([col.sep_lo.to_string(), col.sep_hi.to_string()]),
+            sample_rho: col.sample_rho.to_string(),
+            sample_u: Some(col.sample_u.to_string()),
+            sections: col.sections.iter().map(algebraic_value).collect(),
+            cells: col.cells.clone(),
         })
         .collect();
     let crit_f64: Vec<f64> = cad.critical.iter().map(|a| a.to_f64()).collect();
-    let cells: Vec<Value> = cad
+    let cells = cad
         .cells
         .iter()
         .map(|cell| {
@@ -71,13 +83,6 @@ pub fn slice_document(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value, wi
             let col = &cad.columns[c];
             let y_lo = if cell.index == 0 { yl.to_f64() } else { col.sections[cell.index - 1].to_f64() };
             let y_hi = if cell.index == col.sections.len() { yh.to_f64() } else { col.sections[cell.index].to_f64() };
-            let mut o = serde_json::Map::new();
-            o.insert("id".into(), json!(cell.id));
-            o.insert("column".into(), json!(c));
-            o.insert("index".into(), json!(cell.index));
-            o.insert(RHO_NAMES[i].into(), json!([x_lo.max(0.0).sqrt(), x_hi.max(0.0).sqrt()]));
-            o.insert(RHO_NAMES[j].into(), json!([y_lo.max(0.0).sqrt(), y_hi.max(0.0).sqrt()]));
-            o.insert("gap".into(), json!([q(&cell.gap.0), q(&cell.gap.1)]));
             // the cell as a formula (RootFinding[Parametric] CellDescription style): x between two
             // consecutive critical values (roots of `projection`, see `critical`), y between two
             // consecutive real roots of slice_poly(x, y) in y over that x
@@ -86,79 +91,74 @@ pub fn slice_document(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value, wi
             let nsec = col.sections.len();
             let ylo_s = if cell.index == 0 { format!("{} > {}", vars[1], yl) } else { format!("{} > root {} of slice_poly in {}", vars[1], cell.index, vars[1]) };
             let yhi_s = if cell.index == nsec { format!("{} < {}", vars[1], yh) } else { format!("{} < root {} of slice_poly in {}", vars[1], cell.index + 1, vars[1]) };
-            o.insert(
-                "description".into(),
-                json!(format!("{xlo_s}, {xhi_s}; {ylo_s}, {yhi_s} (roots counted from below in the open box; {nsec} over this column)")),
-            );
-            o.insert("sample".into(), json!([q(&cell.sample[0]), q(&cell.sample[1])]));
-            o.insert("count".into(), cell.count.map_or(Value::Null, |n| json!(n)));
-            let st = match &cell.status {
-                CountStatus::Certified => json!("certified"),
-                CountStatus::Undecided(r) => json!(format!("undecided: {r}")),
-                CountStatus::NotComputed => json!("not computed"),
-            };
-            o.insert("status".into(), st);
-            o.insert("tries".into(), json!(cell.tries));
-            // sample solutions (decimal, for people; the proof is the certificate)
-            let poses: Vec<Value> = cell
-                .poses
-                .iter()
-                .map(|p| json!({"z": p.unknowns[0], "x": p.x, "y": p.y, "quaternion": p.quaternion, "det_a_sign": p.det_a_sign}))
-                .collect();
-            o.insert("sample_poses".into(), json!(poses));
-            if with_certificates {
-                if let Some(cert) = &cell.certificate {
-                    o.insert("certificate".into(), serde_json::to_value(cert).unwrap_or(Value::Null));
-                }
+            let mut ranges: [Option<[f64; 2]>; 3] = [None, None, None];
+            ranges[i] = Some([x_lo.max(0.0).sqrt(), x_hi.max(0.0).sqrt()]);
+            ranges[j] = Some([y_lo.max(0.0).sqrt(), y_hi.max(0.0).sqrt()]);
+            let [rho1, rho2, rho3] = ranges;
+            SliceCell {
+                id: cell.id,
+                column: Some(c),
+                index: Some(cell.index),
+                rho1,
+                rho2,
+                rho3,
+                gap: Some([cell.gap.0.to_string(), cell.gap.1.to_string()]),
+                description: Some(format!("{xlo_s}, {xhi_s}; {ylo_s}, {yhi_s} (roots counted from below in the open box; {nsec} over this column)")),
+                sample: [cell.sample[0].to_string(), cell.sample[1].to_string()],
+                count: cell.count,
+                status: Some(match &cell.status {
+                    CountStatus::Certified => "certified".into(),
+                    CountStatus::Undecided(r) => format!("undecided: {r}"),
+                    CountStatus::NotComputed => "not computed".into(),
+                }),
+                tries: Some(cell.tries),
+                // sample solutions (decimal, for people; the proof is the certificate)
+                sample_poses: Some(cell.poses.iter().map(|p| SamplePose { z: p.unknowns[0], x: p.x, y: p.y, quaternion: p.quaternion, det_a_sign: p.det_a_sign }).collect()),
+                certificate: if with_certificates { cell.certificate.as_ref().and_then(|c| serde_json::to_value(c).ok()) } else { None },
             }
-            Value::Object(o)
         })
         .collect();
-    let adjacencies: Vec<Value> = cad
+    let adjacencies = cad
         .adjacencies
         .iter()
         .map(|a| match a {
-            Adjacency::Section { a, b, column, section } => {
-                json!({"kind": "section", "cells": [a, b], "column": column, "section": section})
-            }
-            Adjacency::Path { a, b, critical, x_lo, x_hi, y } => {
-                json!({"kind": "path", "cells": [a, b], "critical": critical, "x": [q(x_lo), q(x_hi)], "y": q(y)})
-            }
+            Adjacency::Section { a, b, column, section } => SliceAdjacency::Section { cells: [*a, *b], column: *column, section: *section },
+            Adjacency::Path { a, b, critical, x_lo, x_hi, y } => SliceAdjacency::Path { cells: [*a, *b], critical: *critical, x: [x_lo.to_string(), x_hi.to_string()], y: y.to_string() },
         })
         .collect();
-    let regions: Vec<Value> =
-        cad.regions.iter().map(|r| json!({"id": r.id, "count": r.count, "cells": r.cells})).collect();
-    let mut o = serde_json::Map::new();
-    o.insert("schema".into(), json!(SLICE_SCHEMA));
-    o.insert("om".into(), json!(spec.om.number()));
-    o.insert("fixed".into(), json!(RHO_NAMES[spec.fixed]));
-    o.insert(RHO_NAMES[spec.fixed].into(), q(&spec.rho));
-    o.insert("g".into(), json!("1"));
-    o.insert("h".into(), json!("1"));
-    o.insert("box".into(), json!(spec.bbox.iter().map(q).collect::<Vec<_>>()));
-    o.insert("vars".into(), json!(vars));
+    let regions = cad.regions.iter().map(|r| SliceRegion { id: r.id, count: r.count, cells: r.cells.clone() }).collect();
     // The DV is the claim of its own certificate, embedded whole: the checker verifies it and
     // derives slice_poly from its polynomial (a bare polynomial here could be any curve).
-    match super::dvcache::dv_certificate_value(spec.om) {
-        Ok(c) if c.get("poly").and_then(|p| p.as_str()) == Some(&dv.to_string_with(&U_NAMES)) => {
-            o.insert("dv_certificate".into(), c);
-        }
-        _ => {
-            o.insert("dv".into(), json!(dv.to_string_with(&U_NAMES)));
-        }
+    let dv_text = dv.to_string_with(&U_NAMES);
+    let dv_certificate = super::dvcache::dv_certificate_value(spec.om)
+        .ok()
+        .filter(|c| c.get("poly").and_then(|p| p.as_str()) == Some(dv_text.as_str()))
+        .and_then(|c| serde_json::from_value::<DvCertificate>(c).ok());
+    let [rho1, rho2, rho3] = by_leg(spec.fixed, spec.rho.to_string());
+    SliceCertificate {
+        schema: SLICE_SCHEMA.into(),
+        om: spec.om.number(),
+        fixed: RHO_NAMES[spec.fixed].into(),
+        rho1,
+        rho2,
+        rho3,
+        g: "1".into(),
+        h: "1".into(),
+        bbox: spec.bbox.clone().map(|x| x.to_string()),
+        vars: vars.map(String::from),
+        dv: if dv_certificate.is_none() { Some(dv_text) } else { None },
+        dv_certificate,
+        slice_poly: cad.poly.to_string_with(&vars),
+        projection: cad.projection.combined.to_string_with("x"),
+        critical: cad.critical.iter().map(algebraic_value).collect(),
+        columns,
+        cells,
+        adjacencies,
+        regions,
+        cells_with_solutions: cad.cells.iter().filter(|c| c.count.is_some_and(|n| n > 0)).map(|c| c.id).collect(),
+        cusps: Some(cusps.clone()),
+        inconsistencies: Some(cad.inconsistencies.clone()),
     }
-    o.insert("slice_poly".into(), json!(cad.poly.to_string_with(&vars)));
-    o.insert("projection".into(), json!(cad.projection.combined.to_string_with("x")));
-    o.insert("critical".into(), json!(critical));
-    o.insert("columns".into(), json!(columns));
-    o.insert("cells".into(), json!(cells));
-    o.insert("adjacencies".into(), json!(adjacencies));
-    o.insert("regions".into(), json!(regions));
-    let with: Vec<usize> = cad.cells.iter().filter(|c| c.count.is_some_and(|n| n > 0)).map(|c| c.id).collect();
-    o.insert("cells_with_solutions".into(), json!(with));
-    o.insert("cusps".into(), cusps.clone());
-    o.insert("inconsistencies".into(), json!(cad.inconsistencies));
-    Value::Object(o)
 }
 
 /// A short summary (counts of regions by pose count, cells, critical values).

@@ -6,6 +6,8 @@ pub mod dkp;
 pub mod dkp_reduced;
 pub mod aspects;
 pub mod path;
+pub mod dv;
+pub mod slice;
 
 pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 pub use dkp_reduced::{DkpCert, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V4, DKP_SCHEMA_V5};

@@ -1,59 +1,21 @@
 //! The DV certificate (certs/dv_om*.json): the polynomial, its factors, and what was checked.
+pub use crate::cert::dv::{DvCertificate, LiftJson};
 use super::dv::{Dv, ABC_NAMES, U_NAMES};
-use super::factor::{certify_irreducible_witness, IrreducibilityWitness};
+use super::factor::certify_irreducible_witness;
 use super::proof::ProofReport;
-use serde::Serialize;
 
-/// Schema of the certificate. `rps3/dv/1` adds to the earlier unversioned `rps3-dv` files (all
-/// of whose fields are kept) the re-checkable proof: `checks.membership` and
-/// `irreducibility_witnesses`; `rps3 verify` checks it (src/verify/dv.rs).
-pub const DV_SCHEMA: &str = "rps3/dv/1";
-
-#[derive(Serialize)]
-pub struct DvCertificate {
-    pub schema: &'static str,
-    pub kind: &'static str,
-    pub om: u8,
-    /// The design (circumradii of base and platform) whose DV this is: the checker rebuilds the
-    /// model from these, exact rationals written as strings.
-    pub g: String,
-    pub h: String,
-    pub vars: [&'static str; 3],
-    pub variables_meaning: &'static str,
-    pub poly: String,
-    pub degree: u32,
-    pub terms: usize,
-    pub factors: Vec<String>,
-    pub irreducibility: Vec<String>,
-    /// One per factor, same order: the data of the irreducibility certificate.
-    pub irreducibility_witnesses: Vec<IrreducibilityWitness>,
-    pub poly_abc: String,
-    pub abc_meaning: &'static str,
-    pub method: &'static str,
-    pub lift: LiftJson,
-    pub checks: ProofReport,
-    pub proven: &'static str,
-    pub not_proven: &'static str,
-}
-
-#[derive(Serialize)]
-pub struct LiftJson {
-    pub weighted_degree: u32,
-    pub ansatz_monomials: usize,
-    pub primes_dominant: usize,
-    pub primes_vertical: Option<usize>,
-}
+pub use crate::cert::dv::DV_SCHEMA;
 
 pub fn dv_certificate(dv: &Dv, rep: &ProofReport) -> DvCertificate {
     let irreducibility_witnesses = dv.factors.iter().filter_map(|f| certify_irreducible_witness(f).ok().map(|(_, w)| w)).collect();
     DvCertificate {
-        schema: DV_SCHEMA,
-        kind: "rps3-dv",
+        schema: DV_SCHEMA.into(),
+        kind: "rps3-dv".into(),
         om: dv.om.number(),
         g: "1".into(),
         h: "1".into(),
-        vars: U_NAMES,
-        variables_meaning: "u_i = rho_i^2 (squared leg lengths), design g = h = 1",
+        vars: U_NAMES.map(String::from),
+        variables_meaning: "u_i = rho_i^2 (squared leg lengths), design g = h = 1".into(),
         poly: dv.poly.to_string_with(&U_NAMES),
         degree: dv.poly.degree().unwrap_or(0),
         terms: dv.poly.num_terms(),
@@ -61,8 +23,8 @@ pub fn dv_certificate(dv: &Dv, rep: &ProofReport) -> DvCertificate {
         irreducibility: dv.irreducibility.clone(),
         irreducibility_witnesses,
         poly_abc: dv.poly_abc.to_string_with(&ABC_NAMES),
-        abc_meaning: "a = u1, b = (u2 + u3)/2, C = c^2 = (u2 - u3)^2/12",
-        method: "modular implicitization: points of V = {N = 0, D = 0} over F_p (dominant components: random sphere point, roots of the cubic D in z; vertical components q in Gamma = {all z-coefficients of D vanish} from random planes), null space of the evaluation matrix over monomials of weighted degree <= d in (a, b, C) with weights (1, 1, 2), least d, CRT over 62-bit primes and rational reconstruction until stable",
+        abc_meaning: "a = u1, b = (u2 + u3)/2, C = c^2 = (u2 - u3)^2/12".into(),
+        method: "modular implicitization: points of V = {N = 0, D = 0} over F_p (dominant components: random sphere point, roots of the cubic D in z; vertical components q in Gamma = {all z-coefficients of D vanish} from random planes), null space of the evaluation matrix over monomials of weighted degree <= d in (a, b, C) with weights (1, 1, 2), least d, CRT over 62-bit primes and rational reconstruction until stable".into(),
         lift: LiftJson {
             weighted_degree: dv.lift.weighted_degree,
             ansatz_monomials: dv.lift.ansatz_size,
@@ -70,7 +32,7 @@ pub fn dv_certificate(dv: &Dv, rep: &ProofReport) -> DvCertificate {
             primes_vertical: dv.vertical_lift.as_ref().map(|l| l.primes),
         },
         checks: rep.clone(),
-        proven: "exactly, and re-checked by `rps3 verify`: (1) each factor is irreducible over Q (content 1 and an irreducible specialisation mod a prime: irreducibility_witnesses); (2) checks.membership.dominant: d3^e f_dom(F1, F2 + sqrt3 F3, F2 - sqrt3 F3) lies in the ideal (N, D) (d3 = lc_z D), shown by exact coefficient bounds on the remainder modulo N and D and its vanishing modulo primes whose product exceeds the bound (triangular grids on the sphere over F_p); so f_dom vanishes on every non-vertical component of V = {N = 0, D = 0}; (3) checks.membership.vertical: the only curves of the sphere over which D vanishes for all z are the listed plane circles, and the listed factor vanishes exactly on each such component; (4) checks.membership.surfaces: per factor an exact smooth point of V where the map to joint space has rank 2 on the tangent plane. Hence the product of the factors vanishes on F(V), each factor defines the closure of the image of a component, and no polynomial of lower degree (no proper factor) vanishes on F(V)",
-        not_proven: "nothing about the DV polynomial itself is left unproven; the other entries of checks (exact vanishing at algebraic points, modular spot checks) are redundant cross-checks. Out of scope: the serial boundaries rho_i = 0, which are part of the discriminant variety but not of this polynomial",
+        proven: "exactly, and re-checked by `rps3 verify`: (1) each factor is irreducible over Q (content 1 and an irreducible specialisation mod a prime: irreducibility_witnesses); (2) checks.membership.dominant: d3^e f_dom(F1, F2 + sqrt3 F3, F2 - sqrt3 F3) lies in the ideal (N, D) (d3 = lc_z D), shown by exact coefficient bounds on the remainder modulo N and D and its vanishing modulo primes whose product exceeds the bound (triangular grids on the sphere over F_p); so f_dom vanishes on every non-vertical component of V = {N = 0, D = 0}; (3) checks.membership.vertical: the only curves of the sphere over which D vanishes for all z are the listed plane circles, and the listed factor vanishes exactly on each such component; (4) checks.membership.surfaces: per factor an exact smooth point of V where the map to joint space has rank 2 on the tangent plane. Hence the product of the factors vanishes on F(V), each factor defines the closure of the image of a component, and no polynomial of lower degree (no proper factor) vanishes on F(V)".into(),
+        not_proven: "nothing about the DV polynomial itself is left unproven; the other entries of checks (exact vanishing at algebraic points, modular spot checks) are redundant cross-checks. Out of scope: the serial boundaries rho_i = 0, which are part of the discriminant variety but not of this polynomial".into(),
     }
 }

@@ -18,38 +18,12 @@
 //!
 //! If no certificate is found the polynomial is *not* claimed irreducible (error).
 
+pub use crate::cert::dv::{IrreducibilityWitness, ContentStep};
 use super::modp::{upoly_gcd, upoly_powmod, upoly_trim, SplitMix, Zp};
 use crate::poly::MPoly;
 use rug::{Integer, Rational};
-use serde::Serialize;
 
-/// The data of an irreducibility certificate, enough to re-check it (`verify::dv`).
-#[derive(Clone, Debug, Serialize)]
-pub struct IrreducibilityWitness {
-    /// Index of the main variable x.
-    pub main_var: usize,
-    /// Integer values of all variables (the entry of x is 0 and unused).
-    pub point: Vec<i64>,
-    /// P(x, point) has degree `degree` = deg_x P and is irreducible mod `prime` (Rabin).
-    pub prime: u64,
-    pub degree: u32,
-    /// Content 1 in x: `Some(j)` if the coefficient of x^j is a nonzero constant, else one step
-    /// per other variable.
-    pub constant_coefficient: Option<usize>,
-    pub content_steps: Vec<ContentStep>,
-}
 
-/// For variable `var`: at `point` (other variables; x and var entries unused) the coefficient of
-/// x^`keeper` keeps its leading coefficient in var mod `prime`, and the gcd mod `prime` of all
-/// specialised x-coefficients is 1. Hence no polynomial of positive degree in var divides all
-/// x-coefficients.
-#[derive(Clone, Debug, Serialize)]
-pub struct ContentStep {
-    pub var: usize,
-    pub point: Vec<i64>,
-    pub prime: u64,
-    pub keeper: usize,
-}
 
 /// The irreducible factors (primitive) and one line per factor saying how it was certified.
 /// Only the case "P itself is irreducible" is certified; otherwise an error is returned.

@@ -30,6 +30,7 @@
 //! surface; with irreducible, distinct factors, their product is the least polynomial
 //! vanishing on F(V).
 
+pub use crate::cert::dv::{RemainderBounds, DominantProof, PlaneProof, VerticalProof, SurfaceWitness};
 use super::modp::{is_prime_u64, Mont};
 use crate::poly::MPoly;
 use crate::robot::DkpSystem;
@@ -99,17 +100,6 @@ fn prof_mul(a: &[Bound], b: &[Bound]) -> Vec<Bound> {
     out
 }
 
-/// The degree and coefficient bounds of the remainder R (see the module doc).
-#[derive(Clone, Debug, Serialize)]
-pub struct RemainderBounds {
-    /// e in d3^e g.
-    pub lc_exponent: u32,
-    /// Degree bound of R_0, R_1, R_2 in the sphere variables.
-    pub degrees: [u32; 3],
-    /// Bound on |coefficient| of NF(R_i), all i (decimal).
-    pub coefficient_bound: String,
-    pub coefficient_bound_bits: u32,
-}
 
 /// Bounds for R built from g = P_abc(F1, F2, F3^2) and D (integer coefficients).
 pub fn remainder_bounds(p_abc: &MPoly, f: &[MPoly; 3], d: &MPoly) -> Result<(RemainderBounds, Integer), String> {
@@ -530,21 +520,6 @@ pub fn primes_exceeding(bound: &Integer) -> Vec<u64> {
     out
 }
 
-/// The dominant-component part of the proof.
-#[derive(Clone, Debug, Serialize)]
-pub struct DominantProof {
-    /// Index into the certificate's `factors`.
-    pub factor: usize,
-    pub statement: String,
-    pub elimination_variable: String,
-    pub symmetries: Vec<String>,
-    pub bounds: RemainderBounds,
-    /// Total degree bound of the H_i in (Y, W) = squares of the other two sphere variables.
-    pub grid_degree: u32,
-    pub grid_points_per_prime: usize,
-    pub primes: Vec<u64>,
-    pub ok: bool,
-}
 
 /// Proves d3^e f_abc(F) in (N, D) for the factor `f_u` (in u1, u2, u3); `names` are the
 /// unknowns' names.
@@ -599,21 +574,7 @@ pub fn prove_dominant(sys: &DkpSystem, f_u: &MPoly, index: usize, names: &[&str;
 // ------------------------------------------------------------------------------------------
 // Vertical components.
 
-/// One plane {y_k = 0} whose circle on the sphere carries a vertical component of V.
-#[derive(Clone, Debug, Serialize)]
-pub struct PlaneProof {
-    pub variable: String,
-    /// Index into the certificate's `factors` of the factor vanishing on F(plane component).
-    pub factor: usize,
-}
 
-#[derive(Clone, Debug, Serialize)]
-pub struct VerticalProof {
-    pub elimination_variable: String,
-    pub planes: Vec<PlaneProof>,
-    pub statement: String,
-    pub ok: bool,
-}
 
 /// Divides by var as long as the polynomial vanishes at var = 0.
 fn strip_var(mut p: MPoly, var: usize) -> MPoly {
@@ -807,19 +768,6 @@ fn in_z(p: &MPoly, q0: &[Rational; 3]) -> UQ {
     out
 }
 
-/// A point of V where F maps the component through it onto a surface.
-#[derive(Clone, Debug, Serialize)]
-pub struct SurfaceWitness {
-    pub factor: usize,
-    /// "dominant": z ranges over the roots of D(z, q0) (the minor is nonzero modulo D(z, q0));
-    /// "plane": the exact point (z0, q0).
-    pub kind: String,
-    /// Sphere point (y1, y2, y3) and, for "plane", z0.
-    pub q0: [String; 3],
-    pub z0: Option<String>,
-    /// Rows F_i, F_j of the nonzero minor det[grad N; grad D; grad F_i; grad F_j].
-    pub minor_rows: [usize; 2],
-}
 
 fn grads(sys: &DkpSystem) -> Vec<Vec<MPoly>> {
     let polys = [sys.n.clone(), sys.jac_det.clone(), sys.f[0].clone(), sys.f[1].clone(), sys.f[2].clone()];

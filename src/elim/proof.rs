@@ -16,47 +16,17 @@
 //!    factor, the vertical components located exactly and covered, and a surface witness per
 //!    factor. This is the proof; 1 and 2 are kept as cheap independent cross-checks.
 
+pub use crate::cert::dv::{ProofReport, MembershipProof};
 use super::dv::{CriticalSampler, Dv};
 use super::membership::{
-    dominant_witness, grid_check_mod_p, plane_witness, prove_dominant, prove_vertical, u_to_abc, DominantProof, SurfaceWitness,
-    VerticalProof,
+    dominant_witness, grid_check_mod_p, plane_witness, prove_dominant, prove_vertical, u_to_abc,
 };
 use super::modp::{ModPoly, PrimeStream, SplitMix, Zp};
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design, DkpSystem};
 use rug::Rational;
-use serde::Serialize;
 
-/// What was checked, with counts; `ok` is the conjunction.
-#[derive(Clone, Debug, Serialize)]
-pub struct ProofReport {
-    /// Exact algebraic points (z in a cubic field over a rational point of the sphere) at which
-    /// the dominant factor vanishes exactly: number of cubic fields, points = 3 x fields.
-    pub exact_cubic_fields: usize,
-    pub exact_points: usize,
-    /// Rational sphere points used, as strings "(s, t)" of the stereographic parameters.
-    pub exact_sphere_parameters: Vec<String>,
-    /// Modular checks: primes and points per component.
-    pub modular_primes: Vec<u64>,
-    pub modular_points_dominant: usize,
-    pub modular_points_vertical: usize,
-    /// The exact proof (see `membership`); `None` only if it could not be built (then `ok` is
-    /// false).
-    pub membership: Option<MembershipProof>,
-    pub ok: bool,
-    /// Failures, if any (one line each).
-    pub failures: Vec<String>,
-}
 
-/// The exact proof that the DV vanishes on V (all components) and is minimal.
-#[derive(Clone, Debug, Serialize)]
-pub struct MembershipProof {
-    pub dominant: DominantProof,
-    pub vertical: VerticalProof,
-    pub surfaces: Vec<SurfaceWitness>,
-    /// Wall time of building and checking this proof.
-    pub seconds: f64,
-}
 
 /// Builds and checks the exact membership proof for the factors of a DV.
 pub fn prove_membership(sys: &DkpSystem, factors: &[MPoly]) -> Result<MembershipProof, String> {

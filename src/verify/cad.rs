@@ -270,7 +270,7 @@ fn same_up_to_constant(p: &UPoly, q: &UPoly) -> bool {
 /// Checks a slice certificate; Ok carries a one-line summary.
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     let schema = get(v, "schema")?.as_str().unwrap_or("");
-    if schema != "rps3/slice/1" {
+    if schema != crate::cert::slice::SLICE_SCHEMA {
         return Err(malformed(format!("schema {schema:?}: only rps3/slice/1 has a checker (rps3/cad/1 sweeps and rps3/cad/2 3D decompositions are descriptions, not certificates: certify a slice with rps3 slice --out)")));
     }
     let om_mode = super::input::read_om(v, "om")?;
@@ -296,6 +296,13 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
 
     // 1. the DV, from its own verified certificate of this mode and design; the slice polynomial
     let dv = verified_dv(v, om_mode, &design)?;
+    // The shape of the rest (every field, no unknown one) is the typed certificate's (`cert::slice`):
+    // the proof steps below read the values.
+    let typed: crate::cert::slice::SliceCertificate = super::input::typed(v, "slice certificate")?;
+    // `rps3 locate` reads the free variables from `vars`: they must be the slice's.
+    if typed.vars != [vars[0].to_string(), vars[1].to_string()] {
+        return Err(invalid(format!("vars must be [{:?}, {:?}] for the fixed {fixed_name}", vars[0], vars[1])));
+    }
     let f = super::input::parse_poly_bounded(get(v, "slice_poly")?.as_str().ok_or_else(|| malformed("bad slice_poly"))?, &vars, "slice_poly")?;
     let r = restrict(&dv, fixed, &sq(&rho));
     if r.is_zero() {

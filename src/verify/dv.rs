@@ -74,7 +74,7 @@ fn bounded_list<'a>(v: &'a Value, what: &str) -> Result<&'a Vec<Value>, VerifyEr
 pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let t = std::time::Instant::now();
     let schema = as_str(field(v, "schema")?, "schema")?;
-    if schema != "rps3/dv/1" {
+    if schema != crate::cert::dv::DV_SCHEMA {
         return Err(mal(format!("unsupported dv schema {schema:?}")));
     }
     let om = super::input::read_om(v, "om")?;
@@ -85,6 +85,9 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     // The design is read from g and h and the model rebuilt from it (`variables_meaning` is
     // text for people and is not read).
     let design = super::input::read_design(v)?;
+    // The shape (every field, no unknown one) is the typed certificate's (`cert::dv`); the
+    // proof steps below read the values.
+    super::input::typed::<crate::cert::dv::DvCertificate>(v, "DV certificate")?;
     let parse = |s: &str, what: &str| super::input::parse_poly_bounded(s, &U, what);
     let poly = parse(as_str(field(v, "poly")?, "poly")?, "poly")?;
     within_dv_limits(&poly, "poly")?;

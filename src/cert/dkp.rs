@@ -1,5 +1,5 @@
-//! The DKP certificate (schema `rps3/dkp/3`; `rps3/dkp/2` is the same without the narrowed centred
-//! leaves `q`, `rps3/dkp/1` also without the narrowed leaves).
+//! The DKP certificate in four unknowns (schema `rps3/dkp/3`; the superseded `rps3/dkp/1` and
+//! `rps3/dkp/2`, without some of the narrowed leaves, are refused by the checker).
 //!
 //! Claim: for the robot (g, h) at joint lengths rho, in operation mode `om`, the rational-form
 //! system F1 = a, F2 = b, F3 = c, N = 0 has exactly `claim.real_solutions` real solutions
@@ -18,10 +18,6 @@
 use serde::{Deserialize, Serialize};
 
 pub const DKP_SCHEMA: &str = "rps3/dkp/3";
-/// The second schema: narrowed leaves (`me`, `m`, `l`, `p`) but no narrowed centred form (`q`).
-pub const DKP_SCHEMA_V2: &str = "rps3/dkp/2";
-/// The first schema: the same certificate without the narrowed leaf kinds (`me`, `m`, `l`, `p`).
-pub const DKP_SCHEMA_V1: &str = "rps3/dkp/1";
 
 /// The equations an exclusion leaf may name, by index. The verifier rebuilds them itself.
 pub const DKP_EQUATIONS: [&str; 8] = [
@@ -95,17 +91,17 @@ pub enum TreeToken {
     /// preconditioner (16 rationals, row by row) misses the box in some coordinate, so the box
     /// holds no solution of the square system.
     ExcludedKrawczyk(Vec<String>),
-    /// `me` (schema 2): the narrowing by N and E (docs/certificates.md) leaves nothing of the box.
+    /// `me`: the narrowing by N and E (docs/certificates.md) leaves nothing of the box.
     NarrowEmpty,
-    /// `m<e>` (schema 2): equation e's natural extension over the narrowed box misses 0.
+    /// `m<e>`: equation e's natural extension over the narrowed box misses 0.
     NarrowExcluded(usize),
-    /// `l<j>` (schema 2): the narrowed box lies inside solution box j.
+    /// `l<j>`: the narrowed box lies inside solution box j.
     NarrowCovered(usize),
-    /// `p<i>:<y1>,..,<y4>,<Y_i1>,..,<Y_i4>` (schema 2): row i of the Krawczyk operator over the
+    /// `p<i>:<y1>,..,<y4>,<Y_i1>,..,<Y_i4>`: row i of the Krawczyk operator over the
     /// narrowed box, with center y (a point of the narrowed box) and preconditioner row Y_i,
     /// misses the narrowed box's coordinate i.
     NarrowKrawczyk(usize, Vec<String>),
-    /// `q<e>:<m1>,..,<m4>` (schema 3): the centred form of equation e at the point m,
+    /// `q<e>:<m1>,..,<m4>`: the centred form of equation e at the point m,
     /// e(m) + sum_i de/dx_i(H) (X_i - m_i) with X the narrowed box and H the hull of X and m,
     /// misses 0.
     NarrowCentred(usize, Vec<String>),

@@ -1,5 +1,4 @@
-//! The reduced DKP certificate (schemas `rps3/dkp/4` and `rps3/dkp/5`), from the search in two
-//! unknowns.
+//! The reduced DKP certificate (schema `rps3/dkp/5`), from the search in two unknowns.
 //!
 //! Claim: as for `rps3/dkp/3`, the system F1 = a, F2 = b, F3 = c, N = 0 has exactly
 //! `claim.real_solutions` real solutions (`claim.poses` = half).
@@ -14,25 +13,23 @@
 //! `l<j>` inside solution box j); each solution box passes the Krawczyk test and lies in the open
 //! region; the boxes are disjoint; real_solutions = 4 x boxes.
 //!
-//! Schema 5 is schema 4 with a shorter tree: one string of tokens separated by single spaces
-//! (instead of an array of strings), and a token may leave out a point that is the exact midpoint
-//! of its box (`s<d>` splits at the midpoint of coordinate d, `h<k>` / `c<k>` expand at the box's
-//! midpoint, `n:<Y11>,<Y12>,<Y21>,<Y22>` is Krawczyk at the midpoint; in the line tree `s`, `c`
-//! and `n:<y>`). Most boxes of a bisection are such: writing and reading the certificate costs
-//! about half as much. The checker accepts both schemas.
+//! The tree is one string of tokens separated by single spaces, and a token may leave out a point
+//! that is the exact midpoint of its box (`s<d>` splits at the midpoint of coordinate d, `h<k>` /
+//! `c<k>` expand at the box's midpoint, `n:<Y11>,<Y12>,<Y21>,<Y22>` is Krawczyk at the midpoint;
+//! in the line tree `s`, `c` and `n:<y>`). Most boxes of a bisection are such: writing and reading
+//! the certificate costs about half as much as writing every point out. (The superseded
+//! `rps3/dkp/4` wrote the tree as an array of full tokens; the checker refuses it.)
 
 use serde::{Deserialize, Serialize};
 
-pub const DKP_SCHEMA_V4: &str = "rps3/dkp/4";
-/// Schema 5: the same proof with the tree as one string and midpoint abbreviations.
+/// Schema 5: the tree as one string, with midpoint abbreviations.
 pub const DKP_SCHEMA_V5: &str = "rps3/dkp/5";
 
-/// The tokens of a tree: a JSON array (schema 4) or one space-separated string (schema 5).
+/// The tokens of a tree: one space-separated string.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum TreeTokens {
     Joined(String),
-    List(Vec<String>),
 }
 
 impl TreeTokens {
@@ -42,14 +39,12 @@ impl TreeTokens {
         match self {
             TreeTokens::Joined(s) if s.is_empty() => Vec::new(),
             TreeTokens::Joined(s) => s.split(' ').collect(),
-            TreeTokens::List(v) => v.iter().map(String::as_str).collect(),
         }
     }
     pub fn len(&self) -> usize {
         match self {
             TreeTokens::Joined(s) if s.is_empty() => 0,
             TreeTokens::Joined(s) => s.split(' ').count(),
-            TreeTokens::List(v) => v.len(),
         }
     }
     pub fn is_empty(&self) -> bool {

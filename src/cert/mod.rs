@@ -6,7 +6,7 @@ pub mod dkp;
 pub mod dkp_reduced;
 
 pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
-pub use dkp_reduced::{DkpCert, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V4, DKP_SCHEMA_V5};
+pub use dkp_reduced::{DkpCert, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V5};
 
 use serde::{de::DeserializeOwned, Serialize};
 use std::path::Path;

@@ -13,7 +13,7 @@ use super::compiled::{Box4, NV};
 use super::system::SearchSystem;
 use crate::interval::F64I;
 
-/// Number of passes of the narrowing (part of the certificate schema rps3/dkp/2).
+/// Number of passes of the narrowing (part of the certificate schema rps3/dkp/3).
 pub const NARROW_PASSES: usize = 2;
 
 /// The narrowed box, and for each coordinate whether its solutions avoid a neighbourhood of 0

@@ -1,4 +1,4 @@
-//! The exact two-unknown form of the DKP of one operation mode (certificate schemas rps3/dkp/4 and 5).
+//! The exact two-unknown form of the DKP of one operation mode (certificate schema rps3/dkp/5).
 //!
 //! Why: the search system (G1 - a, E, G3 - c, N) has a structure that removes two dimensions and
 //! all sign branches. Name the three quaternion unknowns by their role: `u` is the one the

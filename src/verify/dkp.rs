@@ -1,45 +1,72 @@
-//! Independent verification of DKP certificates (schemas `rps3/dkp/1`, `/2` and `/3`, see
+//! Independent verification of DKP certificates in four unknowns (schema `rps3/dkp/3`, see
 //! `crate::cert::dkp` and docs/certificates.md).
 //!
 //! The checker rebuilds the equations from (g, h, rho) with `crate::robot`, proves the leg-sum
 //! identity it relies on by exact reduction modulo N, encloses c = d sqrt3 / 6 with its own
-//! integer square root, and re-runs every test with its own evaluation code: first in f64
-//! outward-rounded intervals (fast), and where that does not decide, in exact rational interval
-//! arithmetic (`super::exact`, a second big-number library). Nothing from `crate::solve` is used.
+//! integer square root, and re-runs every test with its own evaluation code, one formula for
+//! three arithmetics ([`Forms`] over `exact::Enclosure`): first in outward-rounded f64 intervals
+//! (fast); where that does not decide, in outward-rounded MPFR intervals at a precision taken from
+//! the certificate's own numbers (`exact::mpfr_precision`); and only where that does not decide
+//! either, in exact rational interval arithmetic (`super::exact`, a second big-number library).
+//! Nothing from `crate::solve` is used.
 //!
-//! Bounded work: the tree's depth and length and the number of solution boxes are limited (the
-//! `MAX_*` constants below, refused as malformed beyond them); every number is one the file writes
-//! (at most `input::MAX_DIGITS` digits), so the stack of pending boxes is at most the depth times
-//! one box. [`Subject`] reads what a DKP certificate is about (design, mode, joint lengths)
-//! strictly, for both DKP checkers.
+//! Bounded work: the tree's depth and length, the number of solution boxes and the number of
+//! tests that need MPFR or exact arithmetic are limited (the `MAX_*` constants below, refused as
+//! malformed beyond them); every number is one the file writes (at most `input::MAX_DIGITS`
+//! digits), so the stack of pending boxes is at most the depth times one box. [`Subject`] reads
+//! what a DKP certificate is about (design, mode, joint lengths) strictly, for both DKP checkers.
+//! The superseded schemas `rps3/dkp/1`, `/2` and `/4` are refused by name ([`superseded`]).
 
-use super::exact::{f64_of, f64_outer, from_rug, parse_q, sqrt3_enclosure, sqrt_bounds_bits, QI};
+use super::exact::{from_rug, mpfr_precision, parse_q, sqrt3_enclosure, Enclosure, Passes, QI};
 use super::input::{design_text, parse_rational};
 use super::VerifyError;
-use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA, DKP_SCHEMA_V1, DKP_SCHEMA_V2};
-use crate::interval::F64I;
+use crate::cert::dkp::{DkpCertificate, TreeToken, DKP_SCHEMA};
+use crate::cert::DKP_SCHEMA_V5;
+use crate::interval::{MpfrI, F64I};
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design, Om};
 use num_rational::BigRational;
-use num_traits::{One, Signed, Zero};
-use std::cell::Cell;
+use num_traits::{One, Zero};
 
 const NV: usize = 4;
 
-/// Deepest split of the tree. Measured: 40 (certs/, schema 1), 31 (`rps3 solve --four-unknowns`
-/// on the 402 points of tests/data/dkp_points.csv x 2 OMs), 58 (near-singular joint positions of
-/// the rho1 = 3 slice), 110 (a schema-1 cell certificate in certs/slice_rho1_3_om2.json).
+/// The square system of the Krawczyk tests, as indices into the equations: (G1 - a, E, G3 - c,
+/// N). It has the zeros of (F1 - a, F2 - b, F3 - c, N): on N = E = 0 the substitutions that make
+/// G_k from F_k are identities, and E = F1 + 2 F2 - (a + 2b) mod N.
+const KRAW: [usize; NV] = [5, 4, 7, 3];
+
+/// Deepest split of the tree. Measured: 40 (certs/), 31 (`rps3 solve --four-unknowns` on the 402
+/// points of tests/data/dkp_points.csv x 2 OMs), 58 (near-singular joint positions of the
+/// rho1 = 3 slice).
 pub const MAX_TREE_DEPTH: usize = 512;
-/// Most tree tokens. Measured: 4,807 (certs/), 9,223 (the 402 points), 37,167 (a schema-1 cell
-/// certificate of certs/slice_rho1_3_om2.json).
+/// Most tree tokens. Measured: 4,807 (certs/), 9,223 (the 402 points), 14,500 (next to the OM1
+/// DV, tests/solve_highprec.rs).
 pub const MAX_TREE_TOKENS: usize = 200_000;
 /// Most solution boxes (the checks pair them: quadratic). At most 16 real solutions exist in a
 /// mode (Table 1 has 16).
 pub const MAX_SOLUTIONS: usize = 64;
-/// Most tests that f64 does not decide and the exact arithmetic must: about 4 ms each at
-/// ordinary joint lengths, 15 ms with 400-digit ones (f64 decides every test of the committed and
-/// the 1,600 measured certificates; the MPFR stage's certificates near the OM1 DV need 402).
-pub const MAX_EXACT_TESTS: usize = 600;
+/// Most tests that f64 does not decide and MPFR must (see docs/trust.md for the measured times).
+pub const MAX_MPFR_TESTS: usize = 2_000;
+/// Most tests that neither f64 nor MPFR decides and the exact arithmetic must.
+pub const MAX_EXACT_TESTS: usize = 100;
+
+/// The DKP schemas no checker reads any more, each with the schema that replaced it.
+const SUPERSEDED: [(&str, &str); 3] = [("rps3/dkp/1", DKP_SCHEMA), ("rps3/dkp/2", DKP_SCHEMA), ("rps3/dkp/4", DKP_SCHEMA_V5)];
+
+/// The refusal of a superseded DKP schema (exit 2), None for any other schema.
+pub fn superseded(schema: &str) -> Option<VerifyError> {
+    SUPERSEDED.iter().find(|(old, _)| *old == schema).map(|(old, new)| malformed(format!("{old} is a superseded schema; re-solve to get {new}")))
+}
+
+/// The certificate's `schema` must be `want`: a superseded one is refused by name, any other as
+/// not this kind.
+pub(super) fn expect_schema(schema: Option<&str>, want: &str) -> Result<(), VerifyError> {
+    match schema {
+        Some(s) if s == want => Ok(()),
+        Some(s) => Err(superseded(s).unwrap_or_else(|| malformed(format!("schema {s:?} is not {want:?}")))),
+        None => Err(malformed("no \"schema\" field")),
+    }
+}
 
 /// What a DKP certificate is about, read strictly from its header: the design (g, h exact
 /// positive rationals written as "p" or "p/q"), the mode (1 or 2) with its unknowns, and the
@@ -90,25 +117,15 @@ fn invalid(m: impl Into<String>) -> VerifyError {
     VerifyError::Invalid(m.into())
 }
 
-/// One equation: polynomial terms (exact) minus an interval constant.
+/// One equation, exact: polynomial terms minus an interval constant.
 struct Equation {
     terms: Vec<([u32; NV], BigRational)>,
     minus: QI,
-    // f64 copies for the fast path
-    fterms: Vec<([u32; NV], F64I)>,
-    fminus: F64I,
 }
 
 impl Equation {
     fn new(p: &MPoly, minus: QI) -> Equation {
-        let terms: Vec<([u32; NV], BigRational)> =
-            p.terms().map(|(e, c)| ([e[0], e[1], e[2], e[3]], from_rug(c))).collect();
-        Equation::from_terms(terms, minus)
-    }
-    fn from_terms(terms: Vec<([u32; NV], BigRational)>, minus: QI) -> Equation {
-        let fterms = terms.iter().map(|(e, c)| (*e, f64_of(c))).collect();
-        let fminus = f64_outer(&minus);
-        Equation { terms, minus, fterms, fminus }
+        Equation { terms: p.terms().map(|(e, c)| ([e[0], e[1], e[2], e[3]], from_rug(c))).collect(), minus }
     }
     fn derivative(&self, var: usize) -> Equation {
         let mut terms = Vec::new();
@@ -119,65 +136,51 @@ impl Equation {
                 terms.push((e2, c * BigRational::from_integer(e[var].into())));
             }
         }
-        Equation::from_terms(terms, QI::point(BigRational::zero()))
-    }
-    fn eval_f64(&self, bx: &[F64I; NV]) -> F64I {
-        let mut acc = F64I::ZERO;
-        for (e, c) in &self.fterms {
-            let mut v = *c;
-            for i in 0..NV {
-                if e[i] > 0 {
-                    v = v.mul(bx[i].powi(e[i]));
-                }
-            }
-            acc = acc.add(v);
-        }
-        acc.sub(self.fminus)
-    }
-    fn eval_exact(&self, bx: &[QI; NV]) -> QI {
-        let mut acc = QI::point(BigRational::zero());
-        for (e, c) in &self.terms {
-            let mut v = QI::point(c.clone());
-            for i in 0..NV {
-                if e[i] > 0 {
-                    v = v.mul(&bx[i].powi(e[i]));
-                }
-            }
-            acc = acc.add(&v);
-        }
-        acc.sub(&self.minus)
+        Equation { terms, minus: QI::point(BigRational::zero()) }
     }
 }
 
-/// The rebuilt instance: five equations and the Jacobian rows of the first four.
+/// An equation enclosed in the arithmetic I.
+struct Form<I> {
+    terms: Vec<([u32; NV], I)>,
+    minus: I,
+}
+
+impl<I: Enclosure> Form<I> {
+    fn of(eq: &Equation, ctx: &I::Ctx) -> Form<I> {
+        Form { terms: eq.terms.iter().map(|(e, c)| (*e, I::of(c, ctx))).collect(), minus: I::of_interval(&eq.minus, ctx) }
+    }
+    /// The natural interval extension over the box x.
+    fn eval(&self, x: &[I; NV]) -> I {
+        let mut acc: Option<I> = None;
+        for (e, c) in &self.terms {
+            let mut monomial: Option<I> = None;
+            for i in (0..NV).filter(|&i| e[i] > 0) {
+                let p = x[i].powi(e[i]);
+                monomial = Some(match monomial {
+                    None => p,
+                    Some(m) => m.mul(&p),
+                });
+            }
+            let t = monomial.map_or_else(|| c.clone(), |m| m.scale_by(c));
+            acc = Some(match acc {
+                None => t,
+                Some(a) => a.add(&t),
+            });
+        }
+        acc.map_or_else(|| self.minus.neg(), |a| a.sub(&self.minus))
+    }
+}
+
+/// The rebuilt instance, exact: eight equations (docs: `DKP_EQUATIONS`), their gradients, and
+/// Q(q) - (a + 2b) (E = 3 z^2 + qrest, so 3 z^2 = -qrest on solutions: the narrowing of z).
 struct Instance {
     eqs: Vec<Equation>,
-    /// The square system of the Krawczyk tests, as indices into `eqs`: (F1 - a, F2 - b, F3 - c, N)
-    /// in schemas 1 and 2, (G1 - a, E, G3 - c, N) in schema 3 (the same zeros: on N = E = 0 the
-    /// substitutions that make G_k from F_k are identities, and E = F1 + 2 F2 - (a + 2b) mod N).
-    kraw: [usize; NV],
     grads: Vec<Vec<Equation>>,
-    /// Q(q) - (a + 2b): E = 3 z^2 + qrest, so 3 z^2 = -qrest on solutions (narrowing of z).
     qrest: Equation,
-    /// How many tests needed the exact arithmetic (f64 did not decide).
-    exact_runs: Cell<usize>,
 }
 
-impl Instance {
-    /// Runs a test in exact arithmetic, counted against [`MAX_EXACT_TESTS`].
-    fn exact<T>(&self, test: impl FnOnce() -> T) -> T {
-        self.exact_runs.set(self.exact_runs.get() + 1);
-        test()
-    }
-    fn within_budget(&self) -> Result<(), VerifyError> {
-        if self.exact_runs.get() > MAX_EXACT_TESTS {
-            return Err(malformed(format!("more than {MAX_EXACT_TESTS} tests need exact arithmetic (f64 does not decide them): above the limit")));
-        }
-        Ok(())
-    }
-}
-
-fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3], kraw: [usize; NV]) -> Result<Instance, VerifyError> {
+fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3]) -> Result<Instance, VerifyError> {
     let sys = dkp_system(design, om);
     // The leg-sum identity: F1 + 2 F2 - 3 z^2 - Q(q) is 0 modulo N (exact reduction).
     let mut z2 = MPoly::zero(NV);
@@ -196,8 +199,8 @@ fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3], kraw: [usiz
     let c = s3.scale(&(d / six));
     let e = &z2 + &sys.sum_q;
     let ab2 = &a + &b * &two;
-    // Schema 2's G_k = F_k reduced modulo N (q2^2 -> 1 - the other squares) and the leg-sum
-    // identity (z^2 -> ((a + 2b) - Q) / 3): equal to F_k on every solution.
+    // G_k = F_k reduced modulo N (q2^2 -> 1 - the other squares) and the leg-sum identity
+    // (z^2 -> ((a + 2b) - Q) / 3): equal to F_k on every solution.
     let ab2_rug = rug::Rational::from(&rug::Rational::from(&rho[0] * &rho[0]) + rug::Rational::from(&rho[1] * &rho[1]) + rug::Rational::from(&rho[2] * &rho[2]));
     let z2_image = {
         let q = crate::robot::reduce_mod_unit(&sys.sum_q, om);
@@ -216,27 +219,183 @@ fn build_instance(design: &Design, om: Om, rho: &[rug::Rational; 3], kraw: [usiz
         Equation::new(&g[2], c),
     ];
     let grads = eqs.iter().map(|q| (0..NV).map(|j| q.derivative(j)).collect()).collect();
-    let qrest = Equation::new(&sys.sum_q, QI::point(ab2.clone()));
-    Ok(Instance { eqs, kraw, grads, qrest, exact_runs: Cell::new(0) })
+    let qrest = Equation::new(&sys.sum_q, QI::point(ab2));
+    Ok(Instance { eqs, grads, qrest })
 }
 
-/// A box with both exact and f64 (outward) forms.
-#[derive(Clone)]
-struct VBox {
-    q: [QI; NV],
-    f: [F64I; NV],
+/// The instance enclosed in one arithmetic.
+struct Forms<I: Enclosure> {
+    ctx: I::Ctx,
+    eqs: Vec<Form<I>>,
+    grads: Vec<Vec<Form<I>>>,
+    qrest: Form<I>,
+    zero: I,
+    one: I,
+    third: I,
 }
 
-impl VBox {
-    fn new(q: [QI; NV]) -> VBox {
-        let f = std::array::from_fn(|i| f64_outer(&q[i]));
-        VBox { q, f }
+impl<I: Enclosure> Forms<I> {
+    fn of(inst: &Instance, ctx: I::Ctx) -> Forms<I> {
+        let q = |n: i64, d: i64| I::of(&BigRational::new(n.into(), d.into()), &ctx);
+        Forms {
+            eqs: inst.eqs.iter().map(|e| Form::of(e, &ctx)).collect(),
+            grads: inst.grads.iter().map(|g| g.iter().map(|e| Form::of(e, &ctx)).collect()).collect(),
+            qrest: Form::of(&inst.qrest, &ctx),
+            zero: q(0, 1),
+            one: q(1, 1),
+            third: q(1, 3),
+            ctx,
+        }
     }
-    fn inside(&self, o: &VBox) -> bool {
-        (0..NV).all(|i| self.q[i].subset_of(&o.q[i]))
+    fn point(&self, y: &[BigRational; NV]) -> [I; NV] {
+        std::array::from_fn(|d| I::of(&y[d], &self.ctx))
     }
-    fn interiors_meet(&self, o: &VBox) -> bool {
-        (0..NV).all(|i| self.q[i].lo < o.q[i].hi && o.q[i].lo < self.q[i].hi)
+    /// The centred form e(m) + sum_d de/dx_d(H) (X_d - m_d), H the hull of X and m (the mean
+    /// value theorem holds on H, which holds every segment from m to a point of X).
+    fn centred(&self, e: usize, x: &[I; NV], m: &[I; NV]) -> I {
+        let h: [I; NV] = std::array::from_fn(|d| x[d].hull(&m[d]));
+        let mut acc = self.eqs[e].eval(m);
+        for d in 0..NV {
+            acc = acc.add(&self.grads[e][d].eval(&h).mul(&x[d].sub(&m[d])));
+        }
+        acc
+    }
+    /// F(y) and J(X) of the Krawczyk system.
+    fn krawczyk_parts(&self, x: &[I; NV], y: &[I; NV]) -> ([I; NV], [[I; NV]; NV]) {
+        (KRAW.map(|k| self.eqs[k].eval(y)), KRAW.map(|k| std::array::from_fn(|j| self.grads[k][j].eval(x))))
+    }
+    /// Row i of the Krawczyk operator y - Y F(y) + (I - Y J(X)) (X - y), Y's row i = `row`.
+    fn krawczyk_row(&self, x: &[I; NV], y: &[I; NV], (fy, jx): &([I; NV], [[I; NV]; NV]), row: &[I; NV], i: usize) -> I {
+        let mut acc = y[i].clone();
+        for k in 0..NV {
+            acc = acc.sub(&fy[k].scale_by(&row[k]));
+        }
+        for j in 0..NV {
+            let mut m = if i == j { self.one.clone() } else { self.zero.clone() };
+            for k in 0..NV {
+                m = m.sub(&jx[k][j].scale_by(&row[k]));
+            }
+            acc = acc.add(&m.mul(&x[j].sub(&y[j])));
+        }
+        acc
+    }
+    /// The Krawczyk image of X with center y and preconditioner Y.
+    fn krawczyk(&self, x: &[I; NV], y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> [I; NV] {
+        let y = self.point(y);
+        let parts = self.krawczyk_parts(x, &y);
+        std::array::from_fn(|i| self.krawczyk_row(x, &y, &parts, &self.point(&yy[i]), i))
+    }
+    /// The narrowing (docs/certificates.md): `NARROW_PASSES` passes, each narrowing z by E, then
+    /// q_1, q_2, q_3 (the three quaternion unknowns, in order) by N, each with the others as
+    /// narrowed so far. Every real solution in a box lies in its narrowing; None: no solution.
+    fn narrow(&self, x: &[I; NV], bits: u64) -> Option<[I; NV]> {
+        let mut b = x.clone();
+        for _ in 0..NARROW_PASSES {
+            let t = self.qrest.eval(&b).neg().scale_by(&self.third);
+            b[0] = signed_sqrt_cut(&b[0], &t, bits)?;
+            for i in 1..NV {
+                let mut t = self.one.clone();
+                for j in (1..NV).filter(|&j| j != i) {
+                    t = t.sub(&b[j].powi(2));
+                }
+                b[i] = signed_sqrt_cut(&b[i], &t, bits)?;
+            }
+        }
+        Some(b)
+    }
+}
+
+/// Passes of the narrowing (docs/certificates.md).
+const NARROW_PASSES: usize = 2;
+
+/// x intersected with {v : v^2 in t} (the hull of the two signed pieces).
+fn signed_sqrt_cut<I: Enclosure>(x: &I, t: &I, bits: u64) -> Option<I> {
+    let s = t.sqrt(bits)?;
+    match (x.intersect(&s), x.intersect(&s.neg())) {
+        (Some(p), Some(n)) => Some(p.hull(&n)),
+        (p, n) => p.or(n),
+    }
+}
+
+/// What a leaf of the tree (or a solution box) claims of its box, with the exact data of its
+/// token.
+enum Test<'a> {
+    /// `x<e>`: equation e's natural extension misses 0.
+    Natural(usize),
+    /// `c<e>`: its centred form at the box's midpoint m misses 0.
+    Centred(usize, [BigRational; NV]),
+    /// `n:..`: the Krawczyk operator with center the midpoint y misses the box in a coordinate.
+    KrawczykMisses([BigRational; NV], [[BigRational; NV]; NV]),
+    /// A solution box: the Krawczyk image with center y lies in the box's interior.
+    KrawczykInside([BigRational; NV], [[BigRational; NV]; NV]),
+    /// The narrowed leaves: the narrowing is empty or passes the test.
+    Narrowed(AfterNarrowing<'a>),
+}
+
+enum AfterNarrowing<'a> {
+    /// `me`: nothing of the box is left.
+    Empty,
+    /// `m<e>`: equation e's natural extension misses 0.
+    Natural(usize),
+    /// `l<j>`: the narrowed box lies in solution box j.
+    Within(&'a [QI; NV]),
+    /// `p<i>:..`: row i of the Krawczyk operator with center y (in the narrowed box) misses the
+    /// narrowed box's coordinate i.
+    KrawczykRow(usize, [BigRational; NV], [BigRational; NV]),
+    /// `q<e>:..`: the centred form at m misses 0.
+    Centred(usize, [BigRational; NV]),
+}
+
+/// Whether the test holds on `b`, an enclosure in I of the exact box `exact`.
+fn holds<I: Enclosure>(f: &Forms<I>, b: &[I; NV], exact: &[QI; NV], t: &Test) -> bool {
+    match t {
+        Test::Natural(e) => !f.eqs[*e].eval(b).contains_zero(),
+        Test::Centred(e, m) => !f.centred(*e, b, &f.point(m)).contains_zero(),
+        Test::KrawczykMisses(y, yy) => f.krawczyk(b, y, yy).iter().zip(b).any(|(k, x)| k.misses(x)),
+        Test::KrawczykInside(y, yy) => f.krawczyk(b, y, yy).iter().zip(exact).all(|(k, x)| k.interior_of_exact(x)),
+        Test::Narrowed(after) => {
+            // square roots to 128 bits beyond the box's own resolution (its endpoints'
+            // denominators): at least as tight as the producer's high-precision stage
+            let bits = 128 + exact.iter().map(|q| q.lo.denom().bits().max(q.hi.denom().bits())).max().unwrap_or(0);
+            let Some(n) = f.narrow(b, bits) else { return true };
+            match after {
+                AfterNarrowing::Empty => false,
+                AfterNarrowing::Natural(e) => !f.eqs[*e].eval(&n).contains_zero(),
+                AfterNarrowing::Within(s) => n.iter().zip(s.iter()).all(|(x, s)| x.within_exact(s)),
+                AfterNarrowing::KrawczykRow(i, y, row) => {
+                    let y = f.point(y);
+                    y.iter().zip(&n).all(|(y, x)| y.within(x)) && {
+                        let parts = f.krawczyk_parts(&n, &y);
+                        f.krawczyk_row(&n, &y, &parts, &f.point(row), *i).misses(&n[*i])
+                    }
+                }
+                AfterNarrowing::Centred(e, m) => !f.centred(*e, &n, &f.point(m)).contains_zero(),
+            }
+        }
+    }
+}
+
+/// The tests in three arithmetics: f64 first, MPFR where f64 does not decide, exact where MPFR
+/// does not either.
+struct Checker {
+    fast: Forms<F64I>,
+    mpfr: Forms<MpfrI>,
+    exact: Forms<QI>,
+    passes: Passes,
+}
+
+impl Checker {
+    fn new(inst: &Instance, prec: u32) -> Checker {
+        Checker { fast: Forms::of(inst, ()), mpfr: Forms::of(inst, prec), exact: Forms::of(inst, ()), passes: Passes::new(MAX_MPFR_TESTS, MAX_EXACT_TESTS) }
+    }
+    /// Whether the test holds on the box; Malformed beyond the MPFR or exact budget.
+    fn decide(&mut self, b: &[QI; NV], t: &Test) -> Result<bool, VerifyError> {
+        let (fast, mpfr, exact) = (&self.fast, &self.mpfr, &self.exact);
+        self.passes.decide(
+            || holds(fast, &b.each_ref().map(|x| F64I::of_interval(x, &())), b, t),
+            || holds(mpfr, &b.each_ref().map(|x| MpfrI::of_interval(x, &mpfr.ctx)), b, t),
+            || holds(exact, b, b, t),
+        )
     }
 }
 
@@ -249,275 +408,21 @@ fn parse_pair(p: &[String; 2], what: &str) -> Result<QI, VerifyError> {
     Ok(QI::new(lo, hi))
 }
 
-/// Passes of the narrowing of schema 2 (docs/certificates.md): each pass narrows z by E, then
-/// q_1, q_2, q_3 (the three quaternion unknowns, in order) by N, each with the others as narrowed
-/// so far. Every real solution in a box lies in its narrowing.
-const NARROW_PASSES: usize = 2;
-
-/// x intersected with {v : v^2 in t} (hull of the two signed pieces), f64 outward.
-fn signed_sqrt_cut_f64(x: F64I, t: F64I) -> Option<F64I> {
-    let s = t.sqrt()?;
-    match (x.intersect(s), x.intersect(s.neg())) {
-        (Some(p), Some(n)) => Some(p.hull(n)),
-        (Some(p), None) => Some(p),
-        (None, Some(n)) => Some(n),
-        (None, None) => None,
-    }
+fn parse_numbers<const N: usize>(v: &[String]) -> Result<[BigRational; N], VerifyError> {
+    let v: Vec<BigRational> = v.iter().map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
+    v.try_into().map_err(|_| malformed(format!("expected {N} numbers")))
 }
 
-/// The same, exact: sqrt enclosed by `sqrt_bounds`.
-fn signed_sqrt_cut_exact(x: &QI, t: &QI, bits: u64) -> Option<QI> {
-    if t.hi.is_negative() {
-        return None;
-    }
-    let lo_sq = if t.lo.is_positive() { t.lo.clone() } else { BigRational::zero() };
-    let s = QI::new(sqrt_bounds_bits(&lo_sq, bits).0, sqrt_bounds_bits(&t.hi, bits).1);
-    let cut = |a: &BigRational, b: &BigRational| -> Option<QI> {
-        let lo = if x.lo > *a { x.lo.clone() } else { a.clone() };
-        let hi = if x.hi < *b { x.hi.clone() } else { b.clone() };
-        if lo <= hi { Some(QI::new(lo, hi)) } else { None }
-    };
-    let pos = cut(&s.lo, &s.hi);
-    let neg = cut(&-s.hi.clone(), &-s.lo.clone());
-    match (pos, neg) {
-        (Some(p), Some(n)) => Some(QI::new(n.lo, p.hi)),
-        (Some(p), None) => Some(p),
-        (None, Some(n)) => Some(n),
-        (None, None) => None,
-    }
+fn matrix(v: &[BigRational]) -> [[BigRational; NV]; NV] {
+    std::array::from_fn(|i| std::array::from_fn(|j| v[NV * i + j].clone()))
 }
 
-fn narrow_f64(inst: &Instance, b: &[F64I; NV]) -> Option<[F64I; NV]> {
-    let mut b = *b;
-    for _ in 0..NARROW_PASSES {
-        let t = inst.qrest.eval_f64(&b).neg().div_pos(3.0);
-        b[0] = signed_sqrt_cut_f64(b[0], t)?;
-        for i in 1..NV {
-            let mut t = F64I::ONE;
-            for j in 1..NV {
-                if j != i {
-                    t = t.sub(b[j].sqr());
-                }
-            }
-            b[i] = signed_sqrt_cut_f64(b[i], t)?;
-        }
-    }
-    Some(b)
+fn inside(a: &[QI; NV], o: &[QI; NV]) -> bool {
+    (0..NV).all(|i| a[i].subset_of(&o[i]))
 }
 
-fn narrow_exact(inst: &Instance, b: &[QI; NV]) -> Option<[QI; NV]> {
-    // square roots to 128 bits beyond the box's own resolution (its endpoints' denominators):
-    // at least as tight as the producer's high-precision stage
-    let bits = 128 + b.iter().map(|q| q.lo.denom().bits().max(q.hi.denom().bits())).max().unwrap_or(0);
-    let mut b = b.clone();
-    let three = BigRational::from_integer(3.into());
-    let one = QI::point(BigRational::one());
-    for _ in 0..NARROW_PASSES {
-        let r = inst.qrest.eval_exact(&b);
-        let t = QI::new(-r.hi / &three, -r.lo / &three);
-        b[0] = signed_sqrt_cut_exact(&b[0], &t, bits)?;
-        for i in 1..NV {
-            let mut t = one.clone();
-            for j in 1..NV {
-                if j != i {
-                    t = t.sub(&b[j].powi(2));
-                }
-            }
-            b[i] = signed_sqrt_cut_exact(&b[i], &t, bits)?;
-        }
-    }
-    Some(b)
-}
-
-/// An f64 interval as an exact rational interval.
-fn q_of_f64(x: F64I) -> Option<QI> {
-    Some(QI::new(BigRational::from_float(x.lo)?, BigRational::from_float(x.hi)?))
-}
-
-/// Schema 2 leaves: the box's narrowing (f64 first, then exact) passes `test_f64` / `test_exact`,
-/// or is empty.
-fn narrowed_leaf_holds(
-    inst: &Instance,
-    b: &VBox,
-    test_f64: impl Fn(&[F64I; NV]) -> bool,
-    test_exact: impl Fn(&[QI; NV]) -> bool,
-) -> bool {
-    match narrow_f64(inst, &b.f) {
-        None => return true,
-        Some(nf) => {
-            if test_f64(&nf) {
-                return true;
-            }
-        }
-    }
-    inst.exact(|| match narrow_exact(inst, &b.q) {
-        None => true,
-        Some(nq) => test_exact(&nq),
-    })
-}
-
-/// Row `i` of the Krawczyk operator over the box `bf` (which must hold the center `y`) misses
-/// `bf`'s coordinate i (f64 outward).
-fn krawczyk_row_misses_f64(inst: &Instance, bf: &[F64I; NV], y: &[BigRational; NV], row: &[BigRational; NV], i: usize) -> bool {
-    let yq: Vec<F64I> = y.iter().map(f64_of).collect();
-    let yb: [F64I; NV] = std::array::from_fn(|d| yq[d]);
-    let inside = (0..NV).all(|d| bf[d].lo <= yq[d].lo && yq[d].hi <= bf[d].hi);
-    if !inside {
-        return false;
-    }
-    let rf: Vec<F64I> = row.iter().map(f64_of).collect();
-    let mut acc = yq[i];
-    for k in 0..NV {
-        acc = acc.sub(rf[k].mul(inst.eqs[inst.kraw[k]].eval_f64(&yb)));
-    }
-    for j in 0..NV {
-        let mut m = if i == j { F64I::ONE } else { F64I::ZERO };
-        for k in 0..NV {
-            m = m.sub(rf[k].mul(inst.grads[inst.kraw[k]][j].eval_f64(bf)));
-        }
-        acc = acc.add(m.mul(bf[j].sub(yq[j])));
-    }
-    acc.hi < bf[i].lo || acc.lo > bf[i].hi
-}
-
-/// The same in exact arithmetic.
-fn krawczyk_row_misses_exact(inst: &Instance, bq: &[QI; NV], y: &[BigRational; NV], row: &[BigRational; NV], i: usize) -> bool {
-    if !(0..NV).all(|d| bq[d].lo <= y[d] && y[d] <= bq[d].hi) {
-        return false;
-    }
-    let yq: [QI; NV] = std::array::from_fn(|d| QI::point(y[d].clone()));
-    let mut acc = yq[i].clone();
-    for k in 0..NV {
-        acc = acc.sub(&inst.eqs[inst.kraw[k]].eval_exact(&yq).scale(&row[k]));
-    }
-    for j in 0..NV {
-        let mut m = QI::point(if i == j { BigRational::one() } else { BigRational::zero() });
-        for k in 0..NV {
-            m = m.sub(&inst.grads[inst.kraw[k]][j].eval_exact(bq).scale(&row[k]));
-        }
-        acc = acc.add(&m.mul(&bq[j].sub(&yq[j])));
-    }
-    acc.hi < bq[i].lo || acc.lo > bq[i].hi
-}
-
-/// The centred form e(m) + sum_i de/dx_i(H) (X_i - m_i), H the hull of X and m (the mean value
-/// theorem holds on H, which holds every segment from m to a point of X), misses 0 (f64 outward).
-fn centred_misses_f64(eq: &Equation, grads: &[Equation], x: &[F64I; NV], m: &[BigRational; NV]) -> bool {
-    let mf: [F64I; NV] = std::array::from_fn(|d| f64_of(&m[d]));
-    let h: [F64I; NV] = std::array::from_fn(|d| x[d].hull(mf[d]));
-    let mut acc = eq.eval_f64(&mf);
-    for d in 0..NV {
-        acc = acc.add(grads[d].eval_f64(&h).mul(x[d].sub(mf[d])));
-    }
-    !acc.contains_zero()
-}
-
-/// The same in exact arithmetic.
-fn centred_misses_exact(eq: &Equation, grads: &[Equation], x: &[QI; NV], m: &[BigRational; NV]) -> bool {
-    let mq: [QI; NV] = std::array::from_fn(|d| QI::point(m[d].clone()));
-    let h: [QI; NV] = std::array::from_fn(|d| {
-        let lo = if m[d] < x[d].lo { m[d].clone() } else { x[d].lo.clone() };
-        let hi = if m[d] > x[d].hi { m[d].clone() } else { x[d].hi.clone() };
-        QI::new(lo, hi)
-    });
-    let mut acc = eq.eval_exact(&mq);
-    for d in 0..NV {
-        acc = acc.add(&grads[d].eval_exact(&h).mul(&x[d].sub(&mq[d])));
-    }
-    !acc.contains_zero()
-}
-
-/// Natural extension misses 0 (fast path, then exact).
-fn excludes(inst: &Instance, eq: &Equation, b: &VBox) -> bool {
-    !eq.eval_f64(&b.f).contains_zero() || inst.exact(|| !eq.eval_exact(&b.q).contains_zero())
-}
-
-/// Centred form at the exact midpoint misses 0 (fast path, then exact).
-fn excludes_centred(inst: &Instance, eq: &Equation, grads: &[Equation], b: &VBox) -> bool {
-    let m: [BigRational; NV] = std::array::from_fn(|i| b.q[i].mid());
-    // f64 path: the midpoint enclosed in a tiny interval is still a valid centre.
-    let mf: [F64I; NV] = std::array::from_fn(|i| f64_of(&m[i]));
-    let mut acc = eq.eval_f64(&mf);
-    for i in 0..NV {
-        acc = acc.add(grads[i].eval_f64(&b.f).mul(b.f[i].sub(mf[i])));
-    }
-    if !acc.contains_zero() {
-        return true;
-    }
-    inst.exact(|| {
-        let mq: [QI; NV] = std::array::from_fn(|i| QI::point(m[i].clone()));
-        let mut acc = eq.eval_exact(&mq);
-        for i in 0..NV {
-            acc = acc.add(&grads[i].eval_exact(&b.q).mul(&b.q[i].sub(&mq[i])));
-        }
-        !acc.contains_zero()
-    })
-}
-
-/// The Krawczyk operator misses the box in some coordinate (center: the exact midpoint).
-fn krawczyk_excludes(inst: &Instance, b: &VBox, yy: &[[BigRational; NV]; NV]) -> bool {
-    let y: [BigRational; NV] = std::array::from_fn(|i| b.q[i].mid());
-    let kf = krawczyk_image_f64(inst, b, &y, yy);
-    if (0..NV).any(|i| kf[i].hi < b.f[i].lo || kf[i].lo > b.f[i].hi) {
-        return true;
-    }
-    let k = inst.exact(|| krawczyk_image_exact(inst, b, &y, yy));
-    (0..NV).any(|i| k[i].hi < b.q[i].lo || k[i].lo > b.q[i].hi)
-}
-
-fn krawczyk_image_f64(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> Vec<F64I> {
-    let yf: [F64I; NV] = std::array::from_fn(|i| f64_of(&y[i]));
-    let yyf: [[F64I; NV]; NV] = std::array::from_fn(|i| std::array::from_fn(|j| f64_of(&yy[i][j])));
-    let fy: Vec<F64I> = (0..NV).map(|k| inst.eqs[inst.kraw[k]].eval_f64(&yf)).collect();
-    let jx: Vec<Vec<F64I>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[inst.kraw[k]][j].eval_f64(&b.f)).collect()).collect();
-    (0..NV)
-        .map(|i| {
-            let mut acc = yf[i];
-            for k in 0..NV {
-                acc = acc.sub(yyf[i][k].mul(fy[k]));
-            }
-            for j in 0..NV {
-                let mut m = if i == j { F64I::ONE } else { F64I::ZERO };
-                for k in 0..NV {
-                    m = m.sub(yyf[i][k].mul(jx[k][j]));
-                }
-                acc = acc.add(m.mul(b.f[j].sub(yf[j])));
-            }
-            acc
-        })
-        .collect()
-}
-
-fn krawczyk_image_exact(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> Vec<QI> {
-    let yq: [QI; NV] = std::array::from_fn(|i| QI::point(y[i].clone()));
-    let fy: Vec<QI> = (0..NV).map(|k| inst.eqs[inst.kraw[k]].eval_exact(&yq)).collect();
-    let jx: Vec<Vec<QI>> = (0..NV).map(|k| (0..NV).map(|j| inst.grads[inst.kraw[k]][j].eval_exact(&b.q)).collect()).collect();
-    (0..NV)
-        .map(|i| {
-            let mut acc = yq[i].clone();
-            for k in 0..NV {
-                acc = acc.sub(&fy[k].scale(&yy[i][k]));
-            }
-            for j in 0..NV {
-                let mut m = QI::point(if i == j { BigRational::one() } else { BigRational::zero() });
-                for k in 0..NV {
-                    m = m.sub(&jx[k][j].scale(&yy[i][k]));
-                }
-                acc = acc.add(&m.mul(&b.q[j].sub(&yq[j])));
-            }
-            acc
-        })
-        .collect()
-}
-
-/// The Krawczyk test K(X) in int(X) with the recorded center y and preconditioner Y.
-fn krawczyk(inst: &Instance, b: &VBox, y: &[BigRational; NV], yy: &[[BigRational; NV]; NV]) -> bool {
-    let kf = krawczyk_image_f64(inst, b, y, yy);
-    if (0..NV).all(|i| kf[i].interior_of(b.f[i])) {
-        return true;
-    }
-    let k = inst.exact(|| krawczyk_image_exact(inst, b, y, yy));
-    (0..NV).all(|i| k[i].interior_of(&b.q[i]))
+fn interiors_meet(a: &[QI; NV], o: &[QI; NV]) -> bool {
+    (0..NV).all(|i| a[i].lo < o[i].hi && o[i].lo < a[i].hi)
 }
 
 fn mirror(b: &[QI; NV]) -> [QI; NV] {
@@ -527,30 +432,20 @@ fn mirror(b: &[QI; NV]) -> [QI; NV] {
 /// Checks a DKP certificate; Ok carries a one-line summary of what it proves.
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     let schema = v.get("schema").and_then(|s| s.as_str());
-    if schema == Some(crate::cert::DKP_SCHEMA_V4) || schema == Some(crate::cert::DKP_SCHEMA_V5) {
+    if schema == Some(DKP_SCHEMA_V5) {
+        // dispatched in verify/mod.rs; kept until mod.rs calls dkp_reduced::verify directly
         return super::dkp_reduced::verify(v);
     }
+    expect_schema(schema, DKP_SCHEMA)?;
     read_mode(v)?;
     let cert: DkpCertificate =
         serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a DKP certificate: {e}")))?;
     verify_certificate(&cert)
 }
 
-/// Checks a DKP certificate of either kind.
-pub fn verify_any(cert: &crate::cert::DkpCert) -> Result<String, VerifyError> {
-    match cert {
-        crate::cert::DkpCert::Search(c) => verify_certificate(c),
-        crate::cert::DkpCert::Reduced(c) => super::dkp_reduced::verify_certificate(c),
-    }
-}
-
 /// Checks a parsed DKP certificate.
 pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> {
-    let schema3 = cert.schema == DKP_SCHEMA;
-    let schema2 = schema3 || cert.schema == DKP_SCHEMA_V2;
-    if !schema2 && cert.schema != DKP_SCHEMA_V1 {
-        return Err(malformed(format!("schema {:?} is none of {DKP_SCHEMA:?}, {DKP_SCHEMA_V2:?}, {DKP_SCHEMA_V1:?}", cert.schema)));
-    }
+    expect_schema(Some(&cert.schema), DKP_SCHEMA)?;
     let subject = Subject::read(&cert.g, &cert.h, &cert.rho, cert.om, &cert.unknowns)?;
     let (rho, h) = (&subject.rho, &subject.design.h);
     if cert.solutions.len() > MAX_SOLUTIONS {
@@ -559,7 +454,9 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
     if cert.tree.len() > MAX_TREE_TOKENS {
         return Err(malformed(format!("a tree of {} tokens: above the limit of {MAX_TREE_TOKENS}", cert.tree.len())));
     }
-    let inst = build_instance(&subject.design, subject.om, rho, if schema3 { [5, 4, 7, 3] } else { [0, 1, 2, 3] })?;
+    let inst = build_instance(&subject.design, subject.om, rho)?;
+    let prec = mpfr_precision(&serde_json::to_value(cert).map_err(|e| malformed(e.to_string()))?);
+    let mut ck = Checker::new(&inst, prec);
 
     // 1. The domain holds every real solution: |z| <= min rho_i + h, |q_i| <= 1.
     let domain: Vec<QI> = (0..NV).map(|i| parse_pair(&cert.domain[i], "domain")).collect::<Result<_, _>>()?;
@@ -576,157 +473,92 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
 
     // 2. Solution boxes: Krawczyk, disjoint interiors, mirror pairs.
     let n = cert.solutions.len();
-    let mut sols: Vec<VBox> = Vec::with_capacity(n);
+    let mut sols: Vec<[QI; NV]> = Vec::with_capacity(n);
     for (j, s) in cert.solutions.iter().enumerate() {
-        let q: [QI; NV] = {
-            let v: Vec<QI> = (0..NV).map(|i| parse_pair(&s.bx[i], "solution box")).collect::<Result<_, _>>()?;
-            std::array::from_fn(|i| v[i].clone())
-        };
-        let b = VBox::new(q);
-        let y: [BigRational; NV] = {
-            let v: Vec<BigRational> = s.center.iter().map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
-            std::array::from_fn(|i| v[i].clone())
-        };
-        if !(0..NV).all(|i| b.q[i].lo <= y[i] && y[i] <= b.q[i].hi) {
+        let v: Vec<QI> = (0..NV).map(|i| parse_pair(&s.bx[i], "solution box")).collect::<Result<_, _>>()?;
+        let b: [QI; NV] = std::array::from_fn(|i| v[i].clone());
+        let y: [BigRational; NV] = parse_numbers(&s.center)?;
+        if !(0..NV).all(|i| b[i].lo <= y[i] && y[i] <= b[i].hi) {
             return Err(invalid(format!("solution {j}: the Krawczyk center is not in the box")));
         }
-        let mut yy: [[BigRational; NV]; NV] = std::array::from_fn(|_| std::array::from_fn(|_| BigRational::zero()));
-        for r in 0..NV {
-            for c in 0..NV {
-                yy[r][c] = parse_q(&s.precond[r][c]).map_err(malformed)?;
-            }
-        }
-        if !krawczyk(&inst, &b, &y, &yy) {
+        let yy = matrix(&parse_numbers::<16>(&s.precond.concat())?);
+        if !ck.decide(&b, &Test::KrawczykInside(y, yy))? {
             return Err(invalid(format!("solution {j}: the Krawczyk test fails")));
         }
-        inst.within_budget()?;
         sols.push(b);
     }
     for j in 0..n {
         for k in j + 1..n {
-            if sols[j].interiors_meet(&sols[k]) {
+            if interiors_meet(&sols[j], &sols[k]) {
                 return Err(invalid(format!("solution boxes {j} and {k} overlap")));
             }
         }
         let m = cert.solutions[j].mirror;
-        if m >= n || m == j || cert.solutions[m].mirror != j || mirror(&sols[j].q) != sols[m].q {
+        if m >= n || m == j || cert.solutions[m].mirror != j || mirror(&sols[j]) != sols[m] {
             return Err(invalid(format!("solution {j}: its mirror (q -> -q) is not solution {m}")));
         }
     }
 
     // 3. The tree tiles the domain; every leaf is excluded or inside a solution box.
     let tokens: Vec<TreeToken> = cert.tree.iter().map(|t| TreeToken::decode(t).map_err(malformed)).collect::<Result<_, _>>()?;
-    let root = VBox::new(std::array::from_fn(|i| domain[i].clone()));
+    let root: [QI; NV] = std::array::from_fn(|i| domain[i].clone());
     let mut pos = 0usize;
     let mut leaves = 0usize;
     // explicit stack of boxes still to be covered, in preorder, with their depths
-    let mut stack: Vec<(VBox, usize)> = vec![(root, 0)];
+    let mut stack: Vec<([QI; NV], usize)> = vec![(root, 0)];
+    let equation = |e: usize| if e < inst.eqs.len() { Ok(e) } else { Err(malformed(format!("no equation {e}"))) };
+    let solution = |j: usize| sols.get(j).ok_or_else(|| malformed(format!("no solution box {j}")));
     while let Some((b, depth)) = stack.pop() {
-        inst.within_budget()?;
         let tok = tokens.get(pos).ok_or_else(|| invalid("the tree ends before the domain is covered"))?;
         pos += 1;
-        match tok {
+        let mid = || -> [BigRational; NV] { std::array::from_fn(|i| b[i].mid()) };
+        let test = match tok {
             TreeToken::Split(d, v) => {
                 if *d >= NV {
                     return Err(malformed(format!("split on unknown {d}")));
                 }
                 let at = parse_q(v).map_err(malformed)?;
-                if !(b.q[*d].lo < at && at < b.q[*d].hi) {
+                if !(b[*d].lo < at && at < b[*d].hi) {
                     return Err(invalid(format!("split point {v} outside the box")));
                 }
                 if depth >= MAX_TREE_DEPTH {
                     return Err(malformed(format!("the tree is deeper than the limit of {MAX_TREE_DEPTH} splits")));
                 }
-                let mut lo = b.q.clone();
-                let mut hi = b.q.clone();
-                lo[*d] = QI::new(b.q[*d].lo.clone(), at.clone());
-                hi[*d] = QI::new(at, b.q[*d].hi.clone());
-                stack.push((VBox::new(hi), depth + 1));
-                stack.push((VBox::new(lo), depth + 1));
-            }
-            TreeToken::Excluded(e) => {
-                let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
-                if !excludes(&inst, eq, &b) {
-                    return Err(invalid(format!("leaf {pos}: equation {e} does not exclude its box")));
-                }
-                leaves += 1;
-            }
-            TreeToken::ExcludedCentred(e) => {
-                let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
-                if !excludes_centred(&inst, eq, &inst.grads[*e], &b) {
-                    return Err(invalid(format!("leaf {pos}: the centred form of equation {e} does not exclude its box")));
-                }
-                leaves += 1;
-            }
-            TreeToken::ExcludedKrawczyk(entries) => {
-                let v: Vec<BigRational> = entries.iter().map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
-                let yy: [[BigRational; NV]; NV] = std::array::from_fn(|i| std::array::from_fn(|j| v[4 * i + j].clone()));
-                if !krawczyk_excludes(&inst, &b, &yy) {
-                    return Err(invalid(format!("leaf {pos}: the Krawczyk operator does not exclude its box")));
-                }
-                leaves += 1;
+                let (mut lo, mut hi) = (b.clone(), b.clone());
+                lo[*d] = QI::new(b[*d].lo.clone(), at.clone());
+                hi[*d] = QI::new(at, b[*d].hi.clone());
+                stack.push((hi, depth + 1));
+                stack.push((lo, depth + 1));
+                continue;
             }
             TreeToken::Covered(j) => {
-                let s = sols.get(*j).ok_or_else(|| malformed(format!("no solution box {j}")))?;
-                if !b.inside(s) {
+                if !inside(&b, solution(*j)?) {
                     return Err(invalid(format!("leaf {pos}: not inside solution box {j}")));
                 }
                 leaves += 1;
+                continue;
             }
-            t @ (TreeToken::NarrowEmpty | TreeToken::NarrowExcluded(_) | TreeToken::NarrowCovered(_) | TreeToken::NarrowKrawczyk(..) | TreeToken::NarrowCentred(..)) => {
-                if !schema2 {
-                    return Err(malformed(format!("leaf {pos}: narrowed leaves need schema {DKP_SCHEMA_V2} or later")));
+            TreeToken::Excluded(e) => Test::Natural(equation(*e)?),
+            TreeToken::ExcludedCentred(e) => Test::Centred(equation(*e)?, mid()),
+            TreeToken::ExcludedKrawczyk(entries) => Test::KrawczykMisses(mid(), matrix(&parse_numbers::<16>(entries)?)),
+            TreeToken::NarrowEmpty => Test::Narrowed(AfterNarrowing::Empty),
+            TreeToken::NarrowExcluded(e) => Test::Narrowed(AfterNarrowing::Natural(equation(*e)?)),
+            TreeToken::NarrowCovered(j) => Test::Narrowed(AfterNarrowing::Within(solution(*j)?)),
+            TreeToken::NarrowKrawczyk(i, v) => {
+                if *i >= NV {
+                    return Err(malformed(format!("leaf {pos}: Krawczyk row {i}")));
                 }
-                if matches!(t, TreeToken::NarrowCentred(..)) && !schema3 {
-                    return Err(malformed(format!("leaf {pos}: narrowed centred leaves need schema {DKP_SCHEMA}")));
-                }
-                let ok = match t {
-                    TreeToken::NarrowEmpty => narrowed_leaf_holds(&inst, &b, |_| false, |_| false),
-                    TreeToken::NarrowExcluded(e) => {
-                        let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
-                        narrowed_leaf_holds(&inst, &b, |nf| !eq.eval_f64(nf).contains_zero(), |nq| !eq.eval_exact(nq).contains_zero())
-                    }
-                    TreeToken::NarrowCovered(j) => {
-                        let s = sols.get(*j).ok_or_else(|| malformed(format!("no solution box {j}")))?;
-                        let inside_q = |nq: &[QI; NV]| (0..NV).all(|d| nq[d].subset_of(&s.q[d]));
-                        narrowed_leaf_holds(
-                            &inst,
-                            &b,
-                            |nf| (0..NV).all(|d| q_of_f64(nf[d]).is_some_and(|q| q.subset_of(&s.q[d]))),
-                            inside_q,
-                        )
-                    }
-                    TreeToken::NarrowKrawczyk(i, v) => {
-                        if *i >= NV {
-                            return Err(malformed(format!("leaf {pos}: Krawczyk row {i}")));
-                        }
-                        let v: Vec<BigRational> = v.iter().map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
-                        let y: [BigRational; NV] = std::array::from_fn(|d| v[d].clone());
-                        let row: [BigRational; NV] = std::array::from_fn(|d| v[NV + d].clone());
-                        narrowed_leaf_holds(
-                            &inst,
-                            &b,
-                            |nf| krawczyk_row_misses_f64(&inst, nf, &y, &row, *i),
-                            |nq| krawczyk_row_misses_exact(&inst, nq, &y, &row, *i),
-                        )
-                    }
-                    TreeToken::NarrowCentred(e, m) => {
-                        let eq = inst.eqs.get(*e).ok_or_else(|| malformed(format!("no equation {e}")))?;
-                        let grads = &inst.grads[*e];
-                        let m: Vec<BigRational> = m.iter().map(|t| parse_q(t).map_err(malformed)).collect::<Result<_, _>>()?;
-                        let m: [BigRational; NV] = std::array::from_fn(|d| m[d].clone());
-                        narrowed_leaf_holds(&inst, &b, |nf| centred_misses_f64(eq, grads, nf, &m), |nq| centred_misses_exact(eq, grads, nq, &m))
-                    }
-                    _ => false,
-                };
-                if !ok {
-                    return Err(invalid(format!("leaf {pos}: the narrowed test {} does not hold on its box", t.encode())));
-                }
-                leaves += 1;
+                let v: [BigRational; 2 * NV] = parse_numbers(v)?;
+                let (y, row) = v.split_at(NV);
+                Test::Narrowed(AfterNarrowing::KrawczykRow(*i, std::array::from_fn(|d| y[d].clone()), std::array::from_fn(|d| row[d].clone())))
             }
+            TreeToken::NarrowCentred(e, m) => Test::Narrowed(AfterNarrowing::Centred(equation(*e)?, parse_numbers(m)?)),
+        };
+        if !ck.decide(&b, &test)? {
+            return Err(invalid(format!("leaf {pos}: the test {} does not hold on its box", tok.encode())));
         }
+        leaves += 1;
     }
-    inst.within_budget()?;
     if pos != tokens.len() {
         return Err(invalid("the tree has tokens left after the domain is covered"));
     }
@@ -747,25 +579,57 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
 mod tests {
     use super::*;
 
-    /// A test that f64 cannot decide and the exact arithmetic can: N = q2^2 + q3^2 + q4^2 - 1 > 0
-    /// on a box whose q2 starts at 1 + 2^-80 (which rounds down to 1 in f64).
-    #[test]
-    fn exact_tests_beyond_the_budget_are_refused() {
-        let rho = [rug::Rational::from((39, 10)), rug::Rational::from((81, 25)), rug::Rational::from((81, 25))];
-        let inst = build_instance(&Design::unit(), Om::One, &rho, [5, 4, 7, 3]).unwrap();
+    /// A box on which N = q2^2 + q3^2 + q4^2 - 1 > 0 and f64 cannot tell: q2 starts at
+    /// 1 + 2^-80 (which rounds down to 1 in f64).
+    fn just_outside_the_sphere() -> [QI; NV] {
         let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
         let above_one = BigRational::one() + BigRational::new(1.into(), num_bigint::BigInt::from(1) << 80);
-        let b = VBox::new([QI::new(q(-1, 1), q(1, 1)), QI::new(above_one, q(2, 1)), QI::new(q(0, 1), q(1, 2)), QI::new(q(0, 1), q(1, 2))]);
-        let n = &inst.eqs[3];
-        assert!(n.eval_f64(&b.f).contains_zero(), "f64 must not decide this test");
+        [QI::new(q(-1, 1), q(1, 1)), QI::new(above_one, q(2, 1)), QI::new(q(0, 1), q(1, 2)), QI::new(q(0, 1), q(1, 2))]
+    }
+
+    fn table1_instance() -> Instance {
+        let rho = [rug::Rational::from((39, 10)), rug::Rational::from((81, 25)), rug::Rational::from((81, 25))];
+        build_instance(&Design::unit(), Om::One, &rho).unwrap()
+    }
+
+    /// MPFR at 64 bits cannot tell either, the exact arithmetic can: each such test counts against
+    /// both budgets, and the exact one runs out first.
+    #[test]
+    fn exact_tests_beyond_the_budget_are_refused() {
+        let mut ck = Checker::new(&table1_instance(), 64);
+        let b = just_outside_the_sphere();
+        let t = Test::Natural(3);
+        assert!(!holds(&ck.fast, &b.each_ref().map(|x| F64I::of_interval(x, &())), &b, &t), "f64 must not decide this test");
+        assert!(!holds(&ck.mpfr, &b.each_ref().map(|x| MpfrI::of_interval(x, &64)), &b, &t), "MPFR at 64 bits must not decide it");
         for _ in 0..MAX_EXACT_TESTS {
-            assert!(excludes(&inst, n, &b));
+            assert_eq!(ck.decide(&b, &t), Ok(true));
         }
-        assert!(inst.within_budget().is_ok());
-        assert!(excludes(&inst, n, &b));
-        match inst.within_budget() {
+        match ck.decide(&b, &t) {
             Err(VerifyError::Malformed(m)) => assert!(m.contains(&format!("more than {MAX_EXACT_TESTS} tests need exact arithmetic")), "{m}"),
             other => panic!("{other:?}"),
         }
+    }
+
+    /// At 128 bits MPFR decides it: no exact test, but the MPFR budget is finite too.
+    #[test]
+    fn mpfr_tests_beyond_the_budget_are_refused() {
+        let mut ck = Checker::new(&table1_instance(), 128);
+        let b = just_outside_the_sphere();
+        for _ in 0..MAX_MPFR_TESTS {
+            assert_eq!(ck.decide(&b, &Test::Natural(3)), Ok(true));
+        }
+        assert_eq!(ck.passes.exact_runs(), 0, "MPFR decided every test");
+        match ck.decide(&b, &Test::Natural(3)) {
+            Err(VerifyError::Malformed(m)) => assert!(m.contains(&format!("more than {MAX_MPFR_TESTS} tests need MPFR arithmetic")), "{m}"),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn superseded_schemas_are_refused_by_name() {
+        for (old, new) in [("rps3/dkp/1", "rps3/dkp/3"), ("rps3/dkp/2", "rps3/dkp/3"), ("rps3/dkp/4", "rps3/dkp/5")] {
+            assert_eq!(superseded(old), Some(VerifyError::Malformed(format!("{old} is a superseded schema; re-solve to get {new}"))));
+        }
+        assert_eq!(superseded("rps3/dkp/3"), None);
     }
 }

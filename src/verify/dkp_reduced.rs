@@ -1,4 +1,4 @@
-//! Independent verification of reduced DKP certificates (schemas `rps3/dkp/4` and `/5`, see
+//! Independent verification of reduced DKP certificates (schema `rps3/dkp/5`, see
 //! `crate::cert::dkp_reduced` and docs/certificates.md).
 //!
 //! The checker derives the reduction itself, exactly, from the geometry (`crate::robot` and the
@@ -6,20 +6,21 @@
 //! v^2 = 1 - u^2 - w^2 and z^2 = ((a + 2b) - T) / 3 for the roles the certificate names, checks the
 //! shape G1 - a = alpha z u v + R1(w^2, u^2), G3 = w (beta z u + v M(w^2, u^2)) with alpha, beta
 //! nonzero, builds C1 and C3 with its own big-rational arithmetic (num-rational), and re-runs every
-//! leaf and Krawczyk test: first in outward-rounded f64 intervals (fast), and only where that does
-//! not decide, in exact rational interval arithmetic (`super::exact`) — one formula for both
-//! ([`Forms`] over [`Enclosure`]). Nothing from `crate::solve` is used. Why the count is 4 per
-//! solution box: docs/certificates.md ("schema 4").
+//! leaf and Krawczyk test: first in outward-rounded f64 intervals (fast), where that does not
+//! decide in outward-rounded MPFR at a precision taken from the certificate's numbers, and only
+//! where that does not decide either, in exact rational interval arithmetic (`super::exact`) — one
+//! formula for all three ([`Forms`] over [`Enclosure`]). Nothing from `crate::solve` is used. Why
+//! the count is 4 per solution box: docs/certificates.md ("schema 5").
 //!
 //! Bounded work: the trees' depth and length and the number of boxes are limited (the `MAX_*`
 //! constants below, refused as malformed beyond them); with a bounded depth the boxes' numbers
 //! stay bounded, and the stack of pending boxes holds at most one box per level.
 
-use super::dkp::{read_mode, Subject};
-use super::exact::{from_rug, parse_q, Enclosure, QI};
+use super::dkp::{expect_schema, read_mode, Subject};
+use super::exact::{from_rug, mpfr_precision, parse_q, Enclosure, Passes, QI};
 use super::VerifyError;
-use crate::cert::dkp_reduced::{ReducedDkpCertificate, TreeTokens, DKP_SCHEMA_V4, DKP_SCHEMA_V5};
-use crate::interval::F64I;
+use crate::cert::dkp_reduced::{ReducedDkpCertificate, DKP_SCHEMA_V5};
+use crate::interval::{MpfrI, F64I};
 use crate::poly::MPoly;
 use crate::robot::{algebra, dkp_system, Design, Om};
 use num_rational::BigRational;
@@ -207,9 +208,11 @@ pub const MAX_REDUCED_TOKENS: usize = 100_000;
 /// Most solution boxes, and most line roots. Each box holds 4 (or 8) real solutions and there
 /// are at most 16; measured: 4 boxes, 2 roots.
 pub const MAX_REDUCED_SOLUTIONS: usize = 16;
-/// Most tests that f64 does not decide and the exact arithmetic must: under 1 ms each on the
-/// Table 1 certificates, up to 80 ms (a Krawczyk leaf) with 400-digit joint lengths. f64 decides
-/// every test of the committed and the 870 measured certificates.
+/// Most tests that f64 does not decide and MPFR must. f64 decides every test of the committed and
+/// the 870 measured certificates.
+pub const MAX_REDUCED_MPFR_TESTS: usize = 1_000;
+/// Most tests that neither f64 nor MPFR decides and the exact arithmetic must: under 1 ms each on
+/// the Table 1 certificates, up to 80 ms (a Krawczyk leaf) with 400-digit joint lengths.
 pub const MAX_REDUCED_EXACT_TESTS: usize = 100;
 
 /// A polynomial in (W, U) with coefficients enclosed in the interval type I.
@@ -219,8 +222,12 @@ struct Poly2<I> {
 }
 
 impl<I: Enclosure> Poly2<I> {
-    fn of(p: &Bi) -> Poly2<I> {
-        let terms: Vec<(u32, u32, I)> = p.0.iter().map(|((i, j), c)| (*i, *j, I::of(c))).collect();
+    fn of(p: &Bi, ctx: &I::Ctx) -> Poly2<I> {
+        let mut terms: Vec<(u32, u32, I)> = p.0.iter().map(|((i, j), c)| (*i, *j, I::of(c, ctx))).collect();
+        if terms.is_empty() {
+            // the zero polynomial, as one term: eval always has a first term
+            terms.push((0, 0, I::of(&BigRational::zero(), ctx)));
+        }
         let degrees = terms.iter().fold((0, 0), |(a, b), (i, j, _)| (a.max(*i), b.max(*j)));
         Poly2 { terms, degrees }
     }
@@ -229,13 +236,14 @@ impl<I: Enclosure> Poly2<I> {
         let powers = |x: &I, n: u32| -> Vec<I> { (0..=n).map(|k| x.powi(k)).collect() };
         let (pw, pu) = (powers(&b[0], self.degrees.0), powers(&b[1], self.degrees.1));
         let mut terms = self.terms.iter().map(|(i, j, c)| pw[*i as usize].mul(&pu[*j as usize]).scale_by(c));
-        let first = terms.next().unwrap_or_else(|| I::of(&BigRational::zero()));
+        let first = terms.next().expect("at least one term");
         terms.fold(first, |acc, t| acc.add(&t))
     }
 }
 
-/// The reduced instance's forms in one interval type: outward f64 or exact.
-struct Forms<I> {
+/// The reduced instance's forms in one interval type: outward f64, outward MPFR or exact.
+struct Forms<I: Enclosure> {
+    ctx: I::Ctx,
     /// C1, C3 (L, K when c = 0).
     eqs: [Poly2<I>; 2],
     grads: [[Poly2<I>; 2]; 2],
@@ -261,9 +269,9 @@ struct Forms<I> {
 }
 
 impl<I: Enclosure> Forms<I> {
-    fn of(r: &Reduced) -> Forms<I> {
-        let q = |x: &BigRational| I::of(x);
-        let p = Poly2::of;
+    fn of(r: &Reduced, ctx: I::Ctx) -> Forms<I> {
+        let q = |x: &BigRational| I::of(x, &ctx);
+        let p = |b: &Bi| Poly2::of(b, &ctx);
         Forms {
             eqs: [p(&r.c1), p(&r.c3)],
             grads: r.grads.each_ref().map(|g| g.each_ref().map(p)),
@@ -284,6 +292,7 @@ impl<I: Enclosure> Forms<I> {
             two: q(&BigRational::from_integer(2.into())),
             half: q(&BigRational::new(1.into(), 2.into())),
             c_zero: r.c_zero,
+            ctx,
         }
     }
     fn v(&self, b: &[I; 2]) -> I {
@@ -384,8 +393,9 @@ enum Test {
 
 /// Whether the test holds on `b`, an enclosure in I of the exact box `exact`.
 fn holds<I: Enclosure>(f: &Forms<I>, b: &[I; 2], exact: &[QI; 2], t: &Test) -> bool {
-    let point = |m: &[BigRational; 2]| [I::of(&m[0]), I::of(&m[1])];
-    let matrix = |y: &[[BigRational; 2]; 2]| y.each_ref().map(|row| row.each_ref().map(I::of));
+    let of = |x: &BigRational| I::of(x, &f.ctx);
+    let point = |m: &[BigRational; 2]| m.each_ref().map(of);
+    let matrix = |y: &[[BigRational; 2]; 2]| y.each_ref().map(|row| row.each_ref().map(of));
     match t {
         Test::VNegative => f.v(b).is_negative(),
         Test::ZsqNegative => f.zsq.eval(b).is_negative(),
@@ -405,40 +415,40 @@ fn holds<I: Enclosure>(f: &Forms<I>, b: &[I; 2], exact: &[QI; 2], t: &Test) -> b
         Test::LineStructured => !f.line_structured(b).contains_zero(),
         Test::LineNatural => !f.line.eval(b).contains_zero(),
         Test::LineCentred(m) => {
-            let mq = [f.zero.clone(), I::of(m)];
+            let mq = [f.zero.clone(), of(m)];
             !f.line.eval(&mq).add(&f.line_d.eval(b).mul(&b[1].sub(&mq[1]))).contains_zero()
         }
-        Test::LineKrawczykMisses(m, y) => f.line_krawczyk(b, &I::of(m), &I::of(y)).misses(&b[1]),
+        Test::LineKrawczykMisses(m, y) => f.line_krawczyk(b, &of(m), &of(y)).misses(&b[1]),
         Test::LineRoot(m, y) => {
             b[1].is_positive()
                 && f.one.sub(&b[1]).is_positive()
                 && f.zsq.eval(b).is_positive()
-                && f.line_krawczyk(b, &I::of(m), &I::of(y)).interior_of_exact(&exact[1])
+                && f.line_krawczyk(b, &of(m), &of(y)).interior_of_exact(&exact[1])
         }
     }
 }
 
-/// The tests in both arithmetics: f64 first, exact only where f64 does not decide.
+/// The tests in three arithmetics: f64 first, MPFR where f64 does not decide, exact where MPFR
+/// does not either.
 struct Checker {
     fast: Forms<F64I>,
+    mpfr: Forms<MpfrI>,
     exact: Forms<QI>,
-    /// How many tests needed the exact arithmetic.
-    exact_runs: usize,
+    passes: Passes,
 }
 
 impl Checker {
-    /// Whether the test holds; Malformed once more than [`MAX_REDUCED_EXACT_TESTS`] needed the
-    /// exact arithmetic.
+    fn new(red: &Reduced, prec: u32) -> Checker {
+        Checker { fast: Forms::of(red, ()), mpfr: Forms::of(red, prec), exact: Forms::of(red, ()), passes: Passes::new(MAX_REDUCED_MPFR_TESTS, MAX_REDUCED_EXACT_TESTS) }
+    }
+    /// Whether the test holds; Malformed beyond the MPFR or exact budget.
     fn decide(&mut self, b: &[QI; 2], t: &Test) -> Result<bool, VerifyError> {
-        let bf = [F64I::of_interval(&b[0]), F64I::of_interval(&b[1])];
-        if holds(&self.fast, &bf, b, t) {
-            return Ok(true);
-        }
-        self.exact_runs += 1;
-        if self.exact_runs > MAX_REDUCED_EXACT_TESTS {
-            return Err(malformed(format!("more than {MAX_REDUCED_EXACT_TESTS} tests need exact arithmetic (f64 does not decide them): above the limit")));
-        }
-        Ok(holds(&self.exact, b, b, t))
+        let (fast, mpfr, exact) = (&self.fast, &self.mpfr, &self.exact);
+        self.passes.decide(
+            || holds(fast, &b.each_ref().map(|x| F64I::of_interval(x, &())), b, t),
+            || holds(mpfr, &b.each_ref().map(|x| MpfrI::of_interval(x, &mpfr.ctx)), b, t),
+            || holds(exact, b, b, t),
+        )
     }
     /// A test on the line W = 0: the box [0, 0] x u.
     fn decide_line(&mut self, u: &QI, t: &Test) -> Result<bool, VerifyError> {
@@ -447,7 +457,7 @@ impl Checker {
 }
 
 /// Checks the tree of the line W = 0 and its root intervals (c = 0); returns the number of roots.
-fn verify_line(ck: &mut Checker, tree: &[&str], sols: &[crate::cert::LineSolution], short: bool) -> Result<usize, VerifyError> {
+fn verify_line(ck: &mut Checker, tree: &[&str], sols: &[crate::cert::LineSolution]) -> Result<usize, VerifyError> {
     if sols.len() > MAX_REDUCED_SOLUTIONS {
         return Err(malformed(format!("{} line roots: above the limit of {MAX_REDUCED_SOLUTIONS}", sols.len())));
     }
@@ -478,8 +488,7 @@ fn verify_line(ck: &mut Checker, tree: &[&str], sols: &[crate::cert::LineSolutio
         let test = if tok == "s" || tok.starts_with("s:") {
             let at = match tok.strip_prefix("s:") {
                 Some(at) => parse_q(at).map_err(malformed)?,
-                None if short => u.midpoint(),
-                None => return Err(malformed("schema 4 writes the line split points")),
+                None => u.midpoint(),
             };
             if !(u.lo < at && at < u.hi) {
                 return Err(invalid(format!("line split point {at} outside the interval")));
@@ -499,15 +508,14 @@ fn verify_line(ck: &mut Checker, tree: &[&str], sols: &[crate::cert::LineSolutio
         } else if tok == "c" || tok.starts_with("c:") {
             let m = match tok.strip_prefix("c:") {
                 Some(m) => parse_q(m).map_err(malformed)?,
-                None if short => u.midpoint(),
-                None => return Err(malformed("schema 4 writes the line centers")),
+                None => u.midpoint(),
             };
             if !(u.lo <= m && m <= u.hi) {
                 return Err(invalid(format!("line leaf {p}: the center is not in the interval")));
             }
             Test::LineCentred(m)
         } else if let Some(body) = tok.strip_prefix("n:") {
-            let mut v = parse_list_of(body, if short { &[2, 1] } else { &[2] }, p)?;
+            let mut v = parse_list_of(body, &[2, 1], p)?;
             if v.len() == 1 {
                 v.insert(0, u.midpoint());
             }
@@ -545,12 +553,11 @@ fn parse_pair(p: &[String; 2], what: &str) -> Result<QI, VerifyError> {
     Ok(QI::new(lo, hi))
 }
 
-/// `<d>` or `<d>:<body>`: the body is optional only in schema 5 (the box's midpoint).
-fn split_point<'a>(rest: &'a str, short: bool, tok: &str) -> Result<(&'a str, Option<&'a str>), VerifyError> {
+/// `<d>` or `<d>:<body>`: without a body, the point is the box's midpoint.
+fn split_point(rest: &str) -> (&str, Option<&str>) {
     match rest.split_once(':') {
-        Some((d, body)) => Ok((d, Some(body))),
-        None if short => Ok((rest, None)),
-        None => Err(malformed(format!("bad token {tok:?}"))),
+        Some((d, body)) => (d, Some(body)),
+        None => (rest, None),
     }
 }
 
@@ -584,6 +591,7 @@ fn pair(v: &[BigRational]) -> [BigRational; 2] {
 
 /// Checks a reduced DKP certificate (JSON value).
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
+    expect_schema(v.get("schema").and_then(|s| s.as_str()), DKP_SCHEMA_V5)?;
     read_mode(v)?;
     let cert: ReducedDkpCertificate =
         serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a reduced DKP certificate: {e}")))?;
@@ -592,19 +600,7 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
 
 /// Checks a parsed reduced DKP certificate.
 pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, VerifyError> {
-    // schema 4: the tree as an array of full tokens; schema 5: one string, and a point equal to
-    // its box's exact midpoint may be left out
-    let short = match (cert.schema.as_str(), &cert.tree) {
-        (DKP_SCHEMA_V4, TreeTokens::List(_)) => false,
-        (DKP_SCHEMA_V5, TreeTokens::Joined(_)) => true,
-        (DKP_SCHEMA_V4 | DKP_SCHEMA_V5, _) => return Err(malformed(format!("schema {}: the tree is not written as that schema writes it (4: an array of tokens, 5: one string)", cert.schema))),
-        _ => return Err(malformed(format!("schema {:?} is neither {DKP_SCHEMA_V4:?} nor {DKP_SCHEMA_V5:?}", cert.schema))),
-    };
-    if let Some(lt) = &cert.line_tree {
-        if short != matches!(lt, TreeTokens::Joined(_)) {
-            return Err(malformed(format!("schema {}: the line tree is not written as that schema writes it", cert.schema)));
-        }
-    }
+    expect_schema(Some(&cert.schema), DKP_SCHEMA_V5)?;
     let subject = Subject::read(&cert.g, &cert.h, &cert.rho, cert.om, &cert.unknowns)?;
     let om = subject.om;
     if cert.solutions.len() > MAX_REDUCED_SOLUTIONS {
@@ -621,7 +617,8 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
         return Err(invalid("the roles u, v, w must be three different unknowns"));
     }
     let red = build(&subject.design, om, &subject.rho, roles)?;
-    let mut ck = Checker { fast: Forms::of(&red), exact: Forms::of(&red), exact_runs: 0 };
+    let prec = mpfr_precision(&serde_json::to_value(cert).map_err(|e| malformed(e.to_string()))?);
+    let mut ck = Checker::new(&red, prec);
 
     // 1. The domain: every real solution has W = w^2 and U = u^2 in [0, 1].
     let dom = [parse_pair(&cert.domain[0], "domain")?, parse_pair(&cert.domain[1], "domain")?];
@@ -671,7 +668,7 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
         };
         let test = match tag {
             "s" => {
-                let (d, at) = split_point(rest, short, tok)?;
+                let (d, at) = split_point(rest);
                 let d: usize = match d {
                     "0" => 0,
                     "1" => 1,
@@ -699,7 +696,7 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
             "e" => Test::Natural(eq_of(rest)?),
             "t" => Test::Structured(eq_of(rest)?),
             "c" | "h" => {
-                let (k, body) = split_point(rest, short, tok)?;
+                let (k, body) = split_point(rest);
                 let m = match body {
                     Some(body) => parse_list_of(body, &[2], p)?,
                     None => vec![b[0].midpoint(), b[1].midpoint()],
@@ -711,9 +708,6 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
                 let body = rest.strip_prefix(':').ok_or_else(|| malformed(format!("bad token {tok:?}")))?;
                 let mut v = parse_list_of(body, &[6, 4], p)?;
                 if v.len() == 4 {
-                    if !short {
-                        return Err(malformed(format!("leaf {p}: schema 4 writes the Krawczyk center")));
-                    }
                     v.splice(0..0, [b[0].midpoint(), b[1].midpoint()]);
                 }
                 center_inside(&b, &v[..2], p)?;
@@ -743,7 +737,7 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
     let n = sols.len();
     let real = match (red.c_zero, &cert.line_tree, &cert.line_solutions) {
         (false, None, None) => 4 * n,
-        (true, Some(t), Some(l)) => 8 * n + 4 * verify_line(&mut ck, &t.tokens(), l, short)?,
+        (true, Some(t), Some(l)) => 8 * n + 4 * verify_line(&mut ck, &t.tokens(), l)?,
         (false, _, _) => return Err(invalid("rho2 != rho3: a line tree does not belong in this certificate")),
         (true, _, _) => return Err(invalid("rho2 = rho3 (c = 0): the certificate needs the line W = 0 (line_tree, line_solutions)")),
     };
@@ -764,18 +758,20 @@ pub fn verify_certificate(cert: &ReducedDkpCertificate) -> Result<String, Verify
 mod tests {
     use super::*;
 
-    /// A test that f64 cannot decide and the exact arithmetic can: V = 1 - W - U < 0 on a box whose
-    /// corner is 2^-80 past the line W + U = 1 (f64 rounds the corner to below the line).
+    /// A test that f64 and MPFR at 64 bits cannot decide and the exact arithmetic can:
+    /// V = 1 - W - U < 0 on a box whose corner is 2^-80 past the line W + U = 1 (f64 rounds the
+    /// corner to below the line).
     #[test]
     fn exact_tests_beyond_the_budget_are_refused() {
         let rho = [rug::Rational::from((39, 10)), rug::Rational::from((81, 25)), rug::Rational::from((81, 25))];
         let red = build(&Design::unit(), Om::One, &rho, [3, 1, 2]).unwrap();
-        let mut ck = Checker { fast: Forms::of(&red), exact: Forms::of(&red), exact_runs: 0 };
+        let mut ck = Checker::new(&red, 64);
         let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
         let past = q(2, 3) + BigRational::new(1.into(), num_bigint::BigInt::from(1) << 80);
         let b = [QI::new(q(1, 3), q(1, 2)), QI::new(past, q(1, 1))];
-        let bf = [F64I::of_interval(&b[0]), F64I::of_interval(&b[1])];
+        let bf = b.each_ref().map(|x| F64I::of_interval(x, &()));
         assert!(!holds(&ck.fast, &bf, &b, &Test::VNegative), "f64 must not decide this test");
+        assert!(!holds(&ck.mpfr, &b.each_ref().map(|x| MpfrI::of_interval(x, &64)), &b, &Test::VNegative), "nor MPFR at 64 bits");
         for _ in 0..MAX_REDUCED_EXACT_TESTS {
             assert_eq!(ck.decide(&b, &Test::VNegative), Ok(true));
         }
@@ -790,17 +786,20 @@ mod tests {
     fn f64_decisions_are_exact_decisions() {
         let rho = [rug::Rational::from((37, 10)), rug::Rational::from((31, 10)), rug::Rational::from((7, 2))];
         let red = build(&Design::unit(), Om::One, &rho, [3, 1, 2]).unwrap();
-        let ck = Checker { fast: Forms::of(&red), exact: Forms::of(&red), exact_runs: 0 };
+        let ck = Checker::new(&red, 128);
         let (mut decided, mut total) = (0, 0);
         for i in 0..8i64 {
             for j in 0..8i64 {
                 let b = [QI::new(BigRational::new(i.into(), 8.into()), BigRational::new((i + 1).into(), 8.into())), QI::new(BigRational::new(j.into(), 8.into()), BigRational::new((j + 1).into(), 8.into()))];
-                let bf = [F64I::of_interval(&b[0]), F64I::of_interval(&b[1])];
+                let bf = b.each_ref().map(|x| F64I::of_interval(x, &()));
+                let bm = b.each_ref().map(|x| MpfrI::of_interval(x, &128));
                 let m = [b[0].midpoint(), b[1].midpoint()];
                 for t in [Test::VNegative, Test::ZsqNegative, Test::Natural(0), Test::Natural(1), Test::Structured(0), Test::Structured(1), Test::Centred(1, m.clone()), Test::Taylor(0, m.clone()), Test::InOpenRegion] {
                     let fast = holds(&ck.fast, &bf, &b, &t);
+                    let mpfr = holds(&ck.mpfr, &bm, &b, &t);
                     let exact = holds(&ck.exact, &b, &b, &t);
-                    assert!(!fast || exact, "box ({i}, {j}): f64 decides a test the exact arithmetic refutes");
+                    assert!(!fast || mpfr, "box ({i}, {j}): f64 decides a test MPFR at 128 bits does not");
+                    assert!(!mpfr || exact, "box ({i}, {j}): MPFR decides a test the exact arithmetic refutes");
                     decided += usize::from(fast);
                     total += 1;
                 }

@@ -89,15 +89,9 @@ fn number_mutants(out: &mut Vec<(String, Mutate)>, name: String, path: Vec<PathS
 
 fn header_mutants(orig: &Value) -> Vec<(String, Mutate)> {
     let mut out: Vec<(String, Mutate)> = Vec::new();
-    out.push(("schema version 4".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/4"))));
-    out.push(("schema version 2 with centred leaves and G-system Krawczyk data".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/2"))));
-    let old_schema_kills = orig["tree"].as_array().unwrap().iter().any(|t| {
-        let t = t.as_str().unwrap();
-        t.starts_with('m') || t.starts_with('l') || t.starts_with('p')
-    });
-    if old_schema_kills {
-        // narrowed leaves are not part of schema 1
-        out.push(("schema version 1 with narrowed leaves".into(), Box::new(|v| v["schema"] = json!("rps3/dkp/1"))));
+    // the superseded schemas are refused by name, whatever the file holds
+    for old in ["rps3/dkp/1", "rps3/dkp/2", "rps3/dkp/4"] {
+        out.push((format!("schema {old}"), Box::new(move |v| v["schema"] = json!(old))));
     }
     out.push(("schema kind path".into(), Box::new(|v| v["schema"] = json!("rps3/path/1"))));
     for f in ["g", "h"] {

@@ -1,4 +1,4 @@
-//! The reduced search (schemas rps3/dkp/4 and 5) against the four-unknown search (schema 3), and its
+//! The reduced search (schema rps3/dkp/5) against the four-unknown search (schema 3), and its
 //! certificates against tampering.
 use rps3::cert::DkpCert;
 use rps3::robot::{dkp_system, Design, Om};
@@ -197,12 +197,12 @@ fn the_line_of_a_c_zero_certificate_is_checked() {
     assert_invalid(&t, "c = 0 count");
 }
 
-/// Schema 5 leaves out points that are their box's exact midpoint. Writing them out (schema 4
-/// style, array of tokens) proves the same; the checker refuses the short forms under schema 4,
-/// an array under schema 5, a midpoint split written with a point that is not one, and an
-/// abbreviated Taylor leaf where the midpoint does not exclude.
+/// Schema 5 leaves out points that are their box's exact midpoint. Writing them out proves the
+/// same; the checker refuses the tree written as an array (the superseded schema 4's form), a
+/// midpoint split written with a point that is not one, and an abbreviated Taylor leaf where the
+/// midpoint does not exclude.
 #[test]
-fn schema5_abbreviations_mean_the_midpoint_and_schema4_stays_readable() {
+fn schema5_abbreviations_mean_the_midpoint() {
     use rps3::verify::verify_value;
     let v = cert(Om::One, ["3.70", "3.10", "3.50"]);
     assert_eq!(v["schema"], "rps3/dkp/5");
@@ -211,19 +211,19 @@ fn schema5_abbreviations_mean_the_midpoint_and_schema4_stays_readable() {
     assert!(tree.iter().any(|t| t == "h0" || t == "h1"), "midpoint Taylor centers are abbreviated");
     verify_value(&v).expect("valid");
 
-    // the same tree with every point written out, as schema 4 writes it: accepted
+    // the same tree with every point written out: accepted, with the same summary
     let expanded = expand_midpoints(&tree);
-    let mut old = v.clone();
-    old["schema"] = Value::String("rps3/dkp/4".into());
-    old["tree"] = Value::from(expanded.clone());
-    verify_value(&old).expect("the written-out tree proves the same under schema 4");
-    // short tokens under schema 4, or an array under schema 5: refused
-    let mut t = old.clone();
-    t["tree"] = Value::from(tree.clone());
-    assert_invalid(&t, "abbreviations under schema 4");
+    assert_ne!(expanded, tree);
+    let mut full = v.clone();
+    full["tree"] = Value::String(expanded.join(" "));
+    assert_eq!(verify_value(&full), verify_value(&v), "the written-out tree proves the same");
+    // the tree as an array of tokens (schema 4's form): refused
     let mut t = v.clone();
     t["tree"] = Value::from(expanded);
-    assert_invalid(&t, "schema 5 with an array tree");
+    match verify_value(&t) {
+        Err(rps3::verify::VerifyError::Malformed(m)) => assert!(m.contains("not a reduced DKP certificate"), "{m}"),
+        other => panic!("an array tree: {other:?}"),
+    }
     // a doubled space is an empty token
     let mut t = v.clone();
     t["tree"] = Value::String(tree.join("  "));
@@ -235,15 +235,9 @@ fn schema5_abbreviations_mean_the_midpoint_and_schema4_stays_readable() {
     tr[0] = "s0:1/4".into();
     set_tokens(&mut t, "tree", &tr);
     assert_invalid(&t, "root split moved");
-    // the committed schema-4 certificates still verify
-    for k in [1, 2] {
-        let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("certs/dkp_table1_om{k}_schema4.json"));
-        let s = rps3::verify::verify_file(&p).expect("schema 4 still verifies");
-        assert!(s.contains("16 real solutions"), "{s}");
-    }
 }
 
-/// Replays the boxes of a schema-5 tree and writes every abbreviated point out (schema 4 tokens).
+/// Replays the boxes of a schema-5 tree and writes every abbreviated point out.
 fn expand_midpoints(tree: &[String]) -> Vec<String> {
     let half = |a: &Rational, b: &Rational| Rational::from(a + b) / 2u32;
     let mut stack = vec![[(Rational::from(0), Rational::from(1)), (Rational::from(0), Rational::from(1))]];

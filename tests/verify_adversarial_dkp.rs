@@ -1,4 +1,4 @@
-//! Hand-made DKP certificates (rps3/dkp/1..5) that claim something false yet are structurally
+//! Hand-made DKP certificates (rps3/dkp/3 and 5) that claim something false yet are structurally
 //! valid, and files made to exhaust the checker: each must be refused, for the stated reason
 //! (issue 20). Sources: the committed certs/dkp_table1_*.json and, where a case needs a c != 0 or
 //! a 400-digit joint position, certificates written by the solver in the test.
@@ -6,7 +6,7 @@ use num_rational::BigRational;
 use rps3::cert::DkpCert;
 use rps3::robot::{dkp_system, Design, Om};
 use rps3::solve::{solve_four_unknowns, solve_om, SolveOptions, Status};
-use rps3::verify::dkp::{MAX_SOLUTIONS, MAX_TREE_DEPTH, MAX_TREE_TOKENS};
+use rps3::verify::dkp::{MAX_MPFR_TESTS, MAX_SOLUTIONS, MAX_TREE_DEPTH, MAX_TREE_TOKENS};
 use rps3::verify::dkp_reduced::{MAX_REDUCED_DEPTH, MAX_REDUCED_SOLUTIONS, MAX_REDUCED_TOKENS};
 use rps3::verify::{input::parse_strict, verify_file, verify_value, VerifyError};
 use rug::Rational;
@@ -43,7 +43,7 @@ fn malformed(v: &Value, why: &str) {
     }
 }
 
-/// A tree's tokens (schema 5: one string; schemas 1 to 4: an array).
+/// A tree's tokens (schema 5: one string; schema 3: an array).
 fn tokens(v: &Value, key: &str) -> Vec<String> {
     match &v[key] {
         Value::String(s) => s.split(' ').map(str::to_string).collect(),
@@ -295,7 +295,7 @@ fn the_reduced_depth_limit_admits_the_limit_and_refuses_one_more() {
     }
 }
 
-/// The box of every token of a schema 1 to 3 tree (`s<d>:<v>` splits).
+/// The box of every token of a schema-3 tree (`s<d>:<v>` splits).
 fn boxes4(v: &Value) -> Vec<Vec<(BigRational, BigRational)>> {
     let q = |s: &Value| rps3::verify::exact::parse_q(s.as_str().unwrap()).unwrap();
     let root: Vec<(BigRational, BigRational)> = v["domain"].as_array().unwrap().iter().map(|p| (q(&p[0]), q(&p[1]))).collect();
@@ -402,4 +402,53 @@ fn a_joint_length_at_the_digit_limit_is_decided() {
     let mut w = reduced.clone();
     w["rho"][0] = Value::String(format!("39{}1/1{}", "0".repeat(399), "0".repeat(400)));
     malformed(&w, "above the limit of 400 digits per number");
+}
+
+/// The Table 1 OM1 certificate with its domain enlarged to z <= 17/4 + 8 (allowed: the domain
+/// must only hold |z| <= min rho + h) and the part above 17/4 cut by midpoint splits into
+/// 2^`levels` boxes, each a Krawczyk exclusion `n:` whose row 0 is 10^383 times the row that
+/// selects E = 3 z^2 + Q(q) - (a + 2b): it excludes every such box, but 10^383 overflows f64, so
+/// each leaf needs the MPFR pass.
+fn beyond_f64(levels: u32) -> Value {
+    let mut v = load(SEARCH[0]);
+    let q = |s: &str| s.parse::<BigRational>().unwrap();
+    let (zb, top) = (q("17/4"), q("49/4"));
+    v["domain"][0][1] = json!("49/4");
+    let row = format!("n:0,1{},0,0,0,0,0,0,0,0,0,0,0,0,0,0", "0".repeat(383));
+    let mut t = vec![format!("s0:{zb}")];
+    t.extend(tokens(&v, "tree"));
+    fn cut(b: &mut Vec<(BigRational, BigRational)>, level: u32, levels: u32, leaf: &str, t: &mut Vec<String>) {
+        if level == levels {
+            t.push(leaf.to_string());
+            return;
+        }
+        let d = level as usize % 4;
+        let (lo, hi) = b[d].clone();
+        let m = (&lo + &hi) / BigRational::from_integer(2.into());
+        t.push(format!("s{d}:{m}"));
+        b[d] = (lo.clone(), m.clone());
+        cut(b, level + 1, levels, leaf, t);
+        b[d] = (m, hi.clone());
+        cut(b, level + 1, levels, leaf, t);
+        b[d] = (lo, hi);
+    }
+    let mut high = vec![(zb, top), (q("-1"), q("1")), (q("-1"), q("1")), (q("-1"), q("1"))];
+    cut(&mut high, 0, levels, &row, &mut t);
+    set_tokens(&mut v, "tree", &t);
+    v
+}
+
+#[test]
+fn tests_f64_cannot_decide_go_to_mpfr_within_a_budget() {
+    // 1,024 such leaves: MPFR decides each (0.2 s)
+    let s = verify_value(&beyond_f64(10)).expect("MPFR decides the overflowing Krawczyk leaves");
+    assert!(s.contains(&format!("exactly 16 real solutions = 8 poses ({} leaves checked)", 1024 + 1024)), "{s}");
+    // 2,048: above the MPFR budget, refused before the last ones are run
+    assert!(2048 > MAX_MPFR_TESTS);
+    malformed(&beyond_f64(11), &format!("more than {MAX_MPFR_TESTS} tests need MPFR arithmetic"));
+    // a leaf whose Krawczyk row is 10^383 times zero excludes nothing, in any arithmetic
+    let mut v = beyond_f64(10);
+    let t: Vec<String> = tokens(&v, "tree").into_iter().map(|x| if x.starts_with("n:") { x.replacen("n:0,1", "n:0,0", 1) } else { x }).collect();
+    set_tokens(&mut v, "tree", &t);
+    invalid(&v, "does not hold on its box");
 }

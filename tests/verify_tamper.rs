@@ -110,29 +110,65 @@ fn narrowed_leaf_without_narrowing_is_rejected() {
     assert!(caught, "no m7 -> x7 change was caught");
 }
 
-#[test]
-fn schema1_certificate_still_verifies_and_rejects_narrowed_leaves() {
-    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/dkp_table1_om1_schema1.json");
-    let v: Value = serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
-    assert_eq!(v["schema"], "rps3/dkp/1");
-    assert!(verify_value(&v).is_ok());
-    let mut w = table1_om1();
-    w["schema"] = Value::String("rps3/dkp/1".into());
-    assert_invalid(&w, "narrowed leaves under schema 1");
+fn reduced_om1() -> Value {
+    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/dkp_table1_om1_reduced.json");
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
 }
 
+/// The superseded schemas (1 and 2: four unknowns, 4: the reduced form with an array tree) are
+/// refused by name, as malformed (exit 2), with what replaces them; whatever the file holds.
 #[test]
-fn schema2_certificate_still_verifies_and_rejects_centred_leaves() {
-    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/certs/dkp_table1_om1_schema2.json");
-    let v: Value = serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
-    assert_eq!(v["schema"], "rps3/dkp/2");
-    assert!(verify_value(&v).is_ok());
-    // a schema-3 certificate relabelled as schema 2: its q leaves (and its Krawczyk data, made
-    // for the G system) must not pass
-    let mut w = table1_om1();
-    assert!(w["tree"].as_array().unwrap().iter().any(|t| t.as_str().unwrap().starts_with('q')));
-    w["schema"] = Value::String("rps3/dkp/2".into());
-    assert_invalid(&w, "centred leaves under schema 2");
+fn superseded_schemas_are_refused_with_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [("rps3/dkp/1", "rps3/dkp/3", table1_om1()), ("rps3/dkp/2", "rps3/dkp/3", table1_om1()), ("rps3/dkp/4", "rps3/dkp/5", reduced_om1())];
+    for (old, new, mut v) in cases {
+        v["schema"] = Value::String(old.into());
+        let why = format!("{old} is a superseded schema; re-solve to get {new}");
+        assert_eq!(verify_value(&v), Err(VerifyError::Malformed(why.clone())));
+        // schema 4 wrote the tree as an array: refused for the schema, not for the array
+        if old == "rps3/dkp/4" {
+            v["tree"] = serde_json::json!(v["tree"].as_str().unwrap().split(' ').collect::<Vec<_>>());
+            assert_eq!(verify_value(&v), Err(VerifyError::Malformed(why.clone())));
+        }
+        let f = dir.path().join("old.json");
+        std::fs::write(&f, serde_json::to_string(&v).unwrap()).unwrap();
+        let (code, _, err) = rps3(&["verify", f.to_str().unwrap()]);
+        assert_eq!(code, 2, "{old}: {err}");
+        assert_eq!(err.lines().count(), 1, "one-line error: {err}");
+        assert!(err.contains(&why), "{old}: {err}");
+    }
+}
+
+/// The leaf kinds of the first schema (`x<e>` natural, `c<e>` centred, `n:` Krawczyk
+/// exclusion, without narrowing) are still schema-3 leaves. The Table 1 certificate writes none,
+/// so they are checked on a domain enlarged above z = 17/4 (allowed: the domain must only hold
+/// |z| <= min rho + h), where E = 3 z^2 + Q(q) - (a + 2b) excludes every box.
+#[test]
+fn unnarrowed_leaves_are_checked_in_schema_3() {
+    let base = table1_om1();
+    let high = |leaf: [&str; 4]| {
+        let mut v = base.clone();
+        v["domain"][0][1] = Value::String("33/4".into());
+        let mut t = vec!["s0:17/4".to_string()];
+        t.extend(base["tree"].as_array().unwrap().iter().map(|x| x.as_str().unwrap().to_string()));
+        // the high part z in [17/4, 33/4] cut in four along z and q2
+        t.extend(["s0:25/4", "s1:0", leaf[0], leaf[1], "s1:0", leaf[2], leaf[3]].map(str::to_string));
+        v["tree"] = serde_json::json!(t);
+        v
+    };
+    // row 0 of Y selects E (the second equation of the Krawczyk system): K_0 misses the box
+    let kraw = "n:0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0";
+    let v = high(["x4", "c4", kraw, "x4"]);
+    let s = verify_value(&v).expect("x4, c4 and n: leaves above the z range");
+    assert!(s.contains(&format!("exactly 16 real solutions = 8 poses ({} leaves checked)", 1024 + 4)), "{s}");
+    // N does not exclude these boxes (they hold points of the unit sphere), nor Krawczyk with
+    // Y = 0 (K = y lies in the box)
+    for bad in [["x3", "c4", kraw, "x4"], ["x4", "c3", kraw, "x4"], ["x4", "c4", "n:0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0", "x4"]] {
+        match verify_value(&high(bad)) {
+            Err(VerifyError::Invalid(m)) => assert!(m.contains("does not hold on its box"), "{bad:?}: {m}"),
+            other => panic!("{bad:?}: {other:?}"),
+        }
+    }
 }
 
 #[test]

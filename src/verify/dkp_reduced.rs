@@ -213,7 +213,7 @@ pub const MAX_REDUCED_SOLUTIONS: usize = 16;
 pub const MAX_REDUCED_MPFR_TESTS: usize = 1_000;
 /// Most tests that neither f64 nor MPFR decides and the exact arithmetic must: under 1 ms each on
 /// the Table 1 certificates, up to 80 ms (a Krawczyk leaf) with 400-digit joint lengths.
-pub const MAX_REDUCED_EXACT_TESTS: usize = 100;
+pub const MAX_REDUCED_EXACT_TESTS: usize = 50;
 
 /// A polynomial in (W, U) with coefficients enclosed in the interval type I.
 struct Poly2<I> {

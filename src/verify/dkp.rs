@@ -560,7 +560,8 @@ pub fn verify_certificate(cert: &DkpCertificate) -> Result<String, VerifyError> 
             TreeToken::NarrowCentred(e, m) => Test::Narrowed(AfterNarrowing::Centred(equation(*e)?, parse_numbers(m)?)),
         };
         if !ck.decide(&b, &test)? {
-            return Err(invalid(format!("leaf {pos}: the test {} does not hold on its box", tok.encode())));
+            let kind = if matches!(test, Test::Narrowed(_)) { "narrowed test" } else { "test" };
+            return Err(invalid(format!("leaf {pos}: the {kind} {} does not hold on its box", tok.encode())));
         }
         leaves += 1;
     }

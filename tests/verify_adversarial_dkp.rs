@@ -440,14 +440,14 @@ fn beyond_f64(levels: u32) -> Value {
 
 #[test]
 fn tests_f64_cannot_decide_go_to_mpfr_within_a_budget() {
-    // 1,024 such leaves: MPFR decides each (0.2 s)
-    let s = verify_value(&beyond_f64(10)).expect("MPFR decides the overflowing Krawczyk leaves");
-    assert!(s.contains(&format!("exactly 16 real solutions = 8 poses ({} leaves checked)", 1024 + 1024)), "{s}");
-    // 2,048: above the MPFR budget, refused before the last ones are run
-    assert!(2048 > MAX_MPFR_TESTS);
-    malformed(&beyond_f64(11), &format!("more than {MAX_MPFR_TESTS} tests need MPFR arithmetic"));
+    // 512 such leaves: MPFR decides each (0.1 s)
+    let s = verify_value(&beyond_f64(9)).expect("MPFR decides the overflowing Krawczyk leaves");
+    assert!(s.contains(&format!("exactly 16 real solutions = 8 poses ({} leaves checked)", 1024 + 512)), "{s}");
+    // 1,024: above the MPFR budget, refused before the last ones are run
+    assert!(1024 > MAX_MPFR_TESTS);
+    malformed(&beyond_f64(10), &format!("more than {MAX_MPFR_TESTS} tests need MPFR arithmetic"));
     // a leaf whose Krawczyk row is 10^383 times zero excludes nothing, in any arithmetic
-    let mut v = beyond_f64(10);
+    let mut v = beyond_f64(9);
     let t: Vec<String> = tokens(&v, "tree").into_iter().map(|x| if x.starts_with("n:") { x.replacen("n:0,1", "n:0,0", 1) } else { x }).collect();
     set_tokens(&mut v, "tree", &t);
     invalid(&v, "does not hold on its box");

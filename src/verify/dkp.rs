@@ -45,15 +45,15 @@ pub const MAX_TREE_TOKENS: usize = 200_000;
 /// Most solution boxes (the checks pair them: quadratic). At most 16 real solutions exist in a
 /// mode (Table 1 has 16).
 pub const MAX_SOLUTIONS: usize = 64;
-/// Most tests that f64 does not decide and MPFR must: about 2 ms each at 5,456 bits (400-digit
-/// numbers), 2.2 ms at the 8,192-bit cap. The solver's certificates next to the OM1 DV need 378
-/// (tests/solve_highprec.rs); f64 decides every test of the committed ones and of the 1,600
-/// measured certificates of tests/data/dkp_points.csv.
-pub const MAX_MPFR_TESTS: usize = 2_000;
-/// Most tests that neither f64 nor MPFR decides and the exact arithmetic must: up to ~85 ms each
-/// with 400-digit joint lengths and box endpoints. No certificate the solver writes needs one
-/// (MPFR decides the 378 tests near the OM1 DV that f64 leaves open).
-pub const MAX_EXACT_TESTS: usize = 50;
+/// Most tests that f64 does not decide and MPFR must: up to 2.2 ms each for a leaf at the
+/// 8,192-bit cap, 8 ms for a solution box with 1,500-digit free data. The solver's certificate
+/// next to the OM1 DV needs 378 (tests/solve_highprec.rs); f64 decides every test of the
+/// committed ones and of the 804 written for tests/data/dkp_points.csv.
+pub const MAX_MPFR_TESTS: usize = 1_000;
+/// Most tests that neither f64 nor MPFR decides and the exact arithmetic must: 45 ms for a leaf
+/// with 400-digit joint lengths and box endpoints, up to 0.47 s for a solution box with
+/// 1,500-digit free data. No certificate the solver writes needs one.
+pub const MAX_EXACT_TESTS: usize = 10;
 
 /// The DKP schemas no checker reads any more, each with the schema that replaced it.
 const SUPERSEDED: [(&str, &str); 3] = [("rps3/dkp/1", DKP_SCHEMA), ("rps3/dkp/2", DKP_SCHEMA), ("rps3/dkp/4", DKP_SCHEMA_V5)];

@@ -208,12 +208,13 @@ pub const MAX_REDUCED_TOKENS: usize = 100_000;
 /// Most solution boxes, and most line roots. Each box holds 4 (or 8) real solutions and there
 /// are at most 16; measured: 4 boxes, 2 roots.
 pub const MAX_REDUCED_SOLUTIONS: usize = 16;
-/// Most tests that f64 does not decide and MPFR must. f64 decides every test of the committed and
-/// the 870 measured certificates.
+/// Most tests that f64 does not decide and MPFR must (well under 1 ms each). f64 decides every
+/// test of the committed and the 870 measured certificates.
 pub const MAX_REDUCED_MPFR_TESTS: usize = 1_000;
 /// Most tests that neither f64 nor MPFR decides and the exact arithmetic must: under 1 ms each on
-/// the Table 1 certificates, up to 80 ms (a Krawczyk leaf) with 400-digit joint lengths.
-pub const MAX_REDUCED_EXACT_TESTS: usize = 50;
+/// the Table 1 certificates, up to 80 ms (a Krawczyk leaf) with 400-digit joint lengths, 0.3 s for
+/// a solution box with 1,500-digit free data. No certificate the solver writes needs one.
+pub const MAX_REDUCED_EXACT_TESTS: usize = 10;
 
 /// A polynomial in (W, U) with coefficients enclosed in the interval type I.
 struct Poly2<I> {

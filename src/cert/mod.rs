@@ -1,6 +1,9 @@
 //! Certificates: the serde types, their JSON form and the reading and writing of files.
 //! Producers fill them in, `crate::verify` re-checks them without trusting the producer.
-//! The format is documented in docs/certificates.md and docs/schema/dkp-1.schema.json.
+//! One file per certificate kind: its serde types (unknown fields refused), its schema string
+//! and its claim. The format is documented in docs/certificates.md; docs/schema/ holds one JSON
+//! Schema per kind (dkp-3 and dkp-5 by hand, the others generated from these types:
+//! tests/cert_schemas.rs).
 
 pub mod dkp;
 pub mod dkp_reduced;

@@ -428,7 +428,7 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
             if super::input::read_design(cert).ok().as_ref() != Some(&design) {
                 return Err(invalid(format!("cell {id}: the DKP certificate is for another design")));
             }
-            super::dkp::verify(cert).map_err(|e| invalid(format!("cell {id}: {e}")))?;
+            super::verify_dkp(cert).map_err(|e| invalid(format!("cell {id}: {e}")))?;
             let poses = cert.get("claim").and_then(|c| c.get("poses")).and_then(|p| p.as_u64());
             if poses != Some(n as u64) {
                 return Err(invalid(format!("cell {id}: the count {n} is not the DKP certificate's")));

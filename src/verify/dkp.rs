@@ -436,12 +436,7 @@ fn mirror(b: &[QI; NV]) -> [QI; NV] {
 
 /// Checks a DKP certificate; Ok carries a one-line summary of what it proves.
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
-    let schema = v.get("schema").and_then(|s| s.as_str());
-    if schema == Some(DKP_SCHEMA_V5) {
-        // dispatched in verify/mod.rs; kept until mod.rs calls dkp_reduced::verify directly
-        return super::dkp_reduced::verify(v);
-    }
-    expect_schema(schema, DKP_SCHEMA)?;
+    expect_schema(v.get("schema").and_then(|s| s.as_str()), DKP_SCHEMA)?;
     read_mode(v)?;
     let cert: DkpCertificate =
         serde_json::from_value(v.clone()).map_err(|e| malformed(format!("not a DKP certificate: {e}")))?;

@@ -34,21 +34,34 @@ impl std::fmt::Display for VerifyError {
 }
 
 /// Verifies a parsed certificate of any known schema; Ok carries a one-line summary of what was
-/// proven.
+/// proven. The one dispatch: on the full schema string, to the checker of that kind.
 pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
     input::check_limits(v)?;
     let schema = v
         .get("schema")
         .and_then(|s| s.as_str())
         .ok_or_else(|| VerifyError::Malformed("no \"schema\" field".into()))?;
-    match schema.split('/').nth(1) {
-        Some("dkp") => dkp::verify(v),
-        Some("aspects") => aspects::verify(v),
-        Some("path") => path::verify(v),
-        Some("dv") => dv::verify(v),
-        Some("cad") | Some("slice") => cad::verify(v),
-        Some("reach") => range::verify(v),
-        _ => Err(VerifyError::Malformed(format!("unknown certificate schema {schema:?}"))),
+    use crate::cert;
+    match schema {
+        cert::DKP_SCHEMA | cert::DKP_SCHEMA_V5 => verify_dkp(v),
+        cert::aspects::ASPECTS_SCHEMA_V1 | cert::aspects::ASPECTS_SCHEMA_V2 => aspects::verify(v),
+        cert::path::PATH_SCHEMA => path::verify(v),
+        cert::path::SEPARATION_SCHEMA => path::verify_separation(v),
+        cert::dv::DV_SCHEMA => dv::verify(v),
+        cert::slice::SLICE_SCHEMA => cad::verify(v),
+        range::SCHEMA => range::verify(v),
+        s if s.starts_with("rps3/cad/") => Err(VerifyError::Malformed(format!(
+            "schema {s:?}: only rps3/slice/1 has a checker (rps3/cad/1 sweeps and rps3/cad/2 3D decompositions are descriptions, not certificates: certify a slice with rps3 slice --out)"
+        ))),
+        s => Err(dkp::superseded(s).unwrap_or_else(|| VerifyError::Malformed(format!("unknown certificate schema {s:?}")))),
+    }
+}
+
+/// A DKP certificate of either current schema (a cell of a slice carries one of them).
+pub fn verify_dkp(v: &serde_json::Value) -> Result<String, VerifyError> {
+    match v.get("schema").and_then(|s| s.as_str()) {
+        Some(crate::cert::DKP_SCHEMA_V5) => dkp_reduced::verify(v),
+        _ => dkp::verify(v),
     }
 }
 

@@ -7,7 +7,7 @@
 //!   type (and hence the schema) describes every field of it;
 //! - a field the type does not know, or a missing one, is refused by `rps3 verify` (exit 2).
 
-use rps3::cert::{aspects, dv, path, slice};
+use rps3::cert::{aspects, dv, path, reach, slice};
 use schemars::schema::RootSchema;
 use serde::{de::DeserializeOwned, Serialize};
 use serde_json::Value;
@@ -30,6 +30,7 @@ fn kinds() -> Vec<(&'static str, RootSchema, Vec<&'static str>)> {
         ("path-separation-1", schemars::schema_for!(path::SeparationCertificate), vec!["certs/path_om1_p1p4.json", "certs/path_om2_p5p8.json"]),
         ("aspects-1", schemars::schema_for!(aspects::ChartCoverCertificate), vec![]),
         ("aspects-2", schemars::schema_for!(aspects::CubeCoverCertificate), vec!["certs/aspects_om1_chart.json", "certs/aspects_om2_chart.json"]),
+        ("reach-1", schemars::schema_for!(reach::ReachCertificate), vec![]),
     ]
 }
 

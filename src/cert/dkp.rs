@@ -68,7 +68,7 @@ pub struct DkpSolutionBox {
     pub mirror: usize,
 }
 
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DkpClaim {
     pub real_solutions: usize,

@@ -11,6 +11,7 @@ pub mod aspects;
 pub mod path;
 pub mod dv;
 pub mod slice;
+pub mod reach;
 
 pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 pub use dkp_reduced::{DkpCert, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V5};

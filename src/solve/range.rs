@@ -14,32 +14,15 @@ use crate::robot::{Design, Om};
 use rug::{Integer, Rational};
 
 /// Schema of the exact "no pose: two legs cannot close" certificate (checked by `verify::range`).
-pub const REACH_SCHEMA: &str = "rps3/reach/1";
+pub use crate::cert::reach::REACH_SCHEMA;
 
 /// Decimal exponent of the largest length (g, h or rho_i) the search takes: 10^30. Up to there
 /// the search's f64 polynomials stay far below f64::MAX (degree 8: 10^240); at 10^40 the unit
 /// robot's Table 1 point scaled up no longer decides.
 pub const MAX_LENGTH_EXP10: u32 = 30;
 
-/// The exact certificate of "no pose at all in this operation mode" for joint lengths at which
-/// legs `legs` (1-based) cannot both close: |rho_i - rho_j| > |A_i A_j| + |b_i b_j|.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct ReachCertificate {
-    pub schema: String,
-    pub g: String,
-    pub h: String,
-    pub rho: [String; 3],
-    pub om: u8,
-    pub legs: [usize; 2],
-    pub claim: DkpClaim,
-}
+pub use crate::cert::reach::ReachCertificate;
 
-impl ReachCertificate {
-    /// Legs as 0-based indices.
-    pub fn leg_indices(&self) -> (usize, usize) {
-        (self.legs[0] - 1, self.legs[1] - 1)
-    }
-}
 
 /// An exact rational in the shortest form `robot::parse_positive_rational` reads back:
 /// `m e k` for integers with many trailing zeros and for m / 10^k, else `p` or `p/q`. Keeps

@@ -16,9 +16,7 @@ use rug::Rational;
 use serde_json::Value;
 
 /// The schema this file checks.
-pub const SCHEMA: &str = "rps3/reach/1";
-
-const FIELDS: [&str; 7] = ["schema", "g", "h", "rho", "om", "legs", "claim"];
+pub const SCHEMA: &str = crate::cert::reach::REACH_SCHEMA;
 
 fn malformed(m: impl Into<String>) -> VerifyError {
     VerifyError::Malformed(m.into())
@@ -46,22 +44,18 @@ fn leg_pair(v: &Value) -> Result<(usize, usize), VerifyError> {
 
 /// Checks a reach certificate; Ok carries a one-line summary.
 pub fn verify(v: &Value) -> Result<String, VerifyError> {
-    let obj = v.as_object().ok_or_else(|| malformed("a reach certificate is a JSON object"))?;
+    v.as_object().ok_or_else(|| malformed("a reach certificate is a JSON object"))?;
     if v.get("schema").and_then(Value::as_str) != Some(SCHEMA) {
         return Err(malformed(format!("schema must be {SCHEMA:?}")));
     }
-    if let Some(k) = obj.keys().find(|k| !FIELDS.contains(&k.as_str())) {
-        return Err(malformed(format!("unknown field {k:?}")));
-    }
+    // The shape (every field, no unknown one) is the typed certificate's (`cert::reach`).
+    super::input::typed::<crate::cert::reach::ReachCertificate>(v, "reach certificate")?;
     let design = Design::new(length(v.get("g"), "g")?, length(v.get("h"), "h")?).map_err(VerifyError::Malformed)?;
     let r = v.get("rho").and_then(Value::as_array).filter(|a| a.len() == 3).ok_or_else(|| malformed("rho must be a list of three lengths"))?;
     let rho = [length(r.first(), "rho1")?, length(r.get(1), "rho2")?, length(r.get(2), "rho3")?];
     let om = read_om(v, "om")?;
     let (i, j) = leg_pair(v)?;
     let claim = v.get("claim").and_then(Value::as_object).ok_or_else(|| malformed("missing object \"claim\""))?;
-    if let Some(k) = claim.keys().find(|k| *k != "real_solutions" && *k != "poses") {
-        return Err(malformed(format!("unknown field {k:?} in claim")));
-    }
     let count = |k: &str| claim.get(k).and_then(Value::as_u64).ok_or_else(|| malformed(format!("claim.{k} must be a non-negative integer")));
     let (real, poses) = (count("real_solutions")?, count("poses")?);
     if real != 0 || poses != 0 {

@@ -2,9 +2,9 @@
 //! projection (z, q2, q3), chart fixed), by a certified cover; prints what is proven and what is
 //! not (see `workspace::aspects`).
 use super::{CliError, CliResult};
-use crate::robot::{dkp_system, Design, Om};
-use crate::workspace::aspects::{aspect_cover, AspectGrid};
-use crate::workspace::lift::lift_f64;
+use crate::robot::{Design, Om};
+use crate::workspace::aspect_count::aspect_count;
+use crate::workspace::aspects::AspectGrid;
 
 #[derive(clap::Args, Debug)]
 pub struct AspectsArgs {
@@ -144,79 +144,6 @@ fn run_certify_cube(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResul
     Ok(super::exit::OK)
 }
 
-#[derive(serde::Serialize)]
-struct Sample {
-    z: f64,
-    /// The three quaternion unknowns of the mode (OM1: q2, q3, q4; OM2: q1, q2, q3).
-    q: [f64; 3],
-}
-
-#[derive(serde::Serialize)]
-struct AspectJson {
-    id: usize,
-    det_a_sign: i8,
-    certified_cells: usize,
-    z_range: [f64; 2],
-    sample: Sample,
-}
-
-#[derive(serde::Serialize)]
-struct Proof {
-    domain: String,
-    method: String,
-    cells_in_chart: usize,
-    cells_certified: usize,
-    cells_undecided: usize,
-    undecided_fraction: f64,
-    /// Proven lower bound on the number of aspects.
-    at_least: usize,
-    /// Connected classes of certified cells, per sign.
-    certified_classes_negative: usize,
-    certified_classes_positive: usize,
-    /// Pairs of classes joined by a certified path (with --join).
-    joined_by_certified_paths: Vec<(usize, usize)>,
-    /// Connected sets after joining: classes of certified cells glued by certified paths.
-    connected_sets_negative: usize,
-    connected_sets_positive: usize,
-    /// The checker's summary of the wall certificate (OM1: P4's component of det A > 0 is not
-    /// P1's; OM2: P8's is not P5's), when it verified.
-    separation: Option<String>,
-    /// One witness pose per proven aspect (with the wall: P1, P4, resp. P5, P8, and their mirror
-    /// images).
-    witnesses: Vec<Witness>,
-    /// With --upper-bound: the checker's summary of the chart certificate and its bound.
-    upper_bound: Option<String>,
-    at_most: Option<usize>,
-    /// Set when the proven bounds meet.
-    exactly: Option<usize>,
-    proven: String,
-    not_proven: String,
-}
-
-#[derive(serde::Serialize)]
-struct Witness {
-    name: String,
-    det_a_sign: i8,
-    sample: Sample,
-}
-
-#[derive(serde::Serialize)]
-struct NamedJson {
-    name: &'static str,
-    /// The printed Table 1 values (z, q2, q3) in the projection.
-    proj: [f64; 3],
-    /// Certified class holding it (None: undecided cell).
-    aspect: Option<usize>,
-}
-
-#[derive(serde::Serialize)]
-struct AspectsJson {
-    om: u8,
-    aspects: Vec<AspectJson>,
-    named_poses: Vec<NamedJson>,
-    proof: Proof,
-}
-
 /// The upper bound of an `rps3/aspects/2` certificate, paired with the lower bound of `design`
 /// and `om` only when the file is about exactly that design and mode (read strictly; the
 /// checker then rebuilds the model from the same g, h and om): its summary and bound.
@@ -261,106 +188,9 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         Some(path) => Some(checked_upper_bound(path, &Design::unit(), om)?),
     };
     let design = Design::unit();
-    let sys = dkp_system(&design, om);
     let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq, depth: a.depth };
-    let cover = aspect_cover(&sys, &grid);
-    let has = |s: i8| cover.classes.iter().any(|c| c.det_a_sign == s);
-    let signs_seen = has(1) as usize + has(-1) as usize;
-    let mut at_least = signs_seen;
-    // The walls: OM1, around P4 (P1 | P4); OM2, the graph wall through the singular
-    // half-circles (P5 | P8). Each separates two components of det A > 0; the mirror
-    // ((z, q2, q3) -> (-z, -q2, q3) in OM1, (z, q2, q3) -> (-z, q2, -q3) in OM2) maps D to -D
-    // (checked by the checker), so the images are two components of det A < 0.
-    let (cert, pair) = match om {
-        Om::One => (crate::workspace::separation::om1_p1_p4_certificate(), ["P1", "P4"]),
-        Om::Two => (crate::workspace::separation::om2_p5_p8_certificate(), ["P5", "P8"]),
-    };
-    let separation = cert.ok().and_then(|c| crate::verify::path::verify(&c).ok());
-    let mirror = |p: [f64; 3]| if om == Om::One { [-p[0], -p[1], p[2]] } else { [-p[0], p[1], -p[2]] };
-    let mut witnesses = Vec::new();
-    if separation.is_some() {
-        at_least = at_least.max(4);
-        for name in pair {
-            if let Ok(np) = crate::workspace::named::resolve(&design, om, name) {
-                let p = np.proj();
-                for (label, sign, q) in [(name.to_string(), 1i8, p), (format!("mirror of {name}"), -1, mirror(p))] {
-                    let u = lift_f64(om, &q).unwrap_or([f64::NAN; 4]);
-                    witnesses.push(Witness { name: label, det_a_sign: sign, sample: Sample { z: u[0], q: [u[1], u[2], u[3]] } });
-                }
-            }
-        }
-    }
-    let aspects = cover
-        .classes
-        .iter()
-        .map(|c| {
-            let u = lift_f64(om, &c.sample).unwrap_or([f64::NAN; 4]);
-            AspectJson { id: c.id, det_a_sign: c.det_a_sign, certified_cells: c.cells, z_range: c.z_range, sample: Sample { z: u[0], q: [u[1], u[2], u[3]] } }
-        })
-        .collect();
-    let (groups, joined) = if a.join > 0 {
-        crate::workspace::aspects::join_classes_by_paths(&sys, &cover, a.join)
-    } else {
-        ((0..cover.classes.len()).map(|c| vec![c]).collect(), Vec::new())
-    };
-    let sets = |s: i8| groups.iter().filter(|g| cover.classes[g[0]].det_a_sign == s).count();
-    let (sets_neg, sets_pos) = (sets(-1), sets(1));
-    let chart = if om == Om::One { "q4" } else { "q1" };
-    let [neg, pos] = cover.components;
-    let proof = Proof {
-        domain: format!("|z| <= {} (rho_i <= {} gives |z| <= rho + h), q2^2 + q3^2 < 1 ({chart} > 0; the chart boundary {chart} = 0 is excluded)", grid.z_max, a.rho_max),
-        method: format!("grid {}x{}x{} of the box, each cell bisected adaptively up to {} times per axis ({} interval evaluations); det A enclosed on each lifted cell (f64 intervals, natural and centred forms); certified cells of one sign sharing a face that meets the open disk are joined", a.nz, a.nq, a.nq, a.depth, cover.evaluations),
-        cells_in_chart: cover.cells_total,
-        cells_certified: cover.cells_certified,
-        cells_undecided: cover.cells_undecided,
-        undecided_fraction: cover.undecided_fraction,
-        at_least,
-        certified_classes_negative: neg,
-        certified_classes_positive: pos,
-        joined_by_certified_paths: joined.clone(),
-        connected_sets_negative: sets_neg,
-        connected_sets_positive: sets_pos,
-        separation: separation.clone(),
-        witnesses,
-        upper_bound: upper.as_ref().map(|u| u.0.clone()),
-        at_most: upper.as_ref().map(|u| u.1),
-        exactly: upper.as_ref().filter(|u| u.1 == at_least).map(|u| u.1),
-        proven: format!(
-            "{}{}at least {at_least} aspects (certified cells of {signs_seen} sign(s); opposite signs cannot be joined inside the chart without det A = 0); the certified cells of sign - form {neg} connected set(s), those of sign + form {pos}; after joining by {} certified path(s): {sets_neg} and {sets_pos}",
-            match &upper {
-                Some((_, n)) if *n == at_least => format!("exactly {n} aspects in the paper's chart (the chart certificate's upper bound meets the lower bound); "),
-                Some((_, n)) => format!("at most {n} aspects in the paper's chart (chart certificate); "),
-                None => String::new(),
-            },
-            match (&separation, om) {
-                (None, _) => "",
-                (Some(_), Om::One) => "wall certificate (no path of poses from P4 to P1 avoids det A = 0; P4's component of det A > 0 is not P1's, and their mirror images (z, q2, q3) -> (-z, -q2, q3) are two components of det A < 0): ",
-                (Some(_), Om::Two) => "wall certificate (no path of poses from P8 to P5 avoids det A = 0; P8's component of det A > 0 is not P5's, and their mirror images (z, q2, q3) -> (-z, q2, -q3) are two components of det A < 0): ",
-            },
-            joined.len()
-        ),
-        not_proven: if upper.is_some() {
-            format!(
-                "by the grid cover: whether its classes of one sign join through undecided cells (the upper bound comes from the chart certificate instead){}",
-                if separation.is_some() { "; the paper's count of 2 per mode is refuted by the wall" } else { "" }
-            )
-        } else {
-            format!(
-                "an upper bound (give --upper-bound certs/aspects_om{}_chart.json): the grid cover alone does not exclude components inside its undecided cells, nor classes of one sign joined through them{}",
-                om.number(),
-                if separation.is_some() { " (the paper's count of 2 per mode is refuted by the wall)" } else { "" }
-            )
-        },
-    };
-    let named_poses = crate::workspace::named::TABLE1
-        .iter()
-        .filter(|p| p.om == om)
-        .map(|p| {
-            let proj = crate::workspace::lift::project(om, &p.unknowns);
-            NamedJson { name: p.name, proj, aspect: cover.locate(&proj) }
-        })
-        .collect();
-    let out = AspectsJson { om: om.number(), aspects, named_poses, proof };
+    let out = aspect_count(&design, om, &grid, a.rho_max, a.join, upper);
+    let (neg, pos) = (out.proof.certified_classes_negative, out.proof.certified_classes_positive);
     if a.json {
         println!("{}", serde_json::to_string_pretty(&out).unwrap_or_default());
     } else {

@@ -22,6 +22,7 @@ pub mod segment;
 pub mod plot;
 pub mod aspects;
 pub mod aspect_cover;
+pub mod aspect_count;
 pub mod slice;
 pub mod separation;
 pub mod separation_plot;

@@ -198,20 +198,24 @@ DESIGNS = [("1", "1/4"), ("1", "1/2"), ("1", "2/3"), ("1", "3/4"), ("1", "1"), (
            ("1", "3/2"), ("1", "2"), ("1", "3"), ("2", "1"), ("1/2", "3/4"), ("3/2", "3/2")]
 
 
-def generate(seed=20261216, per_design=20):
-    """Per design: joint lengths rho_i = g t_i with t_i multiples of 1/20, half of them uniform in
-    [0.5, 2.5] (1 + h/g) (mostly 0 poses) and half near rho = l (1, 1, 1) with
-    l = sqrt(1.5^2 + (1 - h/g)^2)... (1 + h/g) scaled ranges where 4 and 8 poses occur."""
+def generate(seed=20261216, per_design=24):
+    """Per design, in units of g: t_i multiples of 1/20 and rho_i = g t_i. One point in three is
+    uniform in [1/4, 3] (1 + h/g) (mostly 0 poses: legs too different to close, or too short or
+    long); the others are near the diagonal, t_i = l + e_i with l uniform in [0.4, 2.6] (1 + h/g)
+    and e_i uniform in [-0.45, 0.45] (1 + h/g), where 4 and 8 poses occur. No point is filtered
+    (no knowledge of the discriminant variety is used)."""
     rnd = random.Random(seed)
     w = csv.writer(sys.stdout)
     w.writerow(["g", "h", "rho1", "rho2", "rho3"])
     for g, h in DESIGNS:
         G, r = Fraction(g), Fraction(h) / Fraction(g)
-        lo_wide, hi_wide = Fraction(1, 4) * (1 + r), Fraction(3) * (1 + r)
-        lo, hi = Fraction(3, 2) + abs(1 - r), Fraction(9, 4) * (1 + r) / 2 + Fraction(3, 2)
         for k in range(per_design):
-            a, b = (lo_wide, hi_wide) if k % 3 == 0 else (lo, hi)
-            t = [Fraction(rnd.randint(int(a * 20), int(b * 20)), 20) for _ in range(3)]
+            if k % 3 == 0:
+                lo, hi = int(5 * (1 + r)), int(60 * (1 + r))
+                t = [Fraction(rnd.randint(lo, hi), 20) for _ in range(3)]
+            else:
+                l, d = rnd.uniform(0.4, 2.6) * float(1 + r), 0.45 * float(1 + r)
+                t = [Fraction(max(1, round(20 * (l + rnd.uniform(-d, d)))), 20) for _ in range(3)]
             w.writerow([g, h] + [str(G * ti) for ti in t])
 
 

@@ -131,3 +131,24 @@ fn bad_designs_are_refused_with_one_line() {
         assert!(lines[0].starts_with(&format!("rps3: error: {}:", &flag[2..])), "{what}: {:?}", lines[0]);
     }
 }
+
+/// A certificate is a claim about its own design: the same file with another g or h is refused.
+#[test]
+fn a_certificate_does_not_hold_for_another_design() {
+    let rows = rows();
+    let picked: Vec<&Row> = rows.iter().filter(|r| r.design.g != r.design.h && r.msolve[0] > 0).take(6).collect();
+    assert_eq!(picked.len(), 6);
+    for r in picked {
+        let o = solve_om(&r.design, Om::One, &r.rho, &SolveOptions::default());
+        let cert = serde_json::to_value(o.certificate.expect("certified")).unwrap();
+        let (g, h) = (r.design.g.to_string(), r.design.h.to_string());
+        for (key, value) in [("g", h.clone()), ("h", g.clone()), ("h", format!("{}", Rational::from(&r.design.h * Rational::from((11, 10)))))] {
+            let mut bad = cert.clone();
+            bad[key] = serde_json::Value::String(value.clone());
+            match rps3::verify::verify_value(&bad) {
+                Err(rps3::verify::VerifyError::Invalid(_)) => {}
+                other => panic!("{} with {key} = {value}: {other:?}", r.line),
+            }
+        }
+    }
+}

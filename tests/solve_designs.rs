@@ -35,10 +35,13 @@ fn rows() -> Vec<Row> {
         .collect()
 }
 
-/// rps3's certified pose count, None when undecided.
-fn certified_poses(design: &Design, om: Om, rho: &[Rational; 3]) -> Option<usize> {
+/// rps3's certified pose count and how many poses have det A > 0 (None when some sign is not
+/// decided); None when undecided.
+fn certified_poses(design: &Design, om: Om, rho: &[Rational; 3]) -> Option<(usize, Option<usize>)> {
     let o = solve_om(design, om, rho, &SolveOptions::default());
-    matches!(o.status, Status::Certified).then_some(o.real_solutions / 2)
+    let signs: Option<Vec<i8>> = o.poses.iter().map(|p| p.det_a_sign).collect();
+    let positive = signs.map(|s| s.iter().filter(|&&x| x > 0).count());
+    matches!(o.status, Status::Certified).then_some((o.real_solutions / 2, positive))
 }
 
 /// Solves one mode and, when certified, checks its certificate with the independent checker:
@@ -91,26 +94,31 @@ fn certified_counts_agree_with_msolve_on_many_designs() {
 }
 
 /// Counts at (g, h, rho) and at (lambda g, lambda h, lambda rho): scaling the robot by lambda maps
-/// poses (P, q) to (lambda P, q). Checked with lambda = 1/g (the design (1, h/g)) and 7/3.
+/// poses (P, q) to (lambda P, q), and D to lambda^5 D, so the number of poses with det A > 0 is
+/// kept too. Checked with lambda = 1/g (the design (1, h/g)) and 7/3.
 #[test]
 fn only_h_over_g_matters_up_to_scale() {
     let rows = rows();
     let lambdas = |r: &Row| [Rational::from(r.design.g.recip_ref()), Rational::from((7, 3))];
-    let compared: Vec<usize> = (0..rows.len() * 4)
+    let compared: Vec<(usize, bool)> = (0..rows.len() * 4)
         .into_par_iter()
         .filter_map(|i| {
             let (r, om, lambda) = (&rows[i / 4], Om::ALL[i % 2], lambdas(&rows[i / 4])[(i / 2) % 2].clone());
             let scaled = Design::new(Rational::from(&r.design.g * &lambda), Rational::from(&r.design.h * &lambda)).unwrap();
             let rho: [Rational; 3] = std::array::from_fn(|k| Rational::from(&r.rho[k] * &lambda));
             let (a, b) = (certified_poses(&r.design, om, &r.rho)?, certified_poses(&scaled, om, &rho)?);
-            assert_eq!(a, b, "{} {om}: {a} poses, but {b} at g = {}, h = {}, rho scaled by {lambda}", r.line, scaled.g, scaled.h);
-            Some(i)
+            assert_eq!(a.0, b.0, "{} {om}: {} poses, but {} at g = {}, h = {}, rho scaled by {lambda}", r.line, a.0, b.0, scaled.g, scaled.h);
+            if let (Some(pa), Some(pb)) = (a.1, b.1) {
+                assert_eq!(pa, pb, "{} {om}: poses with det A > 0 after scaling by {lambda}", r.line);
+            }
+            Some((i, a.1.is_some() && b.1.is_some()))
         })
         .collect();
     let rescaled = |i: &usize| rows[i / 4].design.g != 1 || (i / 2) % 2 == 1;
     let possible = (0..rows.len() * 4).filter(rescaled).count();
-    let done = compared.iter().filter(|i| rescaled(i)).count();
-    eprintln!("ratio law: {done} of {possible} rescaled pairs certified on both sides and equal");
+    let done = compared.iter().filter(|(i, _)| rescaled(i)).count();
+    let signs = compared.iter().filter(|(i, s)| *s && rescaled(i)).count();
+    eprintln!("ratio law: {done} of {possible} rescaled pairs certified on both sides and equal ({signs} with every det A sign decided, equal too)");
     assert!(done * 100 >= possible * 97, "only {done} of {possible} rescaled pairs certified on both sides");
 }
 

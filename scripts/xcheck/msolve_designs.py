@@ -108,8 +108,8 @@ def mod_n(e, n, var):
 
 
 def check_unit():
-    """g = h = 1: the derived F1, F2, F3, N equal model.md's (as typed in dkp_model.py) modulo N,
-    and (with exact arithmetic) mod N the rational form of (g, h) and of (1, h/g) at rho/g agree."""
+    """g = h = 1: the derived F1, F2, F3, N equal model.md's (as typed in dkp_model.py) modulo N.
+    Any design: f_i and the Jacobian determinant scale as the ratio law says (docs/xcheck-designs.md)."""
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import dkp_model
     for om in (1, 2):
@@ -120,15 +120,20 @@ def check_unit():
         for i in range(3):
             diff = mod_n(F[i] - ref[i], n, q2)
             assert diff == 0, "OM%d F%d differs from model.md mod N by %s" % (om, i + 1, diff)
-        print("OM%d: g = h = 1 gives model.md's F1, F2, F3, N (mod N); F differ from them "
-              "before reduction by %s" % (om, [sp.expand(F[i] - ref[i]) != 0 for i in range(3)]))
+        print("OM%d: g = h = 1 gives model.md's F1, F2, F3, N modulo N (%d of 3 differ before "
+              "reduction: rotation form)" % (om, sum(sp.expand(F[i] - ref[i]) != 0 for i in range(3))))
         # scaling: f_i(g, h; z) = g^2 f_i(1, h/g; z/g) for every design (here g = 3/2, h = 5/7)
         g, h = sp.Rational(3, 2), sp.Rational(5, 7)
         _, f, _ = leg_lengths(g, h, om)
         _, f1, _ = leg_lengths(1, h / g, om)
         for i in range(3):
             assert sp.expand(f[i] - g**2 * f1[i].subs(z, z / g)) == 0
-        print("OM%d: f_i(g, h; z, q) = g^2 f_i(1, h/g; z/g, q) at g = 3/2, h = 5/7" % om)
+        # and so det Jacobian(f1, f2, f3, N) at (g, h; z) is g^5 times the one at (1, h/g; z/g)
+        xs, _, n = leg_lengths(g, h, om)
+        jac = lambda fs: sp.Matrix(list(fs) + [n]).jacobian(sp.Matrix(xs)).det(method="berkowitz")
+        assert sp.expand(reduce_s(jac(f)) - g**5 * reduce_s(jac(f1)).subs(z, z / g)) == 0
+        print("OM%d: f_i(g, h; z, q) = g^2 f_i(1, h/g; z/g, q), det Jacobian scales by g^5, "
+              "at g = 3/2, h = 5/7" % om)
 
 
 def msolve_text(g, h, om, rho):
@@ -181,7 +186,7 @@ def pose_count(msolve, g, h, om, rho):
 
 def count(path):
     ms = find_msolve()
-    w = csv.writer(sys.stdout)
+    w = csv.writer(sys.stdout, lineterminator="\n")
     w.writerow(["g", "h", "rho1", "rho2", "rho3", "om1", "om2", "seconds"])
     with open(path) as fh:
         for row in csv.DictReader(fh):
@@ -205,7 +210,7 @@ def generate(seed=20261216, per_design=24):
     and e_i uniform in [-0.45, 0.45] (1 + h/g), where 4 and 8 poses occur. No point is filtered
     (no knowledge of the discriminant variety is used)."""
     rnd = random.Random(seed)
-    w = csv.writer(sys.stdout)
+    w = csv.writer(sys.stdout, lineterminator="\n")
     w.writerow(["g", "h", "rho1", "rho2", "rho3"])
     for g, h in DESIGNS:
         G, r = Fraction(g), Fraction(h) / Fraction(g)

@@ -2,10 +2,10 @@
 //! u_i = rho_i^2 (or its slice with one leg length fixed), with its irreducible factors.
 //! `--cert PATH` also writes the JSON certificate (polynomial, factors, what was checked).
 use super::{CliError, CliResult};
-use crate::elim::dv::{discriminant_variety, U_NAMES};
-use crate::elim::proof::check_dv;
+use crate::elim::dv::{discriminant_variety_for, U_NAMES};
+use crate::elim::proof::check_dv_for;
 use crate::elim::slice::slice;
-use crate::robot::{parse_positive_rational, Om};
+use crate::robot::{parse_positive_rational, Design, Om};
 
 #[derive(clap::Args, Debug)]
 pub struct DvArgs {
@@ -25,6 +25,12 @@ pub struct DvArgs {
     /// Slice rho3 = R.
     #[arg(long, allow_hyphen_values = true)]
     pub rho3: Option<String>,
+    /// Base circumradius g (exact positive rational; the paper's robot: 1).
+    #[arg(long, default_value = "1", allow_hyphen_values = true, conflicts_with = "system")]
+    pub g: String,
+    /// Platform circumradius h (exact positive rational; the paper's robot: 1).
+    #[arg(long, default_value = "1", allow_hyphen_values = true, conflicts_with = "system")]
+    pub h: String,
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
@@ -39,6 +45,9 @@ pub struct DvArgs {
 #[derive(serde::Serialize)]
 struct DvJson {
     om: u8,
+    /// The design (exact rationals).
+    g: String,
+    h: String,
     #[serde(skip_serializing_if = "Option::is_none")]
     rho1: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -136,7 +145,8 @@ pub fn run(a: &DvArgs) -> CliResult {
     }
     let progress = super::progress::Progress::spinner(a.quiet);
     progress.step(format!("{om}: discriminant variety (modular implicitization)"));
-    let dv = discriminant_variety(om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
+    let design = super::solve::parse_design(&a.g, &a.h)?;
+    let dv = discriminant_variety_for(&design, om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
     let (vars, poly, factors, fixed_json): (Vec<String>, String, Vec<String>, Option<FixedJson>) = match &fixed {
         None => (
             U_NAMES.iter().map(|s| s.to_string()).collect(),
@@ -154,25 +164,34 @@ pub fn run(a: &DvArgs) -> CliResult {
             )
         }
     };
-    if let Some(path) = &a.cert {
+    // The paper's design has its proof committed (certs/dv_om*.json, checked by the tests);
+    // for any other design the DV is printed only once its proof holds here: the modular
+    // implicitization alone is not a proof.
+    if a.cert.is_some() || design != Design::unit() {
         progress.step(format!("{om}: the checks of the DV certificate"));
-        let rep = check_dv(&dv);
-        let cert = crate::elim::cert::dv_certificate(&dv, &rep);
-        let text = serde_json::to_string_pretty(&cert).map_err(|e| CliError::invalid(e.to_string()))?;
-        std::fs::write(path, text + "\n").map_err(|e| CliError::usage(format!("cannot write {path}: {e}")))?;
+        let rep = check_dv_for(&design, &dv);
         if !rep.ok {
-            return Err(CliError::invalid(format!("DV checks failed: {:?}", rep.failures)));
+            return Err(CliError::undecided(format!(
+                "the DV of {om} for g = {}, h = {} was computed but its proof does not hold ({}); nothing is claimed and no certificate is written",
+                design.g,
+                design.h,
+                rep.failures.join("; ")
+            )));
+        }
+        if let Some(path) = &a.cert {
+            let cert = crate::elim::cert::dv_certificate(&dv, &design, &rep);
+            crate::cert::write_json_atomic(std::path::Path::new(path), &cert).map_err(CliError::usage)?;
         }
     }
     drop(progress);
     if a.json {
         let val = |k: usize| fixed.as_ref().filter(|(i, _)| *i == k).map(|(_, r)| r.to_string());
-        let j = DvJson { om: om.number(), rho1: val(0), rho2: val(1), rho3: val(2), vars, poly, factors };
+        let j = DvJson { om: om.number(), g: design.g.to_string(), h: design.h.to_string(), rho1: val(0), rho2: val(1), rho3: val(2), vars, poly, factors };
         println!("{}", serde_json::to_string(&j).map_err(|e| CliError::invalid(e.to_string()))?);
     } else {
         match &fixed_json {
-            None => println!("DV of {om} in (u1, u2, u3) = (rho1^2, rho2^2, rho3^2):"),
-            Some(f) => println!("DV of {om}, slice {} = {}, in ({}):", f.var, f.value, vars.join(", ")),
+            None => println!("DV of {om} (g = {}, h = {}) in (u1, u2, u3) = (rho1^2, rho2^2, rho3^2):", design.g, design.h),
+            Some(f) => println!("DV of {om} (g = {}, h = {}), slice {} = {}, in ({}):", design.g, design.h, f.var, f.value, vars.join(", ")),
         }
         println!("{poly}");
         println!("{} irreducible factor(s) over Q{}:", factors.len(), if fixed.is_some() { " of the full DV, sliced" } else { "" });

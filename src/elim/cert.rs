@@ -6,16 +6,17 @@ use super::proof::ProofReport;
 
 pub use crate::cert::dv::DV_SCHEMA;
 
-pub fn dv_certificate(dv: &Dv, rep: &ProofReport) -> DvCertificate {
+/// The certificate of `dv`, the DV of `design` (whose model `rep` checked it against).
+pub fn dv_certificate(dv: &Dv, design: &crate::robot::Design, rep: &ProofReport) -> DvCertificate {
     let irreducibility_witnesses = dv.factors.iter().filter_map(|f| certify_irreducible_witness(f).ok().map(|(_, w)| w)).collect();
     DvCertificate {
         schema: DV_SCHEMA.into(),
         kind: "rps3-dv".into(),
         om: dv.om.number(),
-        g: "1".into(),
-        h: "1".into(),
+        g: design.g.to_string(),
+        h: design.h.to_string(),
         vars: U_NAMES.map(String::from),
-        variables_meaning: "u_i = rho_i^2 (squared leg lengths), design g = h = 1".into(),
+        variables_meaning: format!("u_i = rho_i^2 (squared leg lengths), design g = {}, h = {}", design.g, design.h),
         poly: dv.poly.to_string_with(&U_NAMES),
         degree: dv.poly.degree().unwrap_or(0),
         terms: dv.poly.num_terms(),

@@ -462,3 +462,261 @@ fn dv_om1_mutants_are_rejected_or_prove_the_same_claim() {
 fn dv_om1_full_mutation_run() {
     check(&dv("dv_om1.json", 1), 0.6);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Slice (rps3/slice/1). Claim: (om, g, h, fixed, its length, per-cell counts, regions).
+
+type SliceBase = (i64, Rational, Rational, String, Rational, Vec<Option<u64>>);
+type Regions = BTreeSet<(u64, BTreeSet<u64>)>;
+
+fn slice_base(v: &Value) -> Option<SliceBase> {
+    let fixed = v["fixed"].as_str()?.to_string();
+    let counts = v["cells"].as_array()?.iter().map(|c| c["count"].as_u64()).collect();
+    Some((v["om"].as_i64()?, rat(&v["g"])?, rat(&v["h"])?, fixed.clone(), rat(&v[fixed.as_str()])?, counts))
+}
+
+fn slice_regions(v: &Value) -> Option<Regions> {
+    v["regions"]
+        .as_array()?
+        .iter()
+        .map(|r| Some((r["count"].as_u64()?, r["cells"].as_array()?.iter().map(|c| c.as_u64()).collect::<Option<BTreeSet<u64>>>()?)))
+        .collect()
+}
+
+/// Same header and counts, and the mutant's regions split the original's: every mutant region
+/// lies in an original one of its count, and together they hold the same cells.
+fn slice_cmp(a: &Value, b: &Value) -> Cmp {
+    if slice_base(a).is_none() || slice_base(a) != slice_base(b) {
+        return Cmp::Different;
+    }
+    let (Some(ra), Some(rb)) = (slice_regions(a), slice_regions(b)) else { return Cmp::Different };
+    if ra == rb {
+        return Cmp::Same;
+    }
+    let all = |r: &Regions| r.iter().flat_map(|(_, c)| c.iter().copied()).collect::<BTreeSet<u64>>();
+    let refines = rb.iter().all(|(n, cs)| ra.iter().any(|(m, big)| m == n && cs.is_subset(big)));
+    if refines && all(&ra) == all(&rb) {
+        Cmp::Weaker("a region split into parts, each proven connected: maximality is not claimed")
+    } else {
+        Cmp::Different
+    }
+}
+
+/// An isolating interval {lo, hi} at `ptr`: narrowed from below by a quarter width (may still
+/// isolate) and shifted up by its width (moved).
+fn interval_mutants(m: &mut Mutants, group: &str, orig: &Value, ptr: &str) {
+    let x = orig.pointer(ptr).unwrap();
+    if let Some(e) = x.get("exact").and_then(|e| e.as_str()) {
+        m.set(format!("{group}: {ptr} exact value bumped"), &format!("{ptr}/exact"), json!(nudge(e, &Rational::from((1, 1024)))));
+        return;
+    }
+    let (lo, hi) = (q(x["lo"].as_str().unwrap()), q(x["hi"].as_str().unwrap()));
+    let w = Rational::from(&hi - &lo);
+    m.set(format!("{group}: {ptr} narrowed by w/4 from below"), &format!("{ptr}/lo"), json!((lo.clone() + Rational::from(&w / 4u32)).to_string()));
+    m.set(format!("{group}: {ptr} moved up by its width"), ptr, json!({"lo": hi.to_string(), "hi": Rational::from(&hi + &w).to_string()}));
+}
+
+fn slice_mutants(orig: &Value) -> Mutants {
+    let mut m = Mutants::default();
+    m.set("header: om 1", "/om", json!(1));
+    m.set("header: schema rps3/slice/2", "/schema", json!("rps3/slice/2"));
+    for f in ["/g", "/h"] {
+        m.numbers("header", orig, f);
+    }
+    let fixed = orig["fixed"].as_str().unwrap().to_string();
+    m.numbers("header", orig, &format!("/{fixed}"));
+    m.set("header: fixed rho2 (rho2 absent)", "/fixed", json!("rho2"));
+    m.add("header: fixed rho2 with rho2 = rho1", {
+        let fixed = fixed.clone();
+        move |v| {
+            v["rho2"] = v[fixed.as_str()].clone();
+            v["fixed"] = json!("rho2");
+        }
+    });
+    m.swap("header: vars swapped", "/vars", 0, 1);
+    for e in 0..4 {
+        let s = orig["box"][e].as_str().unwrap();
+        for (what, f) in [("shrunk by 1/64", Rational::from((63, 64))), ("grown by 1/64", Rational::from((65, 64)))] {
+            let f = if e % 2 == 0 { f.recip() } else { f };
+            m.set(format!("box: [{e}] {what}"), &format!("/box/{e}"), json!(Rational::from(q(s) * &f).to_string()));
+        }
+    }
+    m.swap("box: lo and hi of x swapped", "/box", 0, 1);
+    // The DV the slice rests on.
+    m.set("dv: dv_certificate of the other mode", "/dv_certificate", load("dv_om1.json"));
+    m.add("dv: dv_certificate removed", |v| {
+        v.as_object_mut().unwrap().remove("dv_certificate");
+    });
+    let dvp = poly_at(orig, "/dv_certificate/poly", &U);
+    let dv_changed = edit_term(&dvp, 1, Some(coeff_plus_one)).to_string_with(&U);
+    m.set("dv: dv_certificate poly coefficient +1", "/dv_certificate/poly", json!(dv_changed));
+    let vars: Vec<&str> = orig["vars"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
+    let sp = poly_at(orig, "/slice_poly", &vars);
+    for k in spread(sp.num_terms()) {
+        m.set(format!("slice_poly: term {k} coefficient +1"), "/slice_poly", json!(edit_term(&sp, k, Some(coeff_plus_one)).to_string_with(&vars)));
+        m.set(format!("slice_poly: term {k} dropped"), "/slice_poly", json!(edit_term(&sp, k, None).to_string_with(&vars)));
+    }
+    m.set("slice_poly: negated", "/slice_poly", json!(sp.scale(&Rational::from(-1)).to_string_with(&vars)));
+    let pr = poly_at(orig, "/projection", &["x"]);
+    m.set("projection (up to a constant): scaled by 3", "/projection", json!(pr.scale(&Rational::from(3)).to_string_with(&["x"])));
+    m.set("projection (up to a constant): negated", "/projection", json!(pr.scale(&Rational::from(-1)).to_string_with(&["x"])));
+    for k in spread(pr.num_terms()) {
+        m.set(format!("projection: term {k} coefficient +1"), "/projection", json!(edit_term(&pr, k, Some(coeff_plus_one)).to_string_with(&["x"])));
+        m.set(format!("projection: term {k} dropped"), "/projection", json!(edit_term(&pr, k, None).to_string_with(&["x"])));
+    }
+    // Critical values.
+    let ncrit = orig["critical"].as_array().unwrap().len();
+    for k in 0..ncrit {
+        interval_mutants(&mut m, "critical", orig, &format!("/critical/{k}"));
+        m.remove(format!("critical: {k} dropped"), "/critical", k);
+        m.duplicate(format!("critical: {k} duplicated"), "/critical", k);
+    }
+    m.swap("critical: 0 and 1 swapped", "/critical", 0, 1);
+    // Columns: sample, sections, cell lists.
+    let cols = orig["columns"].as_array().unwrap();
+    for (c, col) in cols.iter().enumerate() {
+        let p = format!("/columns/{c}");
+        let next = &cols[(c + 1) % cols.len()]["sample_rho"];
+        m.set(format!("column: {c} sample moved to the next column's"), &format!("{p}/sample_rho"), next.clone());
+        m.set(format!("column: {c} sample nudged (cells keep theirs)"), &format!("{p}/sample_rho"), json!(nudge(col["sample_rho"].as_str().unwrap(), &Rational::from((1, 1 << 20)))));
+        let ns = col["sections"].as_array().unwrap().len();
+        for s in spread(ns).into_iter().filter(|_| ns > 0) {
+            interval_mutants(&mut m, "section", orig, &format!("{p}/sections/{s}"));
+            m.remove(format!("section: column {c} section {s} dropped"), &format!("{p}/sections"), s);
+            m.duplicate(format!("section: column {c} section {s} duplicated"), &format!("{p}/sections"), s);
+        }
+        if ns > 0 {
+            m.swap(format!("column: {c} first two cells swapped"), &format!("{p}/cells"), 0, 1);
+        }
+        m.set(format!("column: {c} cell id out of range"), &format!("{p}/cells/0"), json!(99));
+    }
+    // Cells.
+    let cells = orig["cells"].as_array().unwrap();
+    let n = cells.len();
+    for id in [0usize, 4, 9, 14, 18, 20].into_iter().filter(|&i| i < n) {
+        let p = format!("/cells/{id}");
+        // The neighbour in the same column (the cell above, else below).
+        let col = cells[id]["column"].as_u64().unwrap() as usize;
+        let ids: Vec<usize> = cols[col]["cells"].as_array().unwrap().iter().map(|x| x.as_u64().unwrap() as usize).collect();
+        let k = ids.iter().position(|&x| x == id).unwrap();
+        if ids.len() > 1 {
+            let nb = if k + 1 < ids.len() { ids[k + 1] } else { ids[k - 1] };
+            m.set(format!("cell: {id} sample moved into cell {nb}"), &format!("{p}/sample"), cells[nb]["sample"].clone());
+            m.add(format!("cell: {id} sample, certificate and count taken from cell {nb}"), move |v| {
+                for f in ["sample", "certificate", "count"] {
+                    v["cells"][id][f] = v["cells"][nb][f].clone();
+                }
+            });
+        }
+        let sy = cells[id]["sample"][1].as_str().unwrap();
+        m.set(format!("cell: {id} sample nudged inside its cell (certificate kept)"), &format!("{p}/sample/1"), json!(nudge(sy, &Rational::from((1, 1 << 20)))));
+        m.counts("cell", orig, &format!("{p}/count"));
+        m.set(format!("cell: {id} count null"), &format!("{p}/count"), Value::Null);
+        let poses = cells[id]["certificate"]["claim"]["poses"].as_u64().unwrap();
+        m.add(format!("cell: {id} count and certificate claim +2 solutions"), move |v| {
+            v["cells"][id]["count"] = json!(poses + 1);
+            let c = &mut v["cells"][id]["certificate"]["claim"];
+            c["poses"] = json!(poses + 1);
+            c["real_solutions"] = json!(2 * poses + 2);
+        });
+        m.add(format!("cell: {id} certificate removed"), move |v| {
+            v["cells"][id].as_object_mut().unwrap().remove("certificate");
+        });
+        m.set(format!("cell: {id} id changed"), &format!("{p}/id"), json!((id + 1) % n));
+        m.add(format!("cell: {id} certificate of another cell"), move |v| v["cells"][id]["certificate"] = v["cells"][(id + 1) % n]["certificate"].clone());
+        m.set(format!("cell (descriptive): {id} description changed"), &format!("{p}/description"), json!("anywhere"));
+        m.add(format!("cell (descriptive): {id} sample_poses removed"), move |v| {
+            v["cells"][id].as_object_mut().unwrap().remove("sample_poses");
+        });
+    }
+    m.remove("cell: last cell dropped", "/cells", n - 1);
+    m.remove("cell: cell 3 dropped", "/cells", 3);
+    // Adjacencies.
+    let adjs = orig["adjacencies"].as_array().unwrap();
+    let na = adjs.len();
+    for k in [0usize, 2, 7, na / 2, na - 4, na - 1] {
+        let p = format!("/adjacencies/{k}");
+        let a = &adjs[k];
+        m.remove(format!("adjacency: {k} dropped"), "/adjacencies", k);
+        m.duplicate(format!("adjacency (duplicate of a checked one): {k} duplicated"), "/adjacencies", k);
+        m.swap(format!("adjacency: {k} cells swapped"), &format!("{p}/cells"), 0, 1);
+        let cb = a["cells"][1].as_u64().unwrap();
+        m.set(format!("adjacency: {k} second cell changed"), &format!("{p}/cells/1"), json!((cb + 1) % n as u64));
+        if a["kind"] == "section" {
+            m.counts("adjacency", orig, &format!("{p}/section"));
+            m.counts("adjacency", orig, &format!("{p}/column"));
+        } else {
+            m.counts("adjacency", orig, &format!("{p}/critical"));
+            m.numbers("adjacency path", orig, &format!("{p}/y"));
+            m.set(format!("adjacency path: {k} x0 moved to x1"), &format!("{p}/x/0"), a["x"][1].clone());
+            m.set(format!("adjacency path: {k} x1 moved to x0"), &format!("{p}/x/1"), a["x"][0].clone());
+            m.set(format!("adjacency: {k} kind section"), &format!("{p}/kind"), json!("section"));
+        }
+    }
+    // Added adjacencies: non-consecutive cells of one column, and a path across two sectors.
+    m.add("adjacency: section adjacency of cells 0 and 2 added", |v| arr_mut(v, "/adjacencies").push(json!({"kind": "section", "cells": [0, 2], "column": 0, "section": 0})));
+    let a0 = adjs.iter().find(|a| a["kind"] == "path").unwrap().clone();
+    m.add("adjacency: path adjacency to cell 7 (two sectors away) added", move |v| {
+        let mut a = a0.clone();
+        a["cells"][1] = json!(7);
+        arr_mut(v, "/adjacencies").push(a);
+    });
+    // Regions.
+    let regions = orig["regions"].as_array().unwrap().clone();
+    m.add("region: regions 0 and 1 merged (different counts)", |v| {
+        let r1 = v["regions"][1]["cells"].as_array().unwrap().clone();
+        arr_mut(v, "/regions/0/cells").extend(r1);
+        arr_mut(v, "/regions").remove(1);
+    });
+    for (r, reg) in regions.iter().enumerate() {
+        let cs = reg["cells"].as_array().unwrap().clone();
+        m.counts("region", orig, &format!("/regions/{r}/count"));
+        m.remove(format!("region: {r} dropped"), "/regions", r);
+        m.duplicate(format!("region: {r} duplicated"), "/regions", r);
+        m.duplicate(format!("region: {r} first cell listed twice"), &format!("/regions/{r}/cells"), 0);
+        m.remove(format!("region: {r} first cell removed"), &format!("/regions/{r}/cells"), 0);
+        m.set(format!("region (id not read): {r} id changed"), &format!("/regions/{r}/id"), json!(reg["id"].as_u64().unwrap() + 10));
+        m.add(format!("region: {r} first cell moved to the next region"), move |v| {
+            let c = arr_mut(v, &format!("/regions/{r}/cells")).remove(0);
+            let nr = (r + 1) % v["regions"].as_array().unwrap().len();
+            arr_mut(v, &format!("/regions/{nr}/cells")).push(c);
+        });
+        if cs.len() > 2 {
+            // Split in two along the listed order, and into {first, last} and the rest.
+            for (what, part) in [("halves", cs[..cs.len() / 2].to_vec()), ("first and last vs the rest", vec![cs[0].clone(), cs[cs.len() - 1].clone()])] {
+                let count = reg["count"].clone();
+                m.add(format!("region split: {r} into {what}"), move |v| {
+                    arr_mut(v, &format!("/regions/{r}/cells")).retain(|c| !part.contains(c));
+                    arr_mut(v, "/regions").push(json!({"id": 99, "count": count.clone(), "cells": part.clone()}));
+                });
+            }
+        }
+    }
+    // cells_with_solutions.
+    m.remove("cells_with_solutions: first dropped", "/cells_with_solutions", 0);
+    m.add("cells_with_solutions: a cell with 0 poses added", |v| arr_mut(v, "/cells_with_solutions").push(json!(20)));
+    m.swap("cells_with_solutions: first two swapped", "/cells_with_solutions", 0, 1);
+    // Descriptive fields (optional, not read).
+    m.add("descriptive: cusps removed", |v| {
+        v.as_object_mut().unwrap().remove("cusps");
+    });
+    m.set("descriptive: inconsistencies listed", "/inconsistencies", json!(["none"]));
+    m.set("descriptive: column 0 sample_u changed", "/columns/0/sample_u", json!("1"));
+    m
+}
+
+fn slice(name: &str, stride: usize) -> Outcome {
+    let orig = load(name);
+    run(name, &orig, slice_mutants(&orig).every(stride), slice_cmp)
+}
+
+#[test]
+fn slice_om2_mutants_are_rejected_or_prove_the_same_claim() {
+    check(&slice("slice_rho1_3_om2.json", 1), 0.8);
+}
+
+#[test]
+#[ignore = "the larger OM1 slice (its cells have larger DKP certificates; minutes)"]
+fn slice_om1_full_mutation_run() {
+    check(&slice("slice_rho1_3_om1.json", 1), 0.8);
+}

@@ -97,9 +97,11 @@ impl Mutants {
         let p = ptr.to_string();
         self.add(name, move |v| arr_mut(v, &p).swap(i, j));
     }
-    /// Every `stride`-th mutant (deterministic), the first included.
+    /// About one mutant in `stride`, chosen by a fixed hash of its position (deterministic; not
+    /// every `stride`-th, which would always pick the same variant of a pair such as +w/4, -w/4).
     fn every(self, stride: usize) -> Mutants {
-        Mutants(self.0.into_iter().step_by(stride.max(1)).collect())
+        let keep = |i: usize| ((i as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) % stride.max(1) as u64 == 0;
+        Mutants(self.0.into_iter().enumerate().filter(|(i, _)| keep(*i)).map(|(_, m)| m).collect())
     }
 }
 
@@ -149,7 +151,13 @@ fn run(name: &str, orig: &Value, ms: Mutants, cmp: fn(&Value, &Value) -> Cmp) ->
     let mut o = Outcome { name: name.into(), total: results.len(), rejected: 0, survivors: vec![], weaker: vec![], defects: vec![] };
     for (desc, r, c) in results {
         match (r, c) {
-            (Err(_), _) => o.rejected += 1,
+            (Err(e), _) => {
+                o.rejected += 1;
+                // MUTATION_REASONS=1 prints why each mutant was refused.
+                if std::env::var_os("MUTATION_REASONS").is_some() {
+                    eprintln!("  rejected {desc}: {e}");
+                }
+            }
             (Ok(_), Cmp::Same) => o.survivors.push(desc),
             (Ok(_), Cmp::Weaker(why)) => o.weaker.push(format!("{desc} ({why})")),
             (Ok(s), Cmp::Different) => o.defects.push(format!("{desc}: accepted with a different claim: {s}")),
@@ -719,4 +727,321 @@ fn slice_om2_mutants_are_rejected_or_prove_the_same_claim() {
 #[ignore = "the larger OM1 slice (its cells have larger DKP certificates; minutes)"]
 fn slice_om1_full_mutation_run() {
     check(&slice("slice_rho1_3_om1.json", 1), 0.8);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Path (rps3/path/1) and separation (rps3/path/separation/1).
+// Claim of a path: (om, g, h, rho, the Table 1 names of the waypoints, claim); of a separation:
+// (om, g, h, rho, the Table 1 names inside and outside, the claim text). Other labels are
+// descriptive (never printed by the checker).
+
+/// A label that names a Table 1 pose (what the checker proves), else None.
+fn pose_name(label: &Value) -> Option<String> {
+    let s = label.as_str()?;
+    (s.len() == 2 && s.starts_with('P') && ('1'..='8').contains(&s.chars().nth(1)?)).then(|| s.to_string())
+}
+
+fn header(v: &Value) -> Option<(i64, Rational, Rational, Option<Vec<Rational>>)> {
+    let rho = v["rho"].as_array().map(|a| a.iter().map(rat).collect::<Option<Vec<_>>>()).flatten();
+    Some((v["om"].as_i64()?, rat(&v["g"])?, rat(&v["h"])?, rho))
+}
+
+/// Same except names turned into descriptive labels (or removed): a weaker claim.
+fn names_cmp<T: PartialEq>(a: (T, Vec<Option<String>>), b: (T, Vec<Option<String>>)) -> Cmp {
+    if a.0 != b.0 || a.1.len() != b.1.len() {
+        return Cmp::Different;
+    }
+    if a.1 == b.1 {
+        return Cmp::Same;
+    }
+    if a.1.iter().zip(&b.1).all(|(x, y)| x == y || y.is_none()) {
+        Cmp::Weaker("a Table 1 name replaced by a descriptive label: the pose is no longer named")
+    } else {
+        Cmp::Different
+    }
+}
+
+fn path_cmp(a: &Value, b: &Value) -> Cmp {
+    let claim = |v: &Value| {
+        let c = &v["claim"];
+        (header(v), c["det_a_sign"].as_i64(), c["closed"].as_bool(), c["distinct_solutions"].as_u64())
+    };
+    let names = |v: &Value| v["waypoints"].as_array().map(|w| w.iter().map(|w| pose_name(&w["label"])).collect()).unwrap_or_default();
+    names_cmp((claim(a), names(a)), (claim(b), names(b)))
+}
+
+fn separation_cmp(a: &Value, b: &Value) -> Cmp {
+    let names = |v: &Value| vec![pose_name(&v["inside"]["label"]), pose_name(&v["outside"]["label"])];
+    // An absent claim text is allowed (the checker states the claim itself): weaker only.
+    let text_same = a.get("claim") == b.get("claim");
+    match names_cmp((header(a), names(a)), (header(b), names(b))) {
+        Cmp::Different => Cmp::Different,
+        _ if !text_same && b.get("claim").is_some() => Cmp::Different,
+        Cmp::Same if !text_same => Cmp::Weaker("the claim text removed (optional; the summary states the claim)"),
+        c => c,
+    }
+}
+
+/// A solution box (rows [lo, hi]) at `ptr`: each endpoint of `rows` moved by -+ width/4.
+fn box_mutants(m: &mut Mutants, group: &str, orig: &Value, ptr: &str, rows: &[usize]) {
+    for &r in rows {
+        let lo = q(orig.pointer(&format!("{ptr}/{r}/0")).unwrap().as_str().unwrap());
+        let hi = q(orig.pointer(&format!("{ptr}/{r}/1")).unwrap().as_str().unwrap());
+        let w4 = Rational::from(&hi - &lo) / 4u32;
+        for (e, base) in [(0, &lo), (1, &hi)] {
+            for (what, val) in [("+w/4", Rational::from(base + &w4)), ("-w/4", Rational::from(base - &w4))] {
+                m.set(format!("{group}: {ptr}/{r}/{e} {what}"), &format!("{ptr}/{r}/{e}"), json!(val.to_string()));
+            }
+        }
+    }
+}
+
+fn rho_mutants(m: &mut Mutants, orig: &Value) {
+    for i in 0..3 {
+        m.numbers("header", orig, &format!("/rho/{i}"));
+    }
+    m.add("header: rho rotated", |v| arr_mut(v, "/rho").rotate_left(1));
+}
+
+fn path_mutants(orig: &Value) -> Mutants {
+    let mut m = Mutants::default();
+    let om = orig["om"].as_u64().unwrap();
+    m.set(format!("header: om {}", 3 - om), "/om", json!(3 - om));
+    m.set("header: schema separation", "/schema", json!("rps3/path/separation/1"));
+    for f in ["/g", "/h"] {
+        m.numbers("header", orig, f);
+    }
+    rho_mutants(&mut m, orig);
+    m.set("header: coordinates text changed", "/coordinates", json!(["z", "q3", "q2"]));
+    m.set("header: lift text changed", "/lift", json!("q4 = -sqrt(1 - q2^2 - q3^2)"));
+    m.add("header (optional text): coordinates removed", |v| {
+        v.as_object_mut().unwrap().remove("coordinates");
+    });
+    let wps = orig["waypoints"].as_array().unwrap();
+    let nw = wps.len();
+    for (k, w) in wps.iter().enumerate() {
+        let p = format!("/waypoints/{k}");
+        for c in 0..3 {
+            let s = w["point"][c].as_str().unwrap();
+            let tiny = nudge(s, &Rational::from((1, 1u64 << 40)));
+            let big = nudge(s, &Rational::from((1, 16)));
+            m.set(format!("waypoint: {k} point[{c}] moved by 2^-40"), &format!("{p}/point/{c}"), json!(tiny));
+            m.set(format!("waypoint: {k} point[{c}] moved by 1/16"), &format!("{p}/point/{c}"), json!(big));
+        }
+        if w["solution_box"].is_array() {
+            box_mutants(&mut m, "solution box", orig, &format!("{p}/solution_box"), &[0, 2]);
+            m.set(format!("solution box: {k} removed"), &format!("{p}/solution_box"), Value::Null);
+            let other = wps.iter().enumerate().find(|(j, o)| *j != k && o["solution_box"].is_array() && o["label"] != w["label"]).unwrap().1;
+            m.set(format!("solution box: {k} replaced by {}'s", other["label"]), &format!("{p}/solution_box"), other["solution_box"].clone());
+            let label = w["label"].as_str().unwrap();
+            let other_name = if label == "P2" { "P3" } else { "P2" };
+            m.set(format!("label: {k} {label} -> {other_name}"), &format!("{p}/label"), json!(other_name));
+            m.set(format!("label: {k} {label} -> X{k} (descriptive)"), &format!("{p}/label"), json!(format!("X{k}")));
+            m.set(format!("label: {k} {label} -> P9"), &format!("{p}/label"), json!("P9"));
+        } else {
+            m.set(format!("label (descriptive): {k} renamed"), &format!("{p}/label"), json!("M99"));
+            m.set(format!("label: {k} -> P4 (no box)"), &format!("{p}/label"), json!("P4"));
+            let named = wps.iter().find(|o| o["solution_box"].is_array()).unwrap();
+            m.set(format!("solution box: {k} given {}'s box", named["label"]), &format!("{p}/solution_box"), named["solution_box"].clone());
+        }
+    }
+    // The last waypoint repeats the first (closed path): its box and name dropped together.
+    m.add("label: last waypoint's box and name removed (the first keeps them)", move |v| {
+        v["waypoints"][nw - 1]["solution_box"] = Value::Null;
+        v["waypoints"][nw - 1]["label"] = json!("end");
+    });
+    m.remove("waypoint: 1 dropped", "/waypoints", 1);
+    m.duplicate("waypoint: 1 duplicated", "/waypoints", 1);
+    m.swap("waypoint: 1 and 2 swapped", "/waypoints", 1, 2);
+    for (k, s) in orig["segments"].as_array().unwrap().iter().enumerate() {
+        let p = format!("/segments/{k}");
+        m.counts("segment", orig, &format!("{p}/from"));
+        m.set(format!("segment: {k} first sign flipped"), &format!("{p}/signs/0"), json!(-s["signs"][0].as_i64().unwrap()));
+        let br = s["breaks"].as_array().unwrap();
+        let nb = br.len();
+        m.set(format!("break: segment {k} first break 0 -> 1/1024"), &format!("{p}/breaks/0"), json!("1/1024"));
+        m.set(format!("break: segment {k} last break 1 -> 1023/1024"), &format!("{p}/breaks/{}", nb - 1), json!("1023/1024"));
+        if nb > 2 {
+            for i in spread(nb - 2).into_iter().map(|i| i + 1) {
+                let mid = (q(br[i - 1].as_str().unwrap()) + q(br[i].as_str().unwrap())) / 2u32;
+                m.set(format!("break: segment {k} break {i} moved halfway to the previous"), &format!("{p}/breaks/{i}"), json!(mid.to_string()));
+                m.set(format!("break: segment {k} break {i} moved past the next"), &format!("{p}/breaks/{i}"), br[i + 1].clone());
+                let pp = p.clone();
+                m.add(format!("break: segment {k} break {i} dropped (with a sign)"), move |v| {
+                    arr_mut(v, &format!("{pp}/breaks")).remove(i);
+                    arr_mut(v, &format!("{pp}/signs")).pop();
+                });
+                let pp = p.clone();
+                m.add(format!("break: segment {k} break {i} duplicated (with a sign)"), move |v| {
+                    let b = arr_mut(v, &format!("{pp}/breaks"));
+                    let x = b[i].clone();
+                    b.insert(i, x);
+                    arr_mut(v, &format!("{pp}/signs")).push(json!(1));
+                });
+            }
+        }
+    }
+    m.remove("segment: last dropped", "/segments", orig["segments"].as_array().unwrap().len() - 1);
+    m.set("claim: det_a_sign -1", "/claim/det_a_sign", json!(-1));
+    m.set("claim: closed false", "/claim/closed", json!(false));
+    m.counts("claim", orig, "/claim/distinct_solutions");
+    m
+}
+
+fn separation_mutants(orig: &Value) -> Mutants {
+    let mut m = Mutants::default();
+    let om = orig["om"].as_u64().unwrap();
+    m.set(format!("header: om {}", 3 - om), "/om", json!(3 - om));
+    m.set("header: schema path", "/schema", json!("rps3/path/1"));
+    for f in ["/g", "/h"] {
+        m.numbers("header", orig, f);
+    }
+    rho_mutants(&mut m, orig);
+    m.set("claim: text changed", "/claim", json!("every path meets det A = 0"));
+    m.add("claim: text removed", |v| {
+        v.as_object_mut().unwrap().remove("claim");
+    });
+    m.add("poses: inside and outside swapped", |v| {
+        let i = v["inside"].clone();
+        v["inside"] = v["outside"].clone();
+        v["outside"] = i;
+    });
+    for key in ["inside", "outside"] {
+        let label = orig[key]["label"].as_str().unwrap();
+        let other = orig[if key == "inside" { "outside" } else { "inside" }]["label"].as_str().unwrap();
+        let other_mode = if om == 1 { "P5" } else { "P1" };
+        m.set(format!("label: {key} {label} -> {other}"), &format!("/{key}/label"), json!(other));
+        m.set(format!("label: {key} {label} -> {other_mode} (other mode)"), &format!("/{key}/label"), json!(other_mode));
+        m.set(format!("label: {key} {label} -> descriptive"), &format!("/{key}/label"), json!("start"));
+        let s = orig[key]["point"][0].as_str().unwrap();
+        m.set(format!("pose: {key} point[0] moved by 1/16"), &format!("/{key}/point/0"), json!(nudge(s, &Rational::from((1, 16)))));
+        box_mutants(&mut m, "solution box", orig, &format!("/{key}/solution_box"), &[0, 1]);
+    }
+    let w = &orig["wall"];
+    m.set("wall: coordinates text changed", "/wall/coordinates", json!("z"));
+    m.counts("wall depth", orig, "/wall/max_depth");
+    let knots = w["knots"].as_array().unwrap();
+    let f = Rational::from((1, 64));
+    for (k, kn) in knots.iter().enumerate() {
+        for c in 0..2 {
+            let s = kn[c].as_str().unwrap();
+            m.set(format!("wall knot: {k}[{c}] moved by 1/64"), &format!("/wall/knots/{k}/{c}"), json!(nudge(s, &f)));
+            m.set(format!("wall knot: {k}[{c}] moved by 1/4"), &format!("/wall/knots/{k}/{c}"), json!(nudge(s, &Rational::from((1, 4)))));
+        }
+    }
+    for k in spread(knots.len()) {
+        m.remove(format!("wall knot: {k} dropped"), "/wall/knots", k);
+        m.duplicate(format!("wall knot: {k} duplicated"), "/wall/knots", k);
+    }
+    if om == 1 {
+        for p in ["/wall/apex/mu", "/wall/apex/rho0", "/wall/t_max", "/wall/singular_point/kappa", "/wall/singular_point/du", "/wall/singular_point/dt"] {
+            m.set(format!("wall: {p} moved by 1/64"), p, json!(nudge(orig.pointer(p).unwrap().as_str().unwrap(), &f)));
+        }
+        for c in 0..3 {
+            let p = format!("/wall/singular_point/point/{c}");
+            m.set(format!("wall singular point: [{c}] moved by 1/64"), &p, json!(nudge(orig.pointer(&p).unwrap().as_str().unwrap(), &f)));
+        }
+    } else {
+        m.numbers("wall", orig, "/wall/delta");
+        m.set("wall: kind changed", "/wall/kind", json!("revolution"));
+    }
+    m
+}
+
+fn path(name: &str, stride: usize) -> Outcome {
+    let orig = load(name);
+    if orig["schema"] == "rps3/path/separation/1" {
+        run(name, &orig, separation_mutants(&orig).every(stride), separation_cmp)
+    } else {
+        run(name, &orig, path_mutants(&orig).every(stride), path_cmp)
+    }
+}
+
+#[test]
+fn path_mutants_are_rejected_or_prove_the_same_claim() {
+    check(&path("path_om1.json", 2), 0.7);
+    check(&path("path_om2.json", 2), 0.7);
+}
+
+#[test]
+fn separation_mutants_are_rejected_or_prove_the_same_claim() {
+    check(&path("path_om1_p1p4.json", 2), 0.7);
+    check(&path("path_om2_p5p8.json", 1), 0.7);
+}
+
+#[test]
+#[ignore = "every path and separation mutant (a few minutes)"]
+fn path_full_mutation_run() {
+    for name in ["path_om1.json", "path_om2.json", "path_om1_p1p4.json", "path_om2_p5p8.json"] {
+        check(&path(name, 1), 0.7);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Aspects (rps3/aspects/2, cube charts). Claim: (om, g, h, space, at_most). Each check takes
+// about 1.7 s, so only a few mutants, each aimed at one rule.
+
+fn aspects_claim(v: &Value) -> Option<(i64, Rational, Rational, String, u64)> {
+    Some((v["om"].as_i64()?, rat(&v["g"])?, rat(&v["h"])?, v["space"].as_str()?.to_string(), v["claim"]["at_most"].as_u64()?))
+}
+
+/// Tree `t` with the characters at `pos..pos + len` replaced by `by`.
+fn splice_tree(m: &mut Mutants, name: String, t: usize, pos: usize, len: usize, by: &'static str, drop_classes: bool) {
+    m.add(name, move |v| {
+        let s = v["trees"][t].as_str().unwrap();
+        let new = format!("{}{by}{}", &s[..pos], &s[pos + len..]);
+        v["trees"][t] = json!(new);
+        if drop_classes {
+            v.as_object_mut().unwrap().remove("classes");
+        }
+    });
+}
+
+fn aspects_mutants(orig: &Value) -> Mutants {
+    let mut m = Mutants::default();
+    let at_most = orig["claim"]["at_most"].as_u64().unwrap();
+    m.set("claim: at_most -1", "/claim/at_most", json!(at_most - 1));
+    m.set("claim: at_most +1", "/claim/at_most", json!(at_most + 1));
+    m.set("header: space pose", "/space", json!("pose"));
+    m.set("header: om 1", "/om", json!(1));
+    m.set("header: g bumped", "/g", json!(nudge(orig["g"].as_str().unwrap(), &Rational::from((1, 1024)))));
+    m.set("header: coordinates text changed", "/coordinates", json!("cube charts"));
+    m.set("classes: sign of class 0 flipped", "/classes/0/sign", json!(-orig["classes"][0]["sign"].as_i64().unwrap()));
+    m.counts("classes", orig, "/classes/0/pieces");
+    m.remove("classes: class 3 dropped", "/classes", 3);
+    m.add("claim: class 3 dropped and at_most -1 (consistent)", move |v| {
+        arr_mut(v, "/classes").remove(3);
+        v["claim"]["at_most"] = json!(at_most - 1);
+    });
+    m.add("classes (optional): removed", |v| {
+        v.as_object_mut().unwrap().remove("classes");
+    });
+    let tree0 = orig["trees"][0].as_str().unwrap();
+    let first = |pat: &str| tree0.find(pat).unwrap_or_else(|| panic!("no {pat} in tree 0"));
+    let n = first("N");
+    splice_tree(&mut m, "tree leaf: tree 0 first N -> P".into(), 0, n, 1, "P", false);
+    splice_tree(&mut m, "tree token: tree 0 first N deleted".into(), 0, n, 1, "", false);
+    splice_tree(&mut m, "tree token: tree 0 first N doubled".into(), 0, n, 1, "NN", false);
+    let mono = first("m21");
+    splice_tree(&mut m, "tree leaf: tree 0 first m21 -> m20".into(), 0, mono, 3, "m20", false);
+    splice_tree(&mut m, "tree leaf: tree 0 first m21 -> m01".into(), 0, mono, 3, "m01", false);
+    splice_tree(&mut m, "tree leaf: tree 0 first m21 -> N".into(), 0, mono, 3, "N", false);
+    let c = first("C");
+    splice_tree(&mut m, "tree leaf: tree 0 first C -> N".into(), 0, c, 1, "N", false);
+    // A split of eight leaves of one sign merged into one leaf: the pieces change, so the
+    // listed classes must refuse it; without them the merged leaf is checked and may pass.
+    let split = (0..tree0.len() - 9).find(|&i| &tree0[i..i + 1] == "S" && tree0[i + 1..i + 9].chars().all(|ch| ch == 'N')).unwrap();
+    splice_tree(&mut m, "tree split: tree 0 split of 8 N leaves merged into N".into(), 0, split, 9, "N", false);
+    splice_tree(&mut m, "tree split (classes removed): tree 0 split of 8 N leaves merged into N".into(), 0, split, 9, "N", true);
+    splice_tree(&mut m, "tree split: tree 0 first N split into 8 N leaves".into(), 0, n, 1, "SNNNNNNNN", false);
+    m.swap("trees: trees 1 and 2 swapped", "/trees", 1, 2);
+    m.set("trees: tree 14 replaced by a single P leaf", "/trees/14", json!("P"));
+    m.remove("trees: last tree dropped", "/trees", 14);
+    m
+}
+
+#[test]
+fn aspects_om2_mutants_are_rejected_or_prove_the_same_claim() {
+    let orig = load("aspects_om2_chart.json");
+    check(&run("aspects_om2_chart.json", &orig, aspects_mutants(&orig), |a, b| cmp_by(aspects_claim)(a, b)), 0.8);
 }

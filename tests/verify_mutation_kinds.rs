@@ -8,9 +8,10 @@
 //! slice region split into parts that are each proven connected: maximality is not claimed).
 //! An accepted mutant with any other claim is a checker defect and fails the test.
 //!
-//! The default tests sample the mutants (deterministically) to stay within a few minutes of CPU
-//! in release; `cargo test --release --test verify_mutation_kinds -- --ignored --nocapture`
-//! runs every mutant and the larger certificates.
+//! The default tests run every mutant except for the OM1 DV (half of them, by a fixed hash) and stay
+//! within about two minutes of CPU in release; `cargo test --release --test
+//! verify_mutation_kinds -- --ignored --nocapture` runs every OM1 DV mutant and the larger OM1
+//! slice. `MUTATION_REASONS=1` prints why each mutant was refused.
 use rayon::prelude::*;
 use rps3::poly::{parse_poly, MPoly};
 use rps3::verify::verify_value;
@@ -117,6 +118,9 @@ struct Outcome {
     name: String,
     total: usize,
     rejected: usize,
+    /// Mutants of fields the checker reads (not descriptive), and how many of them were refused.
+    read: usize,
+    read_rejected: usize,
     survivors: Vec<String>,
     weaker: Vec<String>,
     defects: Vec<String>,
@@ -126,6 +130,16 @@ impl Outcome {
     fn kill_rate(&self) -> f64 {
         self.rejected as f64 / self.total.max(1) as f64
     }
+    fn read_kill_rate(&self) -> f64 {
+        self.read_rejected as f64 / self.read.max(1) as f64
+    }
+}
+
+/// A mutant of a field the checker does not read or that is optional text for people (its group
+/// says so): expected to survive, not counted in the kill rate that is bounded.
+fn descriptive(name: &str) -> bool {
+    let g = group(name);
+    g.contains("not read") || g.contains("descriptive") || g.contains("optional")
 }
 
 /// Group of a mutant name: the text before ": ".
@@ -143,13 +157,17 @@ fn run(name: &str, orig: &Value, ms: Mutants, cmp: fn(&Value, &Value) -> Cmp) ->
         .map(|(desc, f)| {
             let mut v = orig.clone();
             f(&mut v);
-            assert_ne!(&v, orig, "{name}: mutant {desc} changed nothing");
+            assert!(v != *orig, "{name}: mutant {desc} changed nothing");
             let r = std::panic::catch_unwind(|| verify_value(&v)).unwrap_or_else(|_| panic!("{name}: the checker panicked on mutant {desc}"));
             (desc.clone(), r.map_err(|e| e.to_string()), cmp(orig, &v))
         })
         .collect();
-    let mut o = Outcome { name: name.into(), total: results.len(), rejected: 0, survivors: vec![], weaker: vec![], defects: vec![] };
+    let mut o = Outcome { name: name.into(), total: results.len(), rejected: 0, read: 0, read_rejected: 0, survivors: vec![], weaker: vec![], defects: vec![] };
     for (desc, r, c) in results {
+        if !descriptive(&desc) {
+            o.read += 1;
+            o.read_rejected += usize::from(r.is_err());
+        }
         match (r, c) {
             (Err(e), _) => {
                 o.rejected += 1;
@@ -164,10 +182,12 @@ fn run(name: &str, orig: &Value, ms: Mutants, cmp: fn(&Value, &Value) -> Cmp) ->
         }
     }
     eprintln!(
-        "{name}: {} mutants, {} rejected ({:.1}%), {} survivors with the same claim, {} with a weaker proven claim, {} accepted with a different claim ({:.1} s wall)",
+        "{name}: {} mutants, {} rejected ({:.1}%; of the {} mutants of read fields {:.1}%), {} survivors with the same claim, {} with a weaker proven claim, {} accepted with a different claim ({:.1} s wall)",
         o.total,
         o.rejected,
         100.0 * o.kill_rate(),
+        o.read,
+        100.0 * o.read_kill_rate(),
         o.survivors.len(),
         o.weaker.len(),
         o.defects.len(),
@@ -192,10 +212,11 @@ fn run(name: &str, orig: &Value, ms: Mutants, cmp: fn(&Value, &Value) -> Cmp) ->
     o
 }
 
-/// No accepted mutant with a different claim, and at least `min_rate` of the mutants rejected.
+/// No accepted mutant with a different claim, and at least `min_rate` of the mutants of read
+/// fields rejected.
 fn check(o: &Outcome, min_rate: f64) {
     assert!(o.defects.is_empty(), "{}: accepted mutants with a different claim:\n{}", o.name, o.defects.join("\n"));
-    assert!(o.kill_rate() >= min_rate, "{}: kill rate {:.3} below {min_rate}", o.name, o.kill_rate());
+    assert!(o.read_kill_rate() >= min_rate, "{}: kill rate {:.3} (mutants of read fields) below {min_rate}", o.name, o.read_kill_rate());
 }
 
 fn cmp_by<T: PartialEq>(claim: fn(&Value) -> Option<T>) -> impl Fn(&Value, &Value) -> Cmp {
@@ -382,7 +403,9 @@ fn dv_mutants(orig: &Value) -> Mutants {
     // The dominant-component proof.
     let d = "/checks/membership/dominant";
     let dom = &orig["checks"]["membership"]["dominant"];
-    m.set(format!("dominant: factor index changed"), &format!("{d}/factor"), json!((dom["factor"].as_u64().unwrap() + 1) % nf as u64));
+    if nf > 1 {
+        m.set("dominant: factor index changed", &format!("{d}/factor"), json!((dom["factor"].as_u64().unwrap() + 1) % nf as u64));
+    }
     m.set(format!("dominant: factor index out of range"), &format!("{d}/factor"), json!(nf));
     m.counts("dominant", orig, &format!("{d}/bounds/lc_exponent"));
     let cb = dom["bounds"]["coefficient_bound"].as_str().unwrap();
@@ -417,7 +440,9 @@ fn dv_mutants(orig: &Value) -> Mutants {
     let surfaces = orig["checks"]["membership"]["surfaces"].as_array().unwrap().clone();
     for (i, s) in surfaces.iter().enumerate() {
         let sp = format!("{ss}/{i}");
-        m.set(format!("surface: {i} factor changed"), &format!("{sp}/factor"), json!((s["factor"].as_u64().unwrap() + 1) % nf as u64));
+        if nf > 1 {
+            m.set(format!("surface: {i} factor changed"), &format!("{sp}/factor"), json!((s["factor"].as_u64().unwrap() + 1) % nf as u64));
+        }
         m.set(format!("surface: {i} factor out of range"), &format!("{sp}/factor"), json!(nf));
         let other = if s["kind"] == "dominant" { "plane" } else { "dominant" };
         m.set(format!("surface: {i} kind -> {other}"), &format!("{sp}/kind"), json!(other));
@@ -457,18 +482,18 @@ fn dv(name: &str, stride: usize) -> Outcome {
 
 #[test]
 fn dv_om2_mutants_are_rejected_or_prove_the_same_claim() {
-    check(&dv("dv_om2.json", 1), 0.6);
+    check(&dv("dv_om2.json", 1), 0.75);
 }
 
 #[test]
 fn dv_om1_mutants_are_rejected_or_prove_the_same_claim() {
-    check(&dv("dv_om1.json", 3), 0.6);
+    check(&dv("dv_om1.json", 2), 0.75);
 }
 
 #[test]
 #[ignore = "every DV mutant of OM1 (about a minute)"]
 fn dv_om1_full_mutation_run() {
-    check(&dv("dv_om1.json", 1), 0.6);
+    check(&dv("dv_om1.json", 1), 0.75);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -959,23 +984,18 @@ fn path(name: &str, stride: usize) -> Outcome {
 
 #[test]
 fn path_mutants_are_rejected_or_prove_the_same_claim() {
-    check(&path("path_om1.json", 2), 0.7);
-    check(&path("path_om2.json", 2), 0.7);
+    check(&path("path_om1.json", 1), 0.7);
+    check(&path("path_om2.json", 1), 0.7);
 }
 
 #[test]
 fn separation_mutants_are_rejected_or_prove_the_same_claim() {
-    check(&path("path_om1_p1p4.json", 2), 0.7);
-    check(&path("path_om2_p5p8.json", 1), 0.7);
+    // Walls are robust: a knot moved a little, a deeper bisection or a smaller t_max leave a
+    // valid wall, so fewer mutants are refused than for the other kinds.
+    check(&path("path_om1_p1p4.json", 1), 0.5);
+    check(&path("path_om2_p5p8.json", 1), 0.5);
 }
 
-#[test]
-#[ignore = "every path and separation mutant (a few minutes)"]
-fn path_full_mutation_run() {
-    for name in ["path_om1.json", "path_om2.json", "path_om1_p1p4.json", "path_om2_p5p8.json"] {
-        check(&path(name, 1), 0.7);
-    }
-}
 
 // ---------------------------------------------------------------------------------------------
 // Aspects (rps3/aspects/2, cube charts). Claim: (om, g, h, space, at_most). Each check takes

@@ -491,7 +491,7 @@ fn dv_om1_mutants_are_rejected_or_prove_the_same_claim() {
 }
 
 #[test]
-#[ignore = "every DV mutant of OM1 (about a minute)"]
+#[ignore = "every DV mutant of OM1 (about two minutes)"]
 fn dv_om1_full_mutation_run() {
     check(&dv("dv_om1.json", 1), 0.75);
 }
@@ -551,7 +551,8 @@ fn interval_mutants(m: &mut Mutants, group: &str, orig: &Value, ptr: &str) {
 
 fn slice_mutants(orig: &Value) -> Mutants {
     let mut m = Mutants::default();
-    m.set("header: om 1", "/om", json!(1));
+    let om = orig["om"].as_u64().unwrap();
+    m.set(format!("header: om {}", 3 - om), "/om", json!(3 - om));
     m.set("header: schema rps3/slice/2", "/schema", json!("rps3/slice/2"));
     for f in ["/g", "/h"] {
         m.numbers("header", orig, f);
@@ -576,7 +577,7 @@ fn slice_mutants(orig: &Value) -> Mutants {
     }
     m.swap("box: lo and hi of x swapped", "/box", 0, 1);
     // The DV the slice rests on.
-    m.set("dv: dv_certificate of the other mode", "/dv_certificate", load("dv_om1.json"));
+    m.set("dv: dv_certificate of the other mode", "/dv_certificate", load(&format!("dv_om{}.json", 3 - om)));
     m.add("dv: dv_certificate removed", |v| {
         v.as_object_mut().unwrap().remove("dv_certificate");
     });

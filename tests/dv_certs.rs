@@ -81,6 +81,9 @@ fn verifier_rejects_tampered_proofs() {
         prod = &prod * &parse_poly(f.as_str().unwrap(), &U_NAMES).unwrap();
     }
     v["poly"] = Value::String(prod.primitive_part().to_string_with(&U_NAMES));
+    // a forger keeps the descriptive counts consistent too (the checker compares them with poly)
+    v["terms"] = prod.num_terms().into();
+    v["degree"] = prod.degree().unwrap_or(0).into();
     match verify_value(&v) {
         Err(VerifyError::Invalid(m)) => eprintln!("wrong factor: rejected: {m}"),
         other => panic!("wrong factor not rejected: {other:?}"),
@@ -122,3 +125,15 @@ fn verifier_rejects_tampered_proofs() {
     *v.pointer_mut("/checks/membership").unwrap() = Value::Null;
     expect_invalid(&v, "no proof");
 }
+
+#[test]
+fn degree_terms_and_failed_checks_must_say_what_is_checked() {
+    // A reader may take `degree`, `terms` or `checks.ok` for claims: they must match.
+    let base: Value = serde_json::from_str(&std::fs::read_to_string(format!("{}/certs/dv_om2.json", env!("CARGO_MANIFEST_DIR"))).unwrap()).unwrap();
+    for (ptr, val) in [("/degree", Value::from(7)), ("/terms", Value::from(1)), ("/checks/ok", Value::Bool(false)), ("/checks/failures", serde_json::json!(["by hand"]))] {
+        let mut v = base.clone();
+        *v.pointer_mut(ptr).unwrap() = val;
+        assert!(matches!(verify_value(&v), Err(VerifyError::Invalid(_))), "{ptr}");
+    }
+}
+

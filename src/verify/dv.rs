@@ -87,10 +87,18 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let design = super::input::read_design(v)?;
     // The shape (every field, no unknown one) is the typed certificate's (`cert::dv`); the
     // proof steps below read the values.
-    super::input::typed::<crate::cert::dv::DvCertificate>(v, "DV certificate")?;
+    let typed: crate::cert::dv::DvCertificate = super::input::typed(v, "DV certificate")?;
     let parse = |s: &str, what: &str| super::input::parse_poly_bounded(s, &U, what);
     let poly = parse(as_str(field(v, "poly")?, "poly")?, "poly")?;
     within_dv_limits(&poly, "poly")?;
+    // Fields a reader may take for claims must say what is checked: the degree and the number
+    // of terms of `poly`, and the producer's own checks passed.
+    if typed.degree != poly.degree().unwrap_or(0) || typed.terms != poly.num_terms() {
+        return Err(inv(format!("degree {} and terms {} are not those of poly ({}, {})", typed.degree, typed.terms, poly.degree().unwrap_or(0), poly.num_terms())));
+    }
+    if !typed.checks.ok || !typed.checks.failures.is_empty() {
+        return Err(inv("checks.ok is false or checks.failures is not empty: the producer's own checks failed"));
+    }
     let factor_list = as_arr(field(v, "factors")?, "factors")?;
     if factor_list.len() > MAX_FACTORS {
         return Err(mal(format!("{} factors, above the limit of {MAX_FACTORS}", factor_list.len())));

@@ -1,4 +1,4 @@
-//! Mutation testing of the checkers other than DKP (`tests/mutation_certs.rs` does DKP): DV,
+//! Mutation testing of the checkers other than DKP (`tests/verify_mutation_dkp.rs` does DKP): DV,
 //! slice, path, separation and aspects. Each mutant changes one thing in a committed certificate
 //! (a number, an index, an entry dropped or duplicated, a text) or makes one *consistent*
 //! change (e.g. a factor changed and the DV polynomial recomputed as the product, so that the

@@ -10,11 +10,11 @@
 //! - commands whose comment says `long` (aspects, the exact 3D decomposition, the cusp curves,
 //!   the demo: 5 to 40 s each) are started and given LONG_START; if they end by then their code
 //!   is checked, otherwise they are stopped: their arguments were accepted (a usage error exits
-//!   at once). The demo itself runs to the end in tests/demo_report.rs;
+//!   at once). The demo itself runs to the end in tests/report_demo.rs;
 //! - the `cargo run` line (the README's demo entry point) is not run here: it is the demo;
 //! - a docs/cli.md line that is word for word a README line already run is not run again;
 //! - every ```text block of docs/cli.md under "## rps3 X" is the output of `rps3 X --help`
-//!   (`RPS3_WRITE_CLI_HELP=1 cargo test --release --test readme_tour` rewrites them).
+//!   (`RPS3_WRITE_CLI_HELP=1 cargo test --release --test cli_readme_tour` rewrites them).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -219,5 +219,5 @@ fn docs_cli_help_texts_are_the_tools() {
     if std::env::var_os("RPS3_WRITE_CLI_HELP").is_some() {
         std::fs::write(repo().join("docs/cli.md"), &fresh).unwrap();
     }
-    assert!(stale.is_empty(), "docs/cli.md help texts differ from `rps3 X --help` for {stale:?}: RPS3_WRITE_CLI_HELP=1 cargo test --release --test readme_tour");
+    assert!(stale.is_empty(), "docs/cli.md help texts differ from `rps3 X --help` for {stale:?}: RPS3_WRITE_CLI_HELP=1 cargo test --release --test cli_readme_tour");
 }

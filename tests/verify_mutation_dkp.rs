@@ -6,7 +6,7 @@
 //!
 //! The default tests sample the tree tokens so they stay well under a minute in release; the
 //! `#[ignore]`d ones run every header/solution mutant and 300 tree tokens on both Table 1
-//! certificates (`cargo test --release --test mutation_certs -- --ignored --nocapture`).
+//! certificates (`cargo test --release --test verify_mutation_dkp -- --ignored --nocapture`).
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};

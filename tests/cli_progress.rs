@@ -1,6 +1,6 @@
 //! Progress (cli/progress.rs) is drawn on stderr only when it is a terminal, and never with
 //! `--quiet`: piped runs keep stderr free of it, runs under a pseudo-terminal (`script`) show the
-//! steps. The demo is not run here (tests/demo_report.rs runs it, piped).
+//! steps. The demo is not run here (tests/report_demo.rs runs it, piped).
 
 use std::path::Path;
 use std::process::Command;

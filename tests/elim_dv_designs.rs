@@ -2,8 +2,9 @@
 //! - integer multiples of the unit design and OM1 with integer h: computed, proven by the
 //!   membership proof and accepted by the independent checker, which rebuilds the model of that
 //!   design; for (2, 2) the DV is exactly the unit DV rescaled (u -> u / 4), the scaling law;
-//! - designs with a non-integer g or h (e.g. h = 1/2): the proof does not hold and `rps3 dv`
-//!   says undecided (exit 3) and writes nothing, rather than print an unproven polynomial.
+//! - designs with a non-integer g or h (e.g. h = 1/2): proven through the integer multiple
+//!   (the proof takes integer coefficients) and carried back by the scaling law;
+//! - OM2 at h/g = 2: not computed; `rps3 dv` says undecided (exit 3) and writes nothing.
 
 use rps3::elim::{cert::dv_certificate, dv::discriminant_variety_for, proof::check_dv_for};
 use rps3::poly::MPoly;
@@ -60,16 +61,43 @@ fn om1_dv_of_a_larger_platform_is_proven_and_differs_from_the_unit_dv() {
 }
 
 #[test]
+fn a_design_with_fractions_is_proven_through_its_integer_multiple() {
+    // (1, 1/2): the proof takes integer coefficients, so `rps3 dv` proves (2, 1) and carries
+    // it back by the scaling law; the printed DV must be the one implicitized directly at
+    // (1, 1/2) (two computations, one of them proven), and the certificate verifies.
+    let dir = tempfile::tempdir().unwrap();
+    for om in [1u8, 2] {
+        let file = dir.path().join(format!("dv{om}.json"));
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
+            .args(["dv", "--om", &om.to_string(), "--g", "1", "--h", "1/2", "-q", "--json", "--cert"])
+            .arg(&file)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+        let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(j["proven_through"], serde_json::json!(["2", "1"]));
+        let printed = rps3::poly::parse_poly(j["poly"].as_str().unwrap(), &["u1", "u2", "u3"]).unwrap();
+        let mode = if om == 1 { Om::One } else { Om::Two };
+        let half = Design::new(Rational::from(1), Rational::from((1, 2))).unwrap();
+        let direct = discriminant_variety_for(&half, mode).unwrap().poly;
+        assert!(proportional(&printed, &direct), "OM{om}");
+        let summary = rps3::verify::verify_file(&file).unwrap();
+        assert!(summary.contains("g = 2, h = 1"), "{summary}");
+    }
+}
+
+#[test]
 fn an_unproven_dv_is_not_printed() {
+    // OM2 at h/g = 2: the implicitization does not find a hypersurface (not understood yet).
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("dv.json");
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
-        .args(["dv", "--om", "2", "--h", "1/2", "-q", "--cert"])
+        .args(["dv", "--om", "2", "--g", "1/2", "--h", "1", "-q", "--cert"])
         .arg(&file)
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(3), "{err}");
-    assert!(err.contains("proof does not hold") && err.lines().count() == 1, "{err}");
+    assert!(err.contains("DV not computed") && err.lines().count() == 1, "{err}");
     assert!(out.stdout.is_empty() && !file.exists());
 }

@@ -2,6 +2,7 @@
 //! u_i = rho_i^2 (or its slice with one leg length fixed), with its irreducible factors.
 //! `--cert PATH` also writes the JSON certificate (polynomial, factors, what was checked).
 use super::{CliError, CliResult};
+use rug::Rational;
 use crate::elim::dv::{discriminant_variety_for, U_NAMES};
 use crate::elim::proof::check_dv_for;
 use crate::elim::slice::slice;
@@ -48,6 +49,10 @@ struct DvJson {
     /// The design (exact rationals).
     g: String,
     h: String,
+    /// For a design with fractions: the integer design (g, h) whose proof carries it through
+    /// the scaling law.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    proven_through: Option<[String; 2]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     rho1: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -146,7 +151,13 @@ pub fn run(a: &DvArgs) -> CliResult {
     let progress = super::progress::Progress::spinner(a.quiet);
     progress.step(format!("{om}: discriminant variety (modular implicitization)"));
     let design = super::solve::parse_design(&a.g, &a.h)?;
-    let dv = discriminant_variety_for(&design, om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
+    // The proof takes integer coefficients only (`elim::membership`): a design with fractions is
+    // proven through its integer multiple (lambda g, lambda h), lambda the lcm of the
+    // denominators, by the scaling law (docs/math.md): DV_(g,h)(u) = DV_(lambda g, lambda h)(lambda^2 u).
+    let lambda = Rational::from(rug::Integer::from(design.g.denom().lcm_ref(design.h.denom())));
+    let proof_design = Design::new(Rational::from(&design.g * &lambda), Rational::from(&design.h * &lambda)).map_err(CliError::usage)?;
+    let dv_proof = discriminant_variety_for(&proof_design, om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
+    let dv = if lambda == 1 { dv_proof.clone() } else { rescaled(&dv_proof, &Rational::from(&lambda * &lambda)) };
     let (vars, poly, factors, fixed_json): (Vec<String>, String, Vec<String>, Option<FixedJson>) = match &fixed {
         None => (
             U_NAMES.iter().map(|s| s.to_string()).collect(),
@@ -169,7 +180,7 @@ pub fn run(a: &DvArgs) -> CliResult {
     // implicitization alone is not a proof.
     if a.cert.is_some() || design != Design::unit() {
         progress.step(format!("{om}: the checks of the DV certificate"));
-        let rep = check_dv_for(&design, &dv);
+        let rep = check_dv_for(&proof_design, &dv_proof);
         if !rep.ok {
             return Err(CliError::undecided(format!(
                 "the DV of {om} for g = {}, h = {} was computed but its proof does not hold ({}); nothing is claimed and no certificate is written",
@@ -179,14 +190,17 @@ pub fn run(a: &DvArgs) -> CliResult {
             )));
         }
         if let Some(path) = &a.cert {
-            let cert = crate::elim::cert::dv_certificate(&dv, &design, &rep);
+            // The certificate is the proof's: of the integer design when the given one has
+            // fractions (its summary names that design).
+            let cert = crate::elim::cert::dv_certificate(&dv_proof, &proof_design, &rep);
             crate::cert::write_json_atomic(std::path::Path::new(path), &cert).map_err(CliError::usage)?;
         }
     }
     drop(progress);
     if a.json {
         let val = |k: usize| fixed.as_ref().filter(|(i, _)| *i == k).map(|(_, r)| r.to_string());
-        let j = DvJson { om: om.number(), g: design.g.to_string(), h: design.h.to_string(), rho1: val(0), rho2: val(1), rho3: val(2), vars, poly, factors };
+        let proven_through = (lambda != 1).then(|| [proof_design.g.to_string(), proof_design.h.to_string()]);
+        let j = DvJson { om: om.number(), g: design.g.to_string(), h: design.h.to_string(), proven_through, rho1: val(0), rho2: val(1), rho3: val(2), vars, poly, factors };
         println!("{}", serde_json::to_string(&j).map_err(|e| CliError::invalid(e.to_string()))?);
     } else {
         match &fixed_json {
@@ -194,6 +208,9 @@ pub fn run(a: &DvArgs) -> CliResult {
             Some(f) => println!("DV of {om} (g = {}, h = {}), slice {} = {}, in ({}):", design.g, design.h, f.var, f.value, vars.join(", ")),
         }
         println!("{poly}");
+        if lambda != 1 {
+            println!("proven through the design g = {}, h = {} (rho -> {lambda} rho; the scaling law, docs/math.md)", proof_design.g, proof_design.h);
+        }
         println!("{} irreducible factor(s) over Q{}:", factors.len(), if fixed.is_some() { " of the full DV, sliced" } else { "" });
         for f in &factors {
             println!("  {f}");
@@ -201,3 +218,18 @@ pub fn run(a: &DvArgs) -> CliResult {
     }
     Ok(super::exit::OK)
 }
+
+/// The DV of the design scaled by 1/lambda, from the DV `dv` of the scaled one: every
+/// polynomial at u -> k u, k = lambda^2 (and C -> k^2 C in (a, b, C)), primitive.
+fn rescaled(dv: &crate::elim::dv::Dv, k: &Rational) -> crate::elim::dv::Dv {
+    use crate::poly::MPoly;
+    let u: Vec<MPoly> = (0..3).map(|i| MPoly::var(3, i).scale(k)).collect();
+    let k2 = Rational::from(k * k);
+    let abc = [MPoly::var(3, 0).scale(k), MPoly::var(3, 1).scale(k), MPoly::var(3, 2).scale(&k2)];
+    let mut out = dv.clone();
+    out.poly = dv.poly.compose(&u).primitive_part();
+    out.factors = dv.factors.iter().map(|f| f.compose(&u).primitive_part()).collect();
+    out.poly_abc = dv.poly_abc.compose(&abc).primitive_part();
+    out
+}
+

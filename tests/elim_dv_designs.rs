@@ -101,3 +101,24 @@ fn an_unproven_dv_is_not_printed() {
     assert!(err.contains("DV not computed") && err.lines().count() == 1, "{err}");
     assert!(out.stdout.is_empty() && !file.exists());
 }
+
+/// The committed msolve elimination (scripts/xcheck/dv_designs_msolve.py) of a design.
+fn msolve_reference(file: &str) -> MPoly {
+    let text = std::fs::read_to_string(format!("{}/tests/data/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let gens: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(gens.len(), 1, "{file}: one generator");
+    rps3::poly::parse_poly(gens[0], &["u1", "u2", "u3"]).unwrap()
+}
+
+#[test]
+fn dvs_of_other_designs_equal_msolves_elimination() {
+    // (1, 2): proven directly; (1, 1/2): the DV rps3 prints, proven through (2, 1) (the test
+    // above shows the printed DV is this one).
+    let (big, _) = proven_dv(&design(1, 2), Om::One);
+    assert!(proportional(&big, &msolve_reference("dv_design_1_2_om1_u.txt")));
+    let half = Design::new(Rational::from(1), Rational::from((1, 2))).unwrap();
+    for (om, file) in [(Om::One, "dv_design_1_1o2_om1_u.txt"), (Om::Two, "dv_design_1_1o2_om2_u.txt")] {
+        let ours = discriminant_variety_for(&half, om).unwrap().poly;
+        assert!(proportional(&ours, &msolve_reference(file)), "{om:?}");
+    }
+}

@@ -135,7 +135,7 @@ fn timing_both() {
 
 mod resultants {
     use super::*;
-    use rps3::cad::modres::{discriminant_modular, resultant_modular};
+    use rps3::poly::modres::{discriminant_modular, resultant_modular};
 
     proptest! {
         #![proptest_config(ProptestConfig { cases: 48, .. ProptestConfig::default() })]

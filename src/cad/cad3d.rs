@@ -23,7 +23,7 @@
 
 use super::dvcache::{dv_poly, slice_poly};
 use super::project3d::{project3d_logged, Projection3d, ProjectionAborted};
-use super::sample::rational_sqrt_between;
+use super::sample::rational_sqrt_simplest;
 use super::slice::{at_x, decompose, root_free_closed, roots_inside, Adjacency, SliceCad, SliceSpec};
 use crate::poly::upoly::UPoly;
 use crate::poly::MPoly;
@@ -88,6 +88,9 @@ pub struct Cad3 {
     pub dv: MPoly,
     pub projection: Projection3d,
     pub critical: Vec<AlgebraicReal>,
+    /// The coprime basis of level 1 and, per critical value, its basis polynomial.
+    pub critical_basis: Vec<UPoly>,
+    pub critical_basis_of: Vec<usize>,
     pub sectors: Vec<Sector>,
     pub cells: Vec<Cell3>,
     pub adjacencies: Vec<Adjacency3>,
@@ -159,7 +162,8 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
     let mut timings = Vec::new();
     let clock = Instant::now();
     let projection = project3d_logged(&dv.factors, &u, spec.budget, spec.progress).map_err(Ok)?;
-    let critical = projection.critical(&u[0], &u[1], 40);
+    let cv = projection.critical_with_basis(&u[0], &u[1], 40);
+    let critical = cv.values;
     timings.push(("projection and critical values".to_string(), clock.elapsed().as_secs_f64()));
     // sectors and their sample slices
     let clock = Instant::now();
@@ -173,10 +177,9 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
         if lo >= hi {
             return Err(Err(format!("critical values {i} not separated (internal)")));
         }
-        let w = Rational::from(&hi - &lo);
-        let a = Rational::from(&lo + Rational::from(&w * Rational::from((3, 8))));
-        let b = Rational::from(&lo + Rational::from(&w * Rational::from((5, 8))));
-        let r1 = rational_sqrt_between(&a, &b);
+        // the simplest rational rho1 with rho1^2 in the middle half of the gap: short samples
+        // keep the slice polynomial's coefficients (and every later step) small
+        let r1 = rational_sqrt_simplest(&lo, &hi);
         let sspec = SliceSpec {
             om: spec.om,
             fixed: 0,
@@ -234,6 +237,8 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
         dv: dv.poly.clone(),
         projection,
         critical,
+        critical_basis: cv.basis,
+        critical_basis_of: cv.basis_of,
         sectors,
         cells,
         adjacencies,

@@ -1,91 +1,110 @@
-//! The 3D decomposition as JSON, schema `rps3/cad/2` (written by `rps3 cad --json/--out`, read by
-//! `rps3 locate --decomposition`). A description with exact data, not a certificate: the
-//! sample slices are embedded as `rps3/slice/1` documents without their DKP certificates
-//! (`rps3 slice --rho1 R --out` writes the checkable certificate of any of them).
+//! The 3D decomposition as a certificate, schema `rps3/cad/3` (`crate::cert::cad3`): written by
+//! `rps3 cad --out/--json`, checked by `rps3 verify` (src/verify/cad3.rs), read by
+//! `rps3 locate --decomposition` once verified. The sample slices are embedded as
+//! `rps3/slice/1` certificates (with their cells' DKP certificates) without their own DV.
 
 use super::cad3d::{Adjacency3, Cad3};
-use super::doc::{algebraic_json, slice_document};
+use super::doc::slice_certificate;
+use crate::cert::cad3::{Adjacency3 as Adj, Cad3Certificate, Cell3, CriticalValue, Projection3, Region3, Sector3, Timing};
+use crate::cert::dv::DvCertificate;
 use serde_json::{json, Value};
 
-pub const CAD3_SCHEMA: &str = "rps3/cad/2";
+pub use crate::cert::cad3::CAD3_SCHEMA;
 
-/// What the document proves and what it does not (also in docs/cad.md).
-pub const CLAIMS: &str = "Open 3D cells: over each open rho1-interval between consecutive critical values (real roots of the level-1 projection), each open cell of the sample slice sweeps one open 3D cell avoiding the DV; its count is the sample cell's certified count. Section planes rho1 = alpha: described by the isolating interval of alpha, not decomposed and not counted as cells (that needs arithmetic in Q(alpha)); the listed proven points on them have the count of the segment that crosses them. Segment adjacencies are DV-free paths (proven); regions are connected, maximality not claimed.";
+/// What the certificate proves and what it does not (also in docs/cad.md).
+pub const CLAIMS: &str = "Open 3D cells: the level-1 projection's real roots in the open u1-range are the critical values (isolated); over each open u1-interval between consecutive ones, each open cell of the sample slice sweeps one open 3D cell avoiding the DV, whose count is the sample cell's certified count. Adjacencies are proven (slice adjacencies swept over a sector; DV-free segments in u1 across a critical value); regions are connected unions of cells of one count. Not claimed: the cells of the planes u1 = critical value (arithmetic in Q(alpha), not built), maximality of the regions.";
 
-pub fn cad3_document(cad: &Cad3) -> Value {
-    let q = |r: &rug::Rational| Value::String(r.to_string());
-    let level2: Vec<Value> = cad.projection.level2.iter().map(|p| json!(p.to_string_with(&["u1", "u2"]))).collect();
-    let level1: Vec<Value> = cad.projection.level1.iter().map(|p| json!(p.to_string_with("u1"))).collect();
-    let critical: Vec<Value> = cad
+/// The certificate of a decomposition.
+pub fn cad3_certificate(cad: &Cad3) -> Result<Cad3Certificate, String> {
+    let q = |r: &rug::Rational| r.to_string();
+    let dv_certificate: DvCertificate = serde_json::from_value(super::dvcache::dv_certificate_value(cad.spec.om)?)
+        .map_err(|e| format!("embedded DV certificate: {e}"))?;
+    let mut level2_degrees: Vec<u32> = cad.projection.level2.iter().map(|p| p.degree().unwrap_or(0)).collect();
+    let mut level1_degrees: Vec<usize> = cad.projection.level1.iter().map(|p| p.degree().unwrap_or(0)).collect();
+    level2_degrees.sort_unstable();
+    level1_degrees.sort_unstable();
+    let critical = cad
         .critical
         .iter()
-        .enumerate()
-        .map(|(k, c)| {
-            let mut v = algebraic_json(c);
-            v["rho1_approx"] = json!(c.to_f64().max(0.0).sqrt());
-            let points: Vec<Value> = cad
-                .section_points
-                .iter()
-                .filter(|p| p.0 == k)
-                .map(|p| json!({"u2": q(&p.1), "u3": q(&p.2), "count": p.3}))
-                .collect();
-            v["proven_points"] = json!(points);
-            v
+        .zip(&cad.critical_basis_of)
+        .map(|(c, &basis)| {
+            let (lo, hi) = c.enclosure();
+            CriticalValue { basis, lo: q(&lo), hi: q(&hi), rho1_approx: Some(c.to_f64().max(0.0).sqrt()) }
         })
         .collect();
-    let sectors: Vec<Value> = cad
+    let sectors = cad
         .sectors
         .iter()
-        .enumerate()
-        .map(|(s, sec)| {
-            json!({
-                "id": s,
-                "sep_u1": [q(&sec.sep_lo), q(&sec.sep_hi)],
-                "sample_rho1": q(&sec.sample_rho1),
-                "first_cell": sec.first_cell,
-                "slice": slice_document(&sec.slice, &cad.dv, &json!([]), false),
-            })
+        .map(|sec| {
+            let mut slice = slice_certificate(&sec.slice, &cad.dv, &json!([]), true);
+            slice.dv_certificate = None;
+            slice.dv = None;
+            slice.cusps = None;
+            Sector3 { sample_rho1: q(&sec.sample_rho1), first_cell: sec.first_cell, slice }
         })
         .collect();
-    let cells: Vec<Value> = cad
+    let cells = cad
         .cells
         .iter()
         .map(|c| {
             let sc = &cad.sectors[c.sector].slice.cells[c.slice_cell];
-            json!({"id": c.id, "sector": c.sector, "slice_cell": c.slice_cell, "count": c.count,
-                   "sample": [q(&cad.sectors[c.sector].sample_rho1), q(&sc.sample[0]), q(&sc.sample[1])]})
+            Cell3 {
+                id: c.id,
+                sector: c.sector,
+                slice_cell: c.slice_cell,
+                count: c.count,
+                sample: [q(&cad.sectors[c.sector].sample_rho1), q(&sc.sample[0]), q(&sc.sample[1])],
+            }
         })
         .collect();
-    let adjacencies: Vec<Value> = cad
+    let adjacencies = cad
         .adjacencies
         .iter()
         .map(|a| match a {
-            Adjacency3::InSector { a, b, sector, kind, index } => {
-                json!({"kind": format!("slice {kind}"), "cells": [a, b], "sector": sector, "slice_adjacency": index})
-            }
+            Adjacency3::InSector { a, b, sector, index, .. } => Adj::Slice { cells: [*a, *b], sector: *sector, slice_adjacency: *index },
             Adjacency3::Segment { a, b, critical, t_lo, t_hi, x, y } => {
-                json!({"kind": "segment", "cells": [a, b], "critical": critical, "u1": [q(t_lo), q(t_hi)], "u2": q(x), "u3": q(y)})
+                Adj::Segment { cells: [*a, *b], critical: *critical, u1: [q(t_lo), q(t_hi)], u2: q(x), u3: q(y) }
             }
         })
         .collect();
-    let regions: Vec<Value> = cad.regions.iter().map(|r| json!({"id": r.id, "count": r.count, "cells": r.cells})).collect();
-    let timings: Vec<Value> = cad.timings.iter().map(|(n, s)| json!({"step": n, "seconds": s})).collect();
-    let steps: Vec<Value> = cad.projection.steps.iter().map(|(n, s)| json!({"step": n, "seconds": s})).collect();
-    json!({
-        "schema": CAD3_SCHEMA,
-        "om": cad.spec.om.number(),
-        "g": "1", "h": "1",
-        "box": cad.spec.bbox.iter().map(q).collect::<Vec<_>>(),
-        "vars": ["u1", "u2", "u3"],
-        "dv": cad.dv.to_string_with(&["u1", "u2", "u3"]),
-        "projection": {"level2": level2, "level1": level1, "combined": cad.projection.combined.to_string_with("u1"), "steps": steps},
-        "critical": critical,
-        "sectors": sectors,
-        "cells": cells,
-        "adjacencies": adjacencies,
-        "regions": regions,
-        "inconsistencies": cad.inconsistencies,
-        "claims": CLAIMS,
-        "timings": timings,
+    let regions = cad
+        .regions
+        .iter()
+        .map(|r| {
+            let mut bb = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+            for &id in &r.cells {
+                let c = &cad.cells[id];
+                let sc = &cad.sectors[c.sector].slice.cells[c.slice_cell];
+                let rho = [cad.sectors[c.sector].sample_rho1.to_f64(), sc.sample[0].to_f64(), sc.sample[1].to_f64()];
+                for k in 0..3 {
+                    bb[2 * k] = bb[2 * k].min(rho[k]);
+                    bb[2 * k + 1] = bb[2 * k + 1].max(rho[k]);
+                }
+            }
+            Region3 { id: r.id, count: r.count, cells: r.cells.clone(), sample_box: Some(bb) }
+        })
+        .collect();
+    Ok(Cad3Certificate {
+        schema: CAD3_SCHEMA.into(),
+        om: cad.spec.om.number(),
+        g: "1".into(),
+        h: "1".into(),
+        bbox: cad.spec.bbox.clone().map(|x| x.to_string()),
+        vars: ["u1", "u2", "u3"].map(String::from),
+        dv_certificate,
+        projection: Projection3 { level2_degrees, level1_degrees },
+        critical_basis: cad.critical_basis.iter().map(|b| b.coeffs().iter().map(|c| c.to_string()).collect()).collect(),
+        critical,
+        sectors,
+        cells,
+        adjacencies,
+        regions,
+        claims: Some(CLAIMS.into()),
+        timings: Some(cad.timings.iter().map(|(n, s)| Timing { step: n.clone(), seconds: *s }).collect()),
     })
+}
+
+/// The certificate as JSON.
+pub fn cad3_document(cad: &Cad3) -> Result<Value, String> {
+    serde_json::to_value(cad3_certificate(cad)?).map_err(|e| e.to_string())
 }

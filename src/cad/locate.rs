@@ -153,7 +153,7 @@ fn interval_of(crit: &[Value], q: &UPoly, u: &Rational, proof: &mut Vec<String>)
     Ok(Ok(column))
 }
 
-/// Where a joint position is in a 3D decomposition (`rps3/cad/2`).
+/// Where a joint position is in a 3D decomposition (`rps3/cad/3`).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Location3 {
     /// In open 3D cell `cell`: the sweep of cell `slice_cell` of sector `sector`'s sample slice.
@@ -174,67 +174,83 @@ pub struct Located3 {
     pub proof: Vec<String>,
 }
 
-/// Locates the joint position `rho` in a `rps3/cad/2` document, without a DKP solve: the
-/// rho1-interval by exact comparison of rho1^2 with the critical values (isolating intervals of
-/// roots of `projection.combined`); then the slice CAD at the point's own rho1 (exact: its
-/// projection, isolation and fibre root counts, from the document's DV polynomial, which must
-/// be the committed DV of the OM) must have the sector's sample-slice structure (number of
-/// columns and of sections in each: the delineability claim of the 3D projection), and the
-/// point's (column, index) there names the 3D cell. The facts used from the file (critical
-/// isolations, sample slices, cell list) are its claims: check the file first.
+/// Locates the joint position `rho` in a `rps3/cad/3` certificate, without a DKP solve: the
+/// rho1-interval by exact comparison of rho1^2 with the critical values (inside an isolating
+/// interval, the sign of its basis polynomial at rho1^2 against its sign at the ends); then the
+/// slice CAD at the point's own rho1 (exact: projection, isolation and fibre root counts from the
+/// certificate's DV, which must be the committed DV of the OM) must have the sector's
+/// sample-slice structure (the delineability claim of the projection), and the point's
+/// (column, index) there names the 3D cell. The facts used from the file are its claims: verify
+/// it first (`rps3 locate --decomposition` does).
 pub fn locate3(doc: &Value, rho: &[Rational; 3]) -> Result<Located3, String> {
     use super::cad3d::locate_in_slice;
     use super::slice::{decompose, SliceSpec};
-    let om = match field(doc, "om")?.as_u64() {
-        Some(1) => crate::robot::Om::One,
-        Some(2) => crate::robot::Om::Two,
+    let cert: crate::cert::cad3::Cad3Certificate = serde_json::from_value(doc.clone()).map_err(|e| format!("not a rps3/cad/3 certificate: {e}"))?;
+    let om = match cert.om {
+        1 => crate::robot::Om::One,
+        2 => crate::robot::Om::Two,
         _ => return Err("bad \"om\"".into()),
     };
-    let bx: Vec<Rational> = field(doc, "box")?.as_array().ok_or("bad box")?.iter().map(rat).collect::<Result<_, _>>()?;
-    if bx.len() != 6 {
-        return Err("bad box (need 6 bounds)".into());
-    }
+    let parse = |s: &str| s.parse::<Rational>().map_err(|_| format!("bad number {s:?}"));
+    let bx: Vec<Rational> = cert.bbox.iter().map(|s| parse(s)).collect::<Result<_, _>>()?;
     let u: Vec<Rational> = rho.iter().map(|r| Rational::from(r * r)).collect();
     let sq = |r: &Rational| Rational::from(r * r);
     if (0..3).any(|k| !(sq(&bx[2 * k]) < u[k] && u[k] < sq(&bx[2 * k + 1]))) {
         return Ok(Located3 { location: Location3::OutsideBox, proof: vec!["the point is not in the open box".into()] });
     }
     let mut proof = vec![format!("u = ({}, {}, {}) (exact squares of rho)", u[0], u[1], u[2])];
-    let dv = parse_poly(field(doc, "dv")?.as_str().ok_or("bad dv")?, &["u1", "u2", "u3"]).map_err(|e| e.to_string())?;
+    let dv = parse_poly(&cert.dv_certificate.poly, &["u1", "u2", "u3"]).map_err(|e| e.to_string())?;
     let committed = super::dvcache::dv_poly(om)?;
     if dv.primitive_part() != committed.poly.primitive_part() {
-        return Err(format!("the document's dv is not the committed DV of OM{}", om.number()));
+        return Err(format!("the certificate's DV is not the committed DV of OM{}", om.number()));
     }
-    let proj = field(doc, "projection")?;
-    let combined = UPoly::parse(field(proj, "combined")?.as_str().ok_or("bad projection.combined")?, "u1").map_err(|e| e.to_string())?;
-    let crit = field(doc, "critical")?.as_array().ok_or("bad critical")?;
-    let sector = match interval_of(crit, &combined, &u[0], &mut proof)? {
-        Ok(s) => s,
-        Err(k) => {
-            proof.push(format!("Q({}) = 0: rho1^2 is critical value {k}", u[0]));
-            return Ok(Located3 { location: Location3::SectionPlane { critical: k }, proof });
+    let basis: Vec<UPoly> = cert
+        .critical_basis
+        .iter()
+        .map(|c| c.iter().map(|x| x.parse::<rug::Integer>().map_err(|_| "bad basis coefficient".to_string())).collect::<Result<Vec<_>, _>>().map(UPoly::from_coeffs))
+        .collect::<Result<_, _>>()?;
+    let mut sector = 0usize;
+    for (k, c) in cert.critical.iter().enumerate() {
+        let (lo, hi) = (parse(&c.lo)?, parse(&c.hi)?);
+        let b = basis.get(c.basis).ok_or("bad basis index")?;
+        let side = if u[0] < lo {
+            Ordering::Less
+        } else if u[0] > hi {
+            Ordering::Greater
+        } else if lo == hi {
+            Ordering::Equal
+        } else {
+            let (slo, s) = (b.sign_at(&lo), b.sign_at(&u[0]));
+            proof.push(format!("critical value {k} in [{lo}, {hi}]: sign of basis {} at lo {slo:?}, at u1 {s:?}", c.basis));
+            if s == Ordering::Equal {
+                Ordering::Equal
+            } else if s == slo {
+                Ordering::Less
+            } else {
+                Ordering::Greater
+            }
+        };
+        match side {
+            Ordering::Greater => sector = k + 1,
+            Ordering::Equal => {
+                proof.push(format!("rho1^2 = {} is critical value {k}", u[0]));
+                return Ok(Located3 { location: Location3::SectionPlane { critical: k }, proof });
+            }
+            Ordering::Less => break,
         }
-    };
-    proof.push(format!("u1 is in open rho1-interval {sector} (exact comparisons with the {} critical values)", crit.len()));
-    let sectors = field(doc, "sectors")?.as_array().ok_or("bad sectors")?;
-    let sec = sectors.get(sector).ok_or("sector missing")?;
-    let first = field(sec, "first_cell")?.as_u64().ok_or("bad first_cell")? as usize;
-    let sample = field(sec, "slice")?;
-    let cols = field(sample, "columns")?.as_array().ok_or("bad sample slice columns")?;
+    }
+    proof.push(format!("u1 is in open rho1-interval {sector} (exact comparisons with the {} critical values)", cert.critical.len()));
+    let sec = cert.sectors.get(sector).ok_or("sector missing")?;
+    let cols = &sec.slice.columns;
     let spec = SliceSpec { om, fixed: 0, rho: rho[0].clone(), bbox: [bx[2].clone(), bx[3].clone(), bx[4].clone(), bx[5].clone()] };
     let f = crate::elim::slice::restrict(&dv, 0, &u[0]);
     let f = if f.is_zero() { f } else { f.primitive_part() };
     let here = decompose(&spec, &f)?;
-    let same = here.columns.len() == cols.len()
-        && here.columns.iter().zip(cols).all(|(a, b)| b.get("sections").and_then(|s| s.as_array()).map(|s| s.len()) == Some(a.sections.len()));
+    let same = here.columns.len() == cols.len() && here.columns.iter().zip(cols).all(|(a, b)| b.sections.len() == a.sections.len());
     if !same {
-        return Err("the slice at the point does not have its sample slice's structure (contradicts the document's projection)".into());
+        return Err("the slice at the point does not have its sample slice's structure (contradicts the certificate's projection)".into());
     }
-    proof.push(format!(
-        "the slice CAD at rho1 = {} has the sample slice's {} columns and section counts (exact)",
-        rho[0],
-        cols.len()
-    ));
+    proof.push(format!("the slice CAD at rho1 = {} has the sample slice's {} columns and section counts (exact)", rho[0], cols.len()));
     let Some(c) = locate_in_slice(&here, &u[1], &u[2]) else {
         let on_dv = crate::cad::slice::at_x(&here.poly, &u[1]).sign_at(&u[2]) == Ordering::Equal;
         proof.push(if on_dv { format!("f({}, {}) = 0 in the slice", u[1], u[2]) } else { "u2 is a critical value of the slice".to_string() });
@@ -242,23 +258,15 @@ pub fn locate3(doc: &Value, rho: &[Rational; 3]) -> Result<Located3, String> {
     };
     let (col, idx) = (here.cells[c].column, here.cells[c].index);
     proof.push(format!("in that slice: column {col} (comparison with its critical values), {idx} root(s) of f(u2, y) below u3, f != 0 (exact)"));
-    let ids = field(&cols[col], "cells")?.as_array().ok_or("bad column cells")?;
-    let slice_cell = ids.get(idx).and_then(|v| v.as_u64()).ok_or("cell missing in the sample slice")? as usize;
-    let cell = first + slice_cell;
-    let cells = field(doc, "cells")?.as_array().ok_or("bad cells")?;
-    let rec = cells.get(cell).ok_or("3D cell missing")?;
-    if rec.get("id").and_then(|i| i.as_u64()) != Some(cell as u64) || rec.get("sector").and_then(|i| i.as_u64()) != Some(sector as u64) {
+    let slice_cell = *cols[col].cells.get(idx).ok_or("cell missing in the sample slice")?;
+    let cell = sec.first_cell + slice_cell;
+    let rec = cert.cells.get(cell).ok_or("3D cell missing")?;
+    if rec.id != cell || rec.sector != sector {
         return Err(format!("3D cell {cell} is not listed as cell {cell} of sector {sector}"));
     }
-    let count = rec.get("count").and_then(|c| c.as_u64()).map(|c| c as usize);
-    let region = field(doc, "regions")?
-        .as_array()
-        .and_then(|rs| rs.iter().find(|r| r.get("cells").and_then(|c| c.as_array()).is_some_and(|c| c.iter().any(|x| x.as_u64() == Some(cell as u64)))))
-        .and_then(|r| r.get("id"))
-        .and_then(|i| i.as_u64())
-        .map(|i| i as usize);
-    proof.push(format!("column {col}, index {idx} of the sample slice rho1 = {} is slice cell {slice_cell}: 3D cell {cell}", field(sec, "sample_rho1")?.as_str().unwrap_or("?")));
-    Ok(Located3 { location: Location3::Cell { cell, sector, slice_cell, count, region }, proof })
+    let region = cert.regions.iter().find(|r| r.cells.contains(&cell)).map(|r| r.id);
+    proof.push(format!("column {col}, index {idx} of the sample slice rho1 = {} is slice cell {slice_cell}: 3D cell {cell}", sec.sample_rho1));
+    Ok(Located3 { location: Location3::Cell { cell, sector, slice_cell, count: rec.count, region }, proof })
 }
 
 /// Parses "R1,R2,R3" (positive rationals).

@@ -13,7 +13,6 @@ pub mod locate;
 pub use slice::{decompose, SliceCad, SliceSpec};
 pub mod bivariate;
 pub mod project3d;
-pub mod modres;
 pub mod cad3d;
 pub mod doc3d;
 pub mod cusps;

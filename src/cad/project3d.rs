@@ -15,7 +15,7 @@
 //! (McCallum's degree-invariance argument applies on the open cells, where lc != 0); it is
 //! used for the open cells only, never for cells over the critical values.
 //!
-//! Cost: resultants and discriminants are modular (`cad::modres`), square-free parts use the
+//! Cost: resultants and discriminants are modular (`poly::modres`), square-free parts use the
 //! modular gcd (`poly::modgcd`), both exact. For OM1 (P irreducible of total degree 12, degree
 //! 8 in u3) the whole projection now finishes (about 200 s wall under load; it did not finish
 //! in 20 min with the subresultant gcd), but its critical polynomial has degree 1558 and
@@ -23,7 +23,7 @@
 //! work is bounded by a time budget checked between steps, and the steps and their times are
 //! reported either way.
 
-use super::modres::{discriminant_modular, resultant_modular};
+use crate::poly::modres::{discriminant_modular, resultant_modular};
 use crate::poly::modgcd::squarefree_part_modular;
 use super::slice::roots_inside;
 use crate::poly::upoly::UPoly;
@@ -225,15 +225,23 @@ impl Projection3d {
     /// are refined until pairwise disjoint, after which each holds exactly one root of
     /// `combined` (what `cad::locate` relies on) and their order is the order of the roots.
     pub fn critical(&self, l1: &Rational, h1: &Rational, bits: u32) -> Vec<AlgebraicReal> {
+        self.critical_with_basis(l1, h1, bits).values
+    }
+
+    /// [`Self::critical`] with the coprime basis and, for each value, the basis polynomial it is
+    /// a root of; every isolating interval is refined until Descartes' bound of its basis
+    /// polynomial is exactly 1 there (what the `rps3/cad/3` checker tests).
+    pub fn critical_with_basis(&self, l1: &Rational, h1: &Rational, bits: u32) -> CriticalValues {
         let basis = coprime_basis(&self.level1);
-        let mut c: Vec<AlgebraicReal> = basis.iter().flat_map(|b| roots_inside(b, l1, h1)).collect();
+        let mut c: Vec<(usize, AlgebraicReal)> =
+            basis.iter().enumerate().flat_map(|(j, b)| roots_inside(b, l1, h1).into_iter().map(move |r| (j, r))).collect();
         loop {
-            c.sort_by(|a, b| a.enclosure().0.cmp(&b.enclosure().0));
+            c.sort_by(|a, b| a.1.enclosure().0.cmp(&b.1.enclosure().0));
             let mut overlapping = false;
             for i in 1..c.len() {
-                if c[i - 1].enclosure().1 >= c[i].enclosure().0 {
-                    c[i - 1].refine();
-                    c[i].refine();
+                if c[i - 1].1.enclosure().1 >= c[i].1.enclosure().0 {
+                    c[i - 1].1.refine();
+                    c[i].1.refine();
                     overlapping = true;
                 }
             }
@@ -242,9 +250,25 @@ impl Projection3d {
             }
         }
         let w = Rational::from(Rational::from(h1 - l1) >> bits);
-        for a in c.iter_mut() {
+        for (j, a) in c.iter_mut() {
             a.refine_to_width(&w);
+            for _ in 0..200 {
+                let (lo, hi) = a.enclosure();
+                if lo == hi || crate::roots::descartes::descartes_bound(&basis[*j], &lo, &hi) == 1 {
+                    break;
+                }
+                a.refine();
+            }
         }
-        c
+        CriticalValues { basis_of: c.iter().map(|x| x.0).collect(), values: c.into_iter().map(|x| x.1).collect(), basis }
     }
+}
+
+/// The critical values with the coprime basis they are roots of.
+#[derive(Clone, Debug)]
+pub struct CriticalValues {
+    pub basis: Vec<UPoly>,
+    /// basis_of[k]: the index of the basis polynomial that values[k] is a root of.
+    pub basis_of: Vec<usize>,
+    pub values: Vec<AlgebraicReal>,
 }

@@ -11,6 +11,7 @@ pub mod aspects;
 pub mod path;
 pub mod dv;
 pub mod slice;
+pub mod cad3;
 pub mod reach;
 
 pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};

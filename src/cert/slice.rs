@@ -118,7 +118,7 @@ pub struct SliceCell {
     pub gap: Option<[String; 2]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
-    /// The sample in squared lengths (exact).
+    /// The sample lengths of the two free legs (exact; the column's `sample_rho` first).
     pub sample: [String; 2],
     pub count: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]

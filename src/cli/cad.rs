@@ -28,8 +28,8 @@ pub struct CadArgs {
     /// Deprecated alias of --sweep.
     #[arg(long, hide = true)]
     pub slices: Option<usize>,
-    /// Write the decomposition as JSON to this file (schema rps3/cad/2; a description, not a
-    /// certificate: `rps3 verify` checks the embedded slice certificates only via `rps3 slice`).
+    /// Write the decomposition certificate to this file (schema rps3/cad/3, checked by
+    /// `rps3 verify`, read by `rps3 locate --decomposition`).
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
     #[arg(long)]
@@ -77,7 +77,7 @@ pub fn run(a: &CadArgs) -> CliResult {
         Err(Ok(aborted)) => {
             let steps: Vec<_> = aborted.steps.iter().map(|(n, s)| json!({"step": n, "seconds": s})).collect();
             if a.json {
-                println!("{}", serde_json::to_string_pretty(&json!({"schema": "rps3/cad/2", "om": om.number(), "projection": "aborted", "reason": aborted.reason, "steps": steps})).unwrap_or_default());
+                println!("{}", serde_json::to_string_pretty(&json!({"schema": "rps3/cad/3", "om": om.number(), "projection": "aborted", "reason": aborted.reason, "steps": steps})).unwrap_or_default());
             } else {
                 println!("exact 3D projection of OM{} not finished: {}", om.number(), aborted.reason);
                 for (n, s) in &aborted.steps {
@@ -88,7 +88,7 @@ pub fn run(a: &CadArgs) -> CliResult {
             return Ok(super::exit::UNDECIDED);
         }
     };
-    let doc = crate::cad::doc3d::cad3_document(&cad);
+    let doc = crate::cad::doc3d::cad3_document(&cad).map_err(CliError::invalid)?;
     if let Some(p) = &a.out {
         let text = serde_json::to_string(&doc).map_err(|e| CliError::usage(e.to_string()))?;
         crate::cert::write_text_atomic(p, &(text + "\n")).map_err(CliError::usage)?;

@@ -1,6 +1,6 @@
 //! `rps3 locate`: the cell of a joint position in a stored decomposition and its count, without
 //! solving, with the exact facts that place the point in the cell. Reads slice documents
-//! (`rps3/slice/1`, from `rps3 slice --out`) and 3D decompositions (`rps3/cad/2`, from
+//! (`rps3/slice/1`, from `rps3 slice --out`) and 3D decompositions (`rps3/cad/3`, from
 //! `rps3 cad --out`).
 use super::{CliError, CliResult};
 use crate::cad::locate::{locate, locate3, parse_rho3, Location, Location3};
@@ -32,13 +32,6 @@ pub fn run(a: &LocateArgs) -> CliResult {
             // a hand-made file with a fake DV or counts must not be located in.
             use crate::verify::VerifyError;
             let doc = crate::verify::input::read_certificate(p).map_err(|e| CliError::usage(e.to_string()))?;
-            if doc.get("schema").and_then(|s| s.as_str()) == Some(crate::cad::doc3d::CAD3_SCHEMA) {
-                return Err(CliError::usage(format!(
-                    "{}: {} is a description, not a certificate (rps3 verify cannot check it), so rps3 locate does not answer from it; use a slice certificate (rps3 slice --out) or rps3 solve",
-                    p.display(),
-                    crate::cad::doc3d::CAD3_SCHEMA
-                )));
-            }
             match crate::verify::verify_value(&doc) {
                 Ok(_) => doc,
                 Err(VerifyError::Malformed(m)) => return Err(CliError::usage(format!("{}: malformed: {m}", p.display()))),
@@ -86,7 +79,7 @@ pub fn run(a: &LocateArgs) -> CliResult {
     Ok(code)
 }
 
-/// Location in a 3D decomposition (`rps3/cad/2`).
+/// Location in a 3D decomposition (`rps3/cad/3`, verified first).
 fn run3(a: &LocateArgs, doc: &serde_json::Value, rho: &[rug::Rational; 3]) -> CliResult {
     let located = locate3(doc, rho).map_err(CliError::usage)?;
     let (what, code) = match &located.location {

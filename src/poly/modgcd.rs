@@ -38,7 +38,7 @@ use super::mpoly::{MPoly, Monomial};
 use rug::{Integer, Rational};
 use std::collections::BTreeMap;
 
-// F_p for primes below 2^62: `crate::poly::primes::Fp` (re-exported here for `cad::modres`).
+// F_p for primes below 2^62: `crate::poly::primes::Fp` (re-exported here for `poly::modres`).
 pub use super::primes::Fp;
 use super::primes::is_prime_u64;
 

@@ -2,7 +2,7 @@
 //! checker keeps its own copy on purpose, `verify::dv`).
 //!
 //! Two representations of F_p, each where it pays: [`Fp`] reduces products by Barrett's method
-//! (modular gcds and resultants, `poly::modgcd`, `cad::modres`), [`Zp`] with [`Mont`] keeps
+//! (modular gcds and resultants, `poly::modgcd`, `poly::modres`), [`Zp`] with [`Mont`] keeps
 //! residues in Montgomery form (the Gaussian elimination of modular implicitization, `elim`).
 //! [`is_prime_u64`] is a deterministic Miller-Rabin test for every u64 (the first 12 prime
 //! bases suffice below 3.3e24).
@@ -10,7 +10,7 @@
 use rug::{Integer, Rational};
 
 /// The field F_p (p < 2^62, so sums stay below 2^63); public as a building block of other
-/// modular algorithms (`cad::modres`). Products are reduced by Barrett's method with a
+/// modular algorithms (`poly::modres`). Products are reduced by Barrett's method with a
 /// precomputed reciprocal (the generic `u128 %` was more than half of the run time).
 #[derive(Clone, Copy, Debug)]
 pub struct Fp {

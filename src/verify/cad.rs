@@ -67,7 +67,7 @@ fn idx(v: &Value) -> Result<usize, VerifyError> {
 
 /// A Sturm sequence of a square-free polynomial (signed pseudo-remainders, divided by their
 /// positive contents: same signs as the classical sequence up to positive factors).
-struct Sturm {
+pub(super) struct Sturm {
     seq: Vec<UPoly>,
 }
 
@@ -80,7 +80,7 @@ fn div_content(p: &UPoly) -> UPoly {
 }
 
 impl Sturm {
-    fn new(p: &UPoly) -> Sturm {
+    pub(super) fn new(p: &UPoly) -> Sturm {
         let mut seq = vec![div_content(p)];
         let d = div_content(&p.derivative());
         if d.is_zero() {
@@ -126,13 +126,13 @@ impl Sturm {
         self.variations(a).saturating_sub(self.variations(b))
     }
     /// Roots in the open interval (a, b).
-    fn count_open(&self, a: &Rational, b: &Rational) -> usize {
+    pub(super) fn count_open(&self, a: &Rational, b: &Rational) -> usize {
         let z = usize::from(self.seq[0].sign_at(b) == Ordering::Equal);
         self.count_half_open(a, b) - z
     }
 }
 
-fn sqfree_upoly(p: &UPoly) -> UPoly {
+pub(super) fn sqfree_upoly(p: &UPoly) -> UPoly {
     if p.is_zero() || p.is_constant() {
         return p.clone();
     }
@@ -214,7 +214,7 @@ fn at_y(f: &MPoly, y: &Rational) -> UPoly {
 }
 
 /// Number of roots of `g` in (lo, y) with g(y) != 0 required; None when g(y) = 0.
-fn cell_index(g: &UPoly, lo: &Rational, y: &Rational) -> Option<usize> {
+pub(super) fn cell_index(g: &UPoly, lo: &Rational, y: &Rational) -> Option<usize> {
     let g = sqfree_upoly(g);
     if g.sign_at(y) == Ordering::Equal || g.is_zero() {
         return None;
@@ -237,7 +237,7 @@ const MAX_ADJACENCIES_PER_CELL: usize = 4;
 /// The DV polynomial of `om` and `design`: the embedded `dv_certificate`, verified here, of the
 /// same mode and design. A slice certificate without one is refused: the polynomial is what
 /// the whole decomposition rests on.
-fn verified_dv(v: &Value, om: crate::robot::Om, design: &crate::robot::Design) -> Result<MPoly, VerifyError> {
+pub(super) fn verified_dv(v: &Value, om: crate::robot::Om, design: &crate::robot::Design) -> Result<MPoly, VerifyError> {
     let cert = v.get("dv_certificate").ok_or_else(|| {
         malformed("no dv_certificate: the slice's DV must come with its certificate (a bare polynomial is not checked)")
     })?;
@@ -256,7 +256,7 @@ fn verified_dv(v: &Value, om: crate::robot::Om, design: &crate::robot::Design) -
 }
 
 /// p = c q for a nonzero rational c (both square-free projections, normalised differently).
-fn same_up_to_constant(p: &UPoly, q: &UPoly) -> bool {
+pub(super) fn same_up_to_constant(p: &UPoly, q: &UPoly) -> bool {
     if p.degree() != q.degree() {
         return false;
     }
@@ -271,7 +271,63 @@ fn same_up_to_constant(p: &UPoly, q: &UPoly) -> bool {
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     let schema = get(v, "schema")?.as_str().unwrap_or("");
     if schema != crate::cert::slice::SLICE_SCHEMA {
-        return Err(malformed(format!("schema {schema:?}: only rps3/slice/1 has a checker (rps3/cad/1 sweeps and rps3/cad/2 3D decompositions are descriptions, not certificates: certify a slice with rps3 slice --out)")));
+        return Err(malformed(format!("schema {schema:?} is not rps3/slice/1")));
+    }
+    let om_mode = super::input::read_om(v, "om")?;
+    let design = super::input::read_design(v)?;
+    // 1. the DV, from its own verified certificate of this mode and design
+    let dv = verified_dv(v, om_mode, &design)?;
+    Ok(check_slice(v, &dv)?.summary)
+}
+
+/// A slice certificate whose checks all passed: what a 3D decomposition's checker needs of it.
+pub(super) struct CheckedSlice {
+    /// The slice polynomial f(x, y) (re-derived from the DV) and the projection Q(x).
+    pub f: MPoly,
+    pub q: UPoly,
+    qst: Sturm,
+    /// The open box in the free squared lengths: xl, xh, yl, yh.
+    pub ubox: [Rational; 4],
+    /// Cell ids of each column, from below.
+    pub col_cells: Vec<Vec<usize>>,
+    pub counts: Vec<Option<usize>>,
+    /// The checked adjacencies (a, b), in the file's order.
+    pub edges: Vec<(usize, usize)>,
+    /// Per adjacency: true for a DV-free path (across a critical line), false across a section
+    /// (on the DV: the two counts may differ).
+    pub dv_free: Vec<bool>,
+    /// The samples (rho_x, rho_y) of the cells, by id.
+    pub samples: Vec<[Rational; 2]>,
+    pub summary: String,
+}
+
+impl CheckedSlice {
+    /// The cell holding (ux, uy) (squared lengths): its sector by a Sturm count of Q, its index
+    /// by the roots of the fibre f(ux, y) below uy. None on a critical line, on the curve, or
+    /// outside the open box.
+    pub fn locate(&self, ux: &Rational, uy: &Rational) -> Option<usize> {
+        let [xl, xh, yl, yh] = &self.ubox;
+        if !(xl < ux && ux < xh && yl < uy && uy < yh) || self.q.sign_at(ux) == Ordering::Equal {
+            return None;
+        }
+        let column = self.qst.count_half_open(xl, ux);
+        let k = cell_index(&at_x(&self.f, ux), yl, uy)?;
+        // the fibre must have the column's number of roots below yh (delineability)
+        let ids = self.col_cells.get(column)?;
+        let total = cell_index(&at_x(&self.f, ux), yl, yh)?;
+        if total + 1 != ids.len() {
+            return None;
+        }
+        ids.get(k).copied()
+    }
+}
+
+/// Every check of a slice certificate (steps 2 to 6 of the module doc) with `dv` the verified
+/// DV polynomial of its mode and design.
+pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSlice, VerifyError> {
+    let schema = get(v, "schema")?.as_str().unwrap_or("");
+    if schema != crate::cert::slice::SLICE_SCHEMA {
+        return Err(malformed(format!("schema {schema:?} is not rps3/slice/1")));
     }
     let om_mode = super::input::read_om(v, "om")?;
     let om = om_mode.number() as u64;
@@ -294,8 +350,6 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     let sq = |r: &Rational| Rational::from(r * r);
     let (xl, xh, yl, yh) = (sq(&bx[0]), sq(&bx[1]), sq(&bx[2]), sq(&bx[3]));
 
-    // 1. the DV, from its own verified certificate of this mode and design; the slice polynomial
-    let dv = verified_dv(v, om_mode, &design)?;
     // The shape of the rest (every field, no unknown one) is the typed certificate's (`cert::slice`):
     // the proof steps below read the values.
     let typed: crate::cert::slice::SliceCertificate = super::input::typed(v, "slice certificate")?;
@@ -304,7 +358,7 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
         return Err(invalid(format!("vars must be [{:?}, {:?}] for the fixed {fixed_name}", vars[0], vars[1])));
     }
     let f = super::input::parse_poly_bounded(get(v, "slice_poly")?.as_str().ok_or_else(|| malformed("bad slice_poly"))?, &vars, "slice_poly")?;
-    let r = restrict(&dv, fixed, &sq(&rho));
+    let r = restrict(dv, fixed, &sq(&rho));
     if r.is_zero() {
         return Err(invalid("the DV vanishes identically on the slice"));
     }
@@ -444,6 +498,7 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
         return Err(malformed(format!("{} adjacencies: above the limit of {MAX_ADJACENCIES_PER_CELL} per cell", adjs.len())));
     }
     let mut edges: Vec<(usize, usize)> = Vec::new();
+    let mut dv_free: Vec<bool> = Vec::new();
     for (k, a) in adjs.iter().enumerate() {
         let cs = arr(a, "cells")?;
         if cs.len() != 2 {
@@ -489,6 +544,7 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
             _ => return Err(malformed(format!("adjacency {k}: unknown kind"))),
         }
         edges.push((ca, cb));
+        dv_free.push(a.get("kind").and_then(|k| k.as_str()) == Some("path"));
     }
 
     // 6. regions
@@ -542,7 +598,7 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
         }
     }
     let by: Vec<String> = summary.iter().map(|(n, k)| format!("{k} with {n} poses")).collect();
-    Ok(format!(
+    let summary = format!(
         "slice {fixed_name} = {rho} of OM{om} ({}; DV from its verified certificate): {} critical values, {} cells ({certified} certified), {} adjacencies, {} regions ({})",
         super::input::design_text(&design),
         crit.len(),
@@ -550,5 +606,13 @@ pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
         adjs.len(),
         regions.len(),
         by.join(", ")
-    ))
+    );
+    let samples = cells
+        .iter()
+        .map(|c| -> Result<[Rational; 2], VerifyError> {
+            let s = arr(c, "sample")?;
+            Ok([rat(&s[0])?, rat(&s[1])?])
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(CheckedSlice { f, q, qst, ubox: [xl, xh, yl, yh], col_cells, counts, edges, dv_free, samples, summary })
 }

@@ -23,6 +23,10 @@ pub const MAX_DIGITS: usize = 400;
 /// writes exactly from MPFR (up to 1,107 digits near the OM1 DV, tests/solve_highprec.rs). The
 /// DKP checkers' exact-test budgets bound the work they cause.
 pub const MAX_DIGITS_FREE: usize = 1_500;
+/// Longest digit run in a coefficient of a 3D decomposition's `critical_basis` (the level-1
+/// projection of OM1 has coefficients of ~5,000 bits, 1,505 digits); the cad/3 checker bounds
+/// the degree and multiplies them back into the level-1 polynomials it recomputes.
+pub const MAX_DIGITS_BASIS: usize = 6_000;
 /// Largest number of bits of a coefficient (numerator plus denominator) in a parsed polynomial:
 /// `1e1000` or `(x + 1e100)^50` written compactly still ends here. The committed DV
 /// polynomials use about 360 bits; projections of slices about 500.
@@ -133,7 +137,11 @@ pub fn check_limits(v: &Value) -> Result<(), VerifyError> {
                     if longest_digit_run(k) > MAX_DIGITS {
                         return Err(VerifyError::Malformed(format!("a key with more than {MAX_DIGITS} digits")));
                     }
-                    let lim = if k == "center" || k == "precond" { MAX_DIGITS_FREE } else { limit };
+                    let lim = match k.as_str() {
+                        "center" | "precond" => MAX_DIGITS_FREE,
+                        "critical_basis" => MAX_DIGITS_BASIS,
+                        _ => limit,
+                    };
                     stack.push((x, lim));
                 }
             }

@@ -4,6 +4,7 @@
 
 pub mod aspects;
 pub mod cad;
+pub mod cad3;
 pub mod dkp;
 pub mod dkp_reduced;
 pub mod dv;
@@ -50,8 +51,9 @@ pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
         cert::dv::DV_SCHEMA => dv::verify(v),
         cert::slice::SLICE_SCHEMA => cad::verify(v),
         range::SCHEMA => range::verify(v),
+        cert::cad3::CAD3_SCHEMA => cad3::verify(v),
         s if s.starts_with("rps3/cad/") => Err(VerifyError::Malformed(format!(
-            "schema {s:?}: only rps3/slice/1 has a checker (rps3/cad/1 sweeps and rps3/cad/2 3D decompositions are descriptions, not certificates: certify a slice with rps3 slice --out)"
+            "schema {s:?}: a description, not a certificate (rps3/cad/1 sweeps, rps3/cad/2 3D descriptions): write a checkable 3D decomposition with rps3 cad --out (rps3/cad/3)"
         ))),
         s => Err(dkp::superseded(s).unwrap_or_else(|| VerifyError::Malformed(format!("unknown certificate schema {s:?}")))),
     }

@@ -1,4 +1,4 @@
-//! Point location in a stored 3D decomposition (`rps3/cad/2`, `cad::locate::locate3`, and
+//! Point location in a stored 3D decomposition certificate (`rps3/cad/3`, `cad::locate::locate3`, and
 //! `rps3 locate --decomposition`): it agrees with the in-memory `Cad3::locate` and, at random
 //! rational joint positions, with the certified solver at the point (the slower obvious method);
 //! a document whose DV is not the committed one, and points outside the box, are handled.
@@ -27,7 +27,7 @@ fn built() -> &'static (Cad3, Value) {
         };
         let cad = decompose3(&spec).unwrap_or_else(|e| panic!("3D decomposition failed: {e:?}"));
         // through text, as `rps3 locate` reads it
-        let doc: Value = serde_json::from_str(&serde_json::to_string(&cad3_document(&cad)).unwrap()).unwrap();
+        let doc: Value = serde_json::from_str(&serde_json::to_string(&cad3_document(&cad).unwrap()).unwrap()).unwrap();
         (cad, doc)
     })
 }
@@ -85,26 +85,39 @@ fn outside_box_and_wrong_dv() {
     let out = locate3(doc, &[q(3, 1), q(2, 1), q(2, 1)]).unwrap();
     assert_eq!(out.location, Location3::OutsideBox);
     let mut bad = doc.clone();
-    bad["dv"] = Value::String("u1 + u2 + u3 - 1".into());
+    bad["dv_certificate"]["poly"] = Value::String("u1 + u2 + u3 - 1".into());
     assert!(locate3(&bad, &[q(9, 4), q(2, 1), q(2, 1)]).is_err());
 }
 
-/// `rps3 locate --decomposition` answers only from a certificate the checker accepts; an
-/// `rps3/cad/2` file is a description (no checker), so the command refuses it (exit 2) instead
-/// of repeating counts that a hand-edited file could have changed.
+/// `rps3 locate --decomposition` answers from a `rps3/cad/3` file only once the checker accepts
+/// it: the verified file gives the cell's count (agreeing with the in-memory decomposition), a
+/// tampered count makes the command refuse (exit 1) with nothing on stdout.
 #[test]
-fn cli_refuses_to_locate_in_an_unverifiable_3d_description() {
-    let (_, doc) = built();
+fn cli_locates_in_a_verified_3d_certificate_and_refuses_a_tampered_one() {
+    let (cad, doc) = built();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("cad3.json");
     std::fs::write(&path, serde_json::to_string(doc).unwrap()).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
-        .args(["locate", "--om", "2", "--rho", "9/4,2,3", "--json", "--decomposition"])
-        .arg(&path)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("not a certificate"), "{err}");
+    let rho = [q(9, 4), q(2, 1), q(3, 1)];
+    let run = |p: &std::path::Path| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
+            .args(["locate", "--om", "2", "--rho", "9/4,2,3", "--json", "--decomposition"])
+            .arg(p)
+            .output()
+            .unwrap()
+    };
+    let out = run(&path);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (cell, _) = cad.locate(&rho).unwrap();
+    assert_eq!(v["location"]["cell"].as_u64(), Some(cell as u64));
+    assert_eq!(v["location"]["count"].as_u64().map(|c| c as usize), cad.cells[cell].count);
+    let mut bad = doc.clone();
+    let c = bad["cells"][cell]["count"].as_u64().unwrap();
+    bad["cells"][cell]["count"] = Value::from(if c == 4 { 8 } else { 4 });
+    let bad_path = dir.path().join("bad.json");
+    std::fs::write(&bad_path, serde_json::to_string(&bad).unwrap()).unwrap();
+    let out = run(&bad_path);
+    assert_eq!(out.status.code(), Some(1));
     assert!(out.stdout.is_empty());
 }

@@ -66,6 +66,10 @@ pub struct Cell3 {
     pub sector: usize,
     pub slice_cell: usize,
     pub count: Option<usize>,
+    /// When the sample's own DKP solve was undecided: the index of the DV-free adjacency (a
+    /// segment or a slice path) to a cell with a count, which this cell shares (the count is
+    /// constant on a connected set avoiding the DV).
+    pub count_via: Option<usize>,
 }
 
 /// Why two 3D cells are adjacent.
@@ -191,7 +195,7 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
         slice.count(&sys, &SolveOptions::default(), spec.tries);
         let first = cells.len();
         for c in &slice.cells {
-            cells.push(Cell3 { id: first + c.id, sector: i, slice_cell: c.id, count: c.count });
+            cells.push(Cell3 { id: first + c.id, sector: i, slice_cell: c.id, count: c.count, count_via: None });
         }
         sectors.push(Sector { sep_lo: lo, sep_hi: hi, sample_rho1: r1, slice, first_cell: first });
     }
@@ -232,6 +236,7 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
         }
     }
     timings.push(("segment adjacencies across the critical values".to_string(), clock.elapsed().as_secs_f64()));
+    propagate_counts(&mut cells, &adjacencies);
     let mut cad = Cad3 {
         spec: spec.clone(),
         dv: dv.poly.clone(),
@@ -251,18 +256,52 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
     Ok(cad)
 }
 
+/// The two cells of an adjacency and whether it is a DV-free path (a segment, or a path across a
+/// critical line of a slice; a slice section adjacency crosses the DV).
+fn adjacency_ends(adj: &Adjacency3) -> (usize, usize, bool) {
+    match adj {
+        Adjacency3::InSector { a, b, kind, .. } => (*a, *b, *kind == "path"),
+        Adjacency3::Segment { a, b, .. } => (*a, *b, true),
+    }
+}
+
+/// Cells whose own sample was undecided take the count of a cell joined to them by a DV-free
+/// adjacency (repeated until nothing changes); `count_via` records the adjacency.
+fn propagate_counts(cells: &mut [Cell3], adjacencies: &[Adjacency3]) {
+    loop {
+        let mut changed = false;
+        for (k, adj) in adjacencies.iter().enumerate() {
+            let (a, b, free) = adjacency_ends(adj);
+            if !free {
+                continue;
+            }
+            match (cells[a].count, cells[b].count) {
+                (Some(n), None) => {
+                    cells[b].count = Some(n);
+                    cells[b].count_via = Some(k);
+                    changed = true;
+                }
+                (None, Some(n)) => {
+                    cells[a].count = Some(n);
+                    cells[a].count_via = Some(k);
+                    changed = true;
+                }
+                _ => {}
+            }
+        }
+        if !changed {
+            return;
+        }
+    }
+}
+
 impl Cad3 {
     fn build_regions(&mut self) {
         let counts: Vec<Option<usize>> = self.cells.iter().map(|c| c.count).collect();
         let joins: Vec<(usize, usize, bool)> = self
             .adjacencies
             .iter()
-            .map(|adj| {
-                let (a, b) = match adj {
-                    Adjacency3::InSector { a, b, .. } | Adjacency3::Segment { a, b, .. } => (*a, *b),
-                };
-                (a, b, matches!(adj, Adjacency3::Segment { .. } | Adjacency3::InSector { kind: "path", .. }))
-            })
+            .map(adjacency_ends)
             .collect();
         let (regions, conflicts) = super::slice::regions_by_count(&counts, &joins);
         self.inconsistencies.extend(

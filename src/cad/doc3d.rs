@@ -53,6 +53,7 @@ pub fn cad3_certificate(cad: &Cad3) -> Result<Cad3Certificate, String> {
                 sector: c.sector,
                 slice_cell: c.slice_cell,
                 count: c.count,
+                count_via: c.count_via,
                 sample: [q(&cad.sectors[c.sector].sample_rho1), q(&sc.sample[0]), q(&sc.sample[1])],
             }
         })

@@ -46,7 +46,8 @@ pub fn rational_sqrt_simplest(a: &Rational, b: &Rational) -> Rational {
     assert!(a < b && *a >= 0, "rational_sqrt_simplest: need 0 <= a < b");
     let quarter = Rational::from(Rational::from(b - a) / 4u32);
     let (a2, b2) = (Rational::from(a + &quarter), Rational::from(b - &quarter));
-    // n / s > sqrt(a2) and m / s < sqrt(b2) by integer square roots, s = 2^k, k grown until n <= m
+    // n / s > sqrt(a2) and m / s < sqrt(b2) by integer square roots, s = 2^k, k grown until
+    // the two are well apart
     let mut k = 8u32;
     loop {
         let s2 = rug::Integer::from(1) << (2 * k);
@@ -56,11 +57,12 @@ pub fn rational_sqrt_simplest(a: &Rational, b: &Rational) -> Rational {
         if Rational::from(&m * &m) >= Rational::from(&b2 * &s2) {
             m -= 1u32;
         }
-        if n <= m {
+        // room for a short rational: at least 2^8 grid points between the bounds
+        if m > rug::Integer::from(&n + 256u32) {
             let s = rug::Integer::from(1) << k;
             return simplest_in(&Rational::from((n, s.clone())), &Rational::from((m, s)));
         }
-        k += 16;
+        k += 8;
     }
 }
 

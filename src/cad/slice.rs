@@ -185,6 +185,11 @@ pub fn separate(roots: &mut [AlgebraicReal], lo: &Rational, hi: &Rational) {
     }
 }
 
+/// True when the DKP certificate has more tree tokens than `rps3 verify` accepts.
+fn too_large_for_checker(cert: Option<&crate::cert::DkpCert>) -> bool {
+    matches!(cert, Some(crate::cert::DkpCert::Search(c)) if c.tree.len() > crate::verify::dkp::MAX_TREE_TOKENS)
+}
+
 /// An open x-sector (between two consecutive critical values or box edges) and its cylinder.
 #[derive(Clone, Debug)]
 pub struct Column {
@@ -514,6 +519,11 @@ impl SliceCad {
                     let rho = spec.joint(&cell.sample[0], &ry);
                     let out = solve_with_system(sys, &rho, opts);
                     match out.status {
+                        // a certificate the checker would refuse for its size proves nothing to
+                        // anyone else: try another sample
+                        Status::Certified if too_large_for_checker(out.certificate.as_ref()) => {
+                            last = format!("the certificate at {rho:?} is above the checker's limit of {} tree tokens", crate::verify::dkp::MAX_TREE_TOKENS);
+                        }
                         Status::Certified => {
                             return (ry, CountStatus::Certified, Some(out.real_solutions / 2), out.certificate, t + 1, out.poses);
                         }

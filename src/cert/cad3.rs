@@ -101,6 +101,11 @@ pub struct Cell3 {
     pub sector: usize,
     pub slice_cell: usize,
     pub count: Option<usize>,
+    /// Absent when the count is the slice cell's certified one. Else the index of a DV-free
+    /// adjacency (a segment, or a slice path) to a cell with a count: the sample's own DKP
+    /// solve was undecided, and a connected set avoiding the DV has one count.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub count_via: Option<usize>,
     /// The sample lengths (rho1, rho2, rho3): the sector's sample and the slice cell's sample.
     pub sample: [String; 3],
 }

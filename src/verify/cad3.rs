@@ -23,6 +23,8 @@
 //! 6. [`check_adjacencies`]: slice adjacencies are the slice's (checked there); a segment
 //!    (t, u2, u3), t in [t_L, t_R] (the squared samples of the two sectors), has no root of P on
 //!    the closed range (Sturm) and its ends lie in the two claimed cells (slice location);
+//!    [`carried_counts`]: a cell whose sample was undecided may carry the count of a cell joined
+//!    to it by a DV-free adjacency (`count_via`), which must check;
 //! 7. [`check_regions`]: each region's cells have its certified count and are connected by
 //!    checked adjacencies; every certified cell is in one region; no checked adjacency joins two
 //!    different counts (it would be a DV-free path between them).
@@ -378,9 +380,18 @@ fn check_sectors(
     for (id, c) in cert.cells.iter().enumerate() {
         let sec = cert.sectors.get(c.sector).ok_or_else(|| invalid(format!("cell {id}: no sector {}", c.sector)))?;
         let sl = &slices[c.sector];
+        let own = sl.counts.get(c.slice_cell).copied().flatten();
+        // a count not from the slice must say where it comes from (step 6 checks it)
+        let count_ok = match (own, c.count, c.count_via) {
+            (Some(n), Some(m), None) => n == m,
+            (None, None, None) => true,
+            (None, Some(_), Some(_)) => true,
+            _ => false,
+        };
         let ok = c.id == id
             && sec.first_cell + c.slice_cell == id
-            && sl.counts.get(c.slice_cell) == Some(&c.count)
+            && c.slice_cell < sl.counts.len()
+            && count_ok
             && c.sample[0] == sec.sample_rho1
             && rat(&c.sample[1], "cell sample")? == sl.samples[c.slice_cell][0]
             && rat(&c.sample[2], "cell sample")? == sl.samples[c.slice_cell][1];
@@ -449,9 +460,41 @@ fn check_adjacencies(cert: &Cad3Certificate, dv: &MPoly, slices: &[CheckedSlice]
     Ok(edges)
 }
 
+/// Step 6b: counts carried over DV-free adjacencies (`count_via`): each must name a DV-free
+/// edge from the cell to a cell whose count is proven (by its slice, or by such an edge, in any
+/// order), with the same count. Returns the proven counts by cell.
+fn carried_counts(cert: &Cad3Certificate, slices: &[CheckedSlice], edges: &[(usize, usize, bool)]) -> Result<Vec<Option<usize>>, VerifyError> {
+    let mut counts: Vec<Option<usize>> = cert.cells.iter().map(|c| slices[c.sector].counts[c.slice_cell]).collect();
+    let mut pending: Vec<usize> = (0..cert.cells.len()).filter(|&i| cert.cells[i].count_via.is_some()).collect();
+    while !pending.is_empty() {
+        let before = pending.len();
+        pending.retain(|&i| {
+            let k = cert.cells[i].count_via.unwrap_or(usize::MAX);
+            let Some(&(a, b, free)) = edges.get(k) else { return true };
+            let other = if a == i { b } else { a };
+            if !free || (a != i && b != i) || other == i {
+                return true;
+            }
+            match counts[other] {
+                Some(n) if Some(n) == cert.cells[i].count => {
+                    counts[i] = Some(n);
+                    false
+                }
+                _ => true,
+            }
+        });
+        if pending.len() == before {
+            return Err(invalid(format!(
+                "cell {}: its count_via does not name a DV-free adjacency to a cell with the same proven count",
+                pending[0]
+            )));
+        }
+    }
+    Ok(counts)
+}
+
 /// Step 7: regions. Returns (regions by count, certified cells).
-fn check_regions(cert: &Cad3Certificate, edges: &[(usize, usize, bool)]) -> Result<(std::collections::BTreeMap<usize, usize>, usize), VerifyError> {
-    let counts: Vec<Option<usize>> = cert.cells.iter().map(|c| c.count).collect();
+fn check_regions(cert: &Cad3Certificate, counts: &[Option<usize>], edges: &[(usize, usize, bool)]) -> Result<(std::collections::BTreeMap<usize, usize>, usize), VerifyError> {
     for (k, &(a, b, free)) in edges.iter().enumerate() {
         if !free {
             continue;
@@ -538,7 +581,8 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let crit = check_critical_values(&cert, &basis, &ubox[0], &ubox[1])?;
     let slices = check_sectors(v, &cert, &dv, &level2, &crit, &ubox)?;
     let edges = check_adjacencies(&cert, &dv, &slices)?;
-    let (by, certified) = check_regions(&cert, &edges)?;
+    let counts = carried_counts(&cert, &slices, &edges)?;
+    let (by, certified) = check_regions(&cert, &counts, &edges)?;
     let by: Vec<String> = by.iter().map(|(n, k)| format!("{k} with {n} poses")).collect();
     let design = super::input::read_design(v)?;
     Ok(format!(

@@ -149,6 +149,14 @@ fn wrong_projection_summary_sample_and_fields_are_refused() {
     let mut bad = d.clone();
     bad["projection"]["level1_degrees"].as_array_mut().unwrap().pop();
     refused(&bad, "projection");
+    // a level-2 factor dropped: the recomputed u3-projection is no longer their product
+    let mut bad = d.clone();
+    bad["projection"]["level2"].as_array_mut().unwrap().pop();
+    refused(&bad, "projection");
+    // a foreign level-2 polynomial added
+    let mut bad = d.clone();
+    bad["projection"]["level2"].as_array_mut().unwrap().push(Value::String("u1 - 7*u2 + 1".into()));
+    refused(&bad, "projection.level2");
     let mut bad = d.clone();
     bad["sectors"][0]["sample_rho1"] = Value::String("1".into());
     refused(&bad, "sector 0");

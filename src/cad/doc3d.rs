@@ -19,9 +19,8 @@ pub fn cad3_certificate(cad: &Cad3) -> Result<Cad3Certificate, String> {
     let q = |r: &rug::Rational| r.to_string();
     let dv_certificate: DvCertificate = serde_json::from_value(super::dvcache::dv_certificate_value(cad.spec.om)?)
         .map_err(|e| format!("embedded DV certificate: {e}"))?;
-    let mut level2_degrees: Vec<u32> = cad.projection.level2.iter().map(|p| p.degree().unwrap_or(0)).collect();
+    let level2: Vec<String> = cad.projection.level2.iter().map(|p| p.to_string_with(&["u1", "u2"])).collect();
     let mut level1_degrees: Vec<usize> = cad.projection.level1.iter().map(|p| p.degree().unwrap_or(0)).collect();
-    level2_degrees.sort_unstable();
     level1_degrees.sort_unstable();
     let critical = cad
         .critical
@@ -93,7 +92,7 @@ pub fn cad3_certificate(cad: &Cad3) -> Result<Cad3Certificate, String> {
         bbox: cad.spec.bbox.clone().map(|x| x.to_string()),
         vars: ["u1", "u2", "u3"].map(String::from),
         dv_certificate,
-        projection: Projection3 { level2_degrees, level1_degrees },
+        projection: Projection3 { level2, level1_degrees },
         critical_basis: cad.critical_basis.iter().map(|b| b.coeffs().iter().map(|c| c.to_string()).collect()).collect(),
         critical,
         sectors,

@@ -56,14 +56,16 @@ pub struct Cad3Certificate {
     pub timings: Option<Vec<Timing>>,
 }
 
-/// The projection's shape, for readers: the total degrees of the level-2 polynomials (in u1,
-/// u2) and the degrees of the level-1 polynomials (in u1), each list sorted. The checker
-/// recomputes the projection and refuses the file if these differ (the polynomials themselves
-/// are not written: OM1's level 1 has degree 418 and 5,000-bit coefficients).
+/// The projection: level 2 as polynomials in (u1, u2), level 1 by its degrees (for readers). The
+/// checker recomputes the u3-projection of the DV's factors, checks that each of its square-free
+/// parts is a constant times a product of distinct `level2` polynomials (exact division; every
+/// listed polynomial used), computes level 1 from `level2` itself and refuses the file if its
+/// degrees differ from `level1_degrees` (sorted). Level 1 is not written: OM1's has degree 418
+/// and 5,000-bit coefficients; `critical_basis` carries its roots.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Projection3 {
-    pub level2_degrees: Vec<u32>,
+    pub level2: Vec<String>,
     pub level1_degrees: Vec<usize>,
 }
 

@@ -5,9 +5,11 @@
 //! this file's own Descartes counts. Each step is a function named for what it proves:
 //! 1. [`verified_dv_factors`]: the embedded DV certificate is verified (same mode and design);
 //!    its irreducible factors F_i(u1, u2, u3) are what the rest is derived from;
-//! 2. [`recomputed_projection`]: the CAD projection is recomputed from the F_i (level 2:
-//!    lc_u3, disc_u3, pairwise res_u3, the two u3-faces; level 1: the same in u2 of level 2,
-//!    every polynomial square-free and primitive); the file's summary of it must match;
+//! 2. [`recomputed_u3_projection`]: the u3-projection of the F_i is recomputed (lc_u3,
+//!    disc_u3, pairwise res_u3, the two u3-faces, square-free and primitive);
+//!    [`check_level2`]: the file's level-2 polynomials factor it (exact division, all used);
+//!    [`level1_of`]: level 1 is computed from them (lc_u2, disc_u2, pairwise res_u2, the two
+//!    u2-faces), its degrees must be the file's;
 //! 3. [`check_basis`]: every level-1 polynomial is a constant times a product of
 //!    `critical_basis` polynomials (exact division), so their roots are basis roots;
 //! 4. [`check_critical_values`]: each basis polynomial's roots in the open u1-range are exactly
@@ -182,28 +184,69 @@ fn as_u1(p: &MPoly) -> UPoly {
     UPoly::from_mpoly(p, 0).unwrap_or_else(|_| UPoly::zero())
 }
 
-/// Step 2: the projection, recomputed. `ubox` = squared box [l1, h1, l2, h2, l3, h3].
-fn recomputed_projection(factors: &[MPoly], ubox: &[Rational; 6]) -> (Vec<MPoly>, Vec<UPoly>) {
-    let mut level2: Vec<MPoly> = Vec::new();
+/// Step 2a: the u3-projection of the DV's factors, recomputed (square-free, primitive).
+/// `ubox` = squared box [l1, h1, l2, h2, l3, h3].
+fn recomputed_u3_projection(factors: &[MPoly], ubox: &[Rational; 6]) -> Vec<MPoly> {
+    let mut raw: Vec<MPoly> = Vec::new();
     for (i, f) in factors.iter().enumerate() {
         let d = f.degree_in(2).unwrap_or(0);
         if d == 0 {
-            push_distinct_m(&mut level2, f.truncate_vars(2));
+            push_distinct_m(&mut raw, f.truncate_vars(2));
             continue;
         }
         let c = f.coeffs_in(2);
-        push_distinct_m(&mut level2, c[c.len() - 1].truncate_vars(2));
+        push_distinct_m(&mut raw, c[c.len() - 1].truncate_vars(2));
         if d >= 2 {
-            push_distinct_m(&mut level2, discriminant_modular(f, 2).truncate_vars(2));
+            push_distinct_m(&mut raw, discriminant_modular(f, 2).truncate_vars(2));
         }
-        push_distinct_m(&mut level2, f.eval_var(2, &ubox[4]).truncate_vars(2));
-        push_distinct_m(&mut level2, f.eval_var(2, &ubox[5]).truncate_vars(2));
+        push_distinct_m(&mut raw, f.eval_var(2, &ubox[4]).truncate_vars(2));
+        push_distinct_m(&mut raw, f.eval_var(2, &ubox[5]).truncate_vars(2));
         for g in factors.iter().skip(i + 1) {
             if g.degree_in(2).unwrap_or(0) > 0 {
-                push_distinct_m(&mut level2, resultant_modular(f, g, 2).truncate_vars(2));
+                push_distinct_m(&mut raw, resultant_modular(f, g, 2).truncate_vars(2));
             }
         }
     }
+    raw
+}
+
+/// Step 2b: the file's level 2 factors the recomputed u3-projection: each recomputed polynomial
+/// is a constant times a product of distinct listed ones (exact division), and every listed one
+/// is used. So level 2 has the same zero set, and the level-1 polynomials computed from it (step
+/// 2c) the same zero set as those of the recomputed projection (disc and res are multiplicative).
+fn check_level2(cert: &Cad3Certificate, raw: &[MPoly]) -> Result<Vec<MPoly>, VerifyError> {
+    let mut level2 = Vec::new();
+    for (k, s) in cert.projection.level2.iter().enumerate() {
+        let p = super::input::parse_poly_bounded(s, &U[..2], &format!("projection.level2[{k}]"))?;
+        if p.is_constant() {
+            return Err(invalid(format!("projection.level2[{k}] is constant")));
+        }
+        level2.push(p);
+    }
+    let mut used = vec![false; level2.len()];
+    for (i, r) in raw.iter().enumerate() {
+        let mut rest = r.clone();
+        for (k, g) in level2.iter().enumerate() {
+            if rest.is_constant() {
+                break;
+            }
+            if let Some(q) = crate::poly::modgcd::divide_exact_modular(&rest, g) {
+                rest = q;
+                used[k] = true;
+            }
+        }
+        if !rest.is_constant() {
+            return Err(invalid(format!("projection: recomputed u3-projection polynomial {i} is not a product of the listed level-2 polynomials")));
+        }
+    }
+    if let Some(k) = used.iter().position(|u| !u) {
+        return Err(invalid(format!("projection.level2[{k}] divides no polynomial of the recomputed u3-projection")));
+    }
+    Ok(level2)
+}
+
+/// Step 2c: level 1 (the u2-projection of level 2 over the u2-range), computed here.
+fn level1_of(level2: &[MPoly], ubox: &[Rational; 6]) -> Result<Vec<UPoly>, VerifyError> {
     let mut level1: Vec<UPoly> = Vec::new();
     for (k, g) in level2.iter().enumerate() {
         let d = g.degree_in(1).unwrap_or(0);
@@ -214,17 +257,25 @@ fn recomputed_projection(factors: &[MPoly], ubox: &[Rational; 6]) -> (Vec<MPoly>
         let c = g.coeffs_in(1);
         push_distinct_u(&mut level1, as_u1(&c[c.len() - 1]));
         if d >= 2 {
-            push_distinct_u(&mut level1, as_u1(&discriminant_modular(g, 1)));
+            let disc = as_u1(&discriminant_modular(g, 1));
+            if disc.is_zero() {
+                return Err(invalid(format!("projection.level2[{k}] is not square-free in u2")));
+            }
+            push_distinct_u(&mut level1, disc);
         }
         push_distinct_u(&mut level1, as_u1(&g.eval_var(1, &ubox[2])));
         push_distinct_u(&mut level1, as_u1(&g.eval_var(1, &ubox[3])));
         for h in level2.iter().skip(k + 1) {
             if h.degree_in(1).unwrap_or(0) > 0 {
-                push_distinct_u(&mut level1, as_u1(&resultant_modular(g, h, 1)));
+                let r = as_u1(&resultant_modular(g, h, 1));
+                if r.is_zero() {
+                    return Err(invalid(format!("projection.level2[{k}] has a common factor with another level-2 polynomial")));
+                }
+                push_distinct_u(&mut level1, r);
             }
         }
     }
-    (level2, level1)
+    Ok(level1)
 }
 
 /// Step 3: the basis polynomials, read (dense, bounded), and every level-1 polynomial a product
@@ -565,16 +616,15 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     }
     let ubox: [Rational; 6] = std::array::from_fn(|i| Rational::from(&bx[i] * &bx[i]));
     let (dv, factors) = verified_dv_factors(v, &cert)?;
-    let (level2, level1) = recomputed_projection(&factors, &ubox);
-    let p = &cert.projection;
-    let mut degrees2: Vec<u32> = level2.iter().map(|g| g.degree().unwrap_or(0)).collect();
+    let raw = recomputed_u3_projection(&factors, &ubox);
+    let level2 = check_level2(&cert, &raw)?;
+    let level1 = level1_of(&level2, &ubox)?;
     let mut degrees1: Vec<usize> = level1.iter().map(|g| g.degree().unwrap_or(0)).collect();
-    degrees2.sort_unstable();
     degrees1.sort_unstable();
-    if p.level2_degrees != degrees2 || p.level1_degrees != degrees1 {
+    if cert.projection.level1_degrees != degrees1 {
         return Err(invalid(format!(
-            "projection: the recomputed level-2/level-1 total degrees are {degrees2:?} / {degrees1:?}, the file says {:?} / {:?}",
-            p.level2_degrees, p.level1_degrees
+            "projection: the recomputed level-1 degrees are {degrees1:?}, the file says {:?}",
+            cert.projection.level1_degrees
         )));
     }
     let basis = check_basis(&cert, &level1)?;

@@ -139,7 +139,7 @@ pub fn check_limits(v: &Value) -> Result<(), VerifyError> {
                     }
                     let lim = match k.as_str() {
                         "center" | "precond" => MAX_DIGITS_FREE,
-                        "critical_basis" => MAX_DIGITS_BASIS,
+                        "critical_basis" | "level2" => MAX_DIGITS_BASIS,
                         _ => limit,
                     };
                     stack.push((x, lim));

@@ -177,14 +177,13 @@ pub struct Located3 {
 /// Locates the joint position `rho` in a `rps3/cad/3` certificate, without a DKP solve: the
 /// rho1-interval by exact comparison of rho1^2 with the critical values (inside an isolating
 /// interval, the sign of its basis polynomial at rho1^2 against its sign at the ends); then the
-/// slice CAD at the point's own rho1 (exact: projection, isolation and fibre root counts from the
-/// certificate's DV, which must be the committed DV of the OM) must have the sector's
-/// sample-slice structure (the delineability claim of the projection), and the point's
-/// (column, index) there names the 3D cell. The facts used from the file are its claims: verify
+/// column by the roots of level 2 at u1 below u2, the index by the roots of the DV fibre
+/// P(u1, u2, y) below u3 (exact root counts; their totals must be the sample slice's, the
+/// delineability claim of the projection), which name the 3D cell. The DV must be the
+/// committed DV of the OM. The facts used from the file are its claims: verify
 /// it first (`rps3 locate --decomposition` does).
 pub fn locate3(doc: &Value, rho: &[Rational; 3]) -> Result<Located3, String> {
-    use super::cad3d::locate_in_slice;
-    use super::slice::{decompose, SliceSpec};
+    use super::slice::roots_inside;
     let cert: crate::cert::cad3::Cad3Certificate = serde_json::from_value(doc.clone()).map_err(|e| format!("not a rps3/cad/3 certificate: {e}"))?;
     let om = match cert.om {
         1 => crate::robot::Om::One,
@@ -242,22 +241,45 @@ pub fn locate3(doc: &Value, rho: &[Rational; 3]) -> Result<Located3, String> {
     proof.push(format!("u1 is in open rho1-interval {sector} (exact comparisons with the {} critical values)", cert.critical.len()));
     let sec = cert.sectors.get(sector).ok_or("sector missing")?;
     let cols = &sec.slice.columns;
-    let spec = SliceSpec { om, fixed: 0, rho: rho[0].clone(), bbox: [bx[2].clone(), bx[3].clone(), bx[4].clone(), bx[5].clone()] };
-    let f = crate::elim::slice::restrict(&dv, 0, &u[0]);
-    let f = if f.is_zero() { f } else { f.primitive_part() };
-    let here = decompose(&spec, &f)?;
-    let same = here.columns.len() == cols.len() && here.columns.iter().zip(cols).all(|(a, b)| b.sections.len() == a.sections.len());
-    if !same {
-        return Err("the slice at the point does not have its sample slice's structure (contradicts the certificate's projection)".into());
+    // Column: the roots in the open u2-range of level 2 at u1 (the sample slice's projection is
+    // level 2 at its sample, checked; over the sector the number of such roots is constant), the
+    // point's column is the number of them below u2.
+    let (xl, xh, yl, yh) = (sq(&bx[2]), sq(&bx[3]), sq(&bx[4]), sq(&bx[5]));
+    let mut lt = UPoly::one();
+    for (k, g) in cert.projection.level2.iter().enumerate() {
+        let g = parse_poly(g, &["u1", "u2"]).map_err(|e| format!("projection.level2[{k}]: {e}"))?;
+        let gt = UPoly::from_mpoly(&g.eval_var(0, &u[0]), 1).map_err(|e| e.to_string())?;
+        if gt.is_zero() {
+            return Err("a level-2 polynomial vanishes at the point's u1 (contradicts the certificate)".into());
+        }
+        if !gt.is_constant() {
+            lt = &lt * &gt.square_free_part();
+        }
     }
-    proof.push(format!("the slice CAD at rho1 = {} has the sample slice's {} columns and section counts (exact)", rho[0], cols.len()));
-    let Some(c) = locate_in_slice(&here, &u[1], &u[2]) else {
-        let on_dv = crate::cad::slice::at_x(&here.poly, &u[1]).sign_at(&u[2]) == Ordering::Equal;
-        proof.push(if on_dv { format!("f({}, {}) = 0 in the slice", u[1], u[2]) } else { "u2 is a critical value of the slice".to_string() });
-        return Ok(Located3 { location: if on_dv { Location3::OnDv } else { Location3::CriticalLine }, proof });
-    };
-    let (col, idx) = (here.cells[c].column, here.cells[c].index);
-    proof.push(format!("in that slice: column {col} (comparison with its critical values), {idx} root(s) of f(u2, y) below u3, f != 0 (exact)"));
+    let lt = lt.square_free_part();
+    if !lt.is_constant() && lt.sign_at(&u[1]) == Ordering::Equal {
+        proof.push(format!("u2 = {} is a root of level 2 at u1: on a critical line of the point's slice", u[1]));
+        return Ok(Located3 { location: Location3::CriticalLine, proof });
+    }
+    let crit = roots_inside(&lt, &xl, &xh);
+    if crit.len() + 1 != cols.len() {
+        return Err("level 2 at the point's u1 does not have the sample slice's number of critical values (contradicts the certificate)".into());
+    }
+    let col = crit.into_iter().filter(|r| r.clone().cmp_rational(&u[1]) == Ordering::Less).count();
+    // Index: the roots of the DV fibre P(u1, u2, y) in the open u3-range below u3.
+    let fibre = dv.eval_var(1, &u[1]).eval_var(0, &u[0]);
+    let fibre = UPoly::from_mpoly(&fibre, 2).map_err(|e| e.to_string())?;
+    if fibre.is_zero() || fibre.sign_at(&u[2]) == Ordering::Equal {
+        proof.push(format!("P({}, {}, {}) = 0", u[0], u[1], u[2]));
+        return Ok(Located3 { location: Location3::OnDv, proof });
+    }
+    let sections = roots_inside(&fibre.square_free_part(), &yl, &yh);
+    if sections.len() != cols[col].sections.len() {
+        return Err("the DV fibre at the point does not have its column's number of sections (contradicts the certificate)".into());
+    }
+    let idx = sections.into_iter().filter(|r| r.clone().cmp_rational(&u[2]) == Ordering::Less).count();
+    proof.push(format!("level 2 at u1 = {}: {} roots in the u2-range, {col} below u2: column {col} (exact)", u[0], cols.len() - 1));
+    proof.push(format!("DV fibre over (u1, u2): {} roots in the u3-range, {idx} below u3, P != 0 at the point (exact)", cols[col].sections.len()));
     let slice_cell = *cols[col].cells.get(idx).ok_or("cell missing in the sample slice")?;
     let cell = sec.first_cell + slice_cell;
     let rec = cert.cells.get(cell).ok_or("3D cell missing")?;

@@ -183,8 +183,13 @@ pub struct Located3 {
 /// committed DV of the OM. The facts used from the file are its claims: verify
 /// it first (`rps3 locate --decomposition` does).
 pub fn locate3(doc: &Value, rho: &[Rational; 3]) -> Result<Located3, String> {
-    use super::slice::roots_inside;
     let cert: crate::cert::cad3::Cad3Certificate = serde_json::from_value(doc.clone()).map_err(|e| format!("not a rps3/cad/3 certificate: {e}"))?;
+    locate3_in(&cert, rho)
+}
+
+/// [`locate3`] on the typed certificate (parse it once to locate many points).
+pub fn locate3_in(cert: &crate::cert::cad3::Cad3Certificate, rho: &[Rational; 3]) -> Result<Located3, String> {
+    use super::slice::roots_inside;
     let om = match cert.om {
         1 => crate::robot::Om::One,
         2 => crate::robot::Om::Two,

@@ -517,19 +517,6 @@ impl SliceCad {
                 for t in 0..max_tries.max(1) {
                     let ry = if t == 0 { cell.sample[1].clone() } else { sample_in_gap(&cell.gap.0, &cell.gap.1, t) };
                     let rho = spec.joint(&cell.sample[0], &ry);
-                    // retries get ten times the search budgets: the cells left are slivers next
-                    // to the DV (near its cusps), where every sample is within ~1e-12 of it
-                    let escalated;
-                    let opts = if t == 0 {
-                        opts
-                    } else {
-                        let mut o = opts.clone();
-                        o.limits.max_boxes *= 10;
-                        o.limits.max_highprec_boxes *= 10;
-                        o.limits.highprec_box_budget *= 10;
-                        escalated = o;
-                        &escalated
-                    };
                     let out = solve_with_system(sys, &rho, opts);
                     match out.status {
                         // a certificate the checker would refuse for its size proves nothing to

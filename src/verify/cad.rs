@@ -367,6 +367,13 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         return Err(invalid("slice_poly is not the square-free part of the DV restricted to the slice"));
     }
 
+    let timed = std::env::var_os("RPS3_VERIFY_STEPS").is_some();
+    let clock = std::time::Instant::now();
+    let step = |name: &str| {
+        if timed {
+            eprintln!("    [{:8.3} s] slice: {name}", clock.elapsed().as_secs_f64());
+        }
+    };
     // 2. projection and critical values
     let coeffs = f.coeffs_in(1);
     let lc = UPoly::from_mpoly(coeffs.last().ok_or_else(|| invalid("zero slice"))?, 0).map_err(|e| invalid(e.to_string()))?;
@@ -397,6 +404,7 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         Some(qst.count_half_open(&xl, x))
     };
 
+    step("projection and critical values");
     // 3. columns
     let cols = arr(v, "columns")?;
     if cols.len() != crit.len() + 1 {
@@ -437,6 +445,7 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         return Err(invalid("a cell belongs to no column"));
     }
 
+    step("columns");
     // 4. cells and their DKP certificates
     let mut counts: Vec<Option<usize>> = vec![None; cells.len()];
     let mut certified = 0usize;
@@ -492,6 +501,7 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         }
     }
 
+    step("cells and DKP certificates");
     // 5. adjacencies
     let adjs = arr(v, "adjacencies")?;
     if adjs.len() > MAX_ADJACENCIES_PER_CELL * cells.len().max(1) {
@@ -547,6 +557,7 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         dv_free.push(a.get("kind").and_then(|k| k.as_str()) == Some("path"));
     }
 
+    step("adjacencies");
     // 6. regions
     let regions = arr(v, "regions")?;
     let mut region_of = vec![usize::MAX; cells.len()];

@@ -615,10 +615,21 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
         return Err(invalid("the box must be positive bounds lo < hi on each axis"));
     }
     let ubox: [Rational; 6] = std::array::from_fn(|i| Rational::from(&bx[i] * &bx[i]));
+    // RPS3_VERIFY_STEPS=1 prints each step's wall-clock time to stderr (for docs/performance.md)
+    let timed = std::env::var_os("RPS3_VERIFY_STEPS").is_some();
+    let clock = std::time::Instant::now();
+    let step = |name: &str| {
+        if timed {
+            eprintln!("[{:8.2} s] {name}", clock.elapsed().as_secs_f64());
+        }
+    };
     let (dv, factors) = verified_dv_factors(v, &cert)?;
+    step("DV certificate verified");
     let raw = recomputed_u3_projection(&factors, &ubox);
+    step("u3-projection recomputed");
     let level2 = check_level2(&cert, &raw)?;
     let level1 = level1_of(&level2, &ubox)?;
+    step("level 2 checked, level 1 computed");
     let mut degrees1: Vec<usize> = level1.iter().map(|g| g.degree().unwrap_or(0)).collect();
     degrees1.sort_unstable();
     if cert.projection.level1_degrees != degrees1 {
@@ -628,9 +639,13 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
         )));
     }
     let basis = check_basis(&cert, &level1)?;
+    step("basis checked");
     let crit = check_critical_values(&cert, &basis, &ubox[0], &ubox[1])?;
+    step("critical values checked");
     let slices = check_sectors(v, &cert, &dv, &level2, &crit, &ubox)?;
+    step("sector slices checked");
     let edges = check_adjacencies(&cert, &dv, &slices)?;
+    step("adjacencies checked");
     let counts = carried_counts(&cert, &slices, &edges)?;
     let (by, certified) = check_regions(&cert, &counts, &edges)?;
     let by: Vec<String> = by.iter().map(|(n, k)| format!("{k} with {n} poses")).collect();

@@ -29,8 +29,10 @@ pub const MAX_DIGITS_FREE: usize = 1_500;
 pub const MAX_DIGITS_BASIS: usize = 6_000;
 /// Largest number of bits of a coefficient (numerator plus denominator) in a parsed polynomial:
 /// `1e1000` or `(x + 1e100)^50` written compactly still ends here. The committed DV
-/// polynomials use about 360 bits; projections of slices about 500.
-pub const MAX_COEFF_BITS: u32 = 4096;
+/// polynomials use about 360 bits; projections of slices about 500, those of the sample slices
+/// of the OM1 3D decomposition up to ~4,100 (samples of larger height next to clustered
+/// critical values).
+pub const MAX_COEFF_BITS: u32 = 8192;
 /// Largest number of terms of a parsed polynomial (the OM1 DV has 383, a slice projection 46).
 pub const MAX_POLY_TERMS: usize = 20_000;
 /// Largest degree of a parsed polynomial in any one variable.
@@ -140,6 +142,9 @@ pub fn check_limits(v: &Value) -> Result<(), VerifyError> {
                     let lim = match k.as_str() {
                         "center" | "precond" => MAX_DIGITS_FREE,
                         "critical_basis" | "level2" => MAX_DIGITS_BASIS,
+                        // a 3D decomposition's sample slices at rho1 of larger height (OM1: up to
+                        // 1,106 digits); the polynomial parser's bit limit still applies
+                        "projection" | "slice_poly" => MAX_DIGITS_FREE,
                         _ => limit,
                     };
                     stack.push((x, lim));

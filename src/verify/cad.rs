@@ -213,6 +213,25 @@ fn at_y(f: &MPoly, y: &Rational) -> UPoly {
     UPoly::from_mpoly(&f.eval_var(1, y), 0).unwrap_or_else(|_| UPoly::zero())
 }
 
+/// The sector (number of critical values below x) of x in the open (xl, xh), None on a
+/// critical value or outside. `crit` are the verified isolations of the roots of q: outside
+/// every isolating interval, comparisons decide; inside one, the Sturm count of q.
+fn sector_among(crit: &[Root], q: &UPoly, qst: &Sturm, xl: &Rational, xh: &Rational, x: &Rational) -> Option<usize> {
+    if x <= xl || x >= xh || q.sign_at(x) == Ordering::Equal {
+        return None;
+    }
+    let mut below = 0;
+    for r in crit {
+        match r {
+            Root::Exact(e) if e < x => below += 1,
+            Root::Interval(_, b) if b <= x => below += 1,
+            Root::Interval(a, _) if a < x => return Some(qst.count_half_open(xl, x)),
+            _ => break,
+        }
+    }
+    Some(below)
+}
+
 /// Number of roots of `g` in (lo, y) with g(y) != 0 required; None when g(y) = 0.
 pub(super) fn cell_index(g: &UPoly, lo: &Rational, y: &Rational) -> Option<usize> {
     let g = sqfree_upoly(g);
@@ -286,6 +305,7 @@ pub(super) struct CheckedSlice {
     pub f: MPoly,
     pub q: UPoly,
     qst: Sturm,
+    crit: Vec<Root>,
     /// The open box in the free squared lengths: xl, xh, yl, yh.
     pub ubox: [Rational; 4],
     /// Cell ids of each column, from below.
@@ -307,10 +327,10 @@ impl CheckedSlice {
     /// outside the open box.
     pub fn locate(&self, ux: &Rational, uy: &Rational) -> Option<usize> {
         let [xl, xh, yl, yh] = &self.ubox;
-        if !(xl < ux && ux < xh && yl < uy && uy < yh) || self.q.sign_at(ux) == Ordering::Equal {
+        if !(yl < uy && uy < yh) {
             return None;
         }
-        let column = self.qst.count_half_open(xl, ux);
+        let column = sector_among(&self.crit, &self.q, &self.qst, xl, xh, ux)?;
         let k = cell_index(&at_x(&self.f, ux), yl, uy)?;
         // the fibre must have the column's number of roots below yh (delineability)
         let ids = self.col_cells.get(column)?;
@@ -397,12 +417,7 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
     let qst = Sturm::new(&q);
     let crit = check_roots(&q, &qst, arr(v, "critical")?, &xl, &xh, "critical value")?;
     // sector index of a rational x (None on a critical value or outside)
-    let sector_of = |x: &Rational| -> Option<usize> {
-        if *x <= xl || *x >= xh || q.sign_at(x) == Ordering::Equal {
-            return None;
-        }
-        Some(qst.count_half_open(&xl, x))
-    };
+    let sector_of = |x: &Rational| -> Option<usize> { sector_among(&crit, &q, &qst, &xl, &xh, x) };
 
     step("projection and critical values");
     // 3. columns
@@ -536,9 +551,12 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
                     return Err(invalid(format!("adjacency {k}: the segment ends are not in sectors {i} and {}", i + 1)));
                 }
                 let h = sqfree_upoly(&at_y(&f, &y0));
+                // Descartes' bound 0 on (x0, x1) proves it at once; Sturm decides otherwise
                 let free_of_roots = !h.is_zero()
                     && (h.is_constant()
-                        || (h.sign_at(&x0) != Ordering::Equal && Sturm::new(&h).count_half_open(&x0, &x1) == 0));
+                        || (h.sign_at(&x0) != Ordering::Equal
+                            && h.sign_at(&x1) != Ordering::Equal
+                            && (super::cad3::descartes_bound(&h, &x0, &x1) == 0 || Sturm::new(&h).count_half_open(&x0, &x1) == 0)));
                 if !free_of_roots {
                     return Err(invalid(format!("adjacency {k}: the segment meets the curve")));
                 }
@@ -625,5 +643,5 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
             Ok([rat(&s[0])?, rat(&s[1])?])
         })
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(CheckedSlice { f, q, qst, ubox: [xl, xh, yl, yh], col_cells, counts, edges, dv_free, samples, summary })
+    Ok(CheckedSlice { f, q, qst, crit, ubox: [xl, xh, yl, yh], col_cells, counts, edges, dv_free, samples, summary })
 }

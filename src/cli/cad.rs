@@ -119,6 +119,17 @@ pub fn run(a: &CadArgs) -> CliResult {
             *by.entry(r.count).or_insert(0usize) += 1;
         }
         println!("regions: {} (by count {:?}), undecided cells: {}", cad.regions.len(), by, cad.undecided().len());
+        // each undecided cell with its witness: the sample and the solver's reason
+        for id in cad.undecided() {
+            let c = &cad.cells[id];
+            let sec = &cad.sectors[c.sector];
+            let sc = &sec.slice.cells[c.slice_cell];
+            let why = match &sc.status {
+                crate::cad::slice::CountStatus::Undecided(r) => r.as_str(),
+                _ => "not computed",
+            };
+            println!("  undecided cell {id}: sector {}, slice cell {}, sample rho = ({}, {}, {}): {why}", c.sector, c.slice_cell, sec.sample_rho1, sc.sample[0], sc.sample[1]);
+        }
         println!("section planes: described by their isolating intervals, not decomposed; {} proven points on them", cad.section_points.len());
         for (n, s) in &cad.timings {
             println!("  {s:8.2} s  {n}");

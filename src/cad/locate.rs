@@ -109,6 +109,18 @@ pub fn locate(doc: &Value, rho: &[Rational; 3]) -> Result<Located, String> {
     Ok(Located { location: Location::Cell { cell, column, index, count, region }, proof })
 }
 
+/// The side of a point u of an isolating interval (lo, hi) of one simple root of q, from the
+/// signs of q at lo and at u: Equal when u is the root, Less when u is below it.
+fn side_by_sign(at_lo: Ordering, at_u: Ordering) -> Ordering {
+    if at_u == Ordering::Equal {
+        Ordering::Equal
+    } else if at_u == at_lo {
+        Ordering::Less
+    } else {
+        Ordering::Greater
+    }
+}
+
 /// The open interval between the listed critical values (isolating intervals `lo, hi` with one
 /// root of `q` each, or `exact` values) that holds `u`: `Ok(Ok(k))` for right of k of them,
 /// `Ok(Err(k))` when u is critical value k. Inside an isolating interval the sign of q at u
@@ -135,13 +147,7 @@ fn interval_of(crit: &[Value], q: &UPoly, u: &Rational, proof: &mut Vec<String>)
                 }
                 let s = q.sign_at(u);
                 proof.push(format!("critical value {k} in ({lo}, {hi}): sign Q(lo) = {slo:?}, sign Q(u) = {s:?}"));
-                if s == Ordering::Equal {
-                    Ordering::Equal
-                } else if s == slo {
-                    Ordering::Less
-                } else {
-                    Ordering::Greater
-                }
+                side_by_sign(slo, s)
             }
         };
         match side {
@@ -226,13 +232,7 @@ pub fn locate3_in(cert: &crate::cert::cad3::Cad3Certificate, rho: &[Rational; 3]
         } else {
             let (slo, s) = (b.sign_at(&lo), b.sign_at(&u[0]));
             proof.push(format!("critical value {k} in [{lo}, {hi}]: sign of basis {} at lo {slo:?}, at u1 {s:?}", c.basis));
-            if s == Ordering::Equal {
-                Ordering::Equal
-            } else if s == slo {
-                Ordering::Less
-            } else {
-                Ordering::Greater
-            }
+            side_by_sign(slo, s)
         };
         match side {
             Ordering::Greater => sector = k + 1,

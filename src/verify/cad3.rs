@@ -245,7 +245,9 @@ fn check_level2(cert: &Cad3Certificate, raw: &[MPoly]) -> Result<Vec<MPoly>, Ver
     Ok(level2)
 }
 
-/// Step 2c: level 1 (the u2-projection of level 2 over the u2-range), computed here.
+/// Step 2c: level 1 (the u2-projection of level 2 over the u2-range), computed here. The same
+/// definition as the producer's `cad::project3d`, written again on purpose: the checker must not
+/// run the producer's code (it may use `poly`'s exact and modular arithmetic, as both do).
 fn level1_of(level2: &[MPoly], ubox: &[Rational; 6]) -> Result<Vec<UPoly>, VerifyError> {
     let mut level1: Vec<UPoly> = Vec::new();
     for (k, g) in level2.iter().enumerate() {

@@ -167,3 +167,26 @@ fn wrong_projection_summary_sample_and_fields_are_refused() {
     bad["om"] = Value::from(1);
     refused(&bad, "");
 }
+
+/// Indices out of range and huge numbers anywhere they are read are refused, never a panic.
+#[test]
+fn out_of_range_indices_are_refused_without_panic() {
+    let d = doc();
+    let k = d["adjacencies"].as_array().unwrap().iter().position(|a| a["kind"] == "slice").expect("a slice adjacency");
+    let cases: Vec<(&str, Box<dyn Fn(&mut Value)>)> = vec![
+        ("critical value 0", Box::new(|v: &mut Value| v["critical"][0]["basis"] = Value::from(999))),
+        ("cell 0", Box::new(|v: &mut Value| v["cells"][0]["sector"] = Value::from(99_999))),
+        ("cell 0", Box::new(|v: &mut Value| v["cells"][0]["slice_cell"] = Value::from(u64::MAX))),
+        ("sector 0", Box::new(|v: &mut Value| v["sectors"][0]["first_cell"] = Value::from(u64::MAX))),
+        ("", Box::new(move |v: &mut Value| v["adjacencies"][k]["slice_adjacency"] = Value::from(99_999))),
+        ("", Box::new(move |v: &mut Value| v["adjacencies"][k]["sector"] = Value::from(99_999))),
+        ("", Box::new(|v: &mut Value| v["cells"][0]["count_via"] = Value::from(99_999))),
+        ("", Box::new(|v: &mut Value| v["regions"][0]["cells"][0] = Value::from(99_999))),
+        ("", Box::new(|v: &mut Value| v["critical"][0]["hi"] = Value::String(format!("1{}", "0".repeat(390))))),
+    ];
+    for (expect, mutate) in cases {
+        let mut bad = d.clone();
+        mutate(&mut bad);
+        refused(&bad, expect);
+    }
+}

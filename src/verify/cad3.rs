@@ -120,13 +120,29 @@ const MAX_GAP_TESTS: usize = 50_000;
 /// Bisection depth per gap.
 const MAX_GAP_DEPTH: u32 = 48;
 
-/// True when p has no root in the open (a, b): Descartes' bound 0, else bisection at a point
-/// where p != 0, within the depth and the shared test budget.
-fn root_free_open(p: &UPoly, a: &Rational, b: &Rational, depth: u32, tests: &mut usize) -> Result<bool, VerifyError> {
+/// Work of all Descartes tests of one certificate, in units of deg^2 (a Taylor shift costs
+/// deg^2 big-number additions): the committed OM2 certificate uses ~2e6, OM1's ~1e8.
+const MAX_DESCARTES_WORK: u64 = 2_000_000_000;
+/// Basis polynomials at most (OM1: a few dozen).
+const MAX_BASIS: usize = 2_000;
+
+/// Counts one Descartes test of `p` against the budgets.
+fn charge(p: &UPoly, tests: &mut usize, work: &mut u64) -> Result<(), VerifyError> {
     *tests += 1;
-    if *tests > MAX_GAP_TESTS {
-        return Err(malformed(format!("more than {MAX_GAP_TESTS} Descartes tests for the critical values: above the checker's limit")));
+    let d = p.degree().unwrap_or(0) as u64;
+    *work += d * d;
+    if *tests > MAX_GAP_TESTS || *work > MAX_DESCARTES_WORK {
+        return Err(malformed(format!(
+            "more than {MAX_GAP_TESTS} Descartes tests or {MAX_DESCARTES_WORK} units of work for the critical values: above the checker's limit"
+        )));
     }
+    Ok(())
+}
+
+/// True when p has no root in the open (a, b): Descartes' bound 0, else bisection at a point
+/// where p != 0, within the depth and the shared budgets.
+fn root_free_open(p: &UPoly, a: &Rational, b: &Rational, depth: u32, budget: &mut (usize, u64)) -> Result<bool, VerifyError> {
+    charge(p, &mut budget.0, &mut budget.1)?;
     if descartes_bound(p, a, b) == 0 {
         return Ok(true);
     }
@@ -137,7 +153,7 @@ fn root_free_open(p: &UPoly, a: &Rational, b: &Rational, depth: u32, tests: &mut
     if p.sign_at(&m) == Ordering::Equal {
         return Ok(false);
     }
-    Ok(root_free_open(p, a, &m, depth - 1, tests)? && root_free_open(p, &m, b, depth - 1, tests)?)
+    Ok(root_free_open(p, a, &m, depth - 1, budget)? && root_free_open(p, &m, b, depth - 1, budget)?)
 }
 
 /// Step 1: the DV certificate is verified; its factors (in u1, u2, u3) and the DV itself.
@@ -283,6 +299,9 @@ fn level1_of(level2: &[MPoly], ubox: &[Rational; 6]) -> Result<Vec<UPoly>, Verif
 /// Step 3: the basis polynomials, read (dense, bounded), and every level-1 polynomial a product
 /// of some of them up to a constant.
 fn check_basis(cert: &Cad3Certificate, level1: &[UPoly]) -> Result<Vec<UPoly>, VerifyError> {
+    if cert.critical_basis.len() > MAX_BASIS {
+        return Err(malformed(format!("{} basis polynomials: above the limit of {MAX_BASIS}", cert.critical_basis.len())));
+    }
     let mut basis = Vec::new();
     for (j, coeffs) in cert.critical_basis.iter().enumerate() {
         if coeffs.len() < 2 || coeffs.len() > MAX_BASIS_DEGREE + 1 {
@@ -325,6 +344,7 @@ fn check_critical_values(cert: &Cad3Certificate, basis: &[UPoly], l1: &Rational,
         return Err(malformed(format!("{} critical values: above the limit of {MAX_CRITICAL}", cert.critical.len())));
     }
     let mut crit: Vec<Critical> = Vec::new();
+    let mut budget = (0usize, 0u64);
     for (k, c) in cert.critical.iter().enumerate() {
         let (lo, hi) = (bounded_rat(&c.lo, "critical lo")?, bounded_rat(&c.hi, "critical hi")?);
         let b = basis.get(c.basis).ok_or_else(|| invalid(format!("critical value {k}: no basis polynomial {}", c.basis)))?;
@@ -335,7 +355,10 @@ fn check_critical_values(cert: &Cad3Certificate, basis: &[UPoly], l1: &Rational,
             if b.sign_at(&lo) != Ordering::Equal {
                 return Err(invalid(format!("critical value {k}: {lo} is not a root of basis polynomial {}", c.basis)));
             }
-        } else if b.sign_at(&lo) == Ordering::Equal || b.sign_at(&hi) == Ordering::Equal || descartes_bound(b, &lo, &hi) != 1 {
+        } else if b.sign_at(&lo) == Ordering::Equal || b.sign_at(&hi) == Ordering::Equal || {
+            charge(b, &mut budget.0, &mut budget.1)?;
+            descartes_bound(b, &lo, &hi) != 1
+        } {
             return Err(invalid(format!("critical value {k}: ({lo}, {hi}) does not isolate one root of basis polynomial {}", c.basis)));
         }
         if let Some((_, _, prev_hi)) = crit.last() {
@@ -347,19 +370,18 @@ fn check_critical_values(cert: &Cad3Certificate, basis: &[UPoly], l1: &Rational,
     }
     // each basis polynomial: no root in the open gaps between its own values (their endpoints
     // were checked to be non-roots above)
-    let mut tests = 0usize;
     for (j, b) in basis.iter().enumerate() {
         let mut left = l1.clone();
         for (k, (bj, lo, hi)) in crit.iter().enumerate() {
             if *bj != j {
                 continue;
             }
-            if !root_free_open(b, &left, lo, MAX_GAP_DEPTH, &mut tests)? {
+            if !root_free_open(b, &left, lo, MAX_GAP_DEPTH, &mut budget)? {
                 return Err(invalid(format!("basis polynomial {j} may have a root before critical value {k} that is not listed")));
             }
             left = hi.clone();
         }
-        if !root_free_open(b, &left, h1, MAX_GAP_DEPTH, &mut tests)? {
+        if !root_free_open(b, &left, h1, MAX_GAP_DEPTH, &mut budget)? {
             return Err(invalid(format!("basis polynomial {j} may have an unlisted root after its last critical value")));
         }
     }
@@ -442,7 +464,7 @@ fn check_sectors(
             _ => false,
         };
         let ok = c.id == id
-            && sec.first_cell + c.slice_cell == id
+            && sec.first_cell.checked_add(c.slice_cell) == Some(id)
             && c.slice_cell < sl.counts.len()
             && count_ok
             && c.sample[0] == sec.sample_rho1

@@ -190,3 +190,46 @@ fn out_of_range_indices_are_refused_without_panic() {
         refused(&bad, expect);
     }
 }
+
+/// A line adjacency (an oblique DV-free segment across a critical value) is checked like a
+/// segment: a segment written as a line is accepted; a line to a cell of another count (it
+/// must cross the DV), a line whose ends are not in the cells it names, and a line off the
+/// sector samples are refused.
+#[test]
+fn line_adjacencies_are_checked() {
+    let d = doc();
+    let adjs = d["adjacencies"].as_array().unwrap();
+    let k = adjs.iter().position(|a| a["kind"] == "segment").expect("a segment adjacency");
+    let seg = &adjs[k];
+    let as_line = |to: [Value; 2], cells: [Value; 2]| -> Value {
+        serde_json::json!({
+            "kind": "line", "cells": cells, "critical": seg["critical"], "u1": seg["u1"],
+            "from": [seg["u2"], seg["u3"]], "to": to,
+        })
+    };
+    let cells = [seg["cells"][0].clone(), seg["cells"][1].clone()];
+    let mut ok = d.clone();
+    ok["adjacencies"][k] = as_line([seg["u2"].clone(), seg["u3"].clone()], cells.clone());
+    verify_value(&ok).expect("a DV-free segment written as a line is accepted");
+    // the far end moved to the sample of a cell of the next sector with another count
+    let b = seg["cells"][1].as_u64().unwrap() as usize;
+    let sector = d["cells"][b]["sector"].clone();
+    let n = d["cells"][b]["count"].clone();
+    let other = d["cells"].as_array().unwrap().iter().find(|c| c["sector"] == sector && c["count"] != n).expect("a cell of another count");
+    let sq = |s: &Value| -> Value {
+        let r: Rational = s.as_str().unwrap().parse().unwrap();
+        Value::String(Rational::from(&r * &r).to_string())
+    };
+    let to = [sq(&other["sample"][1]), sq(&other["sample"][2])];
+    let mut bad = d.clone();
+    bad["adjacencies"][k] = as_line(to.clone(), [cells[0].clone(), other["id"].clone()]);
+    refused(&bad, &format!("adjacency {k}: the line meets the DV"));
+    // the honest end, the wrong cell named
+    let mut bad = d.clone();
+    bad["adjacencies"][k] = as_line([seg["u2"].clone(), seg["u3"].clone()], [cells[0].clone(), other["id"].clone()]);
+    refused(&bad, &format!("adjacency {k}: its ends are not in cells"));
+    // off the sector samples
+    let mut bad = ok.clone();
+    bad["adjacencies"][k]["u1"][1] = Value::String("7".into());
+    refused(&bad, &format!("adjacency {k}"));
+}

@@ -80,6 +80,11 @@ pub enum Adjacency3 {
     /// The segment (t, x0, y0), t in [t_lo, t_hi] (u1), free of the DV, across critical value
     /// `critical` (x0, y0: squared lengths rho2^2, rho3^2).
     Segment { a: usize, b: usize, critical: usize, t_lo: Rational, t_hi: Rational, x: Rational, y: Rational },
+    /// The straight segment from (t_lo, from) to (t_hi, to) (squared lengths; t_lo, t_hi the
+    /// squared samples of sectors `critical` and `critical + 1`), free of the DV: for cells
+    /// thinner than their drift across a critical value, where no segment parallel to the
+    /// rho1 axis stays inside.
+    Line { a: usize, b: usize, critical: usize, t_lo: Rational, t_hi: Rational, from: [Rational; 2], to: [Rational; 2] },
 }
 
 /// A 3D region: the same record as a slice region (cells of one count joined by adjacencies).
@@ -235,8 +240,12 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
             adjacencies.push(Adjacency3::Segment { a, b, critical: i, t_lo: tl.clone(), t_hi: tr.clone(), x: x0, y: y0 });
         }
     }
-    timings.push(("segment adjacencies across the critical values".to_string(), clock.elapsed().as_secs_f64()));
     propagate_counts(&mut cells, &adjacencies);
+    // cells still without a count: straight segments to nearby cells of the next sectors
+    let lines = line_adjacencies(&dv.poly, &sectors, &cells);
+    adjacencies.extend(lines);
+    propagate_counts(&mut cells, &adjacencies);
+    timings.push(("segment adjacencies across the critical values".to_string(), clock.elapsed().as_secs_f64()));
     let mut cad = Cad3 {
         spec: spec.clone(),
         dv: dv.poly.clone(),
@@ -256,12 +265,70 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
     Ok(cad)
 }
 
+/// Candidate cells per neighbouring sector tried for a line from an undecided cell.
+const LINE_CANDIDATES: usize = 6;
+
+/// Straight DV-free segments from each cell without a count to the nearest cells (by their
+/// samples' squared lengths) of the two neighbouring sectors, with or without a count: chains of
+/// them carry a count into cells whose samples are too close to the DV for the solver (OM1: a
+/// wedge of width ~1e-11 ending at rho = (3, sqrt 24, sqrt 24)).
+fn line_adjacencies(dv: &MPoly, sectors: &[Sector], cells: &[Cell3]) -> Vec<Adjacency3> {
+    use rayon::prelude::*;
+    let point = |c: &Cell3| -> [Rational; 3] {
+        let sec = &sectors[c.sector];
+        let s = &sec.slice.cells[c.slice_cell].sample;
+        [sq(&sec.sample_rho1), sq(&s[0]), sq(&s[1])]
+    };
+    let undecided: Vec<&Cell3> = cells.iter().filter(|c| c.count.is_none()).collect();
+    let found: Vec<Vec<Adjacency3>> = undecided
+        .par_iter()
+        .map(|c| {
+            let p = point(c);
+            let mut out = Vec::new();
+            for s in [c.sector.wrapping_sub(1), c.sector + 1] {
+                let Some(sec) = sectors.get(s) else { continue };
+                let mut near: Vec<(f64, usize)> = sec
+                    .slice
+                    .cells
+                    .iter()
+                    .map(|o| {
+                        let q = point(&cells[sec.first_cell + o.id]);
+                        let d = (Rational::from(&q[1] - &p[1]).to_f64()).powi(2) + (Rational::from(&q[2] - &p[2]).to_f64()).powi(2);
+                        (d, sec.first_cell + o.id)
+                    })
+                    .collect();
+                near.sort_by(|x, y| x.0.total_cmp(&y.0));
+                for &(_, o) in near.iter().take(LINE_CANDIDATES) {
+                    let q = point(&cells[o]);
+                    let along = UPoly::from_mpoly(&dv.along_segment(&p, &q), 0).unwrap_or_else(|_| UPoly::zero());
+                    if along.is_zero() || !root_free_closed(&along, &Rational::from(0), &Rational::from(1)) {
+                        continue;
+                    }
+                    let (lo, hi) = if s < c.sector { ((o, q), (c.id, p.clone())) } else { ((c.id, p.clone()), (o, q)) };
+                    out.push(Adjacency3::Line {
+                        a: lo.0,
+                        b: hi.0,
+                        critical: s.min(c.sector),
+                        t_lo: lo.1[0].clone(),
+                        t_hi: hi.1[0].clone(),
+                        from: [lo.1[1].clone(), lo.1[2].clone()],
+                        to: [hi.1[1].clone(), hi.1[2].clone()],
+                    });
+                    break;
+                }
+            }
+            out
+        })
+        .collect();
+    found.into_iter().flatten().collect()
+}
+
 /// The two cells of an adjacency and whether it is a DV-free path (a segment, or a path across a
 /// critical line of a slice; a slice section adjacency crosses the DV).
 fn adjacency_ends(adj: &Adjacency3) -> (usize, usize, bool) {
     match adj {
         Adjacency3::InSector { a, b, kind, .. } => (*a, *b, *kind == "path"),
-        Adjacency3::Segment { a, b, .. } => (*a, *b, true),
+        Adjacency3::Segment { a, b, .. } | Adjacency3::Line { a, b, .. } => (*a, *b, true),
     }
 }
 

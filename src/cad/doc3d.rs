@@ -65,6 +65,9 @@ pub fn cad3_certificate(cad: &Cad3) -> Result<Cad3Certificate, String> {
             Adjacency3::Segment { a, b, critical, t_lo, t_hi, x, y } => {
                 Adj::Segment { cells: [*a, *b], critical: *critical, u1: [q(t_lo), q(t_hi)], u2: q(x), u3: q(y) }
             }
+            Adjacency3::Line { a, b, critical, t_lo, t_hi, from, to } => {
+                Adj::Line { cells: [*a, *b], critical: *critical, u1: [q(t_lo), q(t_hi)], from: [q(&from[0]), q(&from[1])], to: [q(&to[0]), q(&to[1])] }
+            }
         })
         .collect();
     let regions = cad

@@ -121,6 +121,10 @@ pub enum Adjacency3 {
     /// The segment {(t, u2, u3) : t in [u1[0], u1[1]]} (the squared samples of sectors
     /// `critical` and `critical + 1`) is free of the DV and joins the two cells.
     Segment { cells: [usize; 2], critical: usize, u1: [String; 2], u2: String, u3: String },
+    /// The straight segment from (u1[0], from) to (u1[1], to) (squared lengths; u1: the squared
+    /// samples of sectors `critical` and `critical + 1`) is free of the DV and joins the two
+    /// cells: for cells thinner than their drift across the critical value.
+    Line { cells: [usize; 2], critical: usize, u1: [String; 2], from: [String; 2], to: [String; 2] },
 }
 
 /// Cells of one count joined through proven adjacencies.

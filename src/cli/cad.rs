@@ -112,8 +112,10 @@ pub fn run(a: &CadArgs) -> CliResult {
             }
             println!("interval {s}: sample rho1 = {}, {} open cells, cells by count {:?}", sec.sample_rho1, sec.slice.cells.len(), by);
         }
-        let segs = cad.adjacencies.iter().filter(|a| matches!(a, crate::cad::cad3d::Adjacency3::Segment { .. })).count();
-        println!("open 3D cells: {}, adjacencies: {} ({} across critical values)", cad.cells.len(), cad.adjacencies.len(), segs);
+        use crate::cad::cad3d::Adjacency3;
+        let segs = cad.adjacencies.iter().filter(|a| matches!(a, Adjacency3::Segment { .. } | Adjacency3::Line { .. })).count();
+        let lines = cad.adjacencies.iter().filter(|a| matches!(a, Adjacency3::Line { .. })).count();
+        println!("open 3D cells: {}, adjacencies: {} ({} across critical values, {} of them oblique lines)", cad.cells.len(), cad.adjacencies.len(), segs, lines);
         let mut by = std::collections::BTreeMap::new();
         for r in &cad.regions {
             *by.entry(r.count).or_insert(0usize) += 1;

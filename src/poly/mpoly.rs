@@ -181,6 +181,21 @@ impl MPoly {
         assert!(images.iter().all(|q| q.nvars == target), "compose: images differ in nvars");
         compose_from(self, 0, images, target)
     }
+    /// The restriction to the straight segment from `a` to `b`: P(a + t (b - a)) as a
+    /// polynomial in the one variable t (t = 0 at a, t = 1 at b).
+    pub fn along_segment(&self, a: &[Rational], b: &[Rational]) -> MPoly {
+        assert!(a.len() == self.nvars && b.len() == self.nvars, "along_segment: point length differs from nvars");
+        let images: Vec<MPoly> = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| {
+                let mut l = MPoly::constant(1, x.clone());
+                l.add_term(vec![1], Rational::from(y - x));
+                l
+            })
+            .collect();
+        self.compose(&images)
+    }
     /// Exact value at a rational point.
     pub fn eval(&self, point: &[Rational]) -> Rational {
         assert_eq!(point.len(), self.nvars, "eval: point length differs from nvars");

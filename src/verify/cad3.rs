@@ -389,6 +389,48 @@ fn check_critical_values(cert: &Cad3Certificate, basis: &[UPoly], l1: &Rational,
 }
 
 /// Step 5: the sectors, their samples and slices. Returns the checked slices.
+/// One sector (step 5): its sample between its critical values, its slice checked against the
+/// shared DV, and the slice's projection equal to level 2 at the sample.
+fn check_sector(s: usize, slice_json: &Value, cert: &Cad3Certificate, dv: &MPoly, level2: &[MPoly], crit: &[Critical], ubox: &[Rational; 6]) -> Result<CheckedSlice, VerifyError> {
+    let sec = &cert.sectors[s];
+    let r1 = bounded_rat(&sec.sample_rho1, "sample_rho1")?;
+    let t = Rational::from(&r1 * &r1);
+    let lo = if s == 0 { &ubox[0] } else { &crit[s - 1].2 };
+    let hi = if s == crit.len() { &ubox[1] } else { &crit[s].1 };
+    if !(r1 > 0 && *lo < t && t < *hi) {
+        return Err(invalid(format!("sector {s}: the sample rho1^2 = {t} is not strictly between its critical values")));
+    }
+    let sl = &sec.slice;
+    if sl.om != cert.om || sl.g != cert.g || sl.h != cert.h || sl.fixed != "rho1" || sl.rho1.as_deref() != Some(sec.sample_rho1.as_str()) {
+        return Err(invalid(format!("sector {s}: the slice is not the slice rho1 = sample of this mode and design")));
+    }
+    if sl.bbox[..] != cert.bbox[2..] {
+        return Err(invalid(format!("sector {s}: the slice's box is not the (rho2, rho3) box")));
+    }
+    if sl.dv_certificate.is_some() || sl.dv.is_some() {
+        return Err(malformed(format!("sector {s}: the slice carries its own DV (the decomposition's is used)")));
+    }
+    let checked = check_slice(slice_json, dv).map_err(|e| match e {
+        VerifyError::Malformed(m) => malformed(format!("sector {s} slice: {m}")),
+        VerifyError::Invalid(m) => invalid(format!("sector {s} slice: {m}")),
+    })?;
+    // the slice's projection has the roots of level 2 at u1 = t: its cells sweep the 3D cells
+    let mut prod = UPoly::one();
+    for g in level2 {
+        let gt = UPoly::from_mpoly(&g.eval_var(0, &t), 1).map_err(|e| invalid(e.to_string()))?;
+        if gt.is_zero() {
+            return Err(invalid(format!("sector {s}: a level-2 polynomial vanishes on the sample slice")));
+        }
+        if !gt.is_constant() {
+            prod = &prod * &gt.square_free_part();
+        }
+    }
+    if !same_up_to_constant(&sqfree_upoly(&prod), &checked.q) {
+        return Err(invalid(format!("sector {s}: the slice's projection is not level 2 at the sample (the sample is not generic)")));
+    }
+    Ok(checked)
+}
+
 fn check_sectors(
     v: &Value,
     cert: &Cad3Certificate,
@@ -401,44 +443,15 @@ fn check_sectors(
         return Err(invalid(format!("{} sectors for {} critical values: need one more", cert.sectors.len(), crit.len())));
     }
     let sectors_json = v.get("sectors").and_then(|s| s.as_array()).ok_or_else(|| malformed("no sectors"))?;
+    // the slices are independent: checked in parallel, errors reported for the first sector
+    use rayon::prelude::*;
+    let checked: Vec<Result<CheckedSlice, VerifyError>> =
+        (0..cert.sectors.len()).into_par_iter().map(|s| check_sector(s, &sectors_json[s]["slice"], cert, dv, level2, crit, ubox)).collect();
     let mut slices = Vec::new();
     let mut next_cell = 0usize;
-    for (s, sec) in cert.sectors.iter().enumerate() {
-        let r1 = bounded_rat(&sec.sample_rho1, "sample_rho1")?;
-        let t = Rational::from(&r1 * &r1);
-        let lo = if s == 0 { &ubox[0] } else { &crit[s - 1].2 };
-        let hi = if s == crit.len() { &ubox[1] } else { &crit[s].1 };
-        if !(r1 > 0 && *lo < t && t < *hi) {
-            return Err(invalid(format!("sector {s}: the sample rho1^2 = {t} is not strictly between its critical values")));
-        }
-        let sl = &sec.slice;
-        if sl.om != cert.om || sl.g != cert.g || sl.h != cert.h || sl.fixed != "rho1" || sl.rho1.as_deref() != Some(sec.sample_rho1.as_str()) {
-            return Err(invalid(format!("sector {s}: the slice is not the slice rho1 = sample of this mode and design")));
-        }
-        if sl.bbox[..] != cert.bbox[2..] {
-            return Err(invalid(format!("sector {s}: the slice's box is not the (rho2, rho3) box")));
-        }
-        if sl.dv_certificate.is_some() || sl.dv.is_some() {
-            return Err(malformed(format!("sector {s}: the slice carries its own DV (the decomposition's is used)")));
-        }
-        let checked = check_slice(&sectors_json[s]["slice"], dv).map_err(|e| match e {
-            VerifyError::Malformed(m) => malformed(format!("sector {s} slice: {m}")),
-            VerifyError::Invalid(m) => invalid(format!("sector {s} slice: {m}")),
-        })?;
-        // the slice's projection has the roots of level 2 at u1 = t: its cells sweep the 3D cells
-        let mut prod = UPoly::one();
-        for g in level2 {
-            let gt = UPoly::from_mpoly(&g.eval_var(0, &t), 1).map_err(|e| invalid(e.to_string()))?;
-            if gt.is_zero() {
-                return Err(invalid(format!("sector {s}: a level-2 polynomial vanishes on the sample slice")));
-            }
-            if !gt.is_constant() {
-                prod = &prod * &gt.square_free_part();
-            }
-        }
-        if !same_up_to_constant(&sqfree_upoly(&prod), &checked.q) {
-            return Err(invalid(format!("sector {s}: the slice's projection is not level 2 at the sample (the sample is not generic)")));
-        }
+    for (s, checked) in checked.into_iter().enumerate() {
+        let checked = checked?;
+        let sec = &cert.sectors[s];
         if sec.first_cell != next_cell {
             return Err(invalid(format!("sector {s}: first_cell must be {next_cell}")));
         }
@@ -482,9 +495,47 @@ fn along_u1(p: &MPoly, x: &Rational, y: &Rational) -> UPoly {
     as_u1(&p.eval_var(2, y).eval_var(1, x))
 }
 
+/// Line adjacencies at most (each restricts the DV to a line: OM1 uses a few dozen).
+const MAX_LINES: usize = 20_000;
+
+/// The squared samples of sectors `i` and `i + 1`, which `u1` must repeat.
+fn sector_samples(cert: &Cad3Certificate, k: usize, i: usize, u1: &[String; 2]) -> Result<(Rational, Rational), VerifyError> {
+    if i + 1 >= cert.sectors.len() {
+        return Err(invalid(format!("adjacency {k}: no critical value {i}")));
+    }
+    let sample = |s: usize| -> Result<Rational, VerifyError> {
+        let r = rat(&cert.sectors[s].sample_rho1, "sample_rho1")?;
+        Ok(Rational::from(&r * &r))
+    };
+    let (tl, tr) = (sample(i)?, sample(i + 1)?);
+    if bounded_rat(&u1[0], "adjacency u1")? != tl || bounded_rat(&u1[1], "adjacency u1")? != tr {
+        return Err(invalid(format!("adjacency {k}: it does not run between the samples of sectors {i} and {}", i + 1)));
+    }
+    Ok((tl, tr))
+}
+
+/// True when p has no root on the closed [lo, hi] (exact: square-free part, signs at the ends,
+/// Sturm inside).
+fn root_free_on(p: &UPoly, lo: &Rational, hi: &Rational) -> bool {
+    let p = sqfree_upoly(p);
+    !p.is_zero() && (p.is_constant() || (p.sign_at(lo) != Ordering::Equal && p.sign_at(hi) != Ordering::Equal && Sturm::new(&p).count_open(lo, hi) == 0))
+}
+
+/// The ends (u2, u3) of a segment or line lie in `cells` of the slices of sectors `i`, `i + 1`.
+fn check_ends(cert: &Cad3Certificate, slices: &[CheckedSlice], k: usize, i: usize, cells: &[usize; 2], a: [&Rational; 2], b: [&Rational; 2]) -> Result<(), VerifyError> {
+    let (fa, fb) = (cert.sectors[i].first_cell, cert.sectors[i + 1].first_cell);
+    let ca = slices[i].locate(a[0], a[1]).map(|c| fa + c);
+    let cb = slices[i + 1].locate(b[0], b[1]).map(|c| fb + c);
+    if ca != Some(cells[0]) || cb != Some(cells[1]) {
+        return Err(invalid(format!("adjacency {k}: its ends are not in cells {} and {}", cells[0], cells[1])));
+    }
+    Ok(())
+}
+
 /// Step 6: every adjacency; returns the edges (a, b, DV-free).
 fn check_adjacencies(cert: &Cad3Certificate, dv: &MPoly, slices: &[CheckedSlice]) -> Result<Vec<(usize, usize, bool)>, VerifyError> {
     let mut edges = Vec::new();
+    let mut lines = 0usize;
     let n = cert.cells.len();
     for (k, a) in cert.adjacencies.iter().enumerate() {
         let (cells, free) = match a {
@@ -498,32 +549,29 @@ fn check_adjacencies(cert: &Cad3Certificate, dv: &MPoly, slices: &[CheckedSlice]
                 (*cells, sl.dv_free[*slice_adjacency])
             }
             Adjacency3::Segment { cells, critical, u1, u2, u3 } => {
-                let i = *critical;
-                if i + 1 >= cert.sectors.len() {
-                    return Err(invalid(format!("adjacency {k}: no critical value {i}")));
-                }
-                let sample = |s: usize| -> Result<Rational, VerifyError> {
-                    let r = rat(&cert.sectors[s].sample_rho1, "sample_rho1")?;
-                    Ok(Rational::from(&r * &r))
-                };
-                let (tl, tr) = (sample(i)?, sample(i + 1)?);
-                if bounded_rat(&u1[0], "segment u1")? != tl || bounded_rat(&u1[1], "segment u1")? != tr {
-                    return Err(invalid(format!("adjacency {k}: the segment does not run between the samples of sectors {i} and {}", i + 1)));
-                }
+                let (tl, tr) = sector_samples(cert, k, *critical, u1)?;
                 let (x, y) = (bounded_rat(u2, "segment u2")?, bounded_rat(u3, "segment u3")?);
-                let p = sqfree_upoly(&along_u1(dv, &x, &y));
-                let free = !p.is_zero()
-                    && (p.is_constant()
-                        || (p.sign_at(&tl) != Ordering::Equal && p.sign_at(&tr) != Ordering::Equal && Sturm::new(&p).count_open(&tl, &tr) == 0));
-                if !free {
+                if !root_free_on(&along_u1(dv, &x, &y), &tl, &tr) {
                     return Err(invalid(format!("adjacency {k}: the segment meets the DV")));
                 }
-                let (fa, fb) = (cert.sectors[i].first_cell, cert.sectors[i + 1].first_cell);
-                let ca = slices[i].locate(&x, &y).map(|c| fa + c);
-                let cb = slices[i + 1].locate(&x, &y).map(|c| fb + c);
-                if ca != Some(cells[0]) || cb != Some(cells[1]) {
-                    return Err(invalid(format!("adjacency {k}: the segment's ends are not in cells {} and {}", cells[0], cells[1])));
+                check_ends(cert, slices, k, *critical, cells, [&x, &y], [&x, &y])?;
+                (*cells, true)
+            }
+            Adjacency3::Line { cells, critical, u1, from, to } => {
+                lines += 1;
+                if lines > MAX_LINES {
+                    return Err(malformed(format!("more than {MAX_LINES} line adjacencies: above the checker's limit")));
                 }
+                let (tl, tr) = sector_samples(cert, k, *critical, u1)?;
+                let f = [bounded_rat(&from[0], "line from")?, bounded_rat(&from[1], "line from")?];
+                let t = [bounded_rat(&to[0], "line to")?, bounded_rat(&to[1], "line to")?];
+                let a = [tl, f[0].clone(), f[1].clone()];
+                let b = [tr, t[0].clone(), t[1].clone()];
+                let along = UPoly::from_mpoly(&dv.along_segment(&a, &b), 0).map_err(|e| invalid(format!("adjacency {k}: {e}")))?;
+                if !root_free_on(&along, &Rational::from(0), &Rational::from(1)) {
+                    return Err(invalid(format!("adjacency {k}: the line meets the DV")));
+                }
+                check_ends(cert, slices, k, *critical, cells, [&f[0], &f[1]], [&t[0], &t[1]])?;
                 (*cells, true)
             }
         };

@@ -1,8 +1,8 @@
-//! The committed 3D decomposition certificate of OM2 over the default box
-//! (`certs/cad3_om2.json`, `rps3 cad --om 2 --out`): `rps3 verify` accepts it with every cell
-//! decided; joint positions located in it (exact point location, no solve) have the count of
-//! msolve (an independent method, `tests/data/dkp_msolve_counts.csv`) and of the certified
-//! solver at 300 random rational points of the box.
+//! The committed 3D decomposition certificates of both modes over the default box
+//! (`certs/cad3_om2.json`, `certs/cad3_om1.json.gz`, `rps3 cad --om N --out`): `rps3 verify`
+//! accepts each with every cell decided; joint positions located in them (exact point location,
+//! no solve) have the count of msolve (an independent method, `tests/data/dkp_msolve_counts.csv`)
+//! and of the certified solver at 300 random rational points of the box.
 use rps3::cad::locate::{locate3_in, Location3};
 use rps3::cert::cad3::Cad3Certificate;
 use rps3::robot::{Design, Om};
@@ -11,26 +11,49 @@ use rug::Rational;
 use serde_json::Value;
 use std::sync::OnceLock;
 
-fn cert() -> &'static Value {
-    static C: OnceLock<Value> = OnceLock::new();
-    C.get_or_init(|| rps3::verify::input::read_certificate(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/certs/cad3_om2.json"))).expect("committed certificate"))
+fn read(file: &str) -> Value {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("certs").join(file);
+    rps3::verify::input::read_certificate(&path).expect("committed certificate")
 }
 
-fn typed() -> &'static Cad3Certificate {
-    static T: OnceLock<Cad3Certificate> = OnceLock::new();
-    T.get_or_init(|| serde_json::from_value(cert().clone()).expect("typed certificate"))
+fn cert(om: Om) -> &'static Value {
+    static C1: OnceLock<Value> = OnceLock::new();
+    static C2: OnceLock<Value> = OnceLock::new();
+    match om {
+        Om::One => C1.get_or_init(|| read("cad3_om1.json.gz")),
+        Om::Two => C2.get_or_init(|| read("cad3_om2.json")),
+    }
+}
+
+fn typed(om: Om) -> &'static Cad3Certificate {
+    static T1: OnceLock<Cad3Certificate> = OnceLock::new();
+    static T2: OnceLock<Cad3Certificate> = OnceLock::new();
+    let t = if om == Om::One { &T1 } else { &T2 };
+    t.get_or_init(|| serde_json::from_value(cert(om).clone()).expect("typed certificate"))
 }
 
 #[test]
 fn committed_om2_decomposition_verifies_with_every_cell_decided() {
-    let s = rps3::verify::verify_value(cert()).unwrap_or_else(|e| panic!("{e}"));
-    let n = cert()["cells"].as_array().unwrap().len();
+    committed_decomposition_verifies(Om::Two, [1, 5, 2]);
+}
+
+/// OM1: 7,874 cells, 11 of whose counts are carried by oblique lines (a wedge of width ~1e-11).
+#[test]
+fn committed_om1_decomposition_verifies_with_every_cell_decided() {
+    committed_decomposition_verifies(Om::One, [2, 31, 1]);
+    let lines = cert(Om::One)["adjacencies"].as_array().unwrap().iter().filter(|a| a["kind"] == "line").count();
+    assert!(lines > 0, "the OM1 certificate has no line adjacencies");
+}
+
+/// Verified, every cell decided, on the default box, with `regions` regions of 0, 4, 8 poses.
+fn committed_decomposition_verifies(om: Om, regions: [usize; 3]) {
+    let s = rps3::verify::verify_value(cert(om)).unwrap_or_else(|e| panic!("{e}"));
+    let n = cert(om)["cells"].as_array().unwrap().len();
     assert!(s.contains(&format!("{n} open cells ({n} certified, 0 undecided)")), "{s}");
-    for k in ["with 0 poses", "with 4 poses", "with 8 poses"] {
-        assert!(s.contains(k), "{s}");
-    }
+    let expect = format!("{} with 0 poses, {} with 4 poses, {} with 8 poses", regions[0], regions[1], regions[2]);
+    assert!(s.contains(&expect), "{s}");
     // the default box of the issue: 1 <= rho1 <= 5, 1/100 <= rho2, rho3 <= 6
-    let b: Vec<&str> = cert()["box"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
+    let b: Vec<&str> = cert(om)["box"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
     assert_eq!(b, ["1", "5", "1/100", "6", "1/100", "6"]);
 }
 
@@ -42,6 +65,11 @@ fn in_open_box(rho: &[Rational; 3]) -> bool {
 
 #[test]
 fn located_counts_agree_with_msolve() {
+    located_counts_agree_with_msolve_in(Om::One);
+    located_counts_agree_with_msolve_in(Om::Two);
+}
+
+fn located_counts_agree_with_msolve_in(om: Om) {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/dkp_msolve_counts.csv")).unwrap();
     let (mut agreed, mut on_dv) = (0, 0);
     for line in text.lines().skip(1) {
@@ -50,8 +78,8 @@ fn located_counts_agree_with_msolve() {
         if !in_open_box(&rho) {
             continue;
         }
-        let msolve: usize = f[4].parse().unwrap();
-        match locate3_in(typed(), &rho).expect("location").location {
+        let msolve: usize = f[if om == Om::One { 3 } else { 4 }].parse().unwrap();
+        match locate3_in(typed(om), &rho).expect("location").location {
             Location3::Cell { count: Some(n), .. } => {
                 assert_eq!(n, msolve, "{line}: the decomposition says {n} poses, msolve {msolve}");
                 agreed += 1;
@@ -60,7 +88,7 @@ fn located_counts_agree_with_msolve() {
             _ => on_dv += 1,
         }
     }
-    assert!(agreed >= 300, "only {agreed} msolve points located in cells ({on_dv} on planes, lines or the DV)");
+    assert!(agreed >= 300, "OM{}: only {agreed} msolve points located in cells ({on_dv} on planes, lines or the DV)", om.number());
 }
 
 fn next(s: &mut u64) -> u64 {
@@ -72,6 +100,11 @@ fn next(s: &mut u64) -> u64 {
 
 #[test]
 fn located_counts_agree_with_the_solver_at_300_random_points() {
+    located_counts_agree_with_the_solver_in(Om::One);
+    located_counts_agree_with_the_solver_in(Om::Two);
+}
+
+fn located_counts_agree_with_the_solver_in(om: Om) {
     let mut s = 0x3d_cad_u64;
     let (lo, hi) = ([1i64, 1, 1], [500i64, 600, 600]);
     let mut located = 0;
@@ -85,13 +118,13 @@ fn located_counts_agree_with_the_solver_at_300_random_points() {
         if !in_open_box(&rho) {
             continue;
         }
-        let Location3::Cell { count, .. } = locate3_in(typed(), &rho).expect("location").location else { continue };
-        let r = solve_om(&Design::unit(), Om::Two, &rho, &SolveOptions::default());
+        let Location3::Cell { count, .. } = locate3_in(typed(om), &rho).expect("location").location else { continue };
+        let r = solve_om(&Design::unit(), om, &rho, &SolveOptions::default());
         if let Status::Certified = r.status {
-            assert_eq!(Some(r.real_solutions / 2), count, "{rho:?}: solver and decomposition disagree");
+            assert_eq!(Some(r.real_solutions / 2), count, "OM{} {rho:?}: solver and decomposition disagree", om.number());
             seen.insert(count);
             located += 1;
         }
     }
-    assert!(seen.len() >= 3, "random points met only the counts {seen:?}");
+    assert!(seen.len() >= 3, "OM{}: random points met only the counts {seen:?}", om.number());
 }

@@ -26,7 +26,7 @@ const KINDS: &[(&str, &[&str])] = &[
     ("path_1", &["certs/path_om1.json", "certs/path_om2.json"]),
     ("path_separation_1", &["certs/path_om1_p1p4.json", "certs/path_om2_p5p8.json"]),
     ("aspects_2", &["certs/aspects_om1_chart.json", "certs/aspects_om2_chart.json"]),
-    ("cad_3", &["certs/cad3_om2.json"]),
+    ("cad_3", &["certs/cad3_om1.json.gz", "certs/cad3_om2.json"]),
 ];
 
 #[test]
@@ -42,7 +42,7 @@ fn every_committed_certificate_is_in_a_snapshot() {
     let listed: Vec<&str> = KINDS.iter().flat_map(|(_, f)| f.iter().copied()).collect();
     for e in std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("certs")).unwrap() {
         let name = format!("certs/{}", e.unwrap().file_name().to_string_lossy());
-        if name.ends_with(".json") {
+        if name.ends_with(".json") || name.ends_with(".json.gz") {
             assert!(listed.contains(&name.as_str()), "{name} has no claim snapshot: add it to KINDS");
         }
     }

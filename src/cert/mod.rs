@@ -33,11 +33,23 @@ pub fn write_json_atomic<T: Serialize>(path: &Path, v: &T) -> Result<(), String>
     write_text_atomic(path, &(text + "\n"))
 }
 
-/// Atomic text write: temporary file + rename.
+/// True when `path` names a gzip file (`.gz`): certificates are then written compressed.
+pub fn is_gzip_path(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e == "gz")
+}
+
+/// Atomic text write: temporary file + rename; gzip-compressed when the name ends in `.gz`.
 pub fn write_text_atomic(path: &Path, text: &str) -> Result<(), String> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let name = path.file_name().ok_or_else(|| format!("not a file path: {}", path.display()))?;
     let tmp = dir.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
-    std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    let bytes = if is_gzip_path(path) {
+        use std::io::Write;
+        let mut e = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+        e.write_all(text.as_bytes()).and_then(|_| e.finish()).map_err(|e| format!("cannot compress {}: {e}", path.display()))?
+    } else {
+        text.as_bytes().to_vec()
+    };
+    std::fs::write(&tmp, bytes).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, path).map_err(|e| format!("cannot rename to {}: {e}", path.display()))
 }

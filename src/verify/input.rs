@@ -156,7 +156,8 @@ pub fn check_limits(v: &Value) -> Result<(), VerifyError> {
     Ok(())
 }
 
-/// Reads and strictly parses a certificate file, refusing files above [`MAX_FILE_BYTES`].
+/// Reads and strictly parses a certificate file (plain or gzip-compressed JSON), refusing files
+/// above [`MAX_FILE_BYTES`] (before and after decompression).
 pub fn read_certificate(path: &std::path::Path) -> Result<Value, VerifyError> {
     let mal = |m: String| VerifyError::Malformed(m);
     let meta = std::fs::metadata(path).map_err(|e| mal(format!("cannot read {}: {e}", path.display())))?;
@@ -166,7 +167,23 @@ pub fn read_certificate(path: &std::path::Path) -> Result<Value, VerifyError> {
     if meta.len() > MAX_FILE_BYTES {
         return Err(mal(format!("{}: {} bytes, above the limit of {MAX_FILE_BYTES} bytes per certificate", path.display(), meta.len())));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| mal(format!("cannot read {}: {e}", path.display())))?;
+    let bytes = std::fs::read(path).map_err(|e| mal(format!("cannot read {}: {e}", path.display())))?;
+    let text = if bytes.starts_with(&[0x1f, 0x8b]) {
+        // gzip (the large committed certificates): the limit holds for the decompressed text,
+        // so a small file cannot expand without bound
+        use std::io::Read;
+        let mut out = Vec::new();
+        flate2::read::GzDecoder::new(&bytes[..])
+            .take(MAX_FILE_BYTES + 1)
+            .read_to_end(&mut out)
+            .map_err(|e| mal(format!("{}: not a readable gzip file: {e}", path.display())))?;
+        if out.len() as u64 > MAX_FILE_BYTES {
+            return Err(mal(format!("{}: more than {MAX_FILE_BYTES} bytes once decompressed, above the limit per certificate", path.display())));
+        }
+        String::from_utf8(out).map_err(|_| mal(format!("{}: the decompressed text is not UTF-8", path.display())))?
+    } else {
+        String::from_utf8(bytes).map_err(|_| mal(format!("cannot read {}: not UTF-8 text", path.display())))?
+    };
     parse_strict(&text).map_err(|e| match e {
         VerifyError::Malformed(m) => mal(format!("{}: {m}", path.display())),
         other => other,

@@ -37,7 +37,7 @@ fn committed_om2_decomposition_verifies_with_every_cell_decided() {
     committed_decomposition_verifies(Om::Two, [1, 5, 2]);
 }
 
-/// OM1: 7,874 cells, 11 of whose counts are carried by oblique lines (a wedge of width ~1e-11).
+/// OM1: 7,874 cells, 6 of whose counts are carried by oblique lines (a wedge of width ~1e-11).
 #[test]
 fn committed_om1_decomposition_verifies_with_every_cell_decided() {
     committed_decomposition_verifies(Om::One, [2, 31, 1]);

@@ -320,7 +320,9 @@ fn line_adjacencies(dv: &MPoly, sectors: &[Sector], cells: &[Cell3]) -> Vec<Adja
             out
         })
         .collect();
-    found.into_iter().flatten().collect()
+    // a pair found from both of its ends is kept once
+    let mut seen = std::collections::BTreeSet::new();
+    found.into_iter().flatten().filter(|l| seen.insert(adjacency_ends(l))).collect()
 }
 
 /// The two cells of an adjacency and whether it is a DV-free path (a segment, or a path across a

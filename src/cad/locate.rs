@@ -193,107 +193,252 @@ pub fn locate3(doc: &Value, rho: &[Rational; 3]) -> Result<Located3, String> {
     locate3_in(&cert, rho)
 }
 
-/// [`locate3`] on the typed certificate (parse it once to locate many points).
+/// [`locate3`] on the typed certificate (parse it once, or build a [`Locator3`], to locate many
+/// points).
 pub fn locate3_in(cert: &crate::cert::cad3::Cad3Certificate, rho: &[Rational; 3]) -> Result<Located3, String> {
-    use super::slice::roots_inside;
-    let om = match cert.om {
-        1 => crate::robot::Om::One,
-        2 => crate::robot::Om::Two,
-        _ => return Err("bad \"om\"".into()),
-    };
-    let parse = |s: &str| s.parse::<Rational>().map_err(|_| format!("bad number {s:?}"));
-    let bx: Vec<Rational> = cert.bbox.iter().map(|s| parse(s)).collect::<Result<_, _>>()?;
-    let u: Vec<Rational> = rho.iter().map(|r| Rational::from(r * r)).collect();
-    let sq = |r: &Rational| Rational::from(r * r);
-    if (0..3).any(|k| !(sq(&bx[2 * k]) < u[k] && u[k] < sq(&bx[2 * k + 1]))) {
-        return Ok(Located3 { location: Location3::OutsideBox, proof: vec!["the point is not in the open box".into()] });
-    }
-    let mut proof = vec![format!("u = ({}, {}, {}) (exact squares of rho)", u[0], u[1], u[2])];
-    let dv = parse_poly(&cert.dv_certificate.poly, &["u1", "u2", "u3"]).map_err(|e| e.to_string())?;
-    let committed = super::dvcache::dv_poly(om)?;
-    if dv.primitive_part() != committed.poly.primitive_part() {
-        return Err(format!("the certificate's DV is not the committed DV of OM{}", om.number()));
-    }
-    let basis: Vec<UPoly> = cert
-        .critical_basis
+    Locator3::new(cert)?.locate(rho)
+}
+
+/// A `rps3/cad/3` certificate prepared for many locations: its polynomials parsed once, the
+/// region of every cell indexed. [`Locator3::locate`] then costs two exact root counts.
+pub struct Locator3<'a> {
+    cert: &'a crate::cert::cad3::Cad3Certificate,
+    /// The box in squared lengths.
+    ubox: [Rational; 6],
+    /// The DV as its coefficients in u3, each as its coefficients in u2, each an integer
+    /// polynomial in u1 (common denominator cleared), with the largest degrees in u1 and u2.
+    dv: (Vec<Vec<UPoly>>, usize, usize),
+    basis: Vec<UPoly>,
+    critical: Vec<(Rational, Rational, usize)>,
+    /// Each level-2 polynomial as its coefficients in u2, each an integer polynomial in u1 (a
+    /// common denominator cleared): evaluated at u1 = n/d by integer Horner.
+    level2: Vec<Vec<UPoly>>,
+    region_of: Vec<Option<usize>>,
+}
+
+/// g(u1, u2) (rational coefficients) as the integer polynomials c_j(u1) of g = c * sum c_j u2^j.
+fn coefficients_in_u2(g: &crate::poly::MPoly) -> Result<Vec<UPoly>, String> {
+    let den = g.terms().fold(rug::Integer::from(1), |l, (_, q)| l.lcm(q.denom()));
+    let g = g.scale(&Rational::from(den));
+    g.coeffs_in(1)
         .iter()
-        .map(|c| c.iter().map(|x| x.parse::<rug::Integer>().map_err(|_| "bad basis coefficient".to_string())).collect::<Result<Vec<_>, _>>().map(UPoly::from_coeffs))
-        .collect::<Result<_, _>>()?;
-    let mut sector = 0usize;
-    for (k, c) in cert.critical.iter().enumerate() {
-        let (lo, hi) = (parse(&c.lo)?, parse(&c.hi)?);
-        let b = basis.get(c.basis).ok_or("bad basis index")?;
-        let side = if u[0] < lo {
-            Ordering::Less
-        } else if u[0] > hi {
-            Ordering::Greater
-        } else if lo == hi {
-            Ordering::Equal
-        } else {
-            let (slo, s) = (b.sign_at(&lo), b.sign_at(&u[0]));
-            proof.push(format!("critical value {k} in [{lo}, {hi}]: sign of basis {} at lo {slo:?}, at u1 {s:?}", c.basis));
-            side_by_sign(slo, s)
-        };
-        match side {
-            Ordering::Greater => sector = k + 1,
-            Ordering::Equal => {
-                proof.push(format!("rho1^2 = {} is critical value {k}", u[0]));
-                return Ok(Located3 { location: Location3::SectionPlane { critical: k }, proof });
+        .map(|c| {
+            integer_upoly(&c.truncate_vars(1), "level 2")
+        })
+        .collect()
+}
+
+/// An integer polynomial in u1 from a one-variable MPoly with integer coefficients.
+fn integer_upoly(a: &crate::poly::MPoly, what: &str) -> Result<UPoly, String> {
+    let mut v = vec![rug::Integer::new(); a.degree().unwrap_or(0) as usize + 1];
+    for (e, q) in a.terms() {
+        if *q.denom() != 1 {
+            return Err(format!("{what}: coefficient not integral after scaling"));
+        }
+        v[e[0] as usize] = q.numer().clone();
+    }
+    Ok(UPoly::from_coeffs(v))
+}
+
+/// P(u1, u2, u3) (denominators cleared) as rows: the coefficient of u3^j as its coefficients in
+/// u2, each an integer polynomial in u1; with the largest degrees in u1 and in u2.
+fn coefficients_in_u3(p: &crate::poly::MPoly) -> Result<(Vec<Vec<UPoly>>, usize, usize), String> {
+    let den = p.terms().fold(rug::Integer::from(1), |l, (_, q)| l.lcm(q.denom()));
+    let p = p.scale(&Rational::from(den));
+    let mut rows = Vec::new();
+    for c in p.coeffs_in(2) {
+        let c = c.truncate_vars(2);
+        let row = if c.is_zero() { Vec::new() } else { c.coeffs_in(1).iter().map(|a| integer_upoly(&a.truncate_vars(1), "DV")).collect::<Result<_, _>>()? };
+        rows.push(row);
+    }
+    Ok((rows, p.degree_in(0).unwrap_or(0) as usize, p.degree_in(1).unwrap_or(0) as usize))
+}
+
+/// P(u1, u2, .) at rational (u1, u2), up to the positive factor d1^D1 d2^D2 (integer Horner).
+fn fibre_at(dv: &(Vec<Vec<UPoly>>, usize, usize), u1: &Rational, u2: &Rational) -> UPoly {
+    use rug::ops::Pow;
+    let (rows, top1, top2) = dv;
+    let (n1, d1, n2, d2) = (u1.numer(), u1.denom(), u2.numer(), u2.denom());
+    let a_at = |a: &UPoly| match a.degree() {
+        None => rug::Integer::new(),
+        Some(k) => a.eval_homogeneous(n1, d1) * rug::Integer::from(d1.pow((top1 - k) as u32)),
+    };
+    let coeffs = rows
+        .iter()
+        .map(|row| {
+            // sum_i a_i n2^i d2^(m - i) by Horner, then times d2^(top2 - m)
+            let Some(m) = row.len().checked_sub(1) else { return rug::Integer::new() };
+            let mut acc = a_at(&row[m]);
+            let mut dpow = rug::Integer::from(1);
+            for i in (0..m).rev() {
+                acc *= n2;
+                dpow *= d2;
+                acc += a_at(&row[i]) * &dpow;
             }
-            Ordering::Less => break,
+            acc * rug::Integer::from(d2.pow((top2 - m) as u32))
+        })
+        .collect();
+    UPoly::from_coeffs(coeffs)
+}
+
+/// g(u1, .) at u1 = n/d, up to the positive factor d^D: sum_j d^(D - deg c_j) c_j~(n, d) u2^j.
+fn at_u1(coeffs: &[UPoly], u1: &Rational) -> UPoly {
+    let (n, d) = (u1.numer(), u1.denom());
+    let top = coeffs.iter().filter_map(|c| c.degree()).max().unwrap_or(0);
+    UPoly::from_coeffs(
+        coeffs
+            .iter()
+            .map(|c| match c.degree() {
+                None => rug::Integer::new(),
+                Some(k) => c.eval_homogeneous(n, d) * rug::Integer::from(rug::ops::Pow::pow(d, (top - k) as u32)),
+            })
+            .collect(),
+    )
+}
+
+impl<'a> Locator3<'a> {
+    /// Parses the certificate's polynomials; its DV must be the committed DV of its mode.
+    pub fn new(cert: &'a crate::cert::cad3::Cad3Certificate) -> Result<Self, String> {
+        let om = match cert.om {
+            1 => crate::robot::Om::One,
+            2 => crate::robot::Om::Two,
+            _ => return Err("bad \"om\"".into()),
+        };
+        let parse = |s: &str| s.parse::<Rational>().map_err(|_| format!("bad number {s:?}"));
+        let mut ubox: [Rational; 6] = Default::default();
+        for (k, b) in cert.bbox.iter().enumerate() {
+            let r = parse(b)?;
+            ubox[k] = Rational::from(&r * &r);
         }
-    }
-    proof.push(format!("u1 is in open rho1-interval {sector} (exact comparisons with the {} critical values)", cert.critical.len()));
-    let sec = cert.sectors.get(sector).ok_or("sector missing")?;
-    let cols = &sec.slice.columns;
-    // Column: the roots in the open u2-range of level 2 at u1 (the sample slice's projection is
-    // level 2 at its sample, checked; over the sector the number of such roots is constant), the
-    // point's column is the number of them below u2.
-    let (xl, xh, yl, yh) = (sq(&bx[2]), sq(&bx[3]), sq(&bx[4]), sq(&bx[5]));
-    let mut lt = UPoly::one();
-    for (k, g) in cert.projection.level2.iter().enumerate() {
-        let g = parse_poly(g, &["u1", "u2"]).map_err(|e| format!("projection.level2[{k}]: {e}"))?;
-        let gt = UPoly::from_mpoly(&g.eval_var(0, &u[0]), 1).map_err(|e| e.to_string())?;
-        if gt.is_zero() {
-            return Err("a level-2 polynomial vanishes at the point's u1 (contradicts the certificate)".into());
+        let dv = parse_poly(&cert.dv_certificate.poly, &["u1", "u2", "u3"]).map_err(|e| e.to_string())?;
+        let committed = super::dvcache::dv_poly(om)?;
+        if dv.primitive_part() != committed.poly.primitive_part() {
+            return Err(format!("the certificate's DV is not the committed DV of OM{}", om.number()));
         }
-        if !gt.is_constant() {
-            lt = &lt * &gt.square_free_part();
+        let basis: Vec<UPoly> = cert
+            .critical_basis
+            .iter()
+            .map(|c| c.iter().map(|x| x.parse::<rug::Integer>().map_err(|_| "bad basis coefficient".to_string())).collect::<Result<Vec<_>, _>>().map(UPoly::from_coeffs))
+            .collect::<Result<_, _>>()?;
+        let critical = cert
+            .critical
+            .iter()
+            .map(|c| {
+                if c.basis >= basis.len() {
+                    return Err("bad basis index".to_string());
+                }
+                Ok((parse(&c.lo)?, parse(&c.hi)?, c.basis))
+            })
+            .collect::<Result<_, _>>()?;
+        let level2 = cert
+            .projection
+            .level2
+            .iter()
+            .enumerate()
+            .map(|(k, g)| {
+                let g = parse_poly(g, &["u1", "u2"]).map_err(|e| format!("projection.level2[{k}]: {e}"))?;
+                if g.nvars() != 2 || g.is_zero() {
+                    return Err(format!("projection.level2[{k}]: not a nonzero polynomial in (u1, u2)"));
+                }
+                coefficients_in_u2(&g)
+            })
+            .collect::<Result<_, _>>()?;
+        let mut region_of = vec![None; cert.cells.len()];
+        for r in &cert.regions {
+            for &c in &r.cells {
+                if let Some(slot) = region_of.get_mut(c) {
+                    *slot = Some(r.id);
+                }
+            }
         }
+        let dv = coefficients_in_u3(&dv)?;
+        Ok(Locator3 { cert, ubox, dv, basis, critical, level2, region_of })
     }
-    let lt = lt.square_free_part();
-    if !lt.is_constant() && lt.sign_at(&u[1]) == Ordering::Equal {
-        proof.push(format!("u2 = {} is a root of level 2 at u1: on a critical line of the point's slice", u[1]));
-        return Ok(Located3 { location: Location3::CriticalLine, proof });
+
+    /// Where `rho` is, with the exact facts that prove it (see [`locate3`]).
+    pub fn locate(&self, rho: &[Rational; 3]) -> Result<Located3, String> {
+        use super::slice::roots_inside;
+        let cert = self.cert;
+        let b = &self.ubox;
+        let u: Vec<Rational> = rho.iter().map(|r| Rational::from(r * r)).collect();
+        if (0..3).any(|k| !(b[2 * k] < u[k] && u[k] < b[2 * k + 1])) {
+            return Ok(Located3 { location: Location3::OutsideBox, proof: vec!["the point is not in the open box".into()] });
+        }
+        let mut proof = vec![format!("u = ({}, {}, {}) (exact squares of rho)", u[0], u[1], u[2])];
+        let mut sector = 0usize;
+        for (k, (lo, hi, j)) in self.critical.iter().enumerate() {
+            let side = if u[0] < *lo {
+                Ordering::Less
+            } else if u[0] > *hi {
+                Ordering::Greater
+            } else if lo == hi {
+                Ordering::Equal
+            } else {
+                let basis = &self.basis[*j];
+                let (slo, s) = (basis.sign_at(lo), basis.sign_at(&u[0]));
+                proof.push(format!("critical value {k} in [{lo}, {hi}]: sign of basis {j} at lo {slo:?}, at u1 {s:?}"));
+                side_by_sign(slo, s)
+            };
+            match side {
+                Ordering::Greater => sector = k + 1,
+                Ordering::Equal => {
+                    proof.push(format!("rho1^2 = {} is critical value {k}", u[0]));
+                    return Ok(Located3 { location: Location3::SectionPlane { critical: k }, proof });
+                }
+                Ordering::Less => break,
+            }
+        }
+        proof.push(format!("u1 is in open rho1-interval {sector} (exact comparisons with the {} critical values)", cert.critical.len()));
+        let sec = cert.sectors.get(sector).ok_or("sector missing")?;
+        let cols = &sec.slice.columns;
+        // Column: the number of roots below u2 in the open u2-range of the level-2 polynomials
+        // at u1. Over the sector they have the sample slice's critical values in number and
+        // order (the delineability the checker proves), and off the critical values each is
+        // square-free and they are pairwise coprime (level 1 holds their discriminants and
+        // resultants): the count, factor by factor, is the column.
+        let (xl, yl) = (&b[2], &b[4]);
+        let mut col = 0usize;
+        for coeffs in &self.level2 {
+            let gt = at_u1(coeffs, &u[0]);
+            if gt.is_zero() {
+                return Err("a level-2 polynomial vanishes at the point's u1 (contradicts the certificate)".into());
+            }
+            if gt.is_constant() {
+                continue;
+            }
+            if gt.sign_at(&u[1]) == Ordering::Equal {
+                proof.push(format!("u2 = {} is a root of level 2 at u1: on a critical line of the point's slice", u[1]));
+                return Ok(Located3 { location: Location3::CriticalLine, proof });
+            }
+            col += roots_inside(&gt, xl, &u[1]).len();
+        }
+        if col >= cols.len() {
+            return Err("level 2 at the point's u1 has more roots below u2 than the sample slice has critical values (contradicts the certificate)".into());
+        }
+        // Index: the roots of the DV fibre P(u1, u2, y) in the open u3-range below u3.
+        let fibre = fibre_at(&self.dv, &u[0], &u[1]);
+        if fibre.is_zero() || fibre.sign_at(&u[2]) == Ordering::Equal {
+            proof.push(format!("P({}, {}, {}) = 0", u[0], u[1], u[2]));
+            return Ok(Located3 { location: Location3::OnDv, proof });
+        }
+        // off the critical lines (level 2 holds the DV factors' discriminants and resultants in
+        // u3), the fibre of the square-free DV is square-free
+        let idx = roots_inside(&fibre, yl, &u[2]).len();
+        if idx > cols[col].sections.len() {
+            return Err("the DV fibre at the point has more roots below u3 than its column has sections (contradicts the certificate)".into());
+        }
+        proof.push(format!("level 2 at u1 = {}: {col} roots in the u2-range below u2 (exact, factor by factor): column {col}", u[0]));
+        proof.push(format!("DV fibre over (u1, u2): {idx} roots in the u3-range below u3 (of the column's {}), P != 0 at the point (exact)", cols[col].sections.len()));
+        let slice_cell = *cols[col].cells.get(idx).ok_or("cell missing in the sample slice")?;
+        let cell = sec.first_cell + slice_cell;
+        let rec = cert.cells.get(cell).ok_or("3D cell missing")?;
+        if rec.id != cell || rec.sector != sector {
+            return Err(format!("3D cell {cell} is not listed as cell {cell} of sector {sector}"));
+        }
+        let region = self.region_of.get(cell).copied().flatten();
+        proof.push(format!("column {col}, index {idx} of the sample slice rho1 = {} is slice cell {slice_cell}: 3D cell {cell}", sec.sample_rho1));
+        Ok(Located3 { location: Location3::Cell { cell, sector, slice_cell, count: rec.count, region }, proof })
     }
-    let crit = roots_inside(&lt, &xl, &xh);
-    if crit.len() + 1 != cols.len() {
-        return Err("level 2 at the point's u1 does not have the sample slice's number of critical values (contradicts the certificate)".into());
-    }
-    let col = crit.into_iter().filter(|r| r.clone().cmp_rational(&u[1]) == Ordering::Less).count();
-    // Index: the roots of the DV fibre P(u1, u2, y) in the open u3-range below u3.
-    let fibre = dv.eval_var(1, &u[1]).eval_var(0, &u[0]);
-    let fibre = UPoly::from_mpoly(&fibre, 2).map_err(|e| e.to_string())?;
-    if fibre.is_zero() || fibre.sign_at(&u[2]) == Ordering::Equal {
-        proof.push(format!("P({}, {}, {}) = 0", u[0], u[1], u[2]));
-        return Ok(Located3 { location: Location3::OnDv, proof });
-    }
-    let sections = roots_inside(&fibre.square_free_part(), &yl, &yh);
-    if sections.len() != cols[col].sections.len() {
-        return Err("the DV fibre at the point does not have its column's number of sections (contradicts the certificate)".into());
-    }
-    let idx = sections.into_iter().filter(|r| r.clone().cmp_rational(&u[2]) == Ordering::Less).count();
-    proof.push(format!("level 2 at u1 = {}: {} roots in the u2-range, {col} below u2: column {col} (exact)", u[0], cols.len() - 1));
-    proof.push(format!("DV fibre over (u1, u2): {} roots in the u3-range, {idx} below u3, P != 0 at the point (exact)", cols[col].sections.len()));
-    let slice_cell = *cols[col].cells.get(idx).ok_or("cell missing in the sample slice")?;
-    let cell = sec.first_cell + slice_cell;
-    let rec = cert.cells.get(cell).ok_or("3D cell missing")?;
-    if rec.id != cell || rec.sector != sector {
-        return Err(format!("3D cell {cell} is not listed as cell {cell} of sector {sector}"));
-    }
-    let region = cert.regions.iter().find(|r| r.cells.contains(&cell)).map(|r| r.id);
-    proof.push(format!("column {col}, index {idx} of the sample slice rho1 = {} is slice cell {slice_cell}: 3D cell {cell}", sec.sample_rho1));
-    Ok(Located3 { location: Location3::Cell { cell, sector, slice_cell, count: rec.count, region }, proof })
 }
 
 /// Parses "R1,R2,R3" (positive rationals).

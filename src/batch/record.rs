@@ -25,6 +25,11 @@ pub struct OmResult {
     pub cert: Option<String>,
     /// Why the answer is undecided.
     pub reason: Option<String>,
+    /// When the count comes from a verified 3D decomposition (`rps3 batch --decomposition`)
+    /// instead of a solve: the file and the open cell the point is in (det A signs are then not
+    /// known: the CSV leaves them empty).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub located: Option<String>,
 }
 
 /// The result file of one row.
@@ -56,6 +61,9 @@ pub struct Manifest {
     pub shard: [usize; 2],
     pub oms: Vec<u8>,
     pub certs: bool,
+    /// The verified 3D decompositions (`--decomposition`) that answer points in their open cells.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub decompositions: Vec<String>,
 }
 
 pub const MANIFEST_SCHEMA: &str = "rps3/batch-manifest/1";
@@ -112,12 +120,21 @@ pub fn summary_csv(oms: &[u8], rows: &[RowRecord]) -> String {
         for k in oms {
             match r.oms.iter().find(|o| o.om == *k) {
                 Some(o) => {
-                    s += &format!(",{},{},{},{},{}", o.status, o.real_solutions, o.poses, o.det_pos, o.det_neg);
-                    if let Some(why) = &o.reason {
+                    let note = match (&o.located, &o.reason) {
+                        (Some(cell), _) => {
+                            s += &format!(",{},{},{},,", o.status, o.real_solutions, o.poses);
+                            Some(format!("OM{k}: {cell}"))
+                        }
+                        (None, why) => {
+                            s += &format!(",{},{},{},{},{}", o.status, o.real_solutions, o.poses, o.det_pos, o.det_neg);
+                            why.as_ref().map(|w| format!("OM{k}: {w}"))
+                        }
+                    };
+                    if let Some(note) = note {
                         if !msg.is_empty() {
                             msg += "; ";
                         }
-                        msg += &format!("OM{k}: {why}");
+                        msg += &note;
                     }
                 }
                 None => s += ",,,,,",

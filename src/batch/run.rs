@@ -28,6 +28,9 @@ pub struct BatchConfig {
     pub shard: (usize, usize),
     pub oms: Vec<Om>,
     pub certs: bool,
+    /// Verified 3D decompositions (file name, certificate): a point in one of their open cells
+    /// is answered from it for its mode, the others are solved. The caller verifies them.
+    pub decompositions: Vec<(String, crate::cert::cad3::Cad3Certificate)>,
     /// The progress bar to advance, one step per row (the caller decides whether it is drawn:
     /// `cli::progress`; `ProgressBar::hidden()` for none). Its length is set here.
     pub progress: indicatif::ProgressBar,
@@ -66,8 +69,27 @@ fn systems(oms: &[Om]) -> Vec<DkpSystem> {
     oms.iter().map(|om| (*crate::solve::unit_system::system(&design, *om)).clone()).collect()
 }
 
+/// A verified decomposition prepared for location: (its mode, its file name, the locator).
+pub type RowLocator<'a> = (Om, String, crate::cad::locate::Locator3<'a>);
+
+/// The count of `om` at `rho` from a decomposition, when the point is in one of its open cells
+/// with a count (on a section plane, a critical line, the DV or outside the box: `None`).
+fn located_count(locators: &[RowLocator], om: Om, rho: &[rug::Rational; 3]) -> Option<(usize, String)> {
+    use crate::cad::locate::Location3;
+    let (_, file, loc) = locators.iter().find(|(o, _, _)| *o == om)?;
+    match loc.locate(rho).ok()?.location {
+        Location3::Cell { cell, count: Some(n), .. } => Some((n, format!("from the decomposition {file}, open cell {cell}"))),
+        _ => None,
+    }
+}
+
 /// Solves one row and writes its certificates (not its row file).
 pub fn solve_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool) -> Result<RowRecord, String> {
+    solve_or_locate_row(dir, p, systems, certs, &[])
+}
+
+/// [`solve_row`], answering from `locators` where the point is in an open cell of one.
+pub fn solve_or_locate_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool, locators: &[RowLocator]) -> Result<RowRecord, String> {
     let t0 = Instant::now();
     let error_row = |e: &str| RowRecord {
         row: p.row,
@@ -94,6 +116,20 @@ pub fn solve_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool)
     let opts = SolveOptions::default();
     let mut oms = Vec::new();
     for sys in systems {
+        if let Some((n, cell)) = located_count(locators, sys.om, rho) {
+            oms.push(OmResult {
+                om: sys.om.number(),
+                status: "certified".into(),
+                real_solutions: 2 * n,
+                poses: n,
+                det_pos: 0,
+                det_neg: 0,
+                cert: None,
+                reason: None,
+                located: Some(cell),
+            });
+            continue;
+        }
         let out = solve_with_system(sys, rho, &opts);
         let k = sys.om.number();
         let certified = out.status == Status::Certified;
@@ -121,6 +157,7 @@ pub fn solve_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool)
             det_neg: out.poses.iter().filter(|q| q.det_a_sign == Some(-1)).count(),
             cert,
             reason,
+            located: None,
         });
     }
     let status = if oms.iter().all(|o| o.status == "certified") { "certified" } else { "undecided" };
@@ -151,9 +188,10 @@ fn prepare_dir(cfg: &BatchConfig, manifest: &Manifest) -> Result<(), String> {
             || old.shard != manifest.shard
             || old.oms != manifest.oms
             || old.certs != manifest.certs
+            || old.decompositions != manifest.decompositions
         {
             return Err(format!(
-                "--resume: {} was started with other settings (input, --shard, --om or --no-certs differ)",
+                "--resume: {} was started with other settings (input, --shard, --om, --no-certs or --decomposition differ)",
                 cfg.out.display()
             ));
         }
@@ -184,8 +222,17 @@ pub fn run_batch(cfg: &BatchConfig) -> Result<BatchReport, String> {
         shard: [k, n],
         oms: cfg.oms.iter().map(|o| o.number()).collect(),
         certs: cfg.certs,
+        decompositions: cfg.decompositions.iter().map(|(f, _)| f.clone()).collect(),
     };
     prepare_dir(cfg, &manifest)?;
+    let mut locators: Vec<RowLocator> = Vec::new();
+    for (file, c) in &cfg.decompositions {
+        let om = Om::from_number(c.om).ok_or_else(|| format!("{file}: bad operation mode"))?;
+        if locators.iter().any(|(o, _, _)| *o == om) {
+            return Err(format!("--decomposition: two decompositions of OM{}", om.number()));
+        }
+        locators.push((om, file.clone(), crate::cad::locate::Locator3::new(c).map_err(|e| format!("{file}: {e}"))?));
+    }
 
     let mine: Vec<&BatchPoint> = points.iter().filter(|p| p.row % n == k - 1).collect();
     let mut done: Vec<RowRecord> = Vec::new();
@@ -215,7 +262,7 @@ pub fn run_batch(cfg: &BatchConfig) -> Result<BatchReport, String> {
                 if failed.load(Ordering::Relaxed) {
                     return None;
                 }
-                let r = solve_row(&cfg.out, p, &systems, cfg.certs)
+                let r = solve_or_locate_row(&cfg.out, p, &systems, cfg.certs, &locators)
                     .and_then(|r| crate::cert::write_json_atomic(&row_path(&cfg.out, r.row), &r).map(|_| r));
                 pb.inc(1);
                 match r {

@@ -34,6 +34,12 @@ pub struct BatchArgs {
     /// No progress bar (it is never drawn when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+    /// A 3D decomposition certificate (`rps3 cad --out`, e.g. certs/cad3_om1.json.gz; once per
+    /// mode): verified first, then every point in one of its open cells takes that cell's
+    /// certified count for its mode, without a solve; points on its section planes, critical
+    /// lines or DV, or outside its box, are solved.
+    #[arg(long, value_name = "FILE")]
+    pub decomposition: Vec<PathBuf>,
 }
 
 /// Parses `--om 1|2|both`.
@@ -52,6 +58,15 @@ pub fn run(a: &BatchArgs) -> CliResult {
         None => (1, 1),
     };
     let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let mut decompositions = Vec::new();
+    for p in &a.decomposition {
+        let doc = super::locate::verified_decomposition(p)?;
+        if doc.get("schema").and_then(|s| s.as_str()) != Some(crate::cad::doc3d::CAD3_SCHEMA) {
+            return Err(CliError::usage(format!("--decomposition {}: not a 3D decomposition ({})", p.display(), crate::cad::doc3d::CAD3_SCHEMA)));
+        }
+        let cert: crate::cert::cad3::Cad3Certificate = serde_json::from_value(doc).map_err(|e| CliError::usage(format!("{}: {e}", p.display())))?;
+        decompositions.push((p.display().to_string(), cert));
+    }
     let progress = super::progress::Progress::bar(a.quiet, 0, "rows");
     let cfg = BatchConfig {
         input: a.input.clone(),
@@ -61,6 +76,7 @@ pub fn run(a: &BatchArgs) -> CliResult {
         shard,
         oms: parse_oms(&a.om)?,
         certs: !a.no_certs,
+        decompositions,
         progress: progress.handle(),
     };
     let r = run_batch(&cfg).map_err(CliError::usage);

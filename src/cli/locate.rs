@@ -23,21 +23,24 @@ pub struct LocateArgs {
     pub json: bool,
 }
 
+/// A stored decomposition, read and accepted by the independent checker: it is an answer only
+/// then (a hand-made file with a fake DV or counts must not be located in). Malformed: exit 2;
+/// refused: exit 1.
+pub fn verified_decomposition(p: &std::path::Path) -> Result<serde_json::Value, CliError> {
+    use crate::verify::VerifyError;
+    let doc = crate::verify::input::read_certificate(p).map_err(|e| CliError::usage(e.to_string()))?;
+    match crate::verify::verify_value(&doc) {
+        Ok(_) => Ok(doc),
+        Err(VerifyError::Malformed(m)) => Err(CliError::usage(format!("{}: malformed: {m}", p.display()))),
+        Err(VerifyError::Invalid(m)) => Err(CliError::invalid(format!("{}: the decomposition does not verify: {m}", p.display()))),
+    }
+}
+
 pub fn run(a: &LocateArgs) -> CliResult {
     let om = super::slice::parse_om(a.om)?;
     let rho = parse_rho3(&a.rho).map_err(|e| CliError::usage(format!("--rho: {e}")))?;
     let doc = match &a.decomposition {
-        Some(p) => {
-            // A stored decomposition is an answer only once the independent checker accepts it:
-            // a hand-made file with a fake DV or counts must not be located in.
-            use crate::verify::VerifyError;
-            let doc = crate::verify::input::read_certificate(p).map_err(|e| CliError::usage(e.to_string()))?;
-            match crate::verify::verify_value(&doc) {
-                Ok(_) => doc,
-                Err(VerifyError::Malformed(m)) => return Err(CliError::usage(format!("{}: malformed: {m}", p.display()))),
-                Err(VerifyError::Invalid(m)) => return Err(CliError::invalid(format!("{}: the decomposition does not verify: {m}", p.display()))),
-            }
-        }
+        Some(p) => verified_decomposition(p)?,
         None => {
             let spec = SliceSpec::rho1(om, rho[0].clone());
             let (cad, dv) = crate::cad::slice_with_counts(&spec, 3).map_err(CliError::invalid)?;

@@ -34,19 +34,25 @@ fn typed(om: Om) -> &'static Cad3Certificate {
 
 #[test]
 fn committed_om2_decomposition_verifies_with_every_cell_decided() {
-    committed_decomposition_verifies(Om::Two, [1, 5, 2]);
+    let s = committed_decomposition_verifies(Om::Two, [1, 5, 2]);
+    // classes of cells under DV-free adjacencies (counted independently with a script when the
+    // certificate was made): upper bounds on the components of the box minus the DV
+    assert!(s.ends_with("connected components of the open box minus the DV: 1 to 8 with 0 poses, 1 to 5 with 4 poses, 1 to 2 with 8 poses"), "{s}");
 }
 
 /// OM1: 7,874 cells, 6 of whose counts are carried by oblique lines (a wedge of width ~1e-11).
 #[test]
 fn committed_om1_decomposition_verifies_with_every_cell_decided() {
-    committed_decomposition_verifies(Om::One, [2, 31, 1]);
+    let s = committed_decomposition_verifies(Om::One, [2, 31, 1]);
+    // the 8-pose part of OM1's box minus the DV is connected: one class of DV-free adjacencies
+    assert!(s.ends_with("connected components of the open box minus the DV: 1 to 37 with 0 poses, 1 to 32 with 4 poses, exactly 1 with 8 poses"), "{s}");
     let lines = cert(Om::One)["adjacencies"].as_array().unwrap().iter().filter(|a| a["kind"] == "line").count();
     assert!(lines > 0, "the OM1 certificate has no line adjacencies");
 }
 
-/// Verified, every cell decided, on the default box, with `regions` regions of 0, 4, 8 poses.
-fn committed_decomposition_verifies(om: Om, regions: [usize; 3]) {
+/// Verified, every cell decided, on the default box, with `regions` regions of 0, 4, 8 poses;
+/// the checker's summary.
+fn committed_decomposition_verifies(om: Om, regions: [usize; 3]) -> String {
     let s = rps3::verify::verify_value(cert(om)).unwrap_or_else(|e| panic!("{e}"));
     let n = cert(om)["cells"].as_array().unwrap().len();
     assert!(s.contains(&format!("{n} open cells ({n} certified, 0 undecided)")), "{s}");
@@ -55,6 +61,7 @@ fn committed_decomposition_verifies(om: Om, regions: [usize; 3]) {
     // the default box of the issue: 1 <= rho1 <= 5, 1/100 <= rho2, rho3 <= 6
     let b: Vec<&str> = cert(om)["box"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
     assert_eq!(b, ["1", "5", "1/100", "6", "1/100", "6"]);
+    s
 }
 
 fn in_open_box(rho: &[Rational; 3]) -> bool {

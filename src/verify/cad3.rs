@@ -673,6 +673,38 @@ fn check_regions(cert: &Cad3Certificate, counts: &[Option<usize>], edges: &[(usi
     Ok((by, certified))
 }
 
+/// Step 8: bounds on the connected components of the open box minus the DV, per count. Each
+/// component is open, so it holds a point of some open cell, and then all of that cell (cells
+/// are connected and avoid the DV); cells joined by a DV-free adjacency are in one component.
+/// So the classes of the certified cells of count k under the DV-free edges number at least the
+/// components with k poses, and one such cell proves there is at least one. Only valid when
+/// every cell is certified (an undecided cell could be a component of its own).
+fn component_bounds(counts: &[Option<usize>], edges: &[(usize, usize, bool)]) -> Option<std::collections::BTreeMap<usize, usize>> {
+    if counts.iter().any(|c| c.is_none()) {
+        return None;
+    }
+    let mut parent: Vec<usize> = (0..counts.len()).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for &(a, b, free) in edges {
+        if free {
+            let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+            parent[ra] = rb;
+        }
+    }
+    let mut classes: std::collections::BTreeMap<usize, std::collections::BTreeSet<usize>> = Default::default();
+    for (i, c) in counts.iter().enumerate() {
+        let root = find(&mut parent, i);
+        classes.entry(c.unwrap_or(0)).or_default().insert(root);
+    }
+    Some(classes.into_iter().map(|(k, v)| (k, v.len())).collect())
+}
+
 /// Checks a `rps3/cad/3` certificate; Ok carries a one-line summary.
 pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let cert: Cad3Certificate = super::input::typed(v, "3D decomposition certificate")?;
@@ -721,9 +753,16 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let counts = carried_counts(&cert, &slices, &edges)?;
     let (by, certified) = check_regions(&cert, &counts, &edges)?;
     let by: Vec<String> = by.iter().map(|(n, k)| format!("{k} with {n} poses")).collect();
+    let components = match component_bounds(&counts, &edges) {
+        Some(b) => {
+            let parts: Vec<String> = b.iter().map(|(n, &m)| if m == 1 { format!("exactly 1 with {n} poses") } else { format!("1 to {m} with {n} poses") }).collect();
+            format!("; connected components of the open box minus the DV: {}", parts.join(", "))
+        }
+        None => String::new(),
+    };
     let design = super::input::read_design(v)?;
     Ok(format!(
-        "3D decomposition of OM{} ({}; DV from its verified certificate; projection recomputed): {} critical rho1 values, {} sectors, {} open cells ({certified} certified, {} undecided), {} adjacencies, {} regions ({})",
+        "3D decomposition of OM{} ({}; DV from its verified certificate; projection recomputed): {} critical rho1 values, {} sectors, {} open cells ({certified} certified, {} undecided), {} adjacencies, {} regions ({}){components}",
         cert.om,
         super::input::design_text(&design),
         crit.len(),

@@ -647,13 +647,6 @@ fn check_regions(cert: &Cad3Certificate, counts: &[Option<usize>], edges: &[(usi
     }
     // connectivity of every region at once: union-find over the edges inside regions
     let mut parent: Vec<usize> = (0..counts.len()).collect();
-    fn find(p: &mut [usize], mut x: usize) -> usize {
-        while p[x] != x {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        x
-    }
     for &(a, b, _) in edges {
         if region_of[a] != usize::MAX && region_of[a] == region_of[b] {
             let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
@@ -673,6 +666,15 @@ fn check_regions(cert: &Cad3Certificate, counts: &[Option<usize>], edges: &[(usi
     Ok((by, certified))
 }
 
+/// The root of x's class in a union-find forest (path halving).
+fn find(p: &mut [usize], mut x: usize) -> usize {
+    while p[x] != x {
+        p[x] = p[p[x]];
+        x = p[x];
+    }
+    x
+}
+
 /// Step 8: bounds on the connected components of the open box minus the DV, per count. Each
 /// component is open, so it holds a point of some open cell, and then all of that cell (cells
 /// are connected and avoid the DV); cells joined by a DV-free adjacency are in one component.
@@ -684,13 +686,6 @@ fn component_bounds(counts: &[Option<usize>], edges: &[(usize, usize, bool)]) ->
         return None;
     }
     let mut parent: Vec<usize> = (0..counts.len()).collect();
-    fn find(p: &mut [usize], mut x: usize) -> usize {
-        while p[x] != x {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        x
-    }
     for &(a, b, free) in edges {
         if free {
             let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));

@@ -29,7 +29,8 @@ pub struct CadArgs {
     #[arg(long, hide = true)]
     pub slices: Option<usize>,
     /// Write the decomposition certificate to this file (schema rps3/cad/3, checked by
-    /// `rps3 verify`, read by `rps3 locate --decomposition`).
+    /// `rps3 verify`, read by `rps3 locate --decomposition` and `rps3 batch --decomposition`;
+    /// gzip-compressed when the name ends in .gz).
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
     #[arg(long)]

@@ -281,6 +281,12 @@ fn fibre_at(dv: &(Vec<Vec<UPoly>>, usize, usize), u1: &Rational, u2: &Rational) 
     UPoly::from_coeffs(coeffs)
 }
 
+/// The number of distinct real roots of p strictly inside (lo, hi) (exact Descartes isolation,
+/// without building algebraic numbers).
+fn count_open(p: &UPoly, lo: &Rational, hi: &Rational) -> usize {
+    crate::roots::descartes::isolate_descartes_in(p, lo, hi).iter().filter(|r| !matches!(r, crate::roots::descartes::IsolatedRoot::Exact(x) if x == lo || x == hi)).count()
+}
+
 /// g(u1, .) at u1 = n/d, up to the positive factor d^D: sum_j d^(D - deg c_j) c_j~(n, d) u2^j.
 fn at_u1(coeffs: &[UPoly], u1: &Rational) -> UPoly {
     let (n, d) = (u1.numer(), u1.denom());
@@ -357,7 +363,6 @@ impl<'a> Locator3<'a> {
 
     /// Where `rho` is, with the exact facts that prove it (see [`locate3`]).
     pub fn locate(&self, rho: &[Rational; 3]) -> Result<Located3, String> {
-        use super::slice::roots_inside;
         let cert = self.cert;
         let b = &self.ubox;
         let u: Vec<Rational> = rho.iter().map(|r| Rational::from(r * r)).collect();
@@ -410,7 +415,7 @@ impl<'a> Locator3<'a> {
                 proof.push(format!("u2 = {} is a root of level 2 at u1: on a critical line of the point's slice", u[1]));
                 return Ok(Located3 { location: Location3::CriticalLine, proof });
             }
-            col += roots_inside(&gt, xl, &u[1]).len();
+            col += count_open(&gt, xl, &u[1]);
         }
         if col >= cols.len() {
             return Err("level 2 at the point's u1 has more roots below u2 than the sample slice has critical values (contradicts the certificate)".into());
@@ -423,7 +428,7 @@ impl<'a> Locator3<'a> {
         }
         // off the critical lines (level 2 holds the DV factors' discriminants and resultants in
         // u3), the fibre of the square-free DV is square-free
-        let idx = roots_inside(&fibre, yl, &u[2]).len();
+        let idx = count_open(&fibre, yl, &u[2]);
         if idx > cols[col].sections.len() {
             return Err("the DV fibre at the point has more roots below u3 than its column has sections (contradicts the certificate)".into());
         }

@@ -20,6 +20,7 @@ fn doc() -> &'static Value {
     D.get_or_init(|| {
         let spec = Cad3Spec {
             om: Om::Two,
+            design: rps3::robot::Design::unit(),
             bbox: [q(2, 1), q(5, 2), q(1, 1), q(5, 1), q(1, 1), q(5, 1)],
             budget: std::time::Duration::from_secs(120),
             tries: 3,

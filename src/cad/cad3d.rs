@@ -21,7 +21,7 @@
 //! - **Regions**: union-find over equal-count adjacencies; a segment adjacency between
 //!   different counts is an inconsistency (it is a DV-free path).
 
-use super::dvcache::{dv_poly, slice_poly};
+use super::dvcache::{proven_dv, slice_poly};
 use super::project3d::{project3d_logged, Projection3d, ProjectionAborted};
 use super::sample::rational_sqrt_simplest;
 use super::slice::{at_x, decompose, root_free_closed, roots_inside, Adjacency, SliceCad, SliceSpec};
@@ -38,6 +38,8 @@ use std::time::{Duration, Instant};
 #[derive(Clone, Debug)]
 pub struct Cad3Spec {
     pub om: Om,
+    /// The robot (g, h).
+    pub design: Design,
     pub bbox: [Rational; 6],
     /// Time allowed for the exact projection.
     pub budget: Duration,
@@ -166,7 +168,8 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
     if (0..3).any(|k| spec.bbox[2 * k] >= spec.bbox[2 * k + 1]) {
         return Err(Err("empty box: need lo < hi on every axis".into()));
     }
-    let dv = dv_poly(spec.om).map_err(Err)?;
+    let proven = proven_dv(&spec.design, spec.om).map_err(Err)?;
+    let dv = &proven.dv;
     let u = ubox(&spec.bbox);
     let mut timings = Vec::new();
     let clock = Instant::now();
@@ -176,7 +179,7 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
     timings.push(("projection and critical values".to_string(), clock.elapsed().as_secs_f64()));
     // sectors and their sample slices
     let clock = Instant::now();
-    let sys = dkp_system(&Design::unit(), spec.om);
+    let sys = dkp_system(&spec.design, spec.om);
     let m = critical.len();
     let mut sectors: Vec<Sector> = Vec::new();
     let mut cells = Vec::new();
@@ -191,6 +194,7 @@ pub fn decompose3(spec: &Cad3Spec) -> Result<Cad3, Result<ProjectionAborted, Str
         let r1 = rational_sqrt_simplest(&lo, &hi);
         let sspec = SliceSpec {
             om: spec.om,
+            design: spec.design.clone(),
             fixed: 0,
             rho: r1.clone(),
             bbox: [spec.bbox[2].clone(), spec.bbox[3].clone(), spec.bbox[4].clone(), spec.bbox[5].clone()],
@@ -408,7 +412,8 @@ impl Cad3 {
         }
         proof.push(format!("u1 is in open rho1-interval {sector} (exact comparison with the {} critical values)", self.critical.len()));
         let sec = &self.sectors[sector];
-        let dv = dv_poly(self.spec.om)?;
+        let proven = proven_dv(&self.spec.design, self.spec.om)?;
+        let dv = &proven.dv;
         let sspec = SliceSpec { rho: rho[0].clone(), ..sec.slice.spec.clone() };
         let here = decompose(&sspec, &slice_poly(dv, 0, &rho[0]))?;
         if here.columns.len() != sec.slice.columns.len()

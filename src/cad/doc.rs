@@ -130,10 +130,11 @@ pub fn slice_certificate(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value,
     // The DV is the claim of its own certificate, embedded whole: the checker verifies it and
     // derives slice_poly from its polynomial (a bare polynomial here could be any curve).
     let dv_text = dv.to_string_with(&U_NAMES);
-    let dv_certificate = super::dvcache::dv_certificate_value(spec.om)
+    // (of the design itself, or of its integer multiple: `dvcache::ProvenDv`)
+    let dv_certificate = super::dvcache::proven_dv(&spec.design, spec.om)
         .ok()
-        .filter(|c| c.get("poly").and_then(|p| p.as_str()) == Some(dv_text.as_str()))
-        .and_then(|c| serde_json::from_value::<DvCertificate>(c).ok());
+        .filter(|p| p.dv.poly == *dv)
+        .and_then(|p| serde_json::from_value::<DvCertificate>(p.certificate.clone()).ok());
     let [rho1, rho2, rho3] = by_leg(spec.fixed, spec.rho.to_string());
     SliceCertificate {
         schema: SLICE_SCHEMA.into(),
@@ -142,8 +143,8 @@ pub fn slice_certificate(cad: &SliceCad, dv: &crate::poly::MPoly, cusps: &Value,
         rho1,
         rho2,
         rho3,
-        g: "1".into(),
-        h: "1".into(),
+        g: spec.design.g.to_string(),
+        h: spec.design.h.to_string(),
         bbox: spec.bbox.clone().map(|x| x.to_string()),
         vars: vars.map(String::from),
         dv: if dv_certificate.is_none() { Some(dv_text) } else { None },

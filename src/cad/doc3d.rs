@@ -17,7 +17,7 @@ pub const CLAIMS: &str = "Open 3D cells: the level-1 projection's real roots in 
 /// The certificate of a decomposition.
 pub fn cad3_certificate(cad: &Cad3) -> Result<Cad3Certificate, String> {
     let q = |r: &rug::Rational| r.to_string();
-    let dv_certificate: DvCertificate = serde_json::from_value(super::dvcache::dv_certificate_value(cad.spec.om)?)
+    let dv_certificate: DvCertificate = serde_json::from_value(super::dvcache::proven_dv(&cad.spec.design, cad.spec.om)?.certificate.clone())
         .map_err(|e| format!("embedded DV certificate: {e}"))?;
     let level2: Vec<String> = cad.projection.level2.iter().map(|p| p.to_string_with(&["u1", "u2"])).collect();
     let mut level1_degrees: Vec<usize> = cad.projection.level1.iter().map(|p| p.degree().unwrap_or(0)).collect();
@@ -90,8 +90,8 @@ pub fn cad3_certificate(cad: &Cad3) -> Result<Cad3Certificate, String> {
     Ok(Cad3Certificate {
         schema: CAD3_SCHEMA.into(),
         om: cad.spec.om.number(),
-        g: "1".into(),
-        h: "1".into(),
+        g: cad.spec.design.g.to_string(),
+        h: cad.spec.design.h.to_string(),
         bbox: cad.spec.bbox.clone().map(|x| x.to_string()),
         vars: ["u1", "u2", "u3"].map(String::from),
         dv_certificate,

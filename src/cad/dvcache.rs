@@ -76,3 +76,65 @@ pub fn slice_poly(dv: &DvPoly, fixed: usize, rho: &rug::Rational) -> MPoly {
         p.primitive_part()
     }
 }
+
+/// The DV of a design with its proof: the polynomial the decompositions use and the certificate
+/// they embed (the checker verifies it and derives the polynomial from it).
+#[derive(Clone, Debug)]
+pub struct ProvenDv {
+    pub dv: DvPoly,
+    /// The DV certificate (schema rps3/dv/1) of `certificate_design`.
+    pub certificate: serde_json::Value,
+    /// The design the certificate proves: the given one, or its integer multiple lambda (g, h)
+    /// when g or h has a denominator (the membership proof reduces modulo primes); then `dv` is
+    /// the certificate's polynomial at u -> lambda^2 u (`robot::geometry::dv_of_submultiple`).
+    pub certificate_design: crate::robot::Design,
+}
+
+impl ProvenDv {
+    /// lambda with certificate_design = lambda design (1 when they are the same).
+    pub fn lambda(&self, design: &crate::robot::Design) -> rug::Rational {
+        design.scale_to(&self.certificate_design).unwrap_or_else(|| rug::Rational::from(1))
+    }
+}
+
+/// The proven DV of `om` for `design`: the committed certificate for g = h = 1; for any other
+/// design computed (`crate::elim::dv`), proven (`crate::elim::proof::check_dv_for`, about 1 s)
+/// and kept for the rest of the process. An Err means nothing is proven for this design (the
+/// CLI reports it as undecided, exit 3).
+pub fn proven_dv(design: &crate::robot::Design, om: Om) -> Result<std::sync::Arc<ProvenDv>, String> {
+    use std::collections::HashMap;
+    use std::sync::{Arc, Mutex};
+    type Cache = Mutex<HashMap<(crate::robot::Design, Om), Arc<ProvenDv>>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let key = (design.clone(), om);
+    if let Some(hit) = cache.lock().map_err(|_| "DV cache poisoned")?.get(&key) {
+        return Ok(hit.clone());
+    }
+    let entry = Arc::new(compute_proven_dv(design, om)?);
+    cache.lock().map_err(|_| "DV cache poisoned")?.insert(key, entry.clone());
+    Ok(entry)
+}
+
+fn compute_proven_dv(design: &crate::robot::Design, om: Om) -> Result<ProvenDv, String> {
+    if design.is_unit() {
+        return Ok(ProvenDv { dv: dv_poly(om)?.clone(), certificate: dv_certificate_value(om)?, certificate_design: design.clone() });
+    }
+    let lambda = design.integer_multiple();
+    let proof_design = design.scaled(&lambda);
+    let dv = crate::elim::dv::discriminant_variety_for(&proof_design, om)
+        .map_err(|e| format!("the DV of {om} for g = {}, h = {} was not computed: {e}", proof_design.g, proof_design.h))?;
+    let rep = crate::elim::proof::check_dv_for(&proof_design, &dv);
+    if !rep.ok {
+        return Err(format!(
+            "the DV of {om} for g = {}, h = {} was computed but its proof does not hold ({})",
+            proof_design.g,
+            proof_design.h,
+            rep.failures.join("; ")
+        ));
+    }
+    let certificate = serde_json::to_value(crate::elim::cert::dv_certificate(&dv, &proof_design, &rep)).map_err(|e| e.to_string())?;
+    let rescale = |p: &MPoly| if lambda == 1 { p.clone() } else { crate::robot::geometry::dv_of_submultiple(p, &lambda) };
+    let poly = DvPoly { om, poly: rescale(&dv.poly), factors: dv.factors.iter().map(rescale).collect() };
+    Ok(ProvenDv { dv: poly, certificate, certificate_design: proof_design })
+}

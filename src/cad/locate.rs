@@ -316,9 +316,14 @@ impl<'a> Locator3<'a> {
             let r = parse(b)?;
             ubox[k] = Rational::from(&r * &r);
         }
+        let design = |g: &str, h: &str| crate::robot::Design::new(parse(g)?, parse(h)?);
+        let robot = design(&cert.g, &cert.h)?;
+        let lambda = robot
+            .scale_to(&design(&cert.dv_certificate.g, &cert.dv_certificate.h)?)
+            .ok_or("the DV certificate is of another design")?;
         let dv = parse_poly(&cert.dv_certificate.poly, &["u1", "u2", "u3"]).map_err(|e| e.to_string())?;
-        let committed = super::dvcache::dv_poly(om)?;
-        if dv.primitive_part() != committed.poly.primitive_part() {
+        let dv = if lambda == 1 { dv } else { crate::robot::geometry::dv_of_submultiple(&dv, &lambda) };
+        if robot.is_unit() && dv.primitive_part() != super::dvcache::dv_poly(om)?.poly.primitive_part() {
             return Err(format!("the certificate's DV is not the committed DV of OM{}", om.number()));
         }
         let basis: Vec<UPoly> = cert

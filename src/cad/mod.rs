@@ -20,7 +20,7 @@ pub mod dvcache;
 pub mod plot;
 
 use crate::poly::MPoly;
-use crate::robot::{dkp_system, Design};
+use crate::robot::dkp_system;
 use crate::solve::SolveOptions;
 
 /// Wall-clock seconds of the phases of [`slice_with_counts_timed`] (for benchmarks and reports).
@@ -38,7 +38,7 @@ pub struct SliceTimings {
     pub cusps: f64,
 }
 
-/// The slice CAD of the unit robot with certified counts; also returns the DV polynomial
+/// The slice CAD of the robot `spec.design` with certified counts; also returns the DV polynomial
 /// P(u1, u2, u3) it was sliced from (computed by `crate::elim`).
 pub fn slice_with_counts(spec: &SliceSpec, tries: usize) -> Result<(SliceCad, MPoly), String> {
     slice_with_counts_timed(spec, tries).map(|(c, p, _)| (c, p))
@@ -48,7 +48,8 @@ pub fn slice_with_counts(spec: &SliceSpec, tries: usize) -> Result<(SliceCad, MP
 pub fn slice_with_counts_timed(spec: &SliceSpec, tries: usize) -> Result<(SliceCad, MPoly, SliceTimings), String> {
     let mut t = SliceTimings::default();
     let clock = std::time::Instant::now();
-    let dv = dvcache::dv_poly(spec.om)?;
+    let proven = dvcache::proven_dv(&spec.design, spec.om)?;
+    let dv = &proven.dv;
     t.dv = clock.elapsed().as_secs_f64();
     let clock = std::time::Instant::now();
     let s = dvcache::slice_poly(dv, spec.fixed, &spec.rho);
@@ -57,7 +58,7 @@ pub fn slice_with_counts_timed(spec: &SliceSpec, tries: usize) -> Result<(SliceC
     let mut cad = decompose(spec, &s)?;
     t.decompose = clock.elapsed().as_secs_f64();
     let clock = std::time::Instant::now();
-    cad.count(&dkp_system(&Design::unit(), spec.om), &SolveOptions::default(), tries);
+    cad.count(&dkp_system(&spec.design, spec.om), &SolveOptions::default(), tries);
     t.counts = clock.elapsed().as_secs_f64();
     Ok((cad, dv.poly.clone(), t))
 }

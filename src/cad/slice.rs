@@ -25,7 +25,7 @@ use super::sample::{rational_between, rational_sqrt_between};
 use crate::cert::DkpCert;
 use crate::poly::upoly::UPoly;
 use crate::poly::MPoly;
-use crate::robot::{DkpSystem, Om};
+use crate::robot::{Design, DkpSystem, Om};
 use crate::roots::{isolate_descartes_in, real_roots_in, AlgebraicReal};
 use crate::solve::{solve_with_system, PoseSolution, SolveOptions, Status};
 use rug::Rational;
@@ -36,6 +36,8 @@ use std::cmp::Ordering;
 #[derive(Clone, Debug)]
 pub struct SliceSpec {
     pub om: Om,
+    /// The robot (g, h): its DV and its DKP.
+    pub design: Design,
     pub fixed: usize,
     pub rho: Rational,
     pub bbox: [Rational; 4],
@@ -44,7 +46,7 @@ pub struct SliceSpec {
 impl SliceSpec {
     /// The paper's slice: rho1 = r in the default box [1/100, 6]^2.
     pub fn rho1(om: Om, r: Rational) -> SliceSpec {
-        SliceSpec { om, fixed: 0, rho: r, bbox: default_box() }
+        SliceSpec { om, design: Design::unit(), fixed: 0, rho: r, bbox: default_box() }
     }
     /// Indices (0..3) of the two free legs, x first.
     pub fn free(&self) -> [usize; 2] {

@@ -16,6 +16,8 @@ pub struct CadArgs {
     /// Operation mode, 1 or 2.
     #[arg(long)]
     pub om: u8,
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// lo1,hi1,lo2,hi2,lo3,hi3 (positive rationals); default 1,5,1/100,6,1/100,6.
     #[arg(long = "box")]
     pub bbox: Option<String>,
@@ -60,13 +62,15 @@ fn parse_box6(s: Option<&String>) -> Result<[Rational; 6], CliError> {
 pub fn run(a: &CadArgs) -> CliResult {
     let om = super::slice::parse_om(a.om)?;
     let b = parse_box6(a.bbox.as_ref())?;
+    let design = a.design.design()?;
+    super::design::proven_dv(&design, om)?;
     if let Some(n) = a.sweep.or(a.slices) {
-        return sweep(om, &b, n, a.json, a.quiet);
+        return sweep(om, &design, &b, n, a.json, a.quiet);
     }
     if !(a.budget > 0.0 && a.budget.is_finite()) {
         return Err(CliError::usage("--budget must be a positive number of seconds"));
     }
-    let spec = Cad3Spec { om, bbox: b, budget: std::time::Duration::from_secs_f64(a.budget), tries: 3, progress: a.progress };
+    let spec = Cad3Spec { om, design, bbox: b, budget: std::time::Duration::from_secs_f64(a.budget), tries: 3, progress: a.progress };
     let t0 = std::time::Instant::now();
     let spinner = if a.progress { Progress::hidden() } else { Progress::spinner(a.quiet) };
     spinner.step(format!("OM{}: exact 3D projection, then one sample slice with certified counts per rho1 interval", om.number()));
@@ -98,6 +102,9 @@ pub fn run(a: &CadArgs) -> CliResult {
         println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
     } else {
         println!("3D decomposition of OM{} in the box {:?}", om.number(), spec.bbox.iter().map(|r| r.to_string()).collect::<Vec<_>>());
+        if !spec.design.is_unit() {
+            println!("{}", super::design::design_line(&spec.design, crate::cad::dvcache::proven_dv(&spec.design, om).ok().as_deref()));
+        }
         println!(
             "projection: {} level-2 polynomials, {} level-1 polynomials, critical-value polynomial of degree {}",
             cad.projection.level2.len(),
@@ -146,7 +153,7 @@ pub fn run(a: &CadArgs) -> CliResult {
 }
 
 /// Rational rho1 slices, counts per slice only.
-fn sweep(om: crate::robot::Om, b: &[Rational; 6], n: usize, json_out: bool, quiet: bool) -> CliResult {
+fn sweep(om: crate::robot::Om, design: &crate::robot::Design, b: &[Rational; 6], n: usize, json_out: bool, quiet: bool) -> CliResult {
     if n == 0 || n > 200 {
         return Err(CliError::usage("--sweep must be in 1..=200"));
     }
@@ -156,7 +163,7 @@ fn sweep(om: crate::robot::Om, b: &[Rational; 6], n: usize, json_out: bool, quie
     let bar = Progress::bar(quiet, n as u64, "slices");
     for k in 0..n {
         let r = Rational::from(&b[0] + Rational::from(&b[1] - &b[0]) * Rational::from((2 * k as i64 + 1, 2 * n as i64)));
-        let spec = SliceSpec { om, fixed: 0, rho: r.clone(), bbox: [b[2].clone(), b[3].clone(), b[4].clone(), b[5].clone()] };
+        let spec = SliceSpec { om, design: design.clone(), fixed: 0, rho: r.clone(), bbox: [b[2].clone(), b[3].clone(), b[4].clone(), b[5].clone()] };
         let t = std::time::Instant::now();
         bar.message(format!("slice rho1 = {r}"));
         let (cad, _) = crate::cad::slice_with_counts(&spec, 3).map_err(CliError::invalid)?;

@@ -3,14 +3,15 @@
 //! curves in joint space (sample polylines are not built yet).
 use super::dv::{parse_om, parse_rho};
 use super::{CliError, CliResult};
-use crate::elim::cusps::{slice_cusps, sqrt_box, SingularKind};
-use crate::elim::dv::discriminant_variety;
+use crate::elim::cusps::{slice_cusps_of, sqrt_box, SingularKind};
 
 #[derive(clap::Args, Debug)]
 pub struct CuspsArgs {
     /// Operation mode: 1 or 2.
     #[arg(long)]
     pub om: u8,
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// The slice rho1 = R (exact positive rational).
     #[arg(long, allow_hyphen_values = true)]
     pub rho1: Option<String>,
@@ -46,6 +47,8 @@ struct PointJson {
 #[derive(serde::Serialize)]
 struct CuspsJson {
     om: u8,
+    g: String,
+    h: String,
     rho1: String,
     cusps: Vec<PointJson>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -59,15 +62,17 @@ curves have a cusp (S = S_x = S_y = 0 and Hessian determinant 0)";
 
 pub fn run(a: &CuspsArgs) -> CliResult {
     let om = parse_om(a.om)?;
+    let design = a.design.design()?;
+    let proven = super::design::proven_dv(&design, om)?;
+    let dv = &proven.dv.poly;
     if a.curve {
-        let dv = discriminant_variety(om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
         // rho1 from 1/2 to 6 in steps of 1/4
         let rho1s: Vec<rug::Rational> = (2..=24).map(|k| rug::Rational::from((k, 4))).collect();
-        let lines = crate::elim::cusps::cusp_curve_polylines(&dv, &rho1s, 1.0);
+        let lines = crate::elim::cusps::cusp_curve_polylines_of(dv, &rho1s, 1.0);
         if a.json {
             println!(
                 "{}",
-                serde_json::json!({"om": om.number(), "system": CURVE_SYSTEM, "vars": ["rho1", "rho2", "rho3"],
+                serde_json::json!({"om": om.number(), "g": design.g.to_string(), "h": design.h.to_string(), "system": CURVE_SYSTEM, "vars": ["rho1", "rho2", "rho3"],
                     "note": "cusps of the slices rho1 = k/4, k = 2..24 (exact H = 0 test), real pose not checked",
                     "polylines": lines})
             );
@@ -85,9 +90,8 @@ pub fn run(a: &CuspsArgs) -> CliResult {
         return Err(CliError::usage("give --rho1 R (or --curve)"));
     };
     let r = parse_rho("rho1", r)?;
-    let dv = discriminant_variety(om).map_err(|e| CliError::undecided(format!("DV not computed: {e}")))?;
     let bits = 40;
-    let (with_pose, pts) = slice_cusps(&dv, &r, bits);
+    let (with_pose, pts) = slice_cusps_of(&design, om, dv, &r, bits);
     let mut cusps = Vec::new();
     let mut others = Vec::new();
     let mut undecided = false;
@@ -123,9 +127,12 @@ pub fn run(a: &CuspsArgs) -> CliResult {
         }
     }
     if a.json {
-        let j = CuspsJson { om: om.number(), rho1: r.to_string(), cusps, others };
+        let j = CuspsJson { om: om.number(), g: design.g.to_string(), h: design.h.to_string(), rho1: r.to_string(), cusps, others };
         println!("{}", serde_json::to_string(&j).map_err(|e| CliError::invalid(e.to_string()))?);
     } else {
+        if !design.is_unit() {
+            println!("{}", super::design::design_line(&design, Some(&proven)));
+        }
         println!("{om}, slice rho1 = {r}: {} cusp(s)", cusps.len());
         for c in cusps.iter().chain(others.iter()) {
             let ev = c.pose_evidence.map(|e| format!(" (real pose: {e})")).unwrap_or_default();

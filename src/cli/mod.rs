@@ -13,6 +13,7 @@ use clap::{Parser, Subcommand};
 
 pub mod model;
 pub mod solve;
+pub mod design;
 pub mod verify;
 pub mod dv;
 pub mod cusps;

@@ -10,6 +10,8 @@ pub struct SliceArgs {
     /// Operation mode, 1 or 2.
     #[arg(long)]
     pub om: u8,
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// Fix rho1 at this value (exactly one of --rho1, --rho2, --rho3).
     #[arg(long)]
     pub rho1: Option<String>,
@@ -73,7 +75,9 @@ pub fn run(a: &SliceArgs) -> CliResult {
     if a.tries == 0 {
         return Err(CliError::usage("--tries must be at least 1"));
     }
-    let spec = SliceSpec { om, fixed, rho, bbox };
+    let design = a.design.design()?;
+    let proven = super::design::proven_dv(&design, om)?;
+    let spec = SliceSpec { om, design: design.clone(), fixed, rho, bbox };
     let t = std::time::Instant::now();
     let progress = super::progress::Progress::spinner(a.quiet);
     progress.step(format!("OM{}: DV slice, decomposition, certified count per cell", om.number()));
@@ -99,6 +103,9 @@ pub fn run(a: &SliceArgs) -> CliResult {
     } else {
         let s = summary(&cad);
         println!("slice {} = {} of OM{} in the box {:?}", crate::cad::doc::RHO_NAMES[fixed], spec.rho, om.number(), spec.bbox.iter().map(|b| b.to_string()).collect::<Vec<_>>());
+        if !design.is_unit() {
+            println!("{}", super::design::design_line(&design, Some(&proven)));
+        }
         println!("critical values: {}, open cells: {}, adjacencies: {}", cad.critical.len(), cad.cells.len(), cad.adjacencies.len());
         for r in &cad.regions {
             println!("region {}: {} poses, {} cell(s)", r.id, r.count, r.cells.len());

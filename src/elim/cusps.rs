@@ -227,9 +227,14 @@ pub const POSE_RESIDUAL: f64 = 1e-7;
 /// Cusps of the DV slice rho1 = r with u2, u3 > 0 and a real pose above (see the module doc;
 /// the pose is found numerically). Also returns all singular points for reporting.
 pub fn slice_cusps(dv: &crate::elim::dv::Dv, r: &Rational, bits: u32) -> (Vec<SliceCusp>, Vec<SingularPoint>) {
-    let s = crate::elim::slice::slice_rho1(dv, r);
-    let pts = singular_points(&s.poly, bits);
-    let sys = crate::robot::dkp_system(&crate::robot::Design::unit(), dv.om);
+    slice_cusps_of(&crate::robot::Design::unit(), dv.om, &dv.poly, r, bits)
+}
+
+/// [`slice_cusps`] for any design: `dv_poly` is the DV P(u1, u2, u3) of `design` and `om`.
+pub fn slice_cusps_of(design: &crate::robot::Design, om: crate::robot::Om, dv_poly: &MPoly, r: &Rational, bits: u32) -> (Vec<SliceCusp>, Vec<SingularPoint>) {
+    let s = slice_poly_rho1(dv_poly, r);
+    let pts = singular_points(&s, bits);
+    let sys = crate::robot::dkp_system(design, om);
     let a = Rational::from(r * r).to_f64();
     let mut cusps = Vec::new();
     for p in &pts {
@@ -257,10 +262,24 @@ pub fn slice_cusps(dv: &crate::elim::dv::Dv, r: &Rational, bits: u32) -> (Vec<Sl
 /// point of the next slice when it is closer than `join`). The real pose above is NOT checked
 /// here (cost); this is for plotting.
 pub fn cusp_curve_polylines(dv: &crate::elim::dv::Dv, rho1s: &[Rational], join: f64) -> Vec<Vec<[f64; 3]>> {
+    cusp_curve_polylines_of(&dv.poly, rho1s, join)
+}
+
+/// The DV restricted to rho1 = r, primitive, in (u2, u3).
+fn slice_poly_rho1(dv_poly: &MPoly, r: &Rational) -> MPoly {
+    let p = crate::elim::slice::restrict(dv_poly, 0, &Rational::from(r * r));
+    if p.is_zero() {
+        p
+    } else {
+        p.primitive_part()
+    }
+}
+
+/// [`cusp_curve_polylines`] of any DV polynomial P(u1, u2, u3).
+pub fn cusp_curve_polylines_of(dv_poly: &MPoly, rho1s: &[Rational], join: f64) -> Vec<Vec<[f64; 3]>> {
     let mut layers: Vec<Vec<[f64; 3]>> = Vec::new();
     for r in rho1s {
-        let s = crate::elim::slice::slice_rho1(dv, r);
-        let pts = singular_points(&s.poly, 30);
+        let pts = singular_points(&slice_poly_rho1(dv_poly, r), 30);
         layers.push(
             pts.iter()
                 .filter(|p| p.kind == SingularKind::Cusp)

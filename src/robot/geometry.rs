@@ -43,6 +43,43 @@ impl Design {
     pub fn unit() -> Design {
         Design { g: Rational::from(1), h: Rational::from(1) }
     }
+    /// h/g: the one number that matters up to scale (docs/math.md, "Only h/g matters").
+    pub fn ratio(&self) -> Rational {
+        Rational::from(&self.h / &self.g)
+    }
+    /// The design scaled by lambda > 0: (lambda g, lambda h), joint lengths lambda rho.
+    pub fn scaled(&self, lambda: &Rational) -> Design {
+        Design { g: Rational::from(&self.g * lambda), h: Rational::from(&self.h * lambda) }
+    }
+    /// lambda with `other` = lambda `self`, if `other` is a multiple of this design.
+    pub fn scale_to(&self, other: &Design) -> Option<Rational> {
+        let lambda = Rational::from(&other.g / &self.g);
+        (Rational::from(&self.h * &lambda) == other.h).then_some(lambda)
+    }
+    /// The least integer lambda >= 1 that makes both radii integers (the lcm of their
+    /// denominators): exact proofs that reduce modulo primes take integer designs.
+    pub fn integer_multiple(&self) -> Rational {
+        Rational::from(rug::Integer::from(self.g.denom().lcm_ref(self.h.denom())))
+    }
+    /// True for g = h = 1 (the paper's design, whose DV certificates are committed).
+    pub fn is_unit(&self) -> bool {
+        *self == Design::unit()
+    }
+}
+
+/// The scaling law for a polynomial P(u1, u2, u3) in the squared lengths u_i = rho_i^2: if P is
+/// the DV of the design lambda d, then P(lambda^2 u) (made primitive) is the DV of d, since the
+/// poses of d at rho are those of lambda d at lambda rho (docs/math.md).
+pub fn dv_of_submultiple(p: &crate::poly::MPoly, lambda: &Rational) -> crate::poly::MPoly {
+    let k = Rational::from(lambda * lambda);
+    let n = p.nvars();
+    let images: Vec<crate::poly::MPoly> = (0..n).map(|i| crate::poly::MPoly::var(n, i).scale(&k)).collect();
+    let q = p.compose(&images);
+    if q.is_zero() {
+        q
+    } else {
+        q.primitive_part()
+    }
 }
 
 /// Number of variables of the full ring and their indices.

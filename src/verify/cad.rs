@@ -267,11 +267,18 @@ pub(super) fn verified_dv(v: &Value, om: crate::robot::Om, design: &crate::robot
     if super::input::read_om(cert, "om")? != om {
         return Err(invalid("dv_certificate is the DV of another operation mode"));
     }
-    if super::input::read_design(cert)? != *design {
-        return Err(invalid("dv_certificate is the DV of another design"));
-    }
+    // The DV of this design, or of a multiple lambda (g, h) (a design with fractions is proven
+    // through an integer one): then the poses at rho are those of the multiple at lambda rho
+    // (the scaling law, docs/math.md), so this design's DV is P(lambda^2 u).
+    let lambda = dv_scale(cert, design)?;
     let text = cert.get("poly").and_then(|p| p.as_str()).ok_or_else(|| malformed("dv_certificate: no poly"))?;
-    super::input::parse_poly_bounded(text, &U, "dv_certificate.poly")
+    let p = super::input::parse_poly_bounded(text, &U, "dv_certificate.poly")?;
+    Ok(if lambda == 1 { p } else { crate::robot::geometry::dv_of_submultiple(&p, &lambda) })
+}
+
+/// lambda with the DV certificate's design = lambda `design` (1 for the same design).
+pub(super) fn dv_scale(cert: &Value, design: &crate::robot::Design) -> Result<rug::Rational, VerifyError> {
+    design.scale_to(&super::input::read_design(cert)?).ok_or_else(|| invalid("dv_certificate is the DV of another design"))
 }
 
 /// p = c q for a nonzero rational c (both square-free projections, normalised differently).

@@ -161,9 +161,11 @@ fn verified_dv_factors(v: &Value, cert: &Cad3Certificate) -> Result<(MPoly, Vec<
     let om = super::input::read_om(v, "om")?;
     let design = super::input::read_design(v)?;
     let dv = super::cad::verified_dv(v, om, &design)?;
+    let lambda = v.get("dv_certificate").map(|c| super::cad::dv_scale(c, &design)).transpose()?.unwrap_or_else(|| Rational::from(1));
     let mut factors = Vec::new();
     for (i, f) in cert.dv_certificate.factors.iter().enumerate() {
-        factors.push(super::input::parse_poly_bounded(f, &U, &format!("dv_certificate.factors[{i}]"))?);
+        let f = super::input::parse_poly_bounded(f, &U, &format!("dv_certificate.factors[{i}]"))?;
+        factors.push(if lambda == 1 { f } else { crate::robot::geometry::dv_of_submultiple(&f, &lambda) });
     }
     // the factors must be the DV's (the DV checker proves their irreducibility)
     let mut prod = MPoly::one(3);

@@ -80,7 +80,7 @@ fn summary_does_not_depend_on_jobs_and_shards_merge_to_the_single_run() {
         // poses = real solutions / 2, and per OM 0, 4 or 8 poses (the paper's regions)
         let f: Vec<&str> = r.split(',').collect();
         for om in 0..2 {
-            let base = 6 + 5 * om;
+            let base = 8 + 5 * om;
             if f[base] == "certified" {
                 let real: usize = f[base + 1].parse().unwrap();
                 let poses: usize = f[base + 2].parse().unwrap();
@@ -182,7 +182,7 @@ fn malformed_rows_are_reported_and_the_rest_is_solved() {
     assert_eq!(o.status.code(), Some(2));
     let rows = summary_rows(&out);
     assert_eq!(rows.len(), 6);
-    assert!(rows[0].starts_with("0,ok,3.90,3.24,3.24,certified,certified,16,8,4,4,"), "{}", rows[0]);
+    assert!(rows[0].starts_with("0,ok,1,1,3.90,3.24,3.24,certified,certified,16,8,4,4,"), "{}", rows[0]);
     for (r, want) in rows[1..].iter().zip(["must be positive", "not a positive number", "3 fields", "must be positive", "not a positive number"]) {
         assert!(r.contains(",error,") && r.contains(want), "{r}");
     }

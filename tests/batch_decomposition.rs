@@ -68,16 +68,16 @@ fn located_counts_equal_the_solver_and_rows_say_where_they_come_from() {
     assert_eq!(a.len(), 121);
     let mut located = 0;
     for (x, y) in a.iter().zip(&b) {
-        // columns: row,id,rho1,rho2,rho3,status,om2_status,om2_real,om2_poses,om2_det_pos,om2_det_neg,message
-        assert_eq!(x[6], "certified", "{x:?}");
-        assert_eq!(x[8], y[8], "decomposition and solver disagree: {x:?} {y:?}");
-        if x[11].contains("from the decomposition") {
+        // columns: row,id,g,h,rho1,rho2,rho3,status,om2_status,om2_real,om2_poses,om2_det_pos,om2_det_neg,message
+        assert_eq!(x[8], "certified", "{x:?}");
+        assert_eq!(x[10], y[10], "decomposition and solver disagree: {x:?} {y:?}");
+        if x[13].contains("from the decomposition") {
             located += 1;
-            assert!(x[9].is_empty() && x[10].is_empty(), "det A signs are not known from a decomposition: {x:?}");
+            assert!(x[11].is_empty() && x[12].is_empty(), "det A signs are not known from a decomposition: {x:?}");
         }
     }
     assert!(located >= 110, "only {located} of 121 rows answered from the decomposition");
-    assert!(!a[120][11].contains("from the decomposition"), "the point outside the box is solved: {:?}", a[120]);
+    assert!(!a[120][13].contains("from the decomposition"), "the point outside the box is solved: {:?}", a[120]);
     let manifest = std::fs::read_to_string(with.join("manifest.json")).unwrap();
     assert!(manifest.contains("cad3_om2.json"), "{manifest}");
     // resuming with another set of decompositions is refused

@@ -1,12 +1,14 @@
-//! Reading the joint positions of a batch: CSV (header `rho1,rho2,rho3`, optional `id` column) or
-//! JSON lines (`{"rho": [..]}` or `{"rho1": .., "rho2": .., "rho3": ..}`, optional `"id"`).
+//! Reading the joint positions of a batch: CSV (header `rho1,rho2,rho3`, optional `id`, `g` and
+//! `h` columns) or JSON lines (`{"rho": [..]}` or `{"rho1": .., "rho2": .., "rho3": ..}`,
+//! optional `"id"`, `"g"`, `"h"`). A row's g and h (the robot's design) default to the batch's
+//! `--g/--h`; one batch may mix designs.
 //!
 //! A file that cannot be read, is empty, or has a bad CSV header is a usage error for the whole
 //! batch. A bad *row* is not: it becomes a [`BatchPoint`] whose `rho` is `Err(message)`, so the
 //! batch goes on and the summary names the row. Blank lines are skipped and not counted: the row
 //! index is the 0-based index among the non-blank data lines (the CSV header excluded).
 
-use crate::robot::parse_positive_rational;
+use crate::robot::{parse_positive_rational, Design};
 use rug::Rational;
 use std::path::Path;
 
@@ -20,8 +22,21 @@ pub struct BatchPoint {
     pub id: Option<String>,
     /// The three lengths as written (for the summary), empty where unreadable.
     pub rho_text: [String; 3],
-    /// The exact lengths, or the per-row error.
+    /// The exact lengths, or the per-row error (a bad g or h of the row included).
     pub rho: Result<[Rational; 3], String>,
+    /// The row's design when it gives g or h (the other one defaults to 1); `None`: the batch's.
+    pub design: Option<Design>,
+}
+
+/// A row's design from its g and h texts (empty or absent: not given). `Ok(None)` when neither.
+fn parse_row_design(g: Option<&str>, h: Option<&str>) -> Result<Option<Design>, String> {
+    let g = g.map(str::trim).filter(|s| !s.is_empty());
+    let h = h.map(str::trim).filter(|s| !s.is_empty());
+    if g.is_none() && h.is_none() {
+        return Ok(None);
+    }
+    let read = |name: &str, t: Option<&str>| parse_positive_rational(t.unwrap_or("1")).map_err(|e| format!("{name}: {e}"));
+    Design::new(read("g", g)?, read("h", h)?).map(Some)
 }
 
 /// The input format, from the file extension.
@@ -70,10 +85,10 @@ pub fn parse_csv(text: &str) -> Result<Vec<BatchPoint>, String> {
     let names: Vec<String> = header.split(',').map(|s| s.trim().trim_start_matches('\u{feff}').to_ascii_lowercase()).collect();
     let col = |n: &str| names.iter().position(|c| c == n);
     let (Some(c1), Some(c2), Some(c3)) = (col("rho1"), col("rho2"), col("rho3")) else {
-        return Err(format!("the first line must be a header with columns rho1,rho2,rho3 (and optionally id), got {header:?}"));
+        return Err(format!("the first line must be a header with columns rho1,rho2,rho3 (and optionally id, g, h), got {header:?}"));
     };
-    if let Some(bad) = names.iter().find(|n| !matches!(n.as_str(), "rho1" | "rho2" | "rho3" | "id")) {
-        return Err(format!("unknown column {bad:?} in the header (allowed: id, rho1, rho2, rho3)"));
+    if let Some(bad) = names.iter().find(|n| !matches!(n.as_str(), "rho1" | "rho2" | "rho3" | "id" | "g" | "h")) {
+        return Err(format!("unknown column {bad:?} in the header (allowed: id, rho1, rho2, rho3, g, h)"));
     }
     if names.len() != {
         let mut u = names.clone();
@@ -84,18 +99,21 @@ pub fn parse_csv(text: &str) -> Result<Vec<BatchPoint>, String> {
         return Err("a column is repeated in the header".into());
     }
     let cid = col("id");
+    let (cg, ch) = (col("g"), col("h"));
     let mut out = Vec::new();
     for (row, (i, l)) in lines.enumerate() {
         let fields: Vec<&str> = l.split(',').map(str::trim).collect();
         let get = |c: usize| fields.get(c).copied().unwrap_or("");
         let id = cid.map(|c| get(c).to_string()).filter(|s| !s.is_empty());
         let rho_text = [get(c1).to_string(), get(c2).to_string(), get(c3).to_string()];
+        let design = parse_row_design(cg.map(get), ch.map(get));
         let rho = if fields.len() != names.len() {
             Err(format!("line {}: {} fields, the header has {}", i + 1, fields.len(), names.len()))
         } else {
             parse_rho([get(c1), get(c2), get(c3)]).map_err(|e| format!("line {}: {e}", i + 1))
         };
-        out.push(BatchPoint { row, line: i + 1, id, rho_text, rho });
+        let (rho, design) = with_design(rho, design, i + 1);
+        out.push(BatchPoint { row, line: i + 1, id, rho_text, rho, design });
     }
     Ok(out)
 }
@@ -110,7 +128,28 @@ fn length_text(v: &serde_json::Value) -> Option<String> {
     }
 }
 
-fn parse_json_line(l: &str) -> (Option<String>, [String; 3], Result<[Rational; 3], String>) {
+/// A bad design makes the row an error row (its lengths are not solved for a design it did not ask).
+fn with_design(rho: Result<[Rational; 3], String>, design: Result<Option<Design>, String>, line: usize) -> (Result<[Rational; 3], String>, Option<Design>) {
+    match design {
+        Ok(d) => (rho, d),
+        Err(e) => (Err(format!("line {line}: {e}")), None),
+    }
+}
+
+type JsonRow = (Option<String>, [String; 3], Result<[Rational; 3], String>, Result<Option<Design>, String>);
+
+fn parse_json_line(l: &str) -> JsonRow {
+    let (id, text, rho) = parse_json_rho(l);
+    let v: Option<serde_json::Value> = serde_json::from_str(l).ok();
+    let field = |k: &str| v.as_ref().and_then(|v| v.get(k)).map(|x| length_text(x).ok_or(format!("{k} is not a number/string")));
+    let design = match (field("g").transpose(), field("h").transpose()) {
+        (Ok(g), Ok(h)) => parse_row_design(g.as_deref(), h.as_deref()),
+        (Err(e), _) | (_, Err(e)) => Err(e),
+    };
+    (id, text, rho, design)
+}
+
+fn parse_json_rho(l: &str) -> (Option<String>, [String; 3], Result<[Rational; 3], String>) {
     let empty = || [String::new(), String::new(), String::new()];
     let v: serde_json::Value = match serde_json::from_str(l) {
         Ok(v) => v,
@@ -143,8 +182,9 @@ pub fn parse_jsonl(text: &str) -> Vec<BatchPoint> {
         .filter(|(_, l)| !l.trim().is_empty())
         .enumerate()
         .map(|(row, (i, l))| {
-            let (id, rho_text, rho) = parse_json_line(l);
-            BatchPoint { row, line: i + 1, id, rho_text, rho: rho.map_err(|e| format!("line {}: {e}", i + 1)) }
+            let (id, rho_text, rho, design) = parse_json_line(l);
+            let (rho, design) = with_design(rho.map_err(|e| format!("line {}: {e}", i + 1)), design, i + 1);
+            BatchPoint { row, line: i + 1, id, rho_text, rho, design }
         })
         .collect()
 }

@@ -38,6 +38,11 @@ pub struct OmResult {
 pub struct RowRecord {
     pub row: usize,
     pub id: Option<String>,
+    /// The row's design (its g, h columns or the batch's --g/--h).
+    #[serde(default = "one")]
+    pub g: String,
+    #[serde(default = "one")]
+    pub h: String,
     pub rho: [String; 3],
     /// "certified" (every OM certified), "undecided" (some OM undecided) or "error" (bad row).
     pub status: String,
@@ -64,6 +69,13 @@ pub struct Manifest {
     /// The verified 3D decompositions (`--decomposition`) that answer points in their open cells.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub decompositions: Vec<String>,
+    /// The batch's design (--g, --h) for rows without g and h; absent for g = h = 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub design: Option<[String; 2]>,
+}
+
+fn one() -> String {
+    "1".into()
 }
 
 pub const MANIFEST_SCHEMA: &str = "rps3/batch-manifest/1";
@@ -107,15 +119,15 @@ fn csv_field(s: &str) -> String {
 }
 
 /// The summary CSV: one line per row, columns
-/// `row,id,rho1,rho2,rho3,status,` then per OM `omK_status,omK_real_solutions,omK_poses,omK_det_pos,omK_det_neg`, then `message`.
+/// `row,id,g,h,rho1,rho2,rho3,status,` then per OM `omK_status,omK_real_solutions,omK_poses,omK_det_pos,omK_det_neg`, then `message`.
 pub fn summary_csv(oms: &[u8], rows: &[RowRecord]) -> String {
-    let mut s = String::from("row,id,rho1,rho2,rho3,status");
+    let mut s = String::from("row,id,g,h,rho1,rho2,rho3,status");
     for k in oms {
         s += &format!(",om{k}_status,om{k}_real_solutions,om{k}_poses,om{k}_det_pos,om{k}_det_neg");
     }
     s += ",message\n";
     for r in rows {
-        s += &format!("{},{},{},{},{},{}", r.row, csv_field(r.id.as_deref().unwrap_or("")), csv_field(&r.rho[0]), csv_field(&r.rho[1]), csv_field(&r.rho[2]), r.status);
+        s += &format!("{},{},{},{},{},{},{},{}", r.row, csv_field(r.id.as_deref().unwrap_or("")), csv_field(&r.g), csv_field(&r.h), csv_field(&r.rho[0]), csv_field(&r.rho[1]), csv_field(&r.rho[2]), r.status);
         let mut msg = r.error.clone().unwrap_or_default();
         for k in oms {
             match r.oms.iter().find(|o| o.om == *k) {

@@ -27,6 +27,8 @@ pub struct BatchConfig {
     /// (K, N), 1 <= K <= N: rows with row % N == K - 1.
     pub shard: (usize, usize),
     pub oms: Vec<Om>,
+    /// The design of rows without g and h (`--g`, `--h`).
+    pub design: Design,
     pub certs: bool,
     /// Verified 3D decompositions (file name, certificate): a point in one of their open cells
     /// is answered from it for its mode, the others are solved. The caller verifies them.
@@ -63,20 +65,20 @@ pub fn parse_shard(s: &str) -> Result<(usize, usize), String> {
     Ok((k, n))
 }
 
-/// The two (or one) systems, built once per batch.
-fn systems(oms: &[Om]) -> Vec<DkpSystem> {
-    let design = Design::unit();
-    oms.iter().map(|om| (*crate::solve::unit_system::system(&design, *om)).clone()).collect()
+/// The two (or one) systems of the batch's design, built once per batch.
+fn systems(design: &Design, oms: &[Om]) -> Vec<DkpSystem> {
+    oms.iter().map(|om| (*crate::solve::unit_system::system(design, *om)).clone()).collect()
 }
 
-/// A verified decomposition prepared for location: (its mode, its file name, the locator).
-pub type RowLocator<'a> = (Om, String, crate::cad::locate::Locator3<'a>);
+/// A verified decomposition prepared for location: (its mode, its design, its file name, the
+/// locator).
+pub type RowLocator<'a> = (Om, Design, String, crate::cad::locate::Locator3<'a>);
 
-/// The count of `om` at `rho` from a decomposition, when the point is in one of its open cells
-/// with a count (on a section plane, a critical line, the DV or outside the box: `None`).
-fn located_count(locators: &[RowLocator], om: Om, rho: &[rug::Rational; 3]) -> Option<(usize, String)> {
+/// The count of `om` at `rho` from a decomposition of `design`, when the point is in one of its
+/// open cells with a count (on a section plane, a critical line, the DV or outside the box: `None`).
+fn located_count(locators: &[RowLocator], om: Om, design: &Design, rho: &[rug::Rational; 3]) -> Option<(usize, String)> {
     use crate::cad::locate::Location3;
-    let (_, file, loc) = locators.iter().find(|(o, _, _)| *o == om)?;
+    let (_, _, file, loc) = locators.iter().find(|(o, d, _, _)| *o == om && d == design)?;
     match loc.locate(rho).ok()?.location {
         Location3::Cell { cell, count: Some(n), .. } => Some((n, format!("from the decomposition {file}, open cell {cell}"))),
         _ => None,
@@ -91,9 +93,18 @@ pub fn solve_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool)
 /// [`solve_row`], answering from `locators` where the point is in an open cell of one.
 pub fn solve_or_locate_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], certs: bool, locators: &[RowLocator]) -> Result<RowRecord, String> {
     let t0 = Instant::now();
+    // the row's design: its own g, h or the batch's (the systems given are the batch's)
+    let batch_design = systems.first().map(|s| s.design.clone()).unwrap_or_else(Design::unit);
+    let design = p.design.clone().unwrap_or_else(|| batch_design.clone());
+    let derived: Vec<std::sync::Arc<DkpSystem>> =
+        if design != batch_design { systems.iter().map(|s| crate::solve::unit_system::system(&design, s.om)).collect() } else { Vec::new() };
+    let systems: Vec<&DkpSystem> = if derived.is_empty() { systems.iter().collect() } else { derived.iter().map(|s| s.as_ref()).collect() };
+    let (g, h) = (design.g.to_string(), design.h.to_string());
     let error_row = |e: &str| RowRecord {
         row: p.row,
         id: p.id.clone(),
+        g: g.clone(),
+        h: h.clone(),
         rho: p.rho_text.clone(),
         status: "error".into(),
         oms: Vec::new(),
@@ -106,17 +117,15 @@ pub fn solve_or_locate_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], ce
     };
     // As `rps3 solve`: lengths beyond the search's range are an input error unless two legs
     // cannot close (then every mode answers 0 poses exactly, with a reach certificate).
-    if let Some(d) = systems.first().map(|s| &s.design) {
-        if let Some(why) = crate::solve::range::out_of_range(d, rho) {
-            if crate::robot::reach::separated_legs(d, rho).is_none() {
-                return Ok(error_row(&why));
-            }
+    if let Some(why) = crate::solve::range::out_of_range(&design, rho) {
+        if crate::robot::reach::separated_legs(&design, rho).is_none() {
+            return Ok(error_row(&why));
         }
     }
     let opts = SolveOptions::default();
     let mut oms = Vec::new();
     for sys in systems {
-        if let Some((n, cell)) = located_count(locators, sys.om, rho) {
+        if let Some((n, cell)) = located_count(locators, sys.om, &design, rho) {
             oms.push(OmResult {
                 om: sys.om.number(),
                 status: "certified".into(),
@@ -164,6 +173,8 @@ pub fn solve_or_locate_row(dir: &Path, p: &BatchPoint, systems: &[DkpSystem], ce
     Ok(RowRecord {
         row: p.row,
         id: p.id.clone(),
+        g,
+        h,
         rho: p.rho_text.clone(),
         status: status.into(),
         oms,
@@ -189,9 +200,10 @@ fn prepare_dir(cfg: &BatchConfig, manifest: &Manifest) -> Result<(), String> {
             || old.oms != manifest.oms
             || old.certs != manifest.certs
             || old.decompositions != manifest.decompositions
+            || old.design != manifest.design
         {
             return Err(format!(
-                "--resume: {} was started with other settings (input, --shard, --om, --no-certs or --decomposition differ)",
+                "--resume: {} was started with other settings (input, --shard, --om, --no-certs, --decomposition, --g or --h differ)",
                 cfg.out.display()
             ));
         }
@@ -223,15 +235,19 @@ pub fn run_batch(cfg: &BatchConfig) -> Result<BatchReport, String> {
         oms: cfg.oms.iter().map(|o| o.number()).collect(),
         certs: cfg.certs,
         decompositions: cfg.decompositions.iter().map(|(f, _)| f.clone()).collect(),
+        design: (!cfg.design.is_unit()).then(|| [cfg.design.g.to_string(), cfg.design.h.to_string()]),
     };
     prepare_dir(cfg, &manifest)?;
     let mut locators: Vec<RowLocator> = Vec::new();
     for (file, c) in &cfg.decompositions {
         let om = Om::from_number(c.om).ok_or_else(|| format!("{file}: bad operation mode"))?;
-        if locators.iter().any(|(o, _, _)| *o == om) {
-            return Err(format!("--decomposition: two decompositions of OM{}", om.number()));
+        let design = crate::robot::parse_positive_rational(&c.g)
+            .and_then(|g| Design::new(g, crate::robot::parse_positive_rational(&c.h)?))
+            .map_err(|e| format!("{file}: design: {e}"))?;
+        if locators.iter().any(|(o, d, _, _)| *o == om && *d == design) {
+            return Err(format!("--decomposition: two decompositions of OM{} for g = {}, h = {}", om.number(), design.g, design.h));
         }
-        locators.push((om, file.clone(), crate::cad::locate::Locator3::new(c).map_err(|e| format!("{file}: {e}"))?));
+        locators.push((om, design, file.clone(), crate::cad::locate::Locator3::new(c).map_err(|e| format!("{file}: {e}"))?));
     }
 
     let mine: Vec<&BatchPoint> = points.iter().filter(|p| p.row % n == k - 1).collect();
@@ -245,7 +261,7 @@ pub fn run_batch(cfg: &BatchConfig) -> Result<BatchReport, String> {
     }
     let mut report = BatchReport { rows_in_shard: mine.len(), resumed: done.len(), ..Default::default() };
 
-    let systems = systems(&cfg.oms);
+    let systems = systems(&cfg.design, &cfg.oms);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(cfg.jobs)
         .build()

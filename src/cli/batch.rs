@@ -9,10 +9,13 @@ use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
 pub struct BatchArgs {
-    /// Joint positions: FILE.csv (header rho1,rho2,rho3, optional id) or FILE.jsonl
-    /// ({"rho": [r1, r2, r3]} or {"rho1": .., "rho2": .., "rho3": ..}, optional "id").
+    /// Joint positions: FILE.csv (header rho1,rho2,rho3, optional id, g, h) or FILE.jsonl
+    /// ({"rho": [r1, r2, r3]} or {"rho1": .., "rho2": .., "rho3": ..}, optional "id", "g", "h").
     #[arg(long)]
     pub input: PathBuf,
+    /// The design of rows without g and h.
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// Output folder (certs/, rows/, summary.csv, summary.jsonl, timing.csv, manifest.json).
     #[arg(long)]
     pub out: PathBuf,
@@ -75,6 +78,7 @@ pub fn run(a: &BatchArgs) -> CliResult {
         resume: a.resume,
         shard,
         oms: parse_oms(&a.om)?,
+        design: a.design.design()?,
         certs: !a.no_certs,
         decompositions,
         progress: progress.handle(),

@@ -5,17 +5,36 @@ use crate::robot::Design;
 
 #[derive(clap::Args, Debug, Clone)]
 pub struct DesignArgs {
-    /// Base circumradius g (exact, > 0).
-    #[arg(long, default_value = "1", allow_hyphen_values = true)]
-    pub g: String,
-    /// Platform circumradius h (exact, > 0).
-    #[arg(long, default_value = "1", allow_hyphen_values = true)]
-    pub h: String,
+    /// Base circumradius g (exact, > 0; e.g. 1, 3/2, 0.75); default 1.
+    #[arg(long, allow_hyphen_values = true)]
+    pub g: Option<String>,
+    /// Platform circumradius h (exact, > 0); default 1.
+    #[arg(long, allow_hyphen_values = true)]
+    pub h: Option<String>,
 }
 
 impl DesignArgs {
+    /// The design (g = h = 1 where not given).
     pub fn design(&self) -> Result<Design, CliError> {
-        super::solve::parse_design(&self.g, &self.h)
+        super::solve::parse_design(self.g.as_deref().unwrap_or("1"), self.h.as_deref().unwrap_or("1"))
+    }
+    /// The design if --g or --h was given (for commands that otherwise take it from a file).
+    pub fn given(&self) -> Result<Option<Design>, CliError> {
+        if self.g.is_none() && self.h.is_none() {
+            return Ok(None);
+        }
+        self.design().map(Some)
+    }
+}
+
+/// Refuses a stored result (a decomposition, a certificate) of another design than the one given.
+pub fn check_same_design(given: Option<&Design>, stored: &Design, what: &str) -> Result<(), CliError> {
+    match given {
+        Some(d) if d != stored => Err(CliError::usage(format!(
+            "{what} is for g = {}, h = {}, not the given g = {}, h = {}",
+            stored.g, stored.h, d.g, d.h
+        ))),
+        _ => Ok(()),
     }
 }
 

@@ -12,6 +12,9 @@ pub struct LocateArgs {
     /// Operation mode, 1 or 2.
     #[arg(long)]
     pub om: u8,
+    /// The design; with --decomposition it must be the decomposition's (default: the file's).
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// The joint position R1,R2,R3.
     #[arg(long)]
     pub rho: String,
@@ -39,10 +42,18 @@ pub fn verified_decomposition(p: &std::path::Path) -> Result<serde_json::Value, 
 pub fn run(a: &LocateArgs) -> CliResult {
     let om = super::slice::parse_om(a.om)?;
     let rho = parse_rho3(&a.rho).map_err(|e| CliError::usage(format!("--rho: {e}")))?;
+    let given = a.design.given()?;
     let doc = match &a.decomposition {
-        Some(p) => verified_decomposition(p)?,
+        Some(p) => {
+            let doc = verified_decomposition(p)?;
+            let stored = crate::verify::input::read_design(&doc).map_err(|e| CliError::usage(e.to_string()))?;
+            super::design::check_same_design(given.as_ref(), &stored, &format!("the decomposition {}", p.display()))?;
+            doc
+        }
         None => {
-            let spec = SliceSpec::rho1(om, rho[0].clone());
+            let design = given.clone().unwrap_or_else(crate::robot::Design::unit);
+            super::design::proven_dv(&design, om)?;
+            let spec = SliceSpec { design, ..SliceSpec::rho1(om, rho[0].clone()) };
             let (cad, dv) = crate::cad::slice_with_counts(&spec, 3).map_err(CliError::invalid)?;
             crate::cad::doc::slice_document(&cad, &dv, &json!([]), false)
         }
@@ -64,8 +75,11 @@ pub fn run(a: &LocateArgs) -> CliResult {
         Location::OutsideBox => (json!({"outside_box": true}), super::exit::UNDECIDED),
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&json!({"location": what, "proof": located.proof})).unwrap_or_default());
+        println!("{}", serde_json::to_string_pretty(&json!({"g": doc["g"], "h": doc["h"], "location": what, "proof": located.proof})).unwrap_or_default());
     } else {
+        if doc["g"] != "1" || doc["h"] != "1" {
+            println!("design g = {}, h = {}", doc["g"].as_str().unwrap_or("?"), doc["h"].as_str().unwrap_or("?"));
+        }
         match &located.location {
             Location::Cell { cell, count, region, .. } => {
                 let c = count.map_or("undecided".to_string(), |n| format!("{n} poses"));
@@ -96,8 +110,11 @@ fn run3(a: &LocateArgs, doc: &serde_json::Value, rho: &[rug::Rational; 3]) -> Cl
         Location3::OutsideBox => (json!({"outside_box": true}), super::exit::UNDECIDED),
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&json!({"location": what, "proof": located.proof})).unwrap_or_default());
+        println!("{}", serde_json::to_string_pretty(&json!({"g": doc["g"], "h": doc["h"], "location": what, "proof": located.proof})).unwrap_or_default());
     } else {
+        if doc["g"] != "1" || doc["h"] != "1" {
+            println!("design g = {}, h = {}", doc["g"].as_str().unwrap_or("?"), doc["h"].as_str().unwrap_or("?"));
+        }
         match &located.location {
             Location3::Cell { cell, sector, count, region, .. } => {
                 let c = count.map_or("undecided".to_string(), |n| format!("{n} poses"));

@@ -11,6 +11,9 @@ pub struct AspectsArgs {
     /// Operation mode: 1 (q1 = 0) or 2 (q4 = 0).
     #[arg(long)]
     pub om: u8,
+    /// The design (the walls of the lower bound exist for g = h = 1 only).
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
@@ -74,7 +77,8 @@ fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     }
     let p = CoverParams { max_depth: a.max_depth, chart_space, ..CoverParams::default() };
     let t0 = std::time::Instant::now();
-    let res = aspect_certificate(&Design::unit(), "1", "1", om, &p).map_err(CliError::invalid)?;
+    let design = a.design.design()?;
+    let res = aspect_certificate(&design, &design.g.to_string(), &design.h.to_string(), om, &p).map_err(CliError::invalid)?;
     let secs = t0.elapsed().as_secs_f64();
     let Some(cert) = res.certificate else {
         return Ok(report_undecided(om, &res.undecided, a.max_depth, res.leaves.iter().sum::<usize>(), secs));
@@ -120,7 +124,8 @@ fn run_certify_cube(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResul
     use crate::workspace::aspect_cover::{cube_certificate, CubeParams};
     let p = CubeParams { max_depth: a.max_depth, refine_rounds: a.refine, c_min_depth: a.c_min_depth, stray: a.stray, ..CubeParams::default() };
     let t0 = std::time::Instant::now();
-    let res = cube_certificate(&Design::unit(), "1", "1", om, &p).map_err(CliError::invalid)?;
+    let design = a.design.design()?;
+    let res = cube_certificate(&design, &design.g.to_string(), &design.h.to_string(), om, &p).map_err(CliError::invalid)?;
     let secs = t0.elapsed().as_secs_f64();
     eprintln!("OM{} (chart, cube charts): boxes examined per depth {:?}", om.number(), res.per_depth);
     let Some(cert) = res.certificate else {
@@ -183,11 +188,11 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         return Err(CliError::usage("--nz >= 1, --nq >= 2, --depth <= 6 and nz * nq^2 * 8^depth <= 4e7"));
     }
     // The upper bound: an rps3/aspects/2 certificate of this mode, checked here.
+    let design = a.design.design()?;
     let upper = match &a.upper_bound {
         None => None,
-        Some(path) => Some(checked_upper_bound(path, &Design::unit(), om)?),
+        Some(path) => Some(checked_upper_bound(path, &design, om)?),
     };
-    let design = Design::unit();
     let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq, depth: a.depth };
     let out = aspect_count(&design, om, &grid, a.rho_max, a.join, upper);
     let (neg, pos) = (out.proof.certified_classes_negative, out.proof.certified_classes_positive);
@@ -195,6 +200,9 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         println!("{}", serde_json::to_string_pretty(&out).unwrap_or_default());
     } else {
         println!("OM{}: {} certified class(es) of det A != 0 ({neg} with det A < 0, {pos} with det A > 0)", out.om, out.aspects.len());
+        if !design.is_unit() {
+            println!("design g = {}, h = {}: the walls (lower bound 4) are proven for g = h = 1 only; here the lower bound is the signs seen", design.g, design.h);
+        }
         let big = out.aspects.first().map_or(0, |a| a.certified_cells) / 50;
         let small = out.aspects.iter().filter(|s| s.certified_cells < big).count();
         for s in out.aspects.iter().filter(|s| s.certified_cells >= big) {

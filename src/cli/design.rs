@@ -16,7 +16,7 @@ pub struct DesignArgs {
 impl DesignArgs {
     /// The design (g = h = 1 where not given).
     pub fn design(&self) -> Result<Design, CliError> {
-        super::solve::parse_design(self.g.as_deref().unwrap_or("1"), self.h.as_deref().unwrap_or("1"))
+        parse_design(self.g.as_deref().unwrap_or("1"), self.h.as_deref().unwrap_or("1"))
     }
     /// The design if --g or --h was given (for commands that otherwise take it from a file).
     pub fn given(&self) -> Result<Option<Design>, CliError> {
@@ -25,6 +25,13 @@ impl DesignArgs {
         }
         self.design().map(Some)
     }
+}
+
+/// Parses g and h (exact positive rationals); a one-line usage error otherwise.
+pub fn parse_design(g: &str, h: &str) -> Result<Design, CliError> {
+    let g = crate::robot::parse_positive_rational(g).map_err(|e| CliError::usage(format!("g: {e}")))?;
+    let h = crate::robot::parse_positive_rational(h).map_err(|e| CliError::usage(format!("h: {e}")))?;
+    Design::new(g, h).map_err(CliError::usage)
 }
 
 /// Refuses a stored result (a decomposition, a certificate) of another design than the one given.

@@ -2,19 +2,15 @@
 //! determinant D) and the singularity polynomial in the paper's chart form, all derived from the
 //! geometry by `robot::dkp_system`.
 use super::{CliError, CliResult};
-use crate::robot::{self, Design, DkpSystem, Om};
+use crate::robot::{self, DkpSystem, Om};
 
 #[derive(clap::Args, Debug)]
 pub struct ModelArgs {
     /// Operation mode: 1 (q1 = 0) or 2 (q4 = 0).
     #[arg(long)]
     pub om: u8,
-    /// Circumradius of the base triangle (exact: 1, 3.24, 81/25, 1e-2); default 1.
-    #[arg(long, allow_hyphen_values = true)]
-    pub g: Option<String>,
-    /// Circumradius of the platform triangle (same syntax as --g); default 1.
-    #[arg(long, allow_hyphen_values = true)]
-    pub h: Option<String>,
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
@@ -46,13 +42,6 @@ const PARAMS: &str = "a = rho1^2, b = (rho2^2 + rho3^2)/2, c = (rho2^2 - rho3^2)
 const SIGN: &str =
     "det A of a pose = sign of det_a at the chart representative; where the chart coordinate is > 0, det A > 0 <=> singularity < 0";
 
-fn parse_radius(name: &str, v: &Option<String>) -> Result<rug::Rational, CliError> {
-    match v {
-        None => Ok(rug::Rational::from(1)),
-        Some(s) => robot::parse_positive_rational(s).map_err(|e| CliError::usage(format!("--{name}: {e}"))),
-    }
-}
-
 fn chart_text(om: Om) -> String {
     match om {
         Om::One => "q4 > 0 (q4 = 0: first nonzero of q2, q3 positive)".into(),
@@ -69,9 +58,7 @@ fn singularity_text(om: Om) -> &'static str {
 
 pub fn run(a: &ModelArgs) -> CliResult {
     let om = Om::from_number(a.om).ok_or_else(|| CliError::usage(format!("--om must be 1 or 2, got {}", a.om)))?;
-    let g = parse_radius("g", &a.g)?;
-    let h = parse_radius("h", &a.h)?;
-    let design = Design::new(g, h).map_err(CliError::usage)?;
+    let design = a.design.design()?;
     let sys = robot::dkp_system(&design, om);
     if a.json {
         println!("{}", to_json(&sys));

@@ -2,7 +2,7 @@
 //! the certified solver) or explicit projection points, inserting detours where a straight
 //! segment would meet the singularity; writes a `rps3/path/1` certificate and SVG figures.
 use super::{CliError, CliResult};
-use crate::robot::{Design, Om};
+use crate::robot::Om;
 use crate::workspace::path::{parse_waypoint, plan_path, PathError, PathOptions, PathPlan};
 use std::path::PathBuf;
 
@@ -11,6 +11,9 @@ pub struct PathArgs {
     /// Operation mode: 1 (q1 = 0) or 2 (q4 = 0).
     #[arg(long)]
     pub om: u8,
+    /// The design (named poses P1..P8 and the walls exist for g = h = 1 only).
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// Waypoints, comma separated: names P1..P8 (Table 1), `z:q2:q3` (chart coordinate
     /// +sqrt(1 - q2^2 - q3^2)), or the four unknowns `z:q2:q3:q4` (OM1) / `z:q1:q2:q3` (OM2).
     #[arg(long, allow_hyphen_values = true)]
@@ -56,6 +59,8 @@ struct WaypointJson {
 #[derive(serde::Serialize)]
 struct PathJson {
     om: u8,
+    g: String,
+    h: String,
     det_a_sign: i8,
     certified: bool,
     verifier: String,
@@ -78,7 +83,14 @@ struct SegmentJson {
 
 pub fn run(a: &PathArgs) -> CliResult {
     let om = Om::from_number(a.om).ok_or_else(|| CliError::usage("--om must be 1 or 2"))?;
+    let design = a.design.design()?;
     if a.prove_separated {
+        if !design.is_unit() {
+            return Err(CliError::undecided(format!(
+                "--prove-separated: the wall certificates are built for the paper's design g = h = 1 only; nothing is proven for g = {}, h = {}",
+                design.g, design.h
+            )));
+        }
         return run_separation(a, om);
     }
     let specs = a
@@ -102,7 +114,12 @@ pub fn run(a: &PathArgs) -> CliResult {
             .ok_or_else(|| CliError::usage("--detour-z must be lo:hi with lo < hi"))?;
         opts.roadmap.z_range = Some((lo, hi));
     }
-    let design = Design::unit();
+    if !design.is_unit() && specs.iter().any(|s| matches!(s, crate::workspace::path::WaypointSpec::Named(_))) {
+        return Err(CliError::usage(format!(
+            "P1..P8 are the paper's poses of g = h = 1 (Table 1); for g = {}, h = {} give waypoints as z:q2:q3 or the four unknowns",
+            design.g, design.h
+        )));
+    }
     let plan = match plan_path(&design, om, &specs, &opts) {
         Ok(p) => p,
         Err(PathError::Input(m)) => return Err(CliError::usage(m)),
@@ -148,6 +165,8 @@ fn report(plan: &PathPlan, cert: &crate::workspace::path::PathCertificate, summa
         .collect();
     PathJson {
         om: plan.om.number(),
+        g: plan.design.g.to_string(),
+        h: plan.design.h.to_string(),
         det_a_sign: plan.sign,
         certified: true,
         verifier: summary.to_string(),
@@ -163,6 +182,9 @@ fn report(plan: &PathPlan, cert: &crate::workspace::path::PathCertificate, summa
 
 fn print_text(r: &PathJson) {
     println!("OM{}: certified path, det A {} along every segment", r.om, if r.det_a_sign > 0 { "> 0" } else { "< 0" });
+    if r.g != "1" || r.h != "1" {
+        println!("design g = {}, h = {}", r.g, r.h);
+    }
     if let Some(rho) = &r.rho {
         println!("named waypoints: DKP solutions at rho = ({}, {}, {})", rho[0], rho[1], rho[2]);
     }

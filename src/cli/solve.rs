@@ -1,6 +1,6 @@
 //! `rps3 solve`: certified direct kinematics at one joint position.
 use super::{exit, CliError, CliResult};
-use crate::robot::{parse_positive_rational, Design, Om};
+use crate::robot::{parse_positive_rational, Om};
 use crate::solve::{solve_om, OmOutcome, SolveOptions, Status};
 use rug::Rational;
 use serde_json::{json, Value};
@@ -14,12 +14,8 @@ pub struct SolveArgs {
     /// Operation mode: 1, 2 or both.
     #[arg(long, default_value = "both")]
     pub om: String,
-    /// Base circumradius g (exact, > 0).
-    #[arg(long, default_value = "1", allow_hyphen_values = true)]
-    pub g: String,
-    /// Platform circumradius h (exact, > 0).
-    #[arg(long, default_value = "1", allow_hyphen_values = true)]
-    pub h: String,
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
@@ -55,12 +51,7 @@ pub fn parse_oms(s: &str) -> Result<Vec<Om>, CliError> {
     }
 }
 
-/// Parses g and h.
-pub fn parse_design(g: &str, h: &str) -> Result<Design, CliError> {
-    let g = parse_positive_rational(g).map_err(|e| CliError::usage(format!("g: {e}")))?;
-    let h = parse_positive_rational(h).map_err(|e| CliError::usage(format!("h: {e}")))?;
-    Design::new(g, h).map_err(CliError::usage)
-}
+pub use super::design::parse_design;
 
 fn cert_path(base: &std::path::Path, om: Om, both: bool) -> PathBuf {
     if !both {
@@ -107,7 +98,7 @@ pub fn outcome_json(o: &OmOutcome) -> Value {
 pub fn run(a: &SolveArgs) -> CliResult {
     let rho = parse_rho(&a.rho)?;
     let oms = parse_oms(&a.om)?;
-    let design = parse_design(&a.g, &a.h)?;
+    let design = a.design.design()?;
     if let Some(why) = crate::solve::range::out_of_range(&design, &rho) {
         if crate::robot::reach::separated_legs(&design, &rho).is_none() {
             return Err(CliError::usage(why));

@@ -2,8 +2,8 @@
 //! singularity curve D = 0, characteristic curves DV(rho^2(pose)) = 0, and the certified DKP count
 //! of each region (grid plus certified counts; see `workspace::slice` for what is certified).
 use super::{CliError, CliResult};
-use crate::robot::{dkp_system, Design, Om};
-use crate::workspace::slice::workspace_slice;
+use crate::robot::{dkp_system, Om};
+use crate::workspace::slice::workspace_slice_with;
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
@@ -11,6 +11,8 @@ pub struct WorkspaceSliceArgs {
     /// Operation mode: 1 (q1 = 0) or 2 (q4 = 0).
     #[arg(long)]
     pub om: u8,
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
     /// The fixed height z of the slice.
     #[arg(long, default_value = "3", allow_hyphen_values = true)]
     pub z: String,
@@ -28,6 +30,8 @@ pub struct WorkspaceSliceArgs {
 #[derive(serde::Serialize)]
 struct SliceJson<'a> {
     om: u8,
+    g: String,
+    h: String,
     z: f64,
     grid: usize,
     regions: &'a [crate::workspace::slice::BasicRegion],
@@ -42,8 +46,10 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
     if !(8..=1000).contains(&a.n) {
         return Err(CliError::usage("--n must be in [8, 1000]"));
     }
-    let sys = dkp_system(&Design::unit(), om);
-    let s = workspace_slice(&sys, z, a.n, (a.n * a.n) / 2000 + 3);
+    let design = a.design.design()?;
+    let proven = super::design::proven_dv(&design, om)?;
+    let sys = dkp_system(&design, om);
+    let s = workspace_slice_with(&sys, &proven.dv.poly, z, a.n, (a.n * a.n) / 2000 + 3);
     if let Some(p) = &a.plot {
         crate::workspace::plot::plot_slice(&s, p).map_err(CliError::usage)?;
     }
@@ -51,6 +57,8 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
     if a.json {
         let j = SliceJson {
             om: s.om,
+            g: design.g.to_string(),
+            h: design.h.to_string(),
             z: s.z,
             grid: s.n,
             regions: &s.regions,
@@ -61,6 +69,9 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
         println!("{}", serde_json::to_string_pretty(&j).unwrap_or_default());
     } else {
         println!("OM{} slice z = {}: {} regions on a {}x{} grid", s.om, s.z, s.regions.len(), s.n, s.n);
+        if !design.is_unit() {
+            println!("{}", super::design::design_line(&design, Some(&proven)));
+        }
         let tiny = s.regions.iter().filter(|r| r.dkp_poses.is_none()).count();
         for r in s.regions.iter().filter(|r| r.dkp_poses.is_some()) {
             println!(

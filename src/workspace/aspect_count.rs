@@ -75,6 +75,8 @@ pub struct NamedJson {
 #[derive(serde::Serialize)]
 pub struct AspectsJson {
     pub om: u8,
+    pub g: String,
+    pub h: String,
     pub aspects: Vec<AspectJson>,
     pub named_poses: Vec<NamedJson>,
     pub proof: Proof,
@@ -99,7 +101,8 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
         Om::One => (crate::workspace::separation::om1_p1_p4_certificate(), ["P1", "P4"]),
         Om::Two => (crate::workspace::separation::om2_p5_p8_certificate(), ["P5", "P8"]),
     };
-    let separation = cert.ok().and_then(|c| crate::verify::path::verify(&c).ok());
+    // The walls are certificates of the paper's design: for another design no wall is claimed.
+    let separation = if design.is_unit() { cert.ok().and_then(|c| crate::verify::path::verify(&c).ok()) } else { None };
     let mirror = |p: [f64; 3]| if om == Om::One { [-p[0], -p[1], p[2]] } else { [-p[0], p[1], -p[2]] };
     let mut witnesses = Vec::new();
     if separation.is_some() {
@@ -178,11 +181,11 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
     };
     let named_poses = crate::workspace::named::TABLE1
         .iter()
-        .filter(|p| p.om == om)
+        .filter(|p| p.om == om && design.is_unit()) // Table 1 is the paper's robot's
         .map(|p| {
             let proj = crate::workspace::lift::project(om, &p.unknowns);
             NamedJson { name: p.name, proj, aspect: cover.locate(&proj) }
         })
         .collect();
-    AspectsJson { om: om.number(), aspects, named_poses, proof }
+    AspectsJson { om: om.number(), g: design.g.to_string(), h: design.h.to_string(), aspects, named_poses, proof }
 }

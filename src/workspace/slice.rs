@@ -72,10 +72,16 @@ pub struct WorkspaceSlice {
 
 /// Computes the slice on an n x n grid of the square [-1, 1]^2 (points in the open disk only);
 /// regions smaller than `min_points` grid points are not solved (reported with no count).
+/// The unit robot's DV; [`workspace_slice_with`] for any design.
 pub fn workspace_slice(sys: &DkpSystem, z: f64, n: usize, min_points: usize) -> WorkspaceSlice {
+    workspace_slice_with(sys, &dv_polynomial(sys.om), z, n, min_points)
+}
+
+/// [`workspace_slice`] with the DV P(u1, u2, u3) of the system's design (`cad::dvcache::proven_dv`).
+pub fn workspace_slice_with(sys: &DkpSystem, dv: &MPoly, z: f64, n: usize, min_points: usize) -> WorkspaceSlice {
     let om = sys.om;
     let det = DetA::new(sys);
-    let dv = CompiledPoly::<F64I>::new(&dv_polynomial(om), &());
+    let dv = CompiledPoly::<F64I>::new(dv, &());
     let q = |j: usize| -1.0 + 2.0 * (j as f64 + 0.5) / n as f64;
     let mut pts = Vec::with_capacity(n * n);
     for j in 0..n {

@@ -28,12 +28,16 @@ pub struct DemoArgs {
     /// No progress lines (they are never drawn when stderr is not a terminal).
     #[arg(long, short)]
     pub quiet: bool,
+    /// The design (default the paper's g = h = 1; another gets the same report, without the
+    /// paper's printed numbers, which are for g = h = 1).
+    #[command(flatten)]
+    pub design: super::design::DesignArgs,
 }
 
 /// The demo into `out`, its sections shown as progress steps.
-fn demo_into(out: &std::path::Path, quiet: bool) -> Result<crate::report::DemoReport, String> {
+fn demo_into(out: &std::path::Path, design: &crate::robot::Design, quiet: bool) -> Result<crate::report::DemoReport, String> {
     let progress = Progress::spinner(quiet);
-    run_demo_with(out, &mut |k, title| progress.step(format!("[{k}/{SECTIONS}] {title}")))
+    run_demo_with(out, design, &mut |k, title| progress.step(format!("[{k}/{SECTIONS}] {title}")))
 }
 
 fn check(a: &DemoArgs) -> CliResult {
@@ -41,7 +45,7 @@ fn check(a: &DemoArgs) -> CliResult {
         return Err(CliError::usage(format!("--check: no report.md in {}", a.out.display())));
     }
     let tmp = std::env::temp_dir().join(format!("rps3-demo-check-{}", std::process::id()));
-    let r = demo_into(&tmp, a.quiet).map_err(CliError::usage);
+    let r = demo_into(&tmp, &a.design.design()?, a.quiet).map_err(CliError::usage);
     let d = r.and_then(|r| Ok((r.all_certificates_valid(), crate::report::compare_reports(&a.out, &tmp).map_err(CliError::usage)?)));
     let _ = std::fs::remove_dir_all(&tmp);
     let (fresh_valid, d) = d?;
@@ -63,12 +67,14 @@ pub fn run(a: &DemoArgs) -> CliResult {
     if a.check {
         return check(a);
     }
-    let r = demo_into(&a.out, a.quiet).map_err(CliError::usage)?;
-    say!("rps3 demo: the 3-RPS paper on g = h = 1, {:.1} s", r.seconds);
+    let design = a.design.design()?;
+    let r = demo_into(&a.out, &design, a.quiet).map_err(CliError::usage)?;
+    say!("rps3 demo: the 3-RPS paper on g = {}, h = {}, {:.1} s", design.g, design.h, r.seconds);
     for (i, s) in r.sections.iter().enumerate() {
         let tag = match &s.state {
             SectionState::Built => "ok",
             SectionState::NotBuilt(_) => "NOT BUILT YET",
+            SectionState::NotForDesign(_) => "not for this design",
             SectionState::Failed(_) => "FAILED",
         };
         say!("{:>2}. [{tag}] {} ({:.1} s): {}", i + 1, s.title, s.seconds, s.summary);

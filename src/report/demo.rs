@@ -1,5 +1,6 @@
-//! `rps3 demo`: the paper end to end on g = h = 1, with whatever the engine has, into a folder
-//! with `report.md`, SVG figures and every certificate (re-verified by `crate::verify`).
+//! `rps3 demo`: the paper end to end on g = h = 1 (or the same report for another design
+//! `--g --h`, where the paper has no printed reference), with whatever the engine has, into a
+//! folder with `report.md`, SVG figures and every certificate (re-verified by `crate::verify`).
 //!
 //! Each part is a [`Section`]: built (with its Markdown), not built yet (said plainly), or failed
 //! (the error). The certified-numbers table sits between the markers [`NUMBERS_BEGIN`] and
@@ -20,6 +21,8 @@ pub const NUMBERS_END: &str = "<!-- certified-numbers:end -->";
 pub enum SectionState {
     Built,
     NotBuilt(String),
+    /// A part of the paper that is about its own design (named poses, walls): not for another.
+    NotForDesign(String),
     Failed(String),
 }
 
@@ -44,6 +47,8 @@ pub struct CertCheck {
 #[derive(Clone, Debug)]
 pub struct DemoReport {
     pub out: PathBuf,
+    /// The robot the report is about (g = h = 1: the paper's).
+    pub design: Design,
     pub sections: Vec<Section>,
     pub certs: Vec<CertCheck>,
     pub seconds: f64,
@@ -69,6 +74,17 @@ fn section(title: &str, t0: Instant, r: Result<(String, String), String>) -> Sec
     }
 }
 
+/// A part that exists for the paper's design only, with why and what to run instead.
+fn not_for_design(title: &str, why: &str) -> Section {
+    Section {
+        title: title.into(),
+        state: SectionState::NotForDesign(why.into()),
+        markdown: format!("**Not for this design:** {why}\n"),
+        summary: format!("not for this design ({why})"),
+        seconds: 0.0,
+    }
+}
+
 #[allow(dead_code)] // for a part of the paper the engine does not build (none at present)
 fn not_built(title: &str, what: &str) -> Section {
     Section {
@@ -90,11 +106,11 @@ fn verify_rel(out: &Path, rel: &str, certs: &mut Vec<CertCheck>) -> String {
     line
 }
 
-fn model_section() -> Result<(String, String), String> {
-    let mut md = String::new();
+fn model_section(design: &Design) -> Result<(String, String), String> {
+    let mut md = format!("Design: base circumradius g = {}, platform circumradius h = {} (h/g = {}).\n\n", design.g, design.h, design.ratio());
     let mut summary = Vec::new();
     for om in Om::ALL {
-        let sys = dkp_system(&Design::unit(), om);
+        let sys = dkp_system(design, om);
         let names = sys.names();
         md += &format!("**{om}** ({} = 0), unknowns ({}):\n\n```text\n", if om == Om::One { "q1" } else { "q4" }, names.join(", "));
         for (i, (p, r)) in sys.equations().iter().zip(["a", "b", "c", "0"]).enumerate() {
@@ -146,11 +162,41 @@ fn table1_section(out: &Path, certs: &mut Vec<CertCheck>) -> Result<(String, Str
     Ok((md, summary, t))
 }
 
-fn singularity_section(out: &Path, t1: &[Table1Om]) -> Result<(String, String), String> {
+/// For a design other than the paper's: Table 1's two joint positions solved for it (certified
+/// counts and certificates; the paper prints no poses for this design, so nothing is compared).
+fn table1_design_section(design: &Design, out: &Path, certs: &mut Vec<CertCheck>) -> Result<(String, String), String> {
+    let mut md = format!(
+        "**No printed reference**: Table 1 of the paper is for g = h = 1. Here its two joint positions are solved for g = {}, h = {} (certified counts, certificates re-checked; nothing to compare with).\n\n| OM | rho | status | poses | det A > 0 | det A < 0 |\n|---|---|---|---|---|---|\n",
+        design.g, design.h
+    );
+    let mut lines = Vec::new();
+    let mut summary = Vec::new();
+    for p in super::table1::printed_table1()? {
+        let o = crate::solve::solve_om(design, p.om, &p.rho, &crate::solve::SolveOptions::default());
+        let status = match &o.status {
+            crate::solve::Status::Certified => "certified".to_string(),
+            crate::solve::Status::Undecided { reason } => format!("undecided: {reason}"),
+        };
+        let pos = o.poses.iter().filter(|q| q.det_a_sign == Some(1)).count();
+        let neg = o.poses.iter().filter(|q| q.det_a_sign == Some(-1)).count();
+        md += &format!("| {} | ({}) | {status} | {} | {pos} | {neg} |\n", p.om, p.rho_text.join(", "), o.real_solutions / 2);
+        summary.push(format!("{} at ({}): {} poses ({status})", p.om, p.rho_text.join(", "), o.real_solutions / 2));
+        if let Some(c) = &o.certificate {
+            let rel = format!("certs/table1_om{}.json", p.om.number());
+            crate::cert::write_json_atomic(&out.join(&rel), c)?;
+            lines.push(format!("- {}\n", verify_rel(out, &rel, certs)));
+        }
+    }
+    md += "\nCertificates:\n\n";
+    md += &lines.concat();
+    Ok((md, summary.join("; ")))
+}
+
+fn singularity_section(design: &Design, out: &Path, t1: &[Table1Om]) -> Result<(String, String), String> {
     let mut md = String::from("Curves D = 0 at z = 3 in the plane (q2, q3), chart coordinate from N. **Plots**: D sampled on a 240 x 240 grid, curve by marching squares (the node signs carry a rigorous f64 error bound; the curve between nodes is not certified). Dots: the Table 1 poses with z close to 3, at their certified (q2, q3).\n\n");
     let mut summary = Vec::new();
     for om in Om::ALL {
-        let sys = dkp_system(&Design::unit(), om);
+        let sys = dkp_system(design, om);
         let c = singularity_curves(&sys, 3.0, 240);
         let marks: Vec<(String, f64, f64)> = t1
             .iter()
@@ -178,16 +224,17 @@ fn singularity_section(out: &Path, t1: &[Table1Om]) -> Result<(String, String), 
 
 /// f64 value of an integer polynomial at a point (for plots only).
 /// DV, its slice rho1 = 3, the cusps (elim) and the slice CAD with certified counts (cad).
-fn slice_section(out: &Path) -> Result<(String, String), String> {
+fn slice_section(design: &Design, out: &Path) -> Result<(String, String), String> {
     use crate::elim::cusps::{singular_points, sqrt_box, SingularKind};
-    use crate::elim::slice::slice_rho1;
     let three = Rational::from(3);
     let mut md = String::new();
     let mut summary = Vec::new();
     for om in Om::ALL {
-        let dv = crate::elim::discriminant_variety(om)?;
-        let s = slice_rho1(&dv, &three);
-        let pts = singular_points(&s.poly, 40);
+        // the DV of the design, proven (committed for g = h = 1, proven in this run otherwise)
+        let proven = crate::cad::dvcache::proven_dv(design, om).map_err(|e| format!("{om}: {e}; nothing is claimed for this design"))?;
+        let dv = &proven.dv;
+        let s_poly = crate::cad::dvcache::slice_poly(dv, 0, &three);
+        let pts = singular_points(&s_poly, 40);
         let mut cusps = Vec::new();
         let mut undecided = 0;
         md += &format!(
@@ -195,7 +242,7 @@ fn slice_section(out: &Path) -> Result<(String, String), String> {
             dv.poly.num_terms(),
             dv.poly.degree().unwrap_or(0),
             dv.factors.len(),
-            s.poly.num_terms()
+            s_poly.num_terms()
         );
         for p in &pts {
             match p.kind {
@@ -213,10 +260,10 @@ fn slice_section(out: &Path) -> Result<(String, String), String> {
             md += &format!("- {undecided} singular point(s) whose kind was not decided\n");
         }
         // The CAD of the slice with a certified count per cell.
-        let sys = dkp_system(&Design::unit(), om);
-        let spec = crate::cad::SliceSpec::rho1(om, three.clone());
+        let sys = dkp_system(design, om);
+        let spec = crate::cad::SliceSpec { design: design.clone(), ..crate::cad::SliceSpec::rho1(om, three.clone()) };
         let file = format!("slice_rho1_3_om{}.svg", om.number());
-        let cad_line = match crate::cad::decompose(&spec, &s.poly) {
+        let cad_line = match crate::cad::decompose(&spec, &s_poly) {
             Ok(mut cad) => {
                 cad.count(&sys, &crate::solve::SolveOptions::default(), 3);
                 let und = cad.undecided().len();
@@ -248,12 +295,12 @@ fn slice_section(out: &Path) -> Result<(String, String), String> {
 /// z-slices drawn per OM in the aspects figure.
 const ASPECT_SLICES: usize = 8;
 
-fn aspects_section(out: &Path) -> Result<(String, String), String> {
+fn aspects_section(design: &Design, out: &Path) -> Result<(String, String), String> {
     use crate::workspace::aspects::{aspect_cover, AspectGrid};
     let mut md = String::new();
     let mut summary = Vec::new();
     for om in Om::ALL {
-        let sys = dkp_system(&Design::unit(), om);
+        let sys = dkp_system(design, om);
         // The default grid of the aspects module (rho_i <= 6, so |z| <= 7).
         // depth 1 keeps the demo within a minute; `rps3 aspects` refines further.
         let grid = AspectGrid { depth: 1, ..AspectGrid::default() };
@@ -266,6 +313,11 @@ fn aspects_section(out: &Path) -> Result<(String, String), String> {
         let file = format!("aspects_om{}.svg", om.number());
         super::aspects_plot::plot_aspect_slices_svg(&out.join(&file), om, &c, ASPECT_SLICES)?;
         md += &format!("![{om}: aspects, {ASPECT_SLICES} slices z = const of the certified cover]({file})\n\n");
+        if !design.is_unit() {
+            md += &format!("**{om}, beyond the grid**: the wall and chart certificates are built for g = h = 1 only; for this design nothing beyond the grid's lower bound ({signs}) is proven.\n\n");
+            summary.push(format!("{om}: at least {signs} aspects (grid; walls for g = h = 1 only), figure {file}"));
+            continue;
+        }
         // The wall certificate of the mode (produced and checked here; a few seconds) and the
         // committed chart certificate's upper bound (checked by the tests and `rps3 aspects
         // --upper-bound`; up to a minute, so not re-run here).
@@ -296,14 +348,15 @@ fn aspects_section(out: &Path) -> Result<(String, String), String> {
     Ok((md, summary.join("; ")))
 }
 
-fn basic_regions_section(out: &Path) -> Result<(String, String), String> {
-    use crate::workspace::slice::workspace_slice;
+fn basic_regions_section(design: &Design, out: &Path) -> Result<(String, String), String> {
+    use crate::workspace::slice::workspace_slice_with;
     let mut md = String::from("The slice z = 3 of the workspace (chart coordinate from N) cut by det A = 0 and by the characteristic surfaces (preimages of the DV), as computed by `rps3 workspace-slice` (grid signs of D and of the DV; a certified DKP count at one sample per region).\n\n");
     let mut summary = Vec::new();
     for om in Om::ALL {
-        let sys = dkp_system(&Design::unit(), om);
+        let sys = dkp_system(design, om);
         let n = 160;
-        let s = workspace_slice(&sys, 3.0, n, n * n / 2000 + 3);
+        let dv = crate::cad::dvcache::proven_dv(design, om).map_err(|e| format!("{om}: {e}"))?;
+        let s = workspace_slice_with(&sys, &dv.dv.poly, 3.0, n, n * n / 2000 + 3);
         let file = format!("workspace_z3_om{}.svg", om.number());
         crate::workspace::plot::plot_slice(&s, &out.join(&file))?;
         let mut by = std::collections::BTreeMap::new();
@@ -422,12 +475,12 @@ pub const SECTIONS: usize = 8;
 
 /// Runs the demo into `out` (created if needed).
 pub fn run_demo(out: &Path) -> Result<DemoReport, String> {
-    run_demo_with(out, &mut |_, _| {})
+    run_demo_with(out, &Design::unit(), &mut |_, _| {})
 }
 
 /// [`run_demo`], calling `on_section(k, title)` as section k (1-based, of [`SECTIONS`]) starts
 /// (the CLI shows it as progress).
-pub fn run_demo_with(out: &Path, on_section: &mut dyn FnMut(usize, &str)) -> Result<DemoReport, String> {
+pub fn run_demo_with(out: &Path, design: &Design, on_section: &mut dyn FnMut(usize, &str)) -> Result<DemoReport, String> {
     let t_all = Instant::now();
     std::fs::create_dir_all(out.join("certs")).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let mut certs = Vec::new();
@@ -440,49 +493,66 @@ pub fn run_demo_with(out: &Path, on_section: &mut dyn FnMut(usize, &str)) -> Res
     };
 
     let (title, t) = begin("The model and S_OM (crate::robot)");
-    sections.push(section(title, t, model_section()));
+    sections.push(section(title, t, model_section(design)));
 
     let (title, t) = begin("Table 1 with certificates (crate::solve, crate::verify)");
-    let (t1_section, t1) = match table1_section(out, &mut certs) {
-        Ok((md, s, t1)) => (section(title, t, Ok((md, s))), t1),
-        Err(e) => (section(title, t, Err(e)), Vec::new()),
+    let (t1_section, t1) = if !design.is_unit() {
+        (section(title, t, table1_design_section(design, out, &mut certs)), Vec::new())
+    } else {
+        match table1_section(out, &mut certs) {
+            Ok((md, s, t1)) => (section(title, t, Ok((md, s))), t1),
+            Err(e) => (section(title, t, Err(e)), Vec::new()),
+        }
     };
     sections.push(t1_section);
 
     let (title, t) = begin("Singularity curves at z = 3");
-    sections.push(section(title, t, singularity_section(out, &t1)));
+    sections.push(section(title, t, singularity_section(design, out, &t1)));
 
     let (title, t) = begin("Joint-space slice rho1 = 3: DV, cusps, CAD (crate::elim, crate::cad)");
-    sections.push(section(title, t, slice_section(out)));
+    sections.push(section(title, t, slice_section(design, out)));
 
     let (title, t) = begin("Aspects (crate::workspace::aspects)");
-    sections.push(section(title, t, aspects_section(out)));
+    sections.push(section(title, t, aspects_section(design, out)));
 
     let (title, t) = begin("Basic regions of the workspace slice z = 3 (crate::workspace::slice)");
-    sections.push(section(title, t, basic_regions_section(out)));
+    sections.push(section(title, t, basic_regions_section(design, out)));
 
     let (title, t) = begin("Non-singular assembly-mode changing trajectories (crate::workspace::path)");
     let mut planned = Vec::new();
-    sections.push(section(title, t, paths_section(out, &mut certs, &mut planned)));
+    if design.is_unit() {
+        sections.push(section(title, t, paths_section(out, &mut certs, &mut planned)));
+    } else {
+        sections.push(not_for_design(title, "the cycles P1 -> P2 -> P3 -> P1 and P5 -> P6 -> P7 -> P5 join the paper's named poses of g = h = 1; for another design `rps3 path --g G --h H --via z:q2:q3,...` certifies a given trajectory"));
+    }
 
     let (title, t) = begin("The trajectories in joint space with the cusp curves (the paper's last figure)");
-    sections.push(section(title, t, cusp_curves_section(out, &planned)));
+    if design.is_unit() {
+        sections.push(section(title, t, cusp_curves_section(out, &planned)));
+    } else {
+        sections.push(not_for_design(title, "drawn around the cycles of section 7, which exist for g = h = 1 only; `rps3 cusps --curve --g G --h H` prints this design's cusp curves"));
+    }
     debug_assert_eq!(sections.len(), SECTIONS);
 
-    let report = DemoReport { out: out.to_path_buf(), sections, certs, seconds: t_all.elapsed().as_secs_f64() };
+    let report = DemoReport { out: out.to_path_buf(), design: design.clone(), sections, certs, seconds: t_all.elapsed().as_secs_f64() };
     crate::cert::write_text_atomic(&out.join("report.md"), &markdown(&report))?;
     Ok(report)
 }
 
 /// The whole report.md.
 pub fn markdown(r: &DemoReport) -> String {
-    let mut s = String::from("# rps3 demo: the 3-RPS paper reproduced (g = h = 1)\n\n");
+    let mut s = if r.design.is_unit() {
+        String::from("# rps3 demo: the 3-RPS paper reproduced (g = h = 1)\n\n")
+    } else {
+        format!("# rps3 demo: the 3-RPS paper's computations for the design g = {}, h = {}\n\nThe paper is about g = h = 1: its printed numbers do not apply to this design, and no section compares with them.\n\n", r.design.g, r.design.h)
+    };
     s += "Generated by `cargo run --release -- demo` (`rps3 demo --out DIR`). Every count below is certified by interval branch and bound with Krawczyk boxes, and every certificate is re-checked by the independent verifier (`rps3 verify FILE`). Figures are plots unless their caption says otherwise.\n\n";
     s += "## Contents\n\n";
     for (i, sec) in r.sections.iter().enumerate() {
         let state = match &sec.state {
             SectionState::Built => "built".to_string(),
             SectionState::NotBuilt(_) => "**not built yet**".to_string(),
+            SectionState::NotForDesign(_) => "not for this design".to_string(),
             SectionState::Failed(_) => "**failed**".to_string(),
         };
         s += &format!("{}. {} ({state})\n", i + 1, sec.title);

@@ -40,9 +40,9 @@ fn compressed_copy_verifies_with_the_same_claim() {
 #[test]
 fn bombs_truncated_streams_and_binary_are_refused() {
     let dir = tempfile::tempdir().unwrap();
-    // 65 MiB of spaces compress to ~65 KB: refused after decompressing no more than the limit
+    // 257 MiB of spaces compress to ~250 KB: refused after decompressing no more than the limit
     let bomb = dir.path().join("bomb.json.gz");
-    std::fs::write(&bomb, gzip(&vec![b' '; (65 << 20) as usize])).unwrap();
+    std::fs::write(&bomb, gzip(&vec![b' '; (257 << 20) as usize])).unwrap();
     malformed(verify_file(&bomb), "once decompressed");
     let text = std::fs::read(committed("dv_om2.json")).unwrap();
     let mut z = gzip(&text);

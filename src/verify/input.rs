@@ -15,6 +15,9 @@ use std::fmt;
 
 /// Largest certificate file read (bytes). The largest committed certificate is far below it.
 pub const MAX_FILE_BYTES: u64 = 64 << 20;
+/// Longest certificate text once a gzip file is decompressed (bytes): 3D decompositions of
+/// other designs reach 157 MB of JSON (OM2, h/g = 3; about 2 GB of memory while checked).
+pub const MAX_TEXT_BYTES: u64 = 256 << 20;
 /// Longest run of decimal digits in any string of a certificate (numbers, polynomial
 /// coefficients, tree tokens). The committed certificates use at most 107 (a DV coefficient).
 pub const MAX_DIGITS: usize = 400;
@@ -157,7 +160,7 @@ pub fn check_limits(v: &Value) -> Result<(), VerifyError> {
 }
 
 /// Reads and strictly parses a certificate file (plain or gzip-compressed JSON), refusing files
-/// above [`MAX_FILE_BYTES`] (before and after decompression).
+/// above [`MAX_FILE_BYTES`] on disk or above [`MAX_TEXT_BYTES`] once decompressed.
 pub fn read_certificate(path: &std::path::Path) -> Result<Value, VerifyError> {
     let mal = |m: String| VerifyError::Malformed(m);
     let meta = std::fs::metadata(path).map_err(|e| mal(format!("cannot read {}: {e}", path.display())))?;
@@ -174,11 +177,11 @@ pub fn read_certificate(path: &std::path::Path) -> Result<Value, VerifyError> {
         use std::io::Read;
         let mut out = Vec::new();
         flate2::read::GzDecoder::new(&bytes[..])
-            .take(MAX_FILE_BYTES + 1)
+            .take(MAX_TEXT_BYTES + 1)
             .read_to_end(&mut out)
             .map_err(|e| mal(format!("{}: not a readable gzip file: {e}", path.display())))?;
-        if out.len() as u64 > MAX_FILE_BYTES {
-            return Err(mal(format!("{}: more than {MAX_FILE_BYTES} bytes once decompressed, above the limit per certificate", path.display())));
+        if out.len() as u64 > MAX_TEXT_BYTES {
+            return Err(mal(format!("{}: more than {MAX_TEXT_BYTES} bytes once decompressed, above the limit per certificate", path.display())));
         }
         String::from_utf8(out).map_err(|_| mal(format!("{}: the decompressed text is not UTF-8", path.display())))?
     } else {

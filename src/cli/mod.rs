@@ -27,6 +27,7 @@ pub mod demo;
 pub mod batch;
 pub mod merge;
 pub mod bench;
+pub mod design_scan;
 pub mod progress;
 
 /// Exit codes, one place.
@@ -99,6 +100,8 @@ pub enum Command {
     Merge(merge::MergeArgs),
     /// Time the engine on fixed inputs.
     Bench(bench::BenchArgs),
+    /// How the DV, the pose counts and the cusps change with the design h/g (proven parts said).
+    DesignScan(design_scan::DesignScanArgs),
 }
 
 /// Parses the process arguments, runs the command, prints a one-line error if any, and returns
@@ -132,6 +135,7 @@ pub fn main() -> i32 {
         Command::Batch(a) => batch::run(a),
         Command::Merge(a) => merge::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::DesignScan(a) => design_scan::run(a),
     };
     match result {
         Ok(code) => code,

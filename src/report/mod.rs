@@ -6,12 +6,14 @@
 //! - [`aspects_plot`]: the aspects as a stack of slices z = const of the certified cover;
 //! - [`cusp_curves`]: the trajectories' joint-space loops with the cusp curves they go around;
 //! - [`demo`]: the sections, the report folder, `report.md`;
+//! - [`design_scan`]: the DV, counts and cusps across designs h/g (`rps3 design-scan`);
 //! - [`check`]: whether a committed report folder is what the current code makes.
 
 pub mod aspects_plot;
 pub mod check;
 pub mod cusp_curves;
 pub mod demo;
+pub mod design_scan;
 pub mod singularity;
 pub mod table1;
 

@@ -157,3 +157,44 @@ pub fn interval_kernel(data: &[u8]) {
         );
     }
 }
+
+/// The certificate kinds with their own fuzz target: the checker of that kind is called on any
+/// JSON (the schema string need not match), so the fuzzer explores one kind's reader and proof
+/// steps from that kind's seeds instead of the dispatch.
+#[derive(Clone, Copy, Debug)]
+pub enum Kind {
+    Dkp,
+    Reach,
+    Dv,
+    Slice,
+    Cad3,
+    Path,
+    Wall,
+    Aspects,
+}
+
+/// Any bytes: if they are JSON, the checker of `kind` answers Ok or Err, never panics; and an
+/// accepted certificate is accepted by the dispatching `verify_value` with the same summary
+/// (the kind's checker accepts nothing that `rps3 verify` would refuse).
+pub fn verify_kind_bytes(kind: Kind, data: &[u8]) {
+    if data.len() > 1 << 20 {
+        return;
+    }
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(v) = rps3::verify::input::parse_strict(text) else { return };
+    use rps3::verify::*;
+    let r = match kind {
+        Kind::Dkp => verify_dkp(&v),
+        Kind::Reach => range::verify(&v),
+        Kind::Dv => dv::verify(&v),
+        Kind::Slice => cad::verify(&v),
+        Kind::Cad3 => cad3::verify(&v),
+        Kind::Path => path::verify(&v),
+        Kind::Wall => path::verify_separation(&v),
+        Kind::Aspects => aspects::verify(&v),
+    };
+    if let Ok(summary) = r {
+        let again = verify_value(&v).unwrap_or_else(|e| panic!("{kind:?} checker accepted what verify_value refuses: {e}"));
+        assert_eq!(again, summary, "{kind:?}: the same certificate, two summaries");
+    }
+}

@@ -2,28 +2,36 @@
 # Runs every fuzz target for a bounded time: fuzz/run.sh [SECONDS_PER_TARGET] [TARGET...]
 # Uses `cargo fuzz` when installed (cargo install cargo-fuzz); otherwise builds the same
 # libFuzzer binaries directly with the nightly toolchain and the sanitizer-coverage flags
-# cargo-fuzz would pass (no address sanitizer). Crashes land in fuzz/artifacts/<target>/.
+# cargo-fuzz would pass. ASAN=1 adds AddressSanitizer (-Zsanitizer=address; its own target
+# folder). Crashes land in fuzz/artifacts/<target>/.
 # Prints, per target, the seconds run and libFuzzer's execution count.
 set -u
 cd "$(dirname "$0")"
 SECS=${1:-60}
 shift || true
-TARGETS=${*:-verify_certificate poly_parse rho_parse interval_kernel}
-export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-/tmp/target-trust-fuzz}
+TARGETS=${*:-verify_certificate verify_dkp verify_reach verify_dv verify_slice verify_cad3 verify_path verify_wall verify_aspects poly_parse rho_parse interval_kernel}
+ASAN=${ASAN:-0}
+if [ "$ASAN" = 1 ]; then
+  export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-/tmp/target-trust-fuzz-asan}
+else
+  export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-/tmp/target-trust-fuzz}
+fi
 TRIPLE=x86_64-unknown-linux-gnu
 if cargo fuzz --version >/dev/null 2>&1; then
   MODE=cargo-fuzz
-  cargo +nightly fuzz build --sanitizer none -O $TARGETS || exit 2
+  if [ "$ASAN" = 1 ]; then SAN=address; else SAN=none; fi
+  for t in $TARGETS; do cargo +nightly fuzz build --sanitizer $SAN -O "$t" || exit 2; done
   BIN="$CARGO_TARGET_DIR/$TRIPLE/release"
 else
   MODE=direct
   export RUSTFLAGS="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4 \
 -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table \
 -Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing -Cdebug-assertions -Coverflow-checks"
+  if [ "$ASAN" = 1 ]; then RUSTFLAGS="$RUSTFLAGS -Zsanitizer=address"; fi
   cargo +nightly build --release --target $TRIPLE --bins || exit 2
   BIN="$CARGO_TARGET_DIR/$TRIPLE/release"
 fi
-echo "mode: $MODE, $SECS s per target"
+echo "mode: $MODE, address sanitizer: $ASAN, $SECS s per target"
 status=0
 for t in $TARGETS; do
   mkdir -p "corpus/$t" "artifacts/$t"
@@ -31,7 +39,7 @@ for t in $TARGETS; do
   # Work on a copy so the committed seed corpus stays small; -timeout flags slow inputs.
   work=$(mktemp -d)
   cp -r "corpus/$t/." "$work/"
-  "$BIN/$t" "$work" -max_total_time="$SECS" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
+  "$BIN/$t" "$work" -max_total_time="$SECS" -timeout=20 -rss_limit_mb=4096 -max_len=${MAX_LEN:-65536} \
     -artifact_prefix="artifacts/$t/" -print_final_stats=1 >"$log" 2>&1
   rc=$?
   execs=$(grep -m1 "stat::number_of_executed_units" "$log" | awk '{print $2}')

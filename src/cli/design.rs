@@ -16,7 +16,10 @@ pub struct DesignArgs {
 impl DesignArgs {
     /// The design (g = h = 1 where not given).
     pub fn design(&self) -> Result<Design, CliError> {
-        parse_design(self.g.as_deref().unwrap_or("1"), self.h.as_deref().unwrap_or("1"))
+        let read = |flag: &str, v: &Option<String>| {
+            crate::robot::parse_positive_rational(v.as_deref().unwrap_or("1")).map_err(|e| CliError::usage(format!("--{flag}: {e}")))
+        };
+        Design::new(read("g", &self.g)?, read("h", &self.h)?).map_err(CliError::usage)
     }
     /// The design if --g or --h was given (for commands that otherwise take it from a file).
     pub fn given(&self) -> Result<Option<Design>, CliError> {

@@ -3,6 +3,7 @@
 //! - [`sample`]: rational sample points (rational rho with rho^2 in a given interval);
 //! - [`slice`]: the 2D CAD of a slice rho_i = r w.r.t. the DV slice curve and the box edges,
 //!   DKP counts per open cell, adjacencies and regions;
+//! - [`overlay`]: both modes on one map (a slice decomposed for both DV curves, pairs of counts);
 //! See docs/cad.md for what is proven and how.
 
 pub mod sample;
@@ -18,6 +19,7 @@ pub mod doc3d;
 pub mod cusps;
 pub mod dvcache;
 pub mod plot;
+pub mod overlay;
 
 use crate::poly::MPoly;
 use crate::robot::dkp_system;

@@ -22,6 +22,9 @@ pub fn count_colour(count: Option<usize>) -> RGBColor {
         Some(0) => RGBColor(225, 225, 225),
         Some(4) => RGBColor(90, 130, 230),
         Some(8) => RGBColor(225, 70, 60),
+        // totals of both modes (`overlay`)
+        Some(12) => RGBColor(245, 160, 40),
+        Some(16) => RGBColor(120, 20, 30),
         Some(_) => RGBColor(150, 90, 200),
         None => RGBColor(255, 190, 0),
     }

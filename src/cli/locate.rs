@@ -9,9 +9,10 @@ use serde_json::json;
 
 #[derive(clap::Args, Debug)]
 pub struct LocateArgs {
-    /// Operation mode, 1 or 2.
+    /// Operation mode: 1, 2, or both (then one --decomposition per mode: the pair of counts
+    /// and the robot's total).
     #[arg(long)]
-    pub om: u8,
+    pub om: String,
     /// The design; with --decomposition it must be the decomposition's (default: the file's).
     #[command(flatten)]
     pub design: super::design::DesignArgs,
@@ -21,7 +22,7 @@ pub struct LocateArgs {
     /// A decomposition written by `rps3 slice --out` or `rps3 cad --out` (default: compute the
     /// slice rho1 = R1 in the default box; that solves at the cell samples, never at the point).
     #[arg(long)]
-    pub decomposition: Option<std::path::PathBuf>,
+    pub decomposition: Vec<std::path::PathBuf>,
     #[arg(long)]
     pub json: bool,
 }
@@ -40,10 +41,17 @@ pub fn verified_decomposition(p: &std::path::Path) -> Result<serde_json::Value, 
 }
 
 pub fn run(a: &LocateArgs) -> CliResult {
-    let om = super::slice::parse_om(a.om)?;
     let rho = parse_rho3(&a.rho).map_err(|e| CliError::usage(format!("--rho: {e}")))?;
+    if a.om.trim() == "both" {
+        return run_both(a, &rho);
+    }
+    let n: u8 = a.om.trim().parse().map_err(|_| CliError::usage(format!("--om must be 1, 2 or both, not {:?}", a.om)))?;
+    let om = super::slice::parse_om(n)?;
+    if a.decomposition.len() > 1 {
+        return Err(CliError::usage("one --decomposition with --om 1 or 2 (one per mode with --om both)"));
+    }
     let given = a.design.given()?;
-    let doc = match &a.decomposition {
+    let doc = match a.decomposition.first() {
         Some(p) => {
             let doc = verified_decomposition(p)?;
             let stored = crate::verify::input::read_design(&doc).map_err(|e| CliError::usage(e.to_string()))?;
@@ -58,8 +66,8 @@ pub fn run(a: &LocateArgs) -> CliResult {
             crate::cad::doc::slice_document(&cad, &dv, &json!([]), false)
         }
     };
-    if doc.get("om").and_then(|o| o.as_u64()) != Some(u64::from(a.om)) {
-        return Err(CliError::usage(format!("the decomposition is not for OM{}", a.om)));
+    if doc.get("om").and_then(|o| o.as_u64()) != Some(u64::from(n)) {
+        return Err(CliError::usage(format!("the decomposition is not for OM{n}")));
     }
     if doc.get("schema").and_then(|s| s.as_str()) == Some(crate::cad::doc3d::CAD3_SCHEMA) {
         return run3(a, &doc, &rho);
@@ -130,4 +138,68 @@ fn run3(a: &LocateArgs, doc: &serde_json::Value, rho: &[rug::Rational; 3]) -> Cl
         }
     }
     Ok(code)
+}
+
+/// The count at `rho` in a verified decomposition (slice or 3D): (location as JSON, count, proof).
+fn count_in(doc: &serde_json::Value, rho: &[rug::Rational; 3]) -> Result<(serde_json::Value, Option<usize>, Vec<String>), CliError> {
+    if doc.get("schema").and_then(|s| s.as_str()) == Some(crate::cad::doc3d::CAD3_SCHEMA) {
+        let l = locate3(doc, rho).map_err(CliError::usage)?;
+        return Ok(match l.location {
+            Location3::Cell { cell, count, .. } => (json!({"cell": cell, "count": count}), count, l.proof),
+            other => (json!({"not_an_open_cell": format!("{other:?}")}), None, l.proof),
+        });
+    }
+    let l = locate(doc, rho).map_err(CliError::usage)?;
+    Ok(match l.location {
+        Location::Cell { cell, count, .. } => (json!({"cell": cell, "count": count}), count, l.proof),
+        other => (json!({"not_an_open_cell": format!("{other:?}")}), None, l.proof),
+    })
+}
+
+/// `--om both`: both modes' counts from one verified decomposition each, and their total.
+fn run_both(a: &LocateArgs, rho: &[rug::Rational; 3]) -> CliResult {
+    if a.decomposition.len() != 2 {
+        return Err(CliError::usage("--om both needs two --decomposition files, one per mode"));
+    }
+    let given = a.design.given()?;
+    let mut per_mode: [Option<(serde_json::Value, Option<usize>, Vec<String>, String)>; 2] = [None, None];
+    let mut design = None;
+    for p in &a.decomposition {
+        let doc = verified_decomposition(p)?;
+        let stored = crate::verify::input::read_design(&doc).map_err(|e| CliError::usage(e.to_string()))?;
+        super::design::check_same_design(given.as_ref().or(design.as_ref()), &stored, &format!("the decomposition {}", p.display()))?;
+        design = Some(stored);
+        let k = match doc.get("om").and_then(|o| o.as_u64()) {
+            Some(1) => 0,
+            Some(2) => 1,
+            _ => return Err(CliError::usage(format!("{}: no operation mode", p.display()))),
+        };
+        if per_mode[k].is_some() {
+            return Err(CliError::usage(format!("two decompositions of OM{}: give one per mode", k + 1)));
+        }
+        let (what, count, proof) = count_in(&doc, rho)?;
+        per_mode[k] = Some((what, count, proof, p.display().to_string()));
+    }
+    let [Some(one), Some(two)] = per_mode else {
+        return Err(CliError::usage("--om both needs a decomposition of OM1 and one of OM2"));
+    };
+    let total = one.1.zip(two.1).map(|(x, y)| x + y);
+    let design = design.unwrap_or_else(crate::robot::Design::unit);
+    if a.json {
+        let mode = |m: &(serde_json::Value, Option<usize>, Vec<String>, String)| json!({"decomposition": m.3, "location": m.0, "proof": m.2});
+        println!("{}", serde_json::to_string_pretty(&json!({"g": design.g.to_string(), "h": design.h.to_string(), "om1": mode(&one), "om2": mode(&two), "total": total})).unwrap_or_default());
+    } else {
+        if !design.is_unit() {
+            println!("design g = {}, h = {}", design.g, design.h);
+        }
+        let c = |n: Option<usize>| n.map_or("undecided (not in an open cell)".to_string(), |n| format!("{n} poses"));
+        println!("OM1: {} ({}); OM2: {} ({})", c(one.1), one.3, c(two.1), two.3);
+        println!("total: {}", total.map_or("undecided".to_string(), |t| format!("{t} poses of the robot")));
+        for (k, m) in [(1, &one), (2, &two)] {
+            for p in &m.2 {
+                println!("  OM{k}: {p}");
+            }
+        }
+    }
+    Ok(if total.is_some() { super::exit::OK } else { super::exit::UNDECIDED })
 }

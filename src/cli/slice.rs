@@ -7,9 +7,10 @@ use rug::Rational;
 
 #[derive(clap::Args, Debug)]
 pub struct SliceArgs {
-    /// Operation mode, 1 or 2.
+    /// Operation mode: 1, 2, or both (both modes on one map: the slice decomposed for both DV
+    /// curves, each cell with the pair of certified counts and their total).
     #[arg(long)]
-    pub om: u8,
+    pub om: String,
     #[command(flatten)]
     pub design: super::design::DesignArgs,
     /// Fix rho1 at this value (exactly one of --rho1, --rho2, --rho3).
@@ -60,7 +61,10 @@ pub fn parse_om(n: u8) -> Result<Om, CliError> {
 }
 
 pub fn run(a: &SliceArgs) -> CliResult {
-    let om = parse_om(a.om)?;
+    let om = match a.om.trim() {
+        "both" => None,
+        s => Some(parse_om(s.parse::<u8>().map_err(|_| CliError::usage(format!("--om must be 1, 2 or both, not {s:?}")))?)?),
+    };
     let given: Vec<(usize, &String)> =
         [&a.rho1, &a.rho2, &a.rho3].iter().enumerate().filter_map(|(i, r)| r.as_ref().map(|s| (i, s))).collect();
     if given.len() != 1 {
@@ -76,6 +80,9 @@ pub fn run(a: &SliceArgs) -> CliResult {
         return Err(CliError::usage("--tries must be at least 1"));
     }
     let design = a.design.design()?;
+    let Some(om) = om else {
+        return run_overlay(a, &design, fixed, &rho, bbox);
+    };
     let proven = super::design::proven_dv(&design, om)?;
     let spec = SliceSpec { om, design: design.clone(), fixed, rho, bbox };
     let t = std::time::Instant::now();
@@ -121,4 +128,62 @@ pub fn run(a: &SliceArgs) -> CliResult {
         return Err(CliError::invalid(format!("inconsistent counts across a DV-free path: {}", cad.inconsistencies[0])));
     }
     Ok(if cad.undecided().is_empty() { super::exit::OK } else { super::exit::UNDECIDED })
+}
+
+/// `--om both`: the overlay of both modes (`cad::overlay`).
+fn run_overlay(a: &SliceArgs, design: &crate::robot::Design, fixed: usize, rho: &Rational, bbox: [Rational; 4]) -> CliResult {
+    use crate::cad::doc::RHO_NAMES;
+    if a.out.is_some() {
+        return Err(CliError::usage("--out writes the certificate of one mode: use --om 1 or --om 2 (the overlay's counts are certified by the same solves, not written as a certificate kind)"));
+    }
+    for om in crate::robot::Om::ALL {
+        super::design::proven_dv(design, om)?;
+    }
+    let t = std::time::Instant::now();
+    let progress = super::progress::Progress::spinner(a.quiet);
+    progress.step("both modes: the slice for both DV curves, certified counts of OM1 and OM2 per cell");
+    let ov = crate::cad::overlay::overlay_slice(design, fixed, rho, bbox.clone(), a.tries).map_err(CliError::invalid)?;
+    if let Some(p) = &a.plot {
+        progress.step("figure");
+        let caption = format!("Both modes: {} = {rho}, cells by certified total of poses (OM1 + OM2)", RHO_NAMES[fixed]);
+        crate::cad::plot::plot_slice_marked(&ov.cad, p, &[], &caption).map_err(CliError::usage)?;
+    }
+    drop(progress);
+    let mut by_total = std::collections::BTreeMap::new();
+    for r in &ov.regions {
+        *by_total.entry(r.total).or_insert(0usize) += 1;
+    }
+    let claims = "the cells are exact (the CAD of the product of both modes' DV slices); each cell's two counts are certified DKP solves at its sample (the certificates are those of rps3 slice --om K, not written here); regions join cells of equal pairs through proven adjacencies";
+    if a.json {
+        let cells: Vec<serde_json::Value> = ov
+            .cad
+            .cells
+            .iter()
+            .zip(&ov.pairs)
+            .map(|(c, p)| serde_json::json!({"id": c.id, "sample": [c.sample[0].to_string(), c.sample[1].to_string()], "om1": p[0], "om2": p[1], "total": c.count}))
+            .collect();
+        let j = serde_json::json!({
+            "g": design.g.to_string(), "h": design.h.to_string(), "fixed": RHO_NAMES[fixed], "rho": rho.to_string(),
+            "bbox": bbox.iter().map(|b| b.to_string()).collect::<Vec<_>>(), "vars_squared": true,
+            "cells": cells, "regions": ov.regions, "regions_by_total": by_total, "undecided": ov.undecided(),
+            "inconsistencies": ov.inconsistencies, "claims": claims,
+        });
+        println!("{}", serde_json::to_string_pretty(&j).unwrap_or_default());
+    } else {
+        println!("both modes, slice {} = {rho} in the box {:?}", RHO_NAMES[fixed], bbox.iter().map(|b| b.to_string()).collect::<Vec<_>>());
+        if !design.is_unit() {
+            println!("{}", super::design::design_line(design, None));
+        }
+        println!("critical values: {}, open cells: {} (each with a certified count per mode)", ov.cad.critical.len(), ov.cad.cells.len());
+        for r in &ov.regions {
+            println!("region {}: {} poses (OM1 {}, OM2 {}), {} cell(s)", r.id, r.total, r.om1, r.om2, r.cells.len());
+        }
+        println!("regions by total: {by_total:?}");
+        println!("undecided cells: {:?}", ov.undecided());
+        println!("time: {:.2} s", t.elapsed().as_secs_f64());
+    }
+    if !ov.inconsistencies.is_empty() {
+        return Err(CliError::invalid(format!("inconsistent counts across a curve-free path: {}", ov.inconsistencies[0])));
+    }
+    Ok(if ov.undecided().is_empty() { super::exit::OK } else { super::exit::UNDECIDED })
 }

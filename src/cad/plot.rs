@@ -148,15 +148,73 @@ pub fn certified_cusps(cad: &SliceCad) -> Vec<(f64, f64)> {
 /// Writes the figure with the given cusps (rho coordinates) and caption; returns its frame.
 pub fn plot_slice_marked(cad: &SliceCad, path: &Path, cusps: &[(f64, f64)], caption: &str) -> Result<Frame, String> {
     let e = |x: &dyn std::fmt::Display| format!("plot {}: {x}", path.display());
-    let [i, j] = cad.spec.free();
-    let b: Vec<f64> = cad.spec.bbox.iter().map(|r| r.to_f64()).collect();
     let root = SVGBackend::new(path, (FIGURE_PX, FIGURE_PX)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| e(&x))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(caption, ("sans-serif", 15))
-        .margin(14)
-        .x_label_area_size(40)
-        .y_label_area_size(45)
+    let frame = draw_slice(&root, cad, cusps, caption, (15, 14, 40, 45), true).map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    Ok(frame)
+}
+
+/// The 3D decomposition as a grid of its sample slices (at most `panels`, spread over the rho1
+/// sectors): every open 3D cell crosses its sector's sample slice, so each panel shows exactly
+/// the 3D cells over that rho1, filled by certified count.
+pub fn plot_sector_slices(cad: &super::cad3d::Cad3, path: &Path, panels: usize) -> Result<(), String> {
+    let e = |x: &dyn std::fmt::Display| format!("plot {}: {x}", path.display());
+    let n = cad.sectors.len();
+    // sectors crowd where critical values do (OM1 and OM2 near rho1 = 3): pick the sector
+    // nearest to each of `panels` rho1 values evenly spread over the box
+    let (lo, hi) = (cad.spec.bbox[0].to_f64(), cad.spec.bbox[1].to_f64());
+    let mut picked: Vec<usize> = (0..panels.max(1))
+        .filter_map(|i| {
+            let t = lo + (i as f64 + 0.5) * (hi - lo) / panels.max(1) as f64;
+            (0..n).min_by(|&a, &b| (cad.sectors[a].sample_rho1.to_f64() - t).abs().total_cmp(&(cad.sectors[b].sample_rho1.to_f64() - t).abs()))
+        })
+        .collect();
+    picked.dedup();
+    let k = picked.len().max(1);
+    let cols = (k as f64).sqrt().ceil() as usize;
+    let rows = k.div_ceil(cols);
+    let side = 300u32;
+    let root = SVGBackend::new(path, (side * cols as u32, side * rows as u32 + 40)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let (title, body) = root.split_vertically(40);
+    let total: usize = cad.cells.len();
+    title
+        .titled(
+            &format!(
+                "OM{}: the 3D decomposition, {k} of its {n} sample slices rho1 = const ({total} open cells; 0 poses grey, 4 blue, 8 red)",
+                cad.spec.om.number()
+            ),
+            ("sans-serif", 16),
+        )
+        .map_err(|x| e(&x))?;
+    for (area, &s) in body.split_evenly((rows, cols)).iter().zip(&picked) {
+        let sec = &cad.sectors[s];
+        let exact = sec.sample_rho1.to_string();
+        let caption = if exact.len() <= 9 { format!("sector {s}: rho1 = {exact}") } else { format!("sector {s}: rho1 ~ {:.6}", sec.sample_rho1.to_f64()) };
+        draw_slice(area, &sec.slice, &[], &caption, (12, 6, 22, 30), false).map_err(|x| e(&x))?;
+    }
+    root.present().map_err(|x| e(&x))
+}
+
+/// Draws a slice decomposition on `area`: cells filled by count, the DV curve, cusps;
+/// `sizes` = (caption font, margin, x label area, y label area).
+fn draw_slice<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    cad: &SliceCad,
+    cusps: &[(f64, f64)],
+    caption: &str,
+    sizes: (u32, u32, u32, u32),
+    legend: bool,
+) -> Result<Frame, String> {
+    let e = |x: &dyn std::fmt::Debug| format!("{x:?}");
+    let [i, j] = cad.spec.free();
+    let b: Vec<f64> = cad.spec.bbox.iter().map(|r| r.to_f64()).collect();
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", sizes.0))
+        .margin(sizes.1)
+        .x_label_area_size(sizes.2)
+        .y_label_area_size(sizes.3)
         .build_cartesian_2d(b[0]..b[1], b[2]..b[3])
         .map_err(|x| e(&x))?;
     chart
@@ -193,6 +251,9 @@ pub fn plot_slice_marked(cad: &SliceCad, path: &Path, cusps: &[(f64, f64)], capt
     let mut counts: Vec<Option<usize>> = cad.cells.iter().map(|c| c.count).collect();
     counts.sort_by_key(|c| c.map_or(usize::MAX, |n| n));
     counts.dedup();
+    if !legend {
+        counts.clear();
+    }
     for count in counts {
         let col = count_colour(count);
         let cells = cad.cells.iter().filter(|c| c.count == count).count();
@@ -204,7 +265,7 @@ pub fn plot_slice_marked(cad: &SliceCad, path: &Path, cusps: &[(f64, f64)], capt
             .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], col.filled()));
     }
     chart
-        .draw_series(curves.into_iter().map(|line| PathElement::new(line, BLACK.stroke_width(2))))
+        .draw_series(curves.into_iter().map(|line| PathElement::new(line, BLACK.stroke_width(if legend { 2 } else { 1 }))))
         .map_err(|x| e(&x))?
         .label("DV slice curve")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], BLACK.stroke_width(2)));
@@ -217,13 +278,14 @@ pub fn plot_slice_marked(cad: &SliceCad, path: &Path, cusps: &[(f64, f64)], capt
             .label("cusp (certified box)")
             .legend(|(x, y)| Cross::new((x + 7, y), 5, RGBColor(0, 0, 160).stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|x| e(&x))?;
-    root.present().map_err(|x| e(&x))?;
+    if legend {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|x| e(&x))?;
+    }
     Ok(frame)
 }

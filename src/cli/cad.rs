@@ -37,6 +37,13 @@ pub struct CadArgs {
     pub out: Option<std::path::PathBuf>,
     #[arg(long)]
     pub json: bool,
+    /// Write a figure (SVG): a grid of the decomposition's sample slices rho1 = const, cells
+    /// filled by certified count (at most --panels of them, spread over the rho1 sectors).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<std::path::PathBuf>,
+    /// Slices in the --plot figure.
+    #[arg(long, default_value_t = 12)]
+    pub panels: usize,
     /// Print the projection steps to stderr as they run (instead of the spinner).
     #[arg(long)]
     pub progress: bool,
@@ -93,6 +100,9 @@ pub fn run(a: &CadArgs) -> CliResult {
             return Ok(super::exit::UNDECIDED);
         }
     };
+    if let Some(p) = &a.plot {
+        crate::cad::plot::plot_sector_slices(&cad, p, a.panels).map_err(CliError::usage)?;
+    }
     let doc = crate::cad::doc3d::cad3_document(&cad).map_err(CliError::invalid)?;
     if let Some(p) = &a.out {
         let text = serde_json::to_string(&doc).map_err(|e| CliError::usage(e.to_string()))?;

@@ -3,6 +3,7 @@
 //! - [`sample`]: rational sample points (rational rho with rho^2 in a given interval);
 //! - [`slice`]: the 2D CAD of a slice rho_i = r w.r.t. the DV slice curve and the box edges,
 //!   DKP counts per open cell, adjacencies and regions;
+//! - [`cusp_curves`]: the cusp curves with exact projection polynomials, points per slice;
 //! - [`overlay`]: both modes on one map (a slice decomposed for both DV curves, pairs of counts);
 //! See docs/cad.md for what is proven and how.
 
@@ -20,6 +21,7 @@ pub mod cusps;
 pub mod dvcache;
 pub mod plot;
 pub mod overlay;
+pub mod cusp_curves;
 
 use crate::poly::MPoly;
 use crate::robot::dkp_system;

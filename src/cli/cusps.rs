@@ -66,25 +66,7 @@ pub fn run(a: &CuspsArgs) -> CliResult {
     let proven = super::design::proven_dv(&design, om)?;
     let dv = &proven.dv.poly;
     if a.curve {
-        // rho1 from 1/2 to 6 in steps of 1/4
-        let rho1s: Vec<rug::Rational> = (2..=24).map(|k| rug::Rational::from((k, 4))).collect();
-        let lines = crate::elim::cusps::cusp_curve_polylines_of(dv, &rho1s, 1.0);
-        if a.json {
-            println!(
-                "{}",
-                serde_json::json!({"om": om.number(), "g": design.g.to_string(), "h": design.h.to_string(), "system": CURVE_SYSTEM, "vars": ["rho1", "rho2", "rho3"],
-                    "note": "cusps of the slices rho1 = k/4, k = 2..24 (exact H = 0 test), real pose not checked",
-                    "polylines": lines})
-            );
-        } else {
-            println!("{om}: {CURVE_SYSTEM}");
-            println!("{} polylines (rho1, rho2, rho3), from the cusps of the slices rho1 = k/4, k = 2..24:", lines.len());
-            for l in &lines {
-                let pts: Vec<String> = l.iter().map(|p| format!("({:.4}, {:.4}, {:.4})", p[0], p[1], p[2])).collect();
-                println!("  {}", pts.join(" "));
-            }
-        }
-        return Ok(super::exit::OK);
+        return curves(a, om, &design);
     }
     let Some(r) = &a.rho1 else {
         return Err(CliError::usage("give --rho1 R (or --curve)"));
@@ -140,4 +122,33 @@ pub fn run(a: &CuspsArgs) -> CliResult {
         }
     }
     Ok(if undecided { super::exit::UNDECIDED } else { super::exit::OK })
+}
+
+/// `--curve`: the cusp curves in the box 1 <= rho1 <= 5, 1/100 <= rho2, rho3 <= 6, with their
+/// exact projection polynomials and certified points on the slices rho1 = k/4, k = 5..19
+/// (`cad::cusp_curves`).
+fn curves(a: &CuspsArgs, om: crate::robot::Om, design: &crate::robot::Design) -> CliResult {
+    let q = |n: i64, d: i64| rug::Rational::from((n, d));
+    let bbox = [q(1, 1), q(5, 1), q(1, 100), q(6, 1), q(1, 100), q(6, 1)];
+    let rho1s: Vec<rug::Rational> = (5..=19).map(|k| q(k, 4)).collect();
+    let c = crate::cad::cusp_curves::cusp_curves(design, om, &bbox, &rho1s, std::time::Duration::from_secs(120)).map_err(CliError::undecided)?;
+    if a.json {
+        println!("{}", serde_json::to_string(&serde_json::json!({"system": CURVE_SYSTEM, "curves": c})).map_err(|e| CliError::invalid(e.to_string()))?);
+    } else {
+        println!("{om}: {CURVE_SYSTEM}");
+        println!("{} curve(s) carry cusps on the slices rho1 = k/4, k = 5..19 (box rho1 in [1, 5], rho2, rho3 in [1/100, 6]):", c.curves.len());
+        for (i, k) in c.curves.iter().enumerate() {
+            let cert = k.cusps.iter().filter(|p| p.real_pose == "krawczyk").count();
+            println!("  curve {i}: projection f(u1, u2) of degree {}, {} cusps on the slices ({cert} with a certified real pose)", k.degree, k.cusps.len());
+            for p in &k.cusps {
+                println!("    rho = ({}, {:.5}, {:.5}) real pose: {}", p.rho1, p.rho_approx[1], p.rho_approx[2], p.real_pose);
+            }
+        }
+        if !c.unassigned.is_empty() {
+            println!("  {} cusp(s) on no level-2 polynomial (would contradict the projection)", c.unassigned.len());
+        }
+        println!("proven: {}", c.claims);
+    }
+    let all_certified = c.unassigned.is_empty() && c.curves.iter().all(|k| k.cusps.iter().all(|p| p.real_pose == "krawczyk"));
+    Ok(if all_certified { super::exit::OK } else { super::exit::UNDECIDED })
 }

@@ -3,7 +3,8 @@
 # Uses `cargo fuzz` when installed (cargo install cargo-fuzz); otherwise builds the same
 # libFuzzer binaries directly with the nightly toolchain and the sanitizer-coverage flags
 # cargo-fuzz would pass. ASAN=1 adds AddressSanitizer (-Zsanitizer=address; its own target
-# folder). Crashes land in fuzz/artifacts/<target>/.
+# folder). NO_BUILD=1 runs the binaries already built there. Crashes land in
+# fuzz/artifacts/<target>/.
 # Prints, per target, the seconds run and libFuzzer's execution count.
 set -u
 cd "$(dirname "$0")"
@@ -17,7 +18,10 @@ else
   export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-/tmp/target-trust-fuzz}
 fi
 TRIPLE=x86_64-unknown-linux-gnu
-if cargo fuzz --version >/dev/null 2>&1; then
+if [ "${NO_BUILD:-0}" = 1 ]; then
+  MODE=prebuilt
+  BIN="$CARGO_TARGET_DIR/$TRIPLE/release"
+elif cargo fuzz --version >/dev/null 2>&1; then
   MODE=cargo-fuzz
   if [ "$ASAN" = 1 ]; then SAN=address; else SAN=none; fi
   for t in $TARGETS; do cargo +nightly fuzz build --sanitizer $SAN -O "$t" || exit 2; done

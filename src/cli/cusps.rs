@@ -15,7 +15,8 @@ pub struct CuspsArgs {
     /// The slice rho1 = R (exact positive rational).
     #[arg(long, allow_hyphen_values = true)]
     pub rho1: Option<String>,
-    /// Print the cusp curves' defining system instead of a slice.
+    /// The cusp curves instead of a slice: exact projection polynomials f(u1, u2) and certified
+    /// cusps on the slices rho1 = k/4 (long: about a minute).
     #[arg(long)]
     pub curve: bool,
     /// Also list nodes and isolated points.

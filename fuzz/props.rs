@@ -195,6 +195,14 @@ pub fn verify_kind_bytes(kind: Kind, data: &[u8]) {
     };
     if let Ok(summary) = r {
         let again = verify_value(&v).unwrap_or_else(|e| panic!("{kind:?} checker accepted what verify_value refuses: {e}"));
-        assert_eq!(again, summary, "{kind:?}: the same certificate, two summaries");
+        assert_eq!(without_time(&again), without_time(&summary), "{kind:?}: the same certificate, two summaries");
+    }
+}
+
+/// A summary without a trailing "; 1.23 s" (the DV checker reports its time).
+fn without_time(summary: &str) -> &str {
+    match summary.rsplit_once("; ") {
+        Some((head, tail)) if tail.strip_suffix(" s").is_some_and(|t| t.parse::<f64>().is_ok()) => head,
+        _ => summary,
     }
 }

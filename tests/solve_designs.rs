@@ -136,7 +136,7 @@ fn bad_designs_are_refused_with_one_line() {
         assert!(out.stdout.is_empty(), "{what}: printed a result");
         let lines: Vec<&str> = err.lines().collect();
         assert_eq!(lines.len(), 1, "{what}: {err:?}");
-        assert!(lines[0].starts_with(&format!("rps3: error: {}:", &flag[2..])), "{what}: {:?}", lines[0]);
+        assert!(lines[0].starts_with(&format!("rps3: error: {flag}:")), "{what}: {:?}", lines[0]);
     }
 }
 

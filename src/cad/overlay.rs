@@ -10,7 +10,7 @@
 //! from two verified certificates.
 
 use super::dvcache::{proven_dv, slice_poly};
-use super::slice::{decompose, regions_by_count, Adjacency, SliceCad, SliceSpec};
+use super::slice::{decompose, regions_by_count, SliceCad, SliceSpec};
 use crate::robot::{dkp_system, Design, Om};
 use crate::solve::SolveOptions;
 use rug::Rational;
@@ -59,15 +59,7 @@ pub fn overlay_slice(design: &Design, fixed: usize, rho: &Rational, bbox: [Ratio
     let pairs: Vec<[Option<usize>; 2]> = one.cells.iter().zip(&two.cells).map(|(a, b)| [a.count, b.count]).collect();
     // regions of equal pairs: the pair coded as one number (counts are at most 8 per mode)
     let codes: Vec<Option<usize>> = pairs.iter().map(|p| Some(17 * p[0]? + p[1]?)).collect();
-    let joins: Vec<(usize, usize, bool)> = one
-        .adjacencies
-        .iter()
-        .map(|adj| {
-            let (a, b) = adj.cells();
-            (a, b, matches!(adj, Adjacency::Path { .. }))
-        })
-        .collect();
-    let (regions, _) = regions_by_count(&codes, &joins);
+    let (regions, _) = regions_by_count(&codes, &one.joins());
     let regions = regions.into_iter().map(|r| OverlayRegion { id: r.id, om1: r.count / 17, om2: r.count % 17, total: r.count / 17 + r.count % 17, cells: r.cells }).collect();
     let mut inconsistencies: Vec<String> = one.inconsistencies.iter().map(|s| format!("OM1: {s}")).collect();
     inconsistencies.extend(two.inconsistencies.iter().map(|s| format!("OM2: {s}")));

@@ -546,18 +546,21 @@ impl SliceCad {
         self.build_regions();
     }
 
-    /// Regions by union-find over adjacencies between cells of equal certified count.
-    pub fn build_regions(&mut self) {
-        let counts: Vec<Option<usize>> = self.cells.iter().map(|c| c.count).collect();
-        let joins: Vec<(usize, usize, bool)> = self
-            .adjacencies
+    /// The adjacencies as (cell, cell, joined by a curve-free path) for [`regions_by_count`].
+    pub fn joins(&self) -> Vec<(usize, usize, bool)> {
+        self.adjacencies
             .iter()
             .map(|adj| {
                 let (a, b) = adj.cells();
                 (a, b, matches!(adj, Adjacency::Path { .. }))
             })
-            .collect();
-        let (regions, conflicts) = regions_by_count(&counts, &joins);
+            .collect()
+    }
+
+    /// Regions by union-find over adjacencies between cells of equal certified count.
+    pub fn build_regions(&mut self) {
+        let counts: Vec<Option<usize>> = self.cells.iter().map(|c| c.count).collect();
+        let (regions, conflicts) = regions_by_count(&counts, &self.joins());
         self.inconsistencies = conflicts
             .into_iter()
             .map(|(a, x, b, y)| format!("cells {a} ({x} poses) and {b} ({y} poses) are joined by a path avoiding the DV"))

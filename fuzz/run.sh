@@ -43,7 +43,7 @@ for t in $TARGETS; do
   # Work on a copy so the committed seed corpus stays small; -timeout flags slow inputs.
   work=$(mktemp -d)
   cp -r "corpus/$t/." "$work/"
-  "$BIN/$t" "$work" -max_total_time="$SECS" -timeout=20 -rss_limit_mb=4096 -max_len=${MAX_LEN:-65536} \
+  "$BIN/$t" "$work" -max_total_time="$SECS" -timeout=${TIMEOUT:-20} -rss_limit_mb=4096 -max_len=${MAX_LEN:-65536} \
     -artifact_prefix="artifacts/$t/" -print_final_stats=1 >"$log" 2>&1
   rc=$?
   execs=$(grep -m1 "stat::number_of_executed_units" "$log" | awk '{print $2}')

@@ -1067,6 +1067,11 @@ fn separation_claim(om: Om, design: &Design, rho: &[Rational; 3], poses: &[Separ
 
 /// Checks a `rps3/path/separation/1` certificate.
 pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
+    // the kind's own reader checks its schema (found by the verify_wall fuzz target: called
+    // directly, a wall with a mangled schema string was accepted)
+    if v.get("schema").and_then(|s| s.as_str()) != Some(crate::cert::path::SEPARATION_SCHEMA) {
+        return Err(VerifyError::Malformed(format!("schema is not {:?}", crate::cert::path::SEPARATION_SCHEMA)));
+    }
     let design = super::input::read_design(v)?;
     let om = super::input::read_om(v, "om")?;
     let rho = read_rho(v)?;

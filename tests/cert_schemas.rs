@@ -7,7 +7,7 @@
 //!   type (and hence the schema) describes every field of it;
 //! - a field the type does not know, or a missing one, is refused by `rps3 verify` (exit 2).
 
-use rps3::cert::{aspects, cad3, dv, path, reach, slice};
+use rps3::cert::{aspect_walls, aspects, cad3, dv, path, reach, slice};
 use schemars::schema::RootSchema;
 use serde::{de::DeserializeOwned, Serialize};
 use serde_json::Value;
@@ -30,6 +30,7 @@ fn kinds() -> Vec<(&'static str, RootSchema, Vec<&'static str>)> {
         ("path-separation-1", schemars::schema_for!(path::SeparationCertificate), vec!["certs/path_om1_p1p4.json", "certs/path_om2_p5p8.json"]),
         ("aspects-1", schemars::schema_for!(aspects::ChartCoverCertificate), vec![]),
         ("aspects-2", schemars::schema_for!(aspects::CubeCoverCertificate), vec!["certs/aspects_om1_chart.json", "certs/aspects_om2_chart.json"]),
+        ("aspects-walls-1", schemars::schema_for!(aspect_walls::AspectWallsCertificate), vec!["certs/aspect_walls_om1.json"]),
         ("reach-1", schemars::schema_for!(reach::ReachCertificate), vec![]),
         ("cad-3", schemars::schema_for!(cad3::Cad3Certificate), vec!["certs/cad3_om2.json"]),
     ]
@@ -68,13 +69,14 @@ fn committed_certificates_read_into_their_types_and_back() {
                 "path-1" => round_trip::<path::PathCertificate>(f),
                 "path-separation-1" => round_trip::<path::SeparationCertificate>(f),
                 "aspects-2" => round_trip::<aspects::CubeCoverCertificate>(f),
+                "aspects-walls-1" => round_trip::<aspect_walls::AspectWallsCertificate>(f),
                 "cad-3" => round_trip::<cad3::Cad3Certificate>(f),
                 other => panic!("no committed certificate expected for {other}"),
             }
             n += 1;
         }
     }
-    assert_eq!(n, 11);
+    assert_eq!(n, 12);
     // The slice certificate embeds a DV certificate of its kind, and each of its cells a DKP
     // certificate (typed by the DKP checker).
     let s: slice::SliceCertificate = serde_json::from_value(read("certs/slice_rho1_3_om1.json")).unwrap();

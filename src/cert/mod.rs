@@ -8,6 +8,7 @@
 pub mod dkp;
 pub mod dkp_reduced;
 pub mod aspects;
+pub mod aspect_walls;
 pub mod path;
 pub mod dv;
 pub mod slice;

@@ -37,9 +37,15 @@ pub struct AspectsArgs {
     /// docs/workspace.md) and write it to FILE; the grid options above are then not used.
     #[arg(long, value_name = "FILE")]
     pub certify: Option<std::path::PathBuf>,
-    /// With --certify: `pose` (z in R, q ~ -q) or `chart` (the paper's open hemisphere).
-    #[arg(long, default_value = "pose")]
-    pub space: String,
+    /// Which space the count is about: `chart` (the paper's open hemisphere, q4 > 0 in OM1,
+    /// q1 > 0 in OM2; the default of the report) or `pose` (z in R, q ~ -q: the chart boundary
+    /// glued antipodally, where the robot moves; the default of --certify, schema 1).
+    #[arg(long)]
+    pub space: Option<String>,
+    /// OM1: build the aspect wall certificate (rps3/aspects/walls/1: at least 10 aspects in the
+    /// chart, at least 4 components in the pose space), check it and write it to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub walls: Option<std::path::PathBuf>,
     /// With --certify: deepest subdivision level of the trees.
     #[arg(long, default_value_t = 22)]
     pub max_depth: usize,
@@ -64,7 +70,7 @@ pub struct AspectsArgs {
 
 fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     use crate::workspace::aspect_cover::{aspect_certificate, CoverParams};
-    let chart_space = match a.space.as_str() {
+    let chart_space = match a.space.as_deref().unwrap_or("pose") {
         "pose" => false,
         "chart" => true,
         _ => return Err(CliError::usage("--space must be pose or chart")),
@@ -88,7 +94,7 @@ fn run_certify(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
         println!(
             "OM{} ({}): at most {} components; leaves {:?} (O, P/N, monotone, C, A = {:?}), {} pieces, {} joins, {secs:.1} s",
             om.number(),
-            a.space,
+            a.space.as_deref().unwrap_or("pose"),
             rep.classes.len(),
             rep.leaves,
             rep.kinds,
@@ -180,6 +186,14 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     if let Some(file) = &a.certify {
         return run_certify(a, om, file);
     }
+    if let Some(file) = &a.walls {
+        return run_walls(a, om, file);
+    }
+    let pose_space = match a.space.as_deref().unwrap_or("chart") {
+        "chart" => false,
+        "pose" => true,
+        _ => return Err(CliError::usage("--space must be chart or pose")),
+    };
     if !(a.rho_max.is_finite() && a.rho_max > 0.0 && a.rho_max <= 100.0) {
         return Err(CliError::usage("--rho-max must be in (0, 100]"));
     }
@@ -194,7 +208,7 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         Some(path) => Some(checked_upper_bound(path, &design, om)?),
     };
     let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq, depth: a.depth };
-    let out = aspect_count(&design, om, &grid, a.rho_max, a.join, upper);
+    let out = aspect_count(&design, om, &grid, a.rho_max, a.join, upper, pose_space);
     let (neg, pos) = (out.proof.certified_classes_negative, out.proof.certified_classes_positive);
     if a.json {
         println!("{}", serde_json::to_string_pretty(&out).unwrap_or_default());
@@ -234,7 +248,23 @@ pub fn run(a: &AspectsArgs) -> CliResult {
             println!("upper bound: {up}");
         }
         println!("proven: {}", out.proof.proven);
+        println!("{}", out.proof.spaces);
         println!("not proven: {}", out.proof.not_proven);
     }
+    Ok(super::exit::OK)
+}
+
+/// `--walls FILE` (OM1, g = h = 1): the aspect wall certificate, checked before it is written.
+fn run_walls(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
+    if om != Om::One {
+        return Err(CliError::usage("--walls: OM1 only (OM2's walls are certs/path_om2_p5p8.json; its chart boundary is singular, so its chart and pose counts agree)"));
+    }
+    if !a.design.design()?.is_unit() {
+        return Err(CliError::usage("--walls: the blob wall is known for g = h = 1 only"));
+    }
+    let cert = crate::workspace::aspect_walls::om1_aspect_walls_certificate().map_err(CliError::invalid)?;
+    let summary = crate::verify::aspect_walls::verify(&cert).map_err(|e| CliError::invalid(format!("the aspect wall certificate does not verify: {e}")))?;
+    crate::cert::write_json_atomic(file, &cert).map_err(CliError::usage)?;
+    println!("{summary}");
     Ok(super::exit::OK)
 }

@@ -2,6 +2,7 @@
 //! never `solve`, `elim` or `cad`: a bug in a producer must not be able to vouch for itself.
 //! Each certificate kind has its own file; [`verify_value`] dispatches on the `schema` field.
 
+pub mod aspect_walls;
 pub mod aspects;
 pub mod cad;
 pub mod cad3;
@@ -46,6 +47,7 @@ pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
     match schema {
         cert::DKP_SCHEMA | cert::DKP_SCHEMA_V5 => verify_dkp(v),
         cert::aspects::ASPECTS_SCHEMA_V1 | cert::aspects::ASPECTS_SCHEMA_V2 => aspects::verify(v),
+        cert::aspect_walls::ASPECT_WALLS_SCHEMA => aspect_walls::verify(v),
         cert::path::PATH_SCHEMA => path::verify(v),
         cert::path::SEPARATION_SCHEMA => path::verify_separation(v),
         cert::dv::DV_SCHEMA => dv::verify(v),

@@ -104,7 +104,7 @@ impl Budget {
         }
     }
     /// Err naming the limit once the budget is exhausted.
-    fn check(&self) -> Result<(), VerifyError> {
+    pub(super) fn check(&self) -> Result<(), VerifyError> {
         if self.exhausted.get() {
             Err(mal(format!("work budget exceeded: more than MAX_WORK = {MAX_WORK} units of cell and piece evaluations")))
         } else {
@@ -116,20 +116,20 @@ impl Budget {
         MAX_WORK - self.left.get()
     }
     /// "; 1234 work units (limit 100000)" for the summaries.
-    fn used_text(&self) -> String {
+    pub(super) fn used_text(&self) -> String {
         format!("; {} work units (limit {MAX_WORK})", self.spent())
     }
 }
 
 /// A polynomial compiled for both passes: outward-rounded f64 first (fast), MPFR only where f64
 /// does not decide. Each evaluation spends budget.
-struct TwoPass {
+pub(super) struct TwoPass {
     fast: CompiledWithGradient<F64I>,
     precise: CompiledWithGradient<MpfrI>,
 }
 
 impl TwoPass {
-    fn new(p: &MPoly) -> TwoPass {
+    pub(super) fn new(p: &MPoly) -> TwoPass {
         TwoPass { fast: CompiledWithGradient::new(p, &()), precise: CompiledWithGradient::new(p, &CTX) }
     }
     /// The proven sign (natural form intersected with the centred form) of p on a box given for
@@ -156,7 +156,7 @@ impl TwoPass {
         best_form(&self.precise, &precise()?).ok()
     }
     /// p < 0 proven on the box of exact bounds.
-    fn negative_on(&self, bx: &[(Rational, Rational)], budget: &Budget) -> bool {
+    pub(super) fn negative_on(&self, bx: &[(Rational, Rational)], budget: &Budget) -> bool {
         let fast: Vec<F64I> = bx.iter().map(|(l, h)| F64I::from_rational_bounds(l, h, &())).collect();
         self.sign(Some(&fast), || Some(bx.iter().map(|(l, h)| mi(l, h)).collect()), budget) == Some(-1)
     }
@@ -1066,6 +1066,27 @@ fn separation_claim(om: Om, design: &Design, rho: &[Rational; 3], poses: &[Separ
 }
 
 /// Checks a `rps3/path/separation/1` certificate.
+/// The exact parameters of an OM1 surface-of-revolution wall (`cert::path::RevolutionWall`).
+pub fn read_wall_proof(w: &Value) -> Result<WallProof, VerifyError> {
+    let knots = read_knots(w, "[Z, sigma]")?;
+    let sp = field(w, "singular_point")?;
+    let pt = arr(field(sp, "point")?, "singular_point.point")?;
+    if pt.len() != 3 {
+        return Err(mal("singular_point.point: 3 entries"));
+    }
+    Ok(WallProof {
+        wall: Wall { knots },
+        mu: wall_rat(field(field(w, "apex")?, "mu")?, "mu")?,
+        rho0: wall_rat(field(field(w, "apex")?, "rho0")?, "rho0")?,
+        point: [wall_rat(&pt[0], "singular_point.point")?, wall_rat(&pt[1], "singular_point.point")?, wall_rat(&pt[2], "singular_point.point")?],
+        kappa: wall_rat(field(sp, "kappa")?, "kappa")?,
+        du: wall_rat(field(sp, "du")?, "du")?,
+        dt: wall_rat(field(sp, "dt")?, "dt")?,
+        t_max: wall_rat(field(w, "t_max")?, "t_max")?,
+        max_depth: read_max_depth(w)?,
+    })
+}
+
 pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
     // the kind's own reader checks its schema (found by the verify_wall fuzz target: called
     // directly, a wall with a mangled schema string was accepted)
@@ -1102,24 +1123,7 @@ pub fn verify_separation(v: &Value) -> Result<String, VerifyError> {
         return Err(inv("D is not invariant under the rotation by 120 degrees"));
     }
     let e = om1_scaled_stereographic(d);
-    let w = field(v, "wall")?;
-    let knots = read_knots(w, "[Z, sigma]")?;
-    let sp = field(w, "singular_point")?;
-    let pt = arr(field(sp, "point")?, "singular_point.point")?;
-    if pt.len() != 3 {
-        return Err(mal("singular_point.point: 3 entries"));
-    }
-    let proof = WallProof {
-        wall: Wall { knots },
-        mu: wall_rat(field(field(w, "apex")?, "mu")?, "mu")?,
-        rho0: wall_rat(field(field(w, "apex")?, "rho0")?, "rho0")?,
-        point: [wall_rat(&pt[0], "singular_point.point")?, wall_rat(&pt[1], "singular_point.point")?, wall_rat(&pt[2], "singular_point.point")?],
-        kappa: wall_rat(field(sp, "kappa")?, "kappa")?,
-        du: wall_rat(field(sp, "du")?, "du")?,
-        dt: wall_rat(field(sp, "dt")?, "dt")?,
-        t_max: wall_rat(field(w, "t_max")?, "t_max")?,
-        max_depth: read_max_depth(w)?,
-    };
+    let proof = read_wall_proof(field(v, "wall")?)?;
     let rep = check_wall(&e, &proof, &budget).map_err(within("wall"))?;
     let poses = separated_poses(v, &design, om, &sys, &rho)?;
     let [inside, outside] = &poses;

@@ -52,8 +52,39 @@ pub struct Proof {
     pub at_most: Option<usize>,
     /// Set when the proven bounds meet.
     pub exactly: Option<usize>,
+    /// The space `at_least`, `at_most` and `exactly` are about: "chart" or "pose".
+    pub space: String,
+    /// The proven bounds in each space, with what they rest on.
+    pub chart: SpaceBounds,
+    pub pose: SpaceBounds,
+    /// One line: both spaces' bounds.
+    pub spaces: String,
     pub proven: String,
     pub not_proven: String,
+}
+
+/// Proven bounds on the number of connected components of {det A != 0} in one space.
+#[derive(serde::Serialize, Clone)]
+pub struct SpaceBounds {
+    pub at_least: usize,
+    pub at_most: Option<usize>,
+    /// Set when the bounds meet.
+    pub exactly: Option<usize>,
+    /// What the bounds rest on.
+    pub because: String,
+}
+
+impl SpaceBounds {
+    fn new(at_least: usize, at_most: Option<usize>, because: String) -> SpaceBounds {
+        SpaceBounds { at_least, at_most, exactly: at_most.filter(|&m| m == at_least), because }
+    }
+    fn text(&self) -> String {
+        match (self.exactly, self.at_most) {
+            (Some(n), _) => format!("exactly {n}"),
+            (None, Some(m)) => format!("{} to {m}", self.at_least),
+            (None, None) => format!("at least {}", self.at_least),
+        }
+    }
 }
 
 #[derive(serde::Serialize)]
@@ -87,7 +118,8 @@ pub struct AspectsJson {
 /// leg lengths up to `rho_max`), `join` of its largest classes glued by certified paths, the
 /// walls, and `upper` (the checker's summary and bound of a chart certificate of the same mode
 /// and design, if any).
-pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, join: usize, upper: Option<(String, usize)>) -> AspectsJson {
+#[allow(clippy::too_many_arguments)]
+pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, join: usize, upper: Option<(String, usize)>, pose_space: bool) -> AspectsJson {
     let sys = dkp_system(design, om);
     let cover = aspect_cover(&sys, &grid);
     let has = |s: i8| cover.classes.iter().any(|c| c.det_a_sign == s);
@@ -117,6 +149,16 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
             }
         }
     }
+    // OM1: the aspect wall certificate (the blob, the three strips along the chart boundary and
+    // their mirror images): at least 10 in the chart, at least 4 in the pose space.
+    let walls = if om == Om::One && design.is_unit() {
+        crate::workspace::aspect_walls::om1_aspect_walls_certificate().ok().and_then(|c| crate::verify::aspect_walls::verify(&c).ok())
+    } else {
+        None
+    };
+    if walls.is_some() {
+        at_least = at_least.max(crate::verify::aspect_walls::CHART_AT_LEAST);
+    }
     let aspects = cover
         .classes
         .iter()
@@ -134,6 +176,48 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
     let (sets_neg, sets_pos) = (sets(-1), sets(1));
     let chart = if om == Om::One { "q4" } else { "q1" };
     let [neg, pos] = cover.components;
+    let chart_bounds = SpaceBounds::new(
+        at_least,
+        upper.as_ref().map(|u| u.1),
+        format!(
+            "lower bound: {}; upper bound: {}",
+            match (&walls, &separation) {
+                (Some(_), _) => "the aspect wall certificate (rps3/aspects/walls/1: the blob, three strips along the chart boundary, their mirror images)",
+                (None, Some(_)) => "the wall certificate and its mirror image",
+                _ => "the signs seen on certified cells",
+            },
+            if upper.is_some() { "the chart certificate (rps3/aspects/2)" } else { "none (give --upper-bound)" }
+        ),
+    );
+    // The pose space: a pose is q up to sign. OM2's chart boundary q1 = 0 is singular (D = q1
+    // Ghat, checked by the separation checker), so a non-singular path stays in one hemisphere:
+    // pose components = chart components. OM1: the boundary q4 = 0 is glued antipodally; every
+    // pose component holds a chart component, so the chart's upper bound holds for poses; the
+    // lower bound 4 is the aspect wall certificate's.
+    let pose_bounds = match om {
+        Om::Two => SpaceBounds::new(
+            chart_bounds.at_least,
+            chart_bounds.at_most,
+            "OM2's chart boundary q1 = 0 is singular (det A = q1 Ghat modulo N, exact), so a non-singular path of poses stays in one hemisphere and the pose components are the chart's".into(),
+        ),
+        Om::One => SpaceBounds::new(
+            if walls.is_some() { crate::verify::aspect_walls::POSE_AT_LEAST } else if separation.is_some() { 3 } else { 1 },
+            upper.as_ref().map(|u| u.1),
+            format!(
+                "lower bound: {}; upper bound: every pose component holds a component of the chart, so the chart's upper bound holds ({}); whether the strips join the big components across the glued chart boundary is not decided here",
+                if walls.is_some() { "the aspect wall certificate (the component with z > 0, its mirror image, the blob, its mirror image)" } else if separation.is_some() { "the blob, its mirror image and the rest" } else { "det A != 0 somewhere" },
+                if upper.is_some() { "rps3/aspects/2" } else { "none given" }
+            ),
+        ),
+    };
+    let selected = if pose_space { pose_bounds.clone() } else { chart_bounds.clone() };
+    let spaces = format!(
+        "OM{}: {} aspect(s) in the paper's chart ({} > 0); {} component(s) of non-singular poses in the pose space (q ~ -q, where the robot moves)",
+        om.number(),
+        chart_bounds.text(),
+        if om == Om::One { "q4" } else { "q1" },
+        pose_bounds.text()
+    );
     let proof = Proof {
         domain: format!("|z| <= {} (rho_i <= {} gives |z| <= rho + h), q2^2 + q3^2 < 1 ({chart} > 0; the chart boundary {chart} = 0 is excluded)", grid.z_max, rho_max),
         method: format!("grid {}x{}x{} of the box, each cell bisected adaptively up to {} times per axis ({} interval evaluations); det A enclosed on each lifted cell (f64 intervals, natural and centred forms); certified cells of one sign sharing a face that meets the open disk are joined", grid.nz, grid.nq, grid.nq, grid.depth, cover.evaluations),
@@ -141,7 +225,7 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
         cells_certified: cover.cells_certified,
         cells_undecided: cover.cells_undecided,
         undecided_fraction: cover.undecided_fraction,
-        at_least,
+        at_least: selected.at_least,
         certified_classes_negative: neg,
         certified_classes_positive: pos,
         joined_by_certified_paths: joined.clone(),
@@ -150,8 +234,12 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
         separation: separation.clone(),
         witnesses,
         upper_bound: upper.as_ref().map(|u| u.0.clone()),
-        at_most: upper.as_ref().map(|u| u.1),
-        exactly: upper.as_ref().filter(|u| u.1 == at_least).map(|u| u.1),
+        at_most: selected.at_most,
+        exactly: selected.exactly,
+        space: if pose_space { "pose".into() } else { "chart".into() },
+        chart: chart_bounds,
+        pose: pose_bounds,
+        spaces,
         proven: format!(
             "{}{}at least {at_least} aspects (certified cells of {signs_seen} sign(s); opposite signs cannot be joined inside the chart without det A = 0); the certified cells of sign - form {neg} connected set(s), those of sign + form {pos}; after joining by {} certified path(s): {sets_neg} and {sets_pos}",
             match &upper {
@@ -160,6 +248,7 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
                 None => String::new(),
             },
             match (&separation, om) {
+                _ if walls.is_some() => "aspect wall certificate (the blob around the disk centre and three strips along the positive arcs of the chart boundary with z < 0 are components of det A > 0 of their own, besides the one with z > 0; their mirror images (z, q2, q3) -> (-z, -q2, q3) are components of det A < 0): ",
                 (None, _) => "",
                 (Some(_), Om::One) => "wall certificate (no path of poses from P4 to P1 avoids det A = 0; P4's component of det A > 0 is not P1's, and their mirror images (z, q2, q3) -> (-z, -q2, q3) are two components of det A < 0): ",
                 (Some(_), Om::Two) => "wall certificate (no path of poses from P8 to P5 avoids det A = 0; P8's component of det A > 0 is not P5's, and their mirror images (z, q2, q3) -> (-z, q2, -q3) are two components of det A < 0): ",

@@ -25,4 +25,5 @@ pub mod aspect_cover;
 pub mod aspect_count;
 pub mod slice;
 pub mod separation;
+pub mod aspect_walls;
 pub mod separation_plot;

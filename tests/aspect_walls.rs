@@ -38,15 +38,23 @@ fn tampered_certificates_are_refused() {
     assert!(matches!(rejected(|v| v["claim"]["chart_at_least"] = 11.into()), VerifyError::Invalid(_)));
     assert!(matches!(rejected(|v| v["claim"]["pose_at_least"] = 5.into()), VerifyError::Invalid(_)));
     // A sector witness moved to the other side of z = 0 (no longer in W).
-    assert!(matches!(rejected(|v| v["witnesses"]["sectors"][0][0] = "1/2".into()), VerifyError::Invalid(_)));
+    assert!(matches!(rejected(|v| v["witnesses"]["sectors"][1][0] = "1/2".into()), VerifyError::Invalid(_)));
     // Two witnesses in one sector.
     assert!(matches!(rejected(|v| v["witnesses"]["sectors"][2] = v["witnesses"]["sectors"][1].clone()), VerifyError::Invalid(_)));
-    // A sector witness inside the blob wall, one of det A < 0, one outside the chart.
-    assert!(matches!(rejected(|v| v["witnesses"]["sectors"][0] = serde_json::json!(["-1/2", "1/10", "0"])), VerifyError::Invalid(_)));
-    assert!(matches!(rejected(|v| v["witnesses"]["outside"] = serde_json::json!(["-1", "2", "0"])), VerifyError::Invalid(_)));
-    assert!(matches!(rejected(|v| v["witnesses"]["outside"] = serde_json::json!(["1", "3", "0"])), VerifyError::Invalid(_)));
+    // A sector witness inside the blob wall, one not on the unit sphere, one of det A < 0.
+    assert!(matches!(rejected(|v| v["witnesses"]["sectors"][1] = serde_json::json!(["-2", "0", "0", "1"])), VerifyError::Invalid(_)));
+    assert!(matches!(rejected(|v| v["witnesses"]["sectors"][1][3] = "2/5".into()), VerifyError::Invalid(_)));
+    assert!(matches!(rejected(|v| v["witnesses"]["outside"] = serde_json::json!(["2", "-12/13", "0", "5/13"])), VerifyError::Invalid(_)));
+    // Outside the chart (q4 < 0).
+    assert!(matches!(rejected(|v| v["witnesses"]["outside"] = serde_json::json!(["-2", "12/13", "0", "-5/13"])), VerifyError::Invalid(_)));
     // The inside witness outside the blob.
-    assert!(matches!(rejected(|v| v["witnesses"]["inside"] = serde_json::json!(["-1/2", "3/2", "0"])), VerifyError::Invalid(_)));
+    assert!(matches!(rejected(|v| v["witnesses"]["inside"] = serde_json::json!(["-1", "12/13", "0", "5/13"])), VerifyError::Invalid(_)));
+    // The pose join: not from the strip witness, ending in the chart, or along a chord where
+    // det A changes sign (to the mirror of `outside` itself, det A < 0), or through q = 0.
+    assert!(rejected(|v| v["pose_join"]["points"][0] = v["witnesses"]["sectors"][1].clone()).to_string().contains("pose_join"));
+    assert!(rejected(|v| v["pose_join"]["points"][1] = serde_json::json!(["-2", "-12/13", "0", "5/13"])).to_string().contains("pose_join"));
+    assert!(rejected(|v| v["pose_join"]["points"][1] = serde_json::json!(["-2", "-12/13", "0", "-5/13"])).to_string().contains("pose_join"));
+    assert!(rejected(|v| v["pose_join"]["points"][1] = serde_json::json!(["-1", "-12/13", "0", "-5/13"])).to_string().contains("pose_join"));
     // A knot moved into the blob (D > 0 there): the wall check fails.
     assert!(matches!(rejected(|v| v["wall"]["knots"][6][1] = "1/2".into()), VerifyError::Invalid(_)));
     // A wall whose sigma decreases (the ray argument needs it monotone), or that ends too far
@@ -74,10 +82,7 @@ fn witnesses_lie_in_ten_classes_of_the_chart_certificate() {
     let f = |x: &Value| -> f64 { let r: rug::Rational = x.as_str().unwrap().parse().unwrap(); r.to_f64() };
     let mut classes = std::collections::BTreeSet::new();
     for p in &pts {
-        let (zz, a, b) = (f(&p[0]), f(&p[1]), f(&p[2]));
-        let m = a * a + b * b;
-        let s5 = 5f64.sqrt();
-        let (z, q) = (s5 * zz, [2.0 * s5 * a / (5.0 + m), 2.0 * s5 * b / (5.0 + m), (5.0 - m) / (5.0 + m)]);
+        let (z, q) = (f(&p[0]), [f(&p[1]), f(&p[2]), f(&p[3])]);
         let c = cube_class_of(&cp, &trees, &rep, z, q).expect("witness located in a certified class");
         assert_eq!(c.1, 1, "witness {p} has det A > 0");
         let mc = cube_class_of(&cp, &trees, &rep, -z, [-q[0], q[1], q[2]]).expect("mirror located");
@@ -86,4 +91,59 @@ fn witnesses_lie_in_ten_classes_of_the_chart_certificate() {
         classes.insert(mc.0);
     }
     assert_eq!(classes.len(), 10, "the ten witnesses are in ten different classes");
+}
+
+/// The pose join crosses the chart boundary: det A along it (f64, the sphere point of each chord
+/// point) stays positive, and q4 changes sign on it; its end is the antipode of the mirror image
+/// of `outside` (so in the pose space the strip of sector 0 and that mirror image are joined).
+#[test]
+fn pose_join_crosses_the_chart_boundary_with_det_a_positive() {
+    let v = committed();
+    let f = |x: &Value| -> f64 { let r: rug::Rational = x.as_str().unwrap().parse().unwrap(); r.to_f64() };
+    let pts: Vec<[f64; 4]> = v["pose_join"]["points"].as_array().unwrap().iter().map(|p| [f(&p[0]), f(&p[1]), f(&p[2]), f(&p[3])]).collect();
+    let d = rps3::robot::dkp_system(&Design::unit(), Om::One).jac_det;
+    let mut q4_signs = std::collections::BTreeSet::new();
+    for w in pts.windows(2) {
+        for i in 0..=200 {
+            let t = i as f64 / 200.0;
+            let p: Vec<f64> = (0..4).map(|k| w[0][k] + t * (w[1][k] - w[0][k])).collect();
+            let n = (p[1] * p[1] + p[2] * p[2] + p[3] * p[3]).sqrt();
+            let x = [p[0], p[1] / n, p[2] / n, p[3] / n];
+            let val = rps3::robot::algebra::eval_f64(&d, &x);
+            assert!(val > 0.0, "det A = {val} at {x:?}");
+            q4_signs.insert((x[3] > 0.0) as u8);
+        }
+    }
+    assert_eq!(q4_signs.len(), 2, "the join crosses q4 = 0");
+    let out: Vec<f64> = (0..4).map(|k| f(&v["witnesses"]["outside"][k])).collect();
+    let end = pts[pts.len() - 1];
+    assert_eq!(end, [-out[0], out[1], out[2], -out[3]], "ends at -mirror(outside)");
+}
+
+/// `rps3 aspects --om N --space chart|pose --json`: the proven count of each space as
+/// proof.at_least / at_most / exactly, from the committed certificates.
+#[test]
+fn cli_reports_exact_counts_in_the_chart_and_in_the_pose_space() {
+    for (om, cert, chart, pose) in [("1", "certs/aspects_om1_chart.json", 10, 4), ("2", "certs/aspects_om2_chart.json", 4, 4)] {
+        for (space, want) in [("chart", chart), ("pose", pose)] {
+            let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3"))
+                .args(["aspects", "--om", om, "--nz", "8", "--nq", "4", "--depth", "1", "--json", "--space", space, "--upper-bound"])
+                .arg(repo(cert))
+                .output()
+                .unwrap();
+            assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+            let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+            let p = &v["proof"];
+            assert_eq!(p["space"], space);
+            assert_eq!((p["at_least"].as_u64(), p["at_most"].as_u64(), p["exactly"].as_u64()), (Some(want), Some(want), Some(want)), "OM{om} {space}: {p}");
+            assert_eq!(p[space]["exactly"].as_u64(), Some(want));
+        }
+    }
+    // Without the upper bound: OM1's lower bounds, exactly null.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rps3")).args(["aspects", "--om", "1", "--nz", "8", "--nq", "4", "--depth", "1", "--json", "--space", "pose"]).output().unwrap();
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!((v["proof"]["at_least"].as_u64(), v["proof"]["exactly"].is_null(), v["proof"]["chart"]["at_least"].as_u64()), (Some(4), true, Some(10)));
+    // A bad space is a usage error.
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_rps3")).args(["aspects", "--om", "1", "--space", "both"]).output().unwrap();
+    assert_eq!(bad.status.code(), Some(2));
 }

@@ -552,11 +552,12 @@ fn aspects_cli_reports_the_chart_upper_bound() {
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     let at_most = committed_om1()["claim"]["at_most"].as_u64().unwrap();
     assert_eq!(v["proof"]["at_most"], at_most);
-    assert_eq!(v["proof"]["at_least"], 4);
+    // The aspect wall certificate proves at least 10 (certs/aspect_walls_om1.json).
+    assert_eq!(v["proof"]["at_least"], 10);
     let proven = v["proof"]["proven"].as_str().unwrap();
-    if at_most == 4 {
-        assert_eq!(v["proof"]["exactly"], 4);
-        assert!(proven.contains("exactly 4"));
+    if at_most == 10 {
+        assert_eq!(v["proof"]["exactly"], 10);
+        assert!(proven.contains("exactly 10"));
     } else {
         assert!(v["proof"]["exactly"].is_null());
         assert!(proven.contains(&format!("at most {at_most}")), "{proven}");

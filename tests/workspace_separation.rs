@@ -90,8 +90,8 @@ fn scaled_chart_has_the_sign_of_det_a() {
     assert!(det.value_f64(&p).unwrap().abs() < 1e-12);
 }
 
-/// `rps3 aspects --json` carries the wall: at least 4 aspects for OM1 (two of each sign, with
-/// witnesses P1, P4 and their mirror images), 2 for OM2 (no wall there).
+/// `rps3 aspects --json` carries the walls: at least 10 aspects for OM1 (witnesses P1, P4, the
+/// three strips and their mirror images), at least 4 for OM2 (P5, P8 and their mirror images).
 #[test]
 fn aspects_cli_reports_the_wall() {
     let run = |om: &str| -> serde_json::Value {
@@ -103,10 +103,17 @@ fn aspects_cli_reports_the_wall() {
         serde_json::from_slice(&out.stdout).unwrap()
     };
     let v = run("1");
-    assert_eq!(v["proof"]["at_least"], 4);
+    assert_eq!(v["proof"]["at_least"], 10);
     let w = v["proof"]["witnesses"].as_array().unwrap();
-    assert_eq!(w.len(), 4);
-    assert_eq!(w.iter().filter(|x| x["det_a_sign"] == 1).count(), 2);
+    assert_eq!(w.len(), 10);
+    assert_eq!(w.iter().filter(|x| x["det_a_sign"] == 1).count(), 5);
+    // the witnesses' signs are those of D at their poses
+    let sys1 = rps3::robot::dkp_system(&rps3::robot::Design::unit(), rps3::robot::Om::One);
+    for x in w {
+        let q: Vec<f64> = x["sample"]["q"].as_array().unwrap().iter().map(|c| c.as_f64().unwrap()).collect();
+        let pt = [x["sample"]["z"].as_f64().unwrap(), q[0], q[1], q[2]];
+        assert_eq!(rps3::robot::algebra::eval_f64(&sys1.jac_det, &pt).signum() as i64, x["det_a_sign"].as_i64().unwrap(), "{}", x["name"]);
+    }
     assert!(v["proof"]["separation"].as_str().unwrap().contains("from P4 to P1"));
     let v = run("2");
     assert_eq!(v["proof"]["at_least"], 4);

@@ -27,6 +27,17 @@
 //!   two sides disagree only where c3 <= 0). The outside witness x is not in Y, the antipode of
 //!   its mirror is, and both have D > 0: no non-singular pose path joins x to its mirror. With
 //!   the blob (K) and its mirror: at least 4 components in the pose space.
+//! - Pose space from above, given exactly 10 components in the chart (the 10 witnesses then lie
+//!   in the 10 components, one each; a component lies wholly inside or outside each of K, W and
+//!   their mirror images, whose boundaries have D of one sign): every point of W_0 with D > 0 is
+//!   in the component of the sector-0 witness, every chart point with D < 0 and z < 0 (outside
+//!   the mirror sets, which lie in z >= 0) in that of the mirror of `outside`. The join is a
+//!   path of z x S^2 with D > 0 from the former to the antipode of the latter (chords of R^4,
+//!   D_h the homogenisation of D in q, of degree 9, positive on every chord: exact polynomial in
+//!   t, interval bisection). Rotating it by 120 and 240 degrees (D invariant, W_0 -> W_120 ->
+//!   W_240) joins the other two strips to the same component; the mirror joins the strips of
+//!   det A < 0 to the component of `outside`. So the 10 chart components form at most 4 pose
+//!   components.
 
 use super::path::{check_wall, om1_parities_hold, om1_rotation_invariant, om1_scaled_stereographic, read_wall_proof, Budget, TwoPass, WallProof, MAX_WALL_BITS};
 use super::VerifyError;
@@ -40,6 +51,10 @@ use serde_json::Value;
 pub const CHART_AT_LEAST: usize = 10;
 /// Pose-space components proven: the outside witness, its mirror, the blob and its mirror.
 pub const POSE_AT_LEAST: usize = 4;
+/// Pose-space components at most, given exactly CHART_AT_LEAST in the chart and the join.
+pub const POSE_AT_MOST_GIVEN_CHART_EXACT: usize = 4;
+/// Most points of the pose join.
+pub const MAX_JOIN_POINTS: usize = 64;
 /// Deepest bisection of the one-variable sign checks.
 const MAX_1D_DEPTH: u32 = 16;
 
@@ -64,8 +79,28 @@ fn exact(s: &str, what: &str) -> Result<Rational, VerifyError> {
     Ok(r)
 }
 
-fn point(p: &[String; 3], what: &str) -> Result<[Rational; 3], VerifyError> {
-    Ok([exact(&p[0], what)?, exact(&p[1], what)?, exact(&p[2], what)?])
+/// An exact point (z, q2, q3, q4) of z x S^2 (q2^2 + q3^2 + q4^2 = 1 exactly).
+fn sphere_point(p: &[String; 4], what: &str) -> Result<[Rational; 4], VerifyError> {
+    let x = [exact(&p[0], what)?, exact(&p[1], what)?, exact(&p[2], what)?, exact(&p[3], what)?];
+    let n2 = Rational::from(&x[1] * &x[1]) + Rational::from(&x[2] * &x[2]) + Rational::from(&x[3] * &x[3]);
+    if n2 != 1 {
+        return Err(inv(format!("{what}: q2^2 + q3^2 + q4^2 = {n2}, not 1")));
+    }
+    Ok(x)
+}
+
+/// Rational bounds of z / sqrt5 (for comparing a pose with the wall sigma(Z)).
+fn scaled_z_bounds(z: &Rational) -> (Rational, Rational) {
+    // sqrt5 in [lo, hi], checked by squaring.
+    let (lo, hi) = (Rational::from((2_236_067_977i64, 1_000_000_000i64)), Rational::from((2_236_067_978i64, 1_000_000_000i64)));
+    debug_assert!(Rational::from(&lo * &lo) < 5 && Rational::from(&hi * &hi) > 5);
+    let (a, b) = (Rational::from(z / &hi), Rational::from(z / &lo));
+    if a <= b { (a, b) } else { (b, a) }
+}
+
+/// m = A^2 + B^2 of a chart pose in the scaled stereographic chart: 5 (1 - q4) / (1 + q4).
+fn stereo_m(q4: &Rational) -> Rational {
+    Rational::from(Rational::from(1 - q4.clone()) * 5u32) / Rational::from(1 + q4.clone())
 }
 
 /// p > 0 on [lo, hi] (one variable), by interval bisection.
@@ -195,39 +230,51 @@ fn check_rays(d: &MPoly, proof: &WallProof, budget: &Budget) -> Result<(), Verif
     Ok(())
 }
 
-/// E(Z, A, B) > 0 exactly, with m = A^2 + B^2 < 5 (a pose of the chart).
-fn positive_pose(e: &MPoly, p: &[Rational; 3], what: &str) -> Result<Rational, VerifyError> {
-    let m = Rational::from(&p[1] * &p[1]) + Rational::from(&p[2] * &p[2]);
-    if m >= 5 {
-        return Err(inv(format!("{what}: A^2 + B^2 >= 5 (not in the chart q4 > 0)")));
+/// D > 0 exactly at a chart pose (q4 > 0); its m and the sigma range of the wall at its z.
+fn positive_pose(d: &MPoly, wall: &super::path::Wall, p: &[Rational; 4], what: &str) -> Result<(Rational, Rational, Rational), VerifyError> {
+    if p[3] <= 0 {
+        return Err(inv(format!("{what}: q4 <= 0 (not in the chart)")));
     }
-    if e.eval(p) <= 0 {
+    if d.eval(p) <= 0 {
         return Err(inv(format!("{what}: det A > 0 does not hold (exact)")));
     }
-    Ok(m)
+    let (smin, smax) = if p[0] < 0 {
+        let (z0, z1) = scaled_z_bounds(&p[0]);
+        wall.range(&z0, &z1)
+    } else {
+        (Rational::new(), Rational::new())
+    };
+    Ok((stereo_m(&p[3]), Rational::from(&smin * &smin), Rational::from(&smax * &smax)))
 }
 
 /// Checks the witnesses against the wall: the outside one above z = 0, the inside one inside
 /// the blob wall, one in each sector of W.
-fn check_witnesses(e: &MPoly, c: &AspectWallsCertificate, proof: &WallProof) -> Result<(), VerifyError> {
-    let out = point(&c.witnesses.outside, "witnesses.outside")?;
-    positive_pose(e, &out, "witnesses.outside")?;
+fn check_witnesses(d: &MPoly, c: &AspectWallsCertificate, proof: &WallProof) -> Result<(), VerifyError> {
+    let wall = &proof.wall;
+    let out = sphere_point(&c.witnesses.outside, "witnesses.outside")?;
+    positive_pose(d, wall, &out, "witnesses.outside")?;
     if out[0] <= 0 {
         return Err(inv("witnesses.outside: not above z = 0"));
     }
-    let ins = point(&c.witnesses.inside, "witnesses.inside")?;
-    let m = positive_pose(e, &ins, "witnesses.inside")?;
-    let s = proof.wall.sigma(&ins[0]);
-    if ins[0] >= 0 || m >= Rational::from(&s * &s) {
-        return Err(inv("witnesses.inside: not inside the blob wall (Z < 0, m < sigma(Z)^2)"));
+    // Its mirror image (-z, -q2, q3, q4) lies outside the blob wall (pose space: the mirror of
+    // `outside` is not in the blob's component).
+    let mirror = [Rational::from(-&out[0]), Rational::from(-&out[1]), out[2].clone(), out[3].clone()];
+    let (z0, z1) = scaled_z_bounds(&mirror[0]);
+    let (_, smax) = wall.range(&z0, &z1);
+    if stereo_m(&mirror[3]) <= Rational::from(&smax * &smax) {
+        return Err(inv("witnesses.outside: its mirror image is not outside the blob wall"));
+    }
+    let ins = sphere_point(&c.witnesses.inside, "witnesses.inside")?;
+    let (m, s2min, _) = positive_pose(d, wall, &ins, "witnesses.inside")?;
+    if ins[0] >= 0 || m >= s2min {
+        return Err(inv("witnesses.inside: not inside the blob wall (z < 0, m < sigma(Z)^2)"));
     }
     for (i, p) in c.witnesses.sectors.iter().enumerate() {
         let what = format!("witnesses.sectors[{i}]");
-        let p = point(p, &what)?;
-        let m = positive_pose(e, &p, &what)?;
-        let s = proof.wall.sigma(&p[0]);
-        if p[0] >= 0 || m <= Rational::from(&s * &s) {
-            return Err(inv(format!("{what}: not in W (Z < 0, outside the blob wall)")));
+        let p = sphere_point(p, &what)?;
+        let (m, _, s2max) = positive_pose(d, wall, &p, &what)?;
+        if p[0] >= 0 || m <= s2max {
+            return Err(inv(format!("{what}: not in W (z < 0, outside the blob wall)")));
         }
         let (a, b) = (&p[1], &p[2]);
         let c3 = Rational::from(a * Rational::from(Rational::from(a * a) - Rational::from(b * b) * 3u32));
@@ -244,6 +291,52 @@ fn check_witnesses(e: &MPoly, c: &AspectWallsCertificate, proof: &WallProof) -> 
     Ok(())
 }
 
+/// D_h: D homogenised in q to its largest q-degree (every term has odd q-degree: D is odd in q),
+/// so that D_h(z, lambda q) = lambda^dq D_h(z, q) and D_h = D on the sphere.
+fn homogenised_in_q(d: &MPoly) -> Option<MPoly> {
+    let dq = d.terms().map(|(e, _)| e[1] + e[2] + e[3]).max()?;
+    let v = |i: usize| MPoly::var(4, i);
+    let n2 = &(&(&v(1) * &v(1)) + &(&v(2) * &v(2))) + &(&v(3) * &v(3));
+    let mut out = MPoly::zero(4);
+    for (e, c) in d.terms() {
+        let k = e[1] + e[2] + e[3];
+        if k % 2 == 0 {
+            return None;
+        }
+        out += &(&MPoly::monomial(e.clone(), c.clone()) * &n2.pow((dq - k) / 2));
+    }
+    Some(out)
+}
+
+/// The pose join: D_h > 0 along every chord, from the sector-0 witness to a point with q4 < 0
+/// and z < 0. Returns the number of chords.
+fn check_pose_join(d: &MPoly, c: &AspectWallsCertificate, budget: &Budget) -> Result<usize, VerifyError> {
+    let pts = &c.pose_join.points;
+    if pts.len() < 2 || pts.len() > MAX_JOIN_POINTS {
+        return Err(mal(format!("pose_join.points: 2 to MAX_JOIN_POINTS = {MAX_JOIN_POINTS} points")));
+    }
+    let p: Vec<[Rational; 4]> = pts.iter().enumerate().map(|(i, x)| sphere_point(x, &format!("pose_join.points[{i}]"))).collect::<Result<_, _>>()?;
+    if p[0] != sphere_point(&c.witnesses.sectors[0], "witnesses.sectors[0]")? {
+        return Err(inv("pose_join: does not start at witnesses.sectors[0]"));
+    }
+    let last = &p[p.len() - 1];
+    if !(last[3] < 0 && last[0] < 0) {
+        return Err(inv("pose_join: does not end at a point with q4 < 0 and z < 0"));
+    }
+    let dh = homogenised_in_q(d).ok_or_else(|| inv("D is not odd in q"))?;
+    for (i, w) in p.windows(2).enumerate() {
+        let antipodal = (1..4).all(|k| w[0][k] == -w[1][k].clone());
+        if antipodal {
+            return Err(inv(format!("pose_join: chord {i} passes through q = 0")));
+        }
+        let along = dh.along_segment(&w[0], &w[1]);
+        if !positive_on(&along, &Rational::new(), &q(1), budget) {
+            return Err(inv(format!("pose_join: det A > 0 not proven along chord {i}")));
+        }
+    }
+    Ok(p.len() - 1)
+}
+
 /// Verifies an `rps3/aspects/walls/1` certificate; Ok carries the summary of what it proves.
 pub fn verify(v: &Value) -> Result<String, VerifyError> {
     if v.get("schema").and_then(|s| s.as_str()) != Some(ASPECT_WALLS_SCHEMA) {
@@ -257,8 +350,8 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     if c.wall.coordinates.as_deref().is_some_and(|t| t != super::path::OM1_WALL_COORDINATES) {
         return Err(mal("wall.coordinates: not OM1's text"));
     }
-    if (c.claim.chart_at_least, c.claim.pose_at_least) != (CHART_AT_LEAST, POSE_AT_LEAST) {
-        return Err(inv(format!("claim: the checks prove chart_at_least = {CHART_AT_LEAST} and pose_at_least = {POSE_AT_LEAST}, not what is claimed")));
+    if (c.claim.chart_at_least, c.claim.pose_at_least, c.claim.pose_at_most_given_chart_exact) != (CHART_AT_LEAST, POSE_AT_LEAST, POSE_AT_MOST_GIVEN_CHART_EXACT) {
+        return Err(inv(format!("claim: the checks prove chart_at_least = {CHART_AT_LEAST}, pose_at_least = {POSE_AT_LEAST} and pose_at_most_given_chart_exact = {POSE_AT_MOST_GIVEN_CHART_EXACT}, not what is claimed")));
     }
     let sys = dkp_system(&design, Om::One);
     let d = &sys.jac_det;
@@ -283,9 +376,10 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     })?;
     check_rays(d, &proof, &budget)?;
     budget.check()?;
-    check_witnesses(&e, &c, &proof)?;
+    check_witnesses(d, &c, &proof)?;
+    let chords = check_pose_join(d, &c, &budget)?;
     Ok(format!(
-        "OM1 (g = {}, h = {}): det A != 0 has at least {CHART_AT_LEAST} connected components in the paper's chart (5 of det A > 0: one with z > 0, the blob around the disk centre, three strips along the positive arcs of the chart boundary with z < 0; their mirror images of det A < 0) and at least {POSE_AT_LEAST} in the pose space (q ~ -q; the chart boundary glued antipodally) (blob wall: {} cells, {} apex cells, {} tail cells; rays c3 = 0 and the face z = 0 with D <= 0 exactly; exact witnesses)",
+        "OM1 (g = {}, h = {}): det A != 0 has at least {CHART_AT_LEAST} connected components in the paper's chart (5 of det A > 0: one with z > 0, the blob around the disk centre, three strips along the positive arcs of the chart boundary with z < 0; their mirror images of det A < 0) and at least {POSE_AT_LEAST} in the pose space (q ~ -q; the chart boundary glued antipodally), and at most {POSE_AT_MOST_GIVEN_CHART_EXACT} there if the chart has at most {CHART_AT_LEAST} (pose join of {chords} chord(s) across the chart boundary) (blob wall: {} cells, {} apex cells, {} tail cells; rays c3 = 0 and the face z = 0 with D <= 0 exactly; exact witnesses)",
         design.g,
         design.h,
         rep.cells,

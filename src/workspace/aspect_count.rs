@@ -151,13 +151,18 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
     }
     // OM1: the aspect wall certificate (the blob, the three strips along the chart boundary and
     // their mirror images): at least 10 in the chart, at least 4 in the pose space.
-    let walls = if om == Om::One && design.is_unit() {
-        crate::workspace::aspect_walls::om1_aspect_walls_certificate().ok().and_then(|c| crate::verify::aspect_walls::verify(&c).ok())
-    } else {
-        None
-    };
-    if walls.is_some() {
+    let walls_cert = if om == Om::One && design.is_unit() { crate::workspace::aspect_walls::om1_aspect_walls_certificate().ok() } else { None };
+    let walls = walls_cert.as_ref().and_then(|c| crate::verify::aspect_walls::verify(c).ok());
+    if let (Some(_), Some(c)) = (&walls, &walls_cert) {
         at_least = at_least.max(crate::verify::aspect_walls::CHART_AT_LEAST);
+        // One witness per strip and its mirror image (the certificate's exact poses).
+        let num = |x: &serde_json::Value| x.as_str().and_then(|t| t.parse::<rug::Rational>().ok()).map_or(f64::NAN, |r| r.to_f64());
+        for (k, p) in c["witnesses"]["sectors"].as_array().into_iter().flatten().enumerate() {
+            let u: Vec<f64> = (0..4).map(|i| num(&p[i])).collect();
+            let deg = 120 * k;
+            witnesses.push(Witness { name: format!("strip at {deg} degrees (z < 0)"), det_a_sign: 1, sample: Sample { z: u[0], q: [u[1], u[2], u[3]] } });
+            witnesses.push(Witness { name: format!("mirror of the strip at {deg} degrees"), det_a_sign: -1, sample: Sample { z: -u[0], q: [-u[1], u[2], u[3]] } });
+        }
     }
     let aspects = cover
         .classes
@@ -200,15 +205,25 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
             chart_bounds.at_most,
             "OM2's chart boundary q1 = 0 is singular (det A = q1 Ghat modulo N, exact), so a non-singular path of poses stays in one hemisphere and the pose components are the chart's".into(),
         ),
-        Om::One => SpaceBounds::new(
-            if walls.is_some() { crate::verify::aspect_walls::POSE_AT_LEAST } else if separation.is_some() { 3 } else { 1 },
-            upper.as_ref().map(|u| u.1),
-            format!(
-                "lower bound: {}; upper bound: every pose component holds a component of the chart, so the chart's upper bound holds ({}); whether the strips join the big components across the glued chart boundary is not decided here",
-                if walls.is_some() { "the aspect wall certificate (the component with z > 0, its mirror image, the blob, its mirror image)" } else if separation.is_some() { "the blob, its mirror image and the rest" } else { "det A != 0 somewhere" },
-                if upper.is_some() { "rps3/aspects/2" } else { "none given" }
-            ),
-        ),
+        Om::One => {
+            let chart_exact = walls.is_some() && upper.as_ref().is_some_and(|u| u.1 == crate::verify::aspect_walls::CHART_AT_LEAST);
+            let at_most = if chart_exact { Some(crate::verify::aspect_walls::POSE_AT_MOST_GIVEN_CHART_EXACT) } else { upper.as_ref().map(|u| u.1) };
+            SpaceBounds::new(
+                if walls.is_some() { crate::verify::aspect_walls::POSE_AT_LEAST } else if separation.is_some() { 3 } else { 1 },
+                at_most,
+                format!(
+                    "lower bound: {}; upper bound: {}",
+                    if walls.is_some() { "the aspect wall certificate (the component with z > 0, its mirror image, the blob, its mirror image; the set Y of the strips and the antipodes of all but the mirrored strips has det A <= 0 on its boundary)" } else if separation.is_some() { "the blob, its mirror image and the rest" } else { "det A != 0 somewhere" },
+                    if chart_exact {
+                        "the chart has exactly 10 components, one per witness; the certified pose join (one chord across the chart boundary q4 = 0), its rotations by 120 and 240 degrees and their mirror images glue the three strips of each sign to the component outside the walls of the other sign"
+                    } else if upper.is_some() {
+                        "every pose component holds a component of the chart, so the chart's upper bound holds"
+                    } else {
+                        "none (give --upper-bound)"
+                    }
+                ),
+            )
+        }
     };
     let selected = if pose_space { pose_bounds.clone() } else { chart_bounds.clone() };
     let spaces = format!(

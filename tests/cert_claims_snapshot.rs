@@ -26,6 +26,7 @@ const KINDS: &[(&str, &[&str])] = &[
     ("path_1", &["certs/path_om1.json", "certs/path_om2.json"]),
     ("path_separation_1", &["certs/path_om1_p1p4.json", "certs/path_om2_p5p8.json"]),
     ("aspects_2", &["certs/aspects_om1_chart.json", "certs/aspects_om2_chart.json"]),
+    ("aspects_walls_1", &["certs/aspect_walls_om1.json"]),
     ("cad_3", &["certs/cad3_om1.json.gz", "certs/cad3_om2.json"]),
 ];
 

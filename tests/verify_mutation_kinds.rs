@@ -1066,3 +1066,66 @@ fn aspects_om2_mutants_are_rejected_or_prove_the_same_claim() {
     let orig = load("aspects_om2_chart.json");
     check(&run("aspects_om2_chart.json", &orig, aspects_mutants(&orig), |a, b| cmp_by(aspects_claim)(a, b)), 0.8);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Aspect walls (rps3/aspects/walls/1). Claim: (om, g, h, chart_at_least, pose_at_least,
+// pose_at_most_given_chart_exact).
+
+fn walls_claim(v: &Value) -> Option<(i64, Rational, Rational, u64, u64, u64)> {
+    let c = &v["claim"];
+    Some((v["om"].as_i64()?, rat(&v["g"])?, rat(&v["h"])?, c["chart_at_least"].as_u64()?, c["pose_at_least"].as_u64()?, c["pose_at_most_given_chart_exact"].as_u64()?))
+}
+
+fn walls_mutants(orig: &Value) -> Mutants {
+    let mut m = Mutants::default();
+    m.set("header: om 2", "/om", json!(2));
+    m.set("header: schema separation", "/schema", json!("rps3/path/separation/1"));
+    for f in ["/g", "/h"] {
+        m.numbers("header", orig, f);
+    }
+    for c in ["chart_at_least", "pose_at_least", "pose_at_most_given_chart_exact"] {
+        m.counts("claim", orig, &format!("/claim/{c}"));
+    }
+    m.set("wall: coordinates text changed", "/wall/coordinates", json!("z"));
+    m.add("wall (descriptive): coordinates text removed", |v| {
+        v["wall"].as_object_mut().unwrap().remove("coordinates");
+    });
+    m.counts("wall depth", orig, "/wall/max_depth");
+    let knots = orig["wall"]["knots"].as_array().unwrap();
+    for (k, kn) in knots.iter().enumerate() {
+        for c in 0..2 {
+            let s = kn[c].as_str().unwrap();
+            m.set(format!("wall knot: {k}[{c}] moved by 1/64"), &format!("/wall/knots/{k}/{c}"), json!(nudge(s, &Rational::from((1, 64)))));
+            m.set(format!("wall knot: {k}[{c}] moved by 1/4"), &format!("/wall/knots/{k}/{c}"), json!(nudge(s, &Rational::from((1, 4)))));
+        }
+    }
+    for k in spread(knots.len()) {
+        m.remove(format!("wall knot: {k} dropped"), "/wall/knots", k);
+    }
+    for p in ["/wall/apex/mu", "/wall/apex/rho0", "/wall/t_max", "/wall/singular_point/kappa"] {
+        m.set(format!("wall: {p} moved by 1/64"), p, json!(nudge(orig.pointer(p).unwrap().as_str().unwrap(), &Rational::from((1, 64)))));
+    }
+    let mut points = vec!["/witnesses/outside".to_string(), "/witnesses/inside".to_string()];
+    points.extend((0..3).map(|i| format!("/witnesses/sectors/{i}")));
+    points.extend((0..orig["pose_join"]["points"].as_array().unwrap().len()).map(|i| format!("/pose_join/points/{i}")));
+    for p in &points {
+        for c in 0..4 {
+            m.numbers("witness", orig, &format!("{p}/{c}"));
+        }
+    }
+    m.swap("witness: sectors 0 and 1 swapped", "/witnesses/sectors", 0, 1);
+    m.add("witness: outside and inside swapped", |v| {
+        let i = v["witnesses"]["inside"].clone();
+        v["witnesses"]["inside"] = v["witnesses"]["outside"].clone();
+        v["witnesses"]["outside"] = i;
+    });
+    m.remove("pose join: last point dropped", "/pose_join/points", 1);
+    m.duplicate("pose join: first point doubled", "/pose_join/points", 0);
+    m
+}
+
+#[test]
+fn aspect_walls_mutants_are_rejected_or_prove_the_same_claim() {
+    let orig = load("aspect_walls_om1.json");
+    check(&run("aspect_walls_om1.json", &orig, walls_mutants(&orig), |a, b| cmp_by(walls_claim)(a, b)), 0.5);
+}

@@ -328,17 +328,31 @@ fn aspects_section(design: &Design, out: &Path) -> Result<(String, String), Stri
         // the claim of the committed certificate (embedded at build time; its check is in the tests)
         let upper = serde_json::from_str::<serde_json::Value>(chart_cert).ok().and_then(|v| v["claim"]["at_most"].as_u64()).unwrap_or(0);
         let checked = wall.and_then(|c| crate::verify::path::verify(&c).map_err(|e| e.to_string()));
-        let bound = match &checked {
-            Ok(_) => {
+        // OM1: the aspect wall certificate (the blob and the three strips along the chart
+        // boundary; produced and checked now, 0.2 s) raises the lower bound to 10.
+        let walls = if om == Om::One {
+            crate::workspace::aspect_walls::om1_aspect_walls_certificate().and_then(|c| crate::verify::aspect_walls::verify(&c).map_err(|e| e.to_string()))
+        } else {
+            Err(String::new())
+        };
+        let bound = match (&checked, &walls) {
+            (Ok(_), Ok(_)) => {
+                md += &format!(
+                    "**{om}, beyond the grid**: the aspect wall certificate (`rps3 aspects --om 1 --walls certs/aspect_walls_om1.json`, produced and checked now) proves **at least 10 aspects in the paper's chart**: besides P1's component and the blob around P4 (the wall P1 | P4), three strips along the positive arcs of the chart boundary (z < 0) are components of det A > 0 of their own, and the mirror images of all five are components of det A < 0. The committed chart certificate proves at most {upper}. {} In the pose space (q ~ -q, the chart boundary glued antipodally; where the robot moves) the same certificate proves at least 4 and, with the chart's exact count and its pose join across the boundary, at most 4: **exactly 4 components of non-singular poses**.\n\n",
+                    if upper == 10 { "So **exactly 10** in the chart; the paper's two per mode is refuted." } else { "So the chart count is not closed here." }
+                );
+                if upper == 10 { "exactly 10 in the chart, exactly 4 in the pose space".to_string() } else { format!("at least 10 (walls), at most {upper} (chart certificate)") }
+            }
+            (Ok(_), _) => {
                 let n = om.number();
                 md += &format!(
                     "**{om}, beyond the grid**: the wall certificate ({pair}, produced and checked now: `rps3 path --om {n} --via {} --prove-separated`) proves **at least 4 aspects** (two components of det A > 0 and their mirror images); the committed chart certificate `certs/aspects_om{n}_chart.json` (`rps3 aspects --om {n} --upper-bound certs/aspects_om{n}_chart.json`) proves at most {upper}. {}\n\n",
                     pair.replace(" | ", ","),
-                    if upper == 4 { "So **exactly 4**: the paper's two aspects per operation mode are two per sign.".to_string() } else { format!("So between 4 and {upper}; the paper's two per mode is refuted.") }
+                    if upper == 4 { "So **exactly 4**: the paper's two aspects per operation mode are two per sign. The chart boundary q1 = 0 of OM2 is singular (det A = q1 Ghat), so the pose space (q ~ -q) has exactly 4 components as well.".to_string() } else { format!("So between 4 and {upper}; the paper's two per mode is refuted.") }
                 );
                 if upper == 4 { "exactly 4 with the chart certificate".to_string() } else { format!("at least 4 (wall), at most {upper} (chart certificate)") }
             }
-            Err(e) => {
+            (Err(e), _) => {
                 md += &format!("**{om}**: the wall certificate was not accepted: {e}\n\n");
                 format!("at least {signs}")
             }

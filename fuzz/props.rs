@@ -171,6 +171,7 @@ pub enum Kind {
     Path,
     Wall,
     Aspects,
+    AspectWalls,
 }
 
 /// Any bytes: if they are JSON, the checker of `kind` answers Ok or Err, never panics; and an
@@ -192,6 +193,7 @@ pub fn verify_kind_bytes(kind: Kind, data: &[u8]) {
         Kind::Path => path::verify(&v),
         Kind::Wall => path::verify_separation(&v),
         Kind::Aspects => aspects::verify(&v),
+        Kind::AspectWalls => aspect_walls::verify(&v),
     };
     if let Ok(summary) = r {
         let again = verify_value(&v).unwrap_or_else(|e| panic!("{kind:?} checker accepted what verify_value refuses: {e}"));

@@ -147,3 +147,49 @@ fn cli_reports_exact_counts_in_the_chart_and_in_the_pose_space() {
     let bad = std::process::Command::new(env!("CARGO_BIN_EXE_rps3")).args(["aspects", "--om", "1", "--space", "both"]).output().unwrap();
     assert_eq!(bad.status.code(), Some(2));
 }
+
+/// The figure's locator (rps3 aspects --plot-classes): at random chart points the class's sign is
+/// the sign of det A there, and P1, P2, P3 share a class that P4 does not hold.
+#[test]
+fn class_locator_agrees_with_det_a_and_the_named_poses() {
+    use rps3::report::aspect_classes_plot::{class_names, ClassLocator};
+    let cv: Value = serde_json::from_str(&std::fs::read_to_string(repo("certs/aspects_om1_chart.json")).unwrap()).unwrap();
+    let loc = ClassLocator::new(&cv, Om::One).unwrap();
+    let d = rps3::robot::dkp_system(&Design::unit(), Om::One).jac_det;
+    let mut s = 0x2545_F491_4F6C_DD1Du64;
+    let mut next = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut located, mut checked) = (0, 0);
+    for _ in 0..2000 {
+        let (z, q2, q3) = (-6.0 + 12.0 * next(), -1.0 + 2.0 * next(), -1.0 + 2.0 * next());
+        let r2 = q2 * q2 + q3 * q3;
+        if r2 >= 1.0 {
+            continue;
+        }
+        if let Some((_, sign)) = loc.class_at(z, q2, q3) {
+            located += 1;
+            let v = rps3::robot::algebra::eval_f64(&d, &[z, q2, q3, (1.0 - r2).sqrt()]);
+            if v.abs() > 1e-6 {
+                assert_eq!(v.signum() as i8, sign, "at z = {z}, q = ({q2}, {q3})");
+                checked += 1;
+            }
+        }
+    }
+    assert!(located > 800 && checked > 800, "{located} located, {checked} checked");
+    let named: Vec<(String, f64, f64, f64)> = ["P1", "P2", "P3", "P4"]
+        .iter()
+        .map(|n| {
+            let p = rps3::workspace::named::resolve(&Design::unit(), Om::One, n).unwrap().proj();
+            (n.to_string(), p[0], p[1], p[2])
+        })
+        .collect();
+    let cls: Vec<usize> = named.iter().map(|m| loc.class_at(m.1, m.2, m.3).expect("named pose located").0).collect();
+    assert!(cls[0] == cls[1] && cls[1] == cls[2] && cls[3] != cls[0]);
+    let names = class_names(&loc, &named);
+    assert_eq!(names[cls[0]], "P1");
+    assert_eq!(names[cls[3]], "P4");
+}

@@ -46,6 +46,13 @@ pub struct AspectsArgs {
     /// chart, at least 4 components in the pose space), check it and write it to FILE.
     #[arg(long, value_name = "FILE")]
     pub walls: Option<std::path::PathBuf>,
+    /// With --upper-bound: draw the certificate's classes (each one aspect when the bounds
+    /// meet) on slices z = const of the chart, the named poses marked, to FILE (SVG).
+    #[arg(long, value_name = "FILE")]
+    pub plot_classes: Option<std::path::PathBuf>,
+    /// With --plot-classes: the slices (comma-separated z values).
+    #[arg(long, value_name = "Z,Z,...", default_value = "3,1,0.3,0.05,-0.05,-0.3,-1,-2.88")]
+    pub slices: String,
     /// With --certify: deepest subdivision level of the trees.
     #[arg(long, default_value_t = 22)]
     pub max_depth: usize,
@@ -207,6 +214,10 @@ pub fn run(a: &AspectsArgs) -> CliResult {
         None => None,
         Some(path) => Some(checked_upper_bound(path, &design, om)?),
     };
+    if let Some(file) = &a.plot_classes {
+        let Some(path) = &a.upper_bound else { return Err(CliError::usage("--plot-classes needs --upper-bound FILE (the chart certificate whose classes are drawn)")) };
+        plot_classes(path, om, file, &a.slices)?;
+    }
     let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq, depth: a.depth };
     let out = aspect_count(&design, om, &grid, a.rho_max, a.join, upper, pose_space);
     let (neg, pos) = (out.proof.certified_classes_negative, out.proof.certified_classes_positive);
@@ -267,4 +278,21 @@ fn run_walls(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResult {
     crate::cert::write_json_atomic(file, &cert).map_err(CliError::usage)?;
     println!("{summary}");
     Ok(super::exit::OK)
+}
+
+/// `--plot-classes FILE`: the checked chart certificate's classes on slices z = const.
+fn plot_classes(cert: &std::path::Path, om: Om, file: &std::path::Path, slices: &str) -> Result<(), CliError> {
+    use crate::report::aspect_classes_plot::{plot_class_slices_svg, ClassLocator};
+    let zs: Vec<f64> = slices
+        .split(',')
+        .map(|t| t.trim().parse::<f64>().ok().filter(|z| z.is_finite() && z.abs() <= 100.0))
+        .collect::<Option<_>>()
+        .filter(|v: &Vec<f64>| !v.is_empty() && v.len() <= 16)
+        .ok_or_else(|| CliError::usage("--slices: 1 to 16 comma-separated finite z values, |z| <= 100"))?;
+    let v = crate::verify::input::read_certificate(cert).map_err(|e| CliError::usage(format!("{}: {e}", cert.display())))?;
+    let loc = ClassLocator::new(&v, om).map_err(CliError::invalid)?;
+    let markers = crate::report::aspect_classes_plot::named_markers(om);
+    plot_class_slices_svg(file, &loc, &zs, 160, &markers).map_err(CliError::usage)?;
+    eprintln!("wrote {} ({} classes, {} slices)", file.display(), loc.report.classes.len(), zs.len());
+    Ok(())
 }

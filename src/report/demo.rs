@@ -357,7 +357,18 @@ fn aspects_section(design: &Design, out: &Path) -> Result<(String, String), Stri
                 format!("at least {signs}")
             }
         };
-        summary.push(format!("{om}: {bound} aspects, figure {file}"));
+        // The proven aspects drawn: the chart certificate's classes (checked here) on slices.
+        let cfile = format!("aspects_om{}_classes.svg", om.number());
+        let classes = serde_json::from_str::<serde_json::Value>(chart_cert).map_err(|e| e.to_string()).and_then(|v| {
+            let loc = super::aspect_classes_plot::ClassLocator::new(&v, om)?;
+            let zs: &[f64] = if om == Om::One { &[3.0, 1.0, 0.3, 0.05, -0.05, -0.3, -1.0, -2.88] } else { &[3.04, 2.0, 1.0, 0.3, -0.3, -1.0, -2.0, -3.42] };
+            super::aspect_classes_plot::plot_class_slices_svg(&out.join(&cfile), &loc, zs, 160, &super::aspect_classes_plot::named_markers(om))
+        });
+        match classes {
+            Ok(()) => md += &format!("![{om}: the proven aspects, one colour per class of the checked chart certificate]({cfile})\n\n"),
+            Err(e) => md += &format!("({om}: the class figure was not drawn: {e})\n\n"),
+        }
+        summary.push(format!("{om}: {bound} aspects, figures {file}, {cfile}"));
     }
     Ok((md, summary.join("; ")))
 }

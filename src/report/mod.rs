@@ -9,6 +9,7 @@
 //! - [`design_scan`]: the DV, counts and cusps across designs h/g (`rps3 design-scan`);
 //! - [`check`]: whether a committed report folder is what the current code makes.
 
+pub mod aspect_classes_plot;
 pub mod aspects_plot;
 pub mod check;
 pub mod cusp_curves;

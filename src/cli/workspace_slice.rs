@@ -25,6 +25,12 @@ pub struct WorkspaceSliceArgs {
     /// Write an SVG figure.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Compute the characteristic curve of the slice exactly (z an exact rational): K_s with
+    /// DV(rho^2(pose)) (1 + m)^(4d) = D_s^2 K_s in the stereographic chart (s, t), the identity
+    /// checked exactly; prints its degree and terms, and writes K_s and D_s to FILE (text, one
+    /// polynomial per line, variables s, t).
+    #[arg(long, value_name = "FILE")]
+    pub characteristic: Option<PathBuf>,
 }
 
 #[derive(serde::Serialize)]
@@ -47,6 +53,28 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
         return Err(CliError::usage("--n must be in [8, 1000]"));
     }
     let design = a.design.design()?;
+    if let Some(file) = &a.characteristic {
+        let z0: rug::Rational = a.z.trim().parse().map_err(|_| CliError::usage("--z must be an exact rational (e.g. 3 or -5/2) with --characteristic"))?;
+        let t0 = std::time::Instant::now();
+        let c = crate::workspace::characteristic::characteristic_slice(&design, om, &z0).map_err(CliError::invalid)?;
+        let names = ["s", "t"];
+        let text = format!("{}\n{}\n", c.characteristic.to_string_with(&names), c.singular.to_string_with(&names));
+        std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
+        println!(
+            "OM{} slice z = {}: characteristic curve K_s of degree {} ({} terms), singular curve D_s of degree {} ({} terms); DV (degree {}) composed = D_s^2 K_s, checked exactly at {} nodes ({:.1} s); written to {}",
+            om.number(),
+            c.z0,
+            c.characteristic.degree().unwrap_or(0),
+            c.characteristic.num_terms(),
+            c.singular.degree().unwrap_or(0),
+            c.singular.num_terms(),
+            c.dv_degree,
+            c.identity_nodes,
+            t0.elapsed().as_secs_f64(),
+            file.display()
+        );
+        return Ok(super::exit::OK);
+    }
     let proven = super::design::proven_dv(&design, om)?;
     let sys = dkp_system(&design, om);
     let s = workspace_slice_with(&sys, &proven.dv.poly, z, a.n, (a.n * a.n) / 2000 + 3);

@@ -26,4 +26,5 @@ pub mod aspect_count;
 pub mod slice;
 pub mod separation;
 pub mod aspect_walls;
+pub mod characteristic;
 pub mod separation_plot;

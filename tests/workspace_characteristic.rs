@@ -1,0 +1,103 @@
+//! The characteristic curve of the slice z = 3 (issue 17 item 3), computed exactly by
+//! `workspace::characteristic`: DV(rho^2(pose)) (1 + m)^(4d) = D_s^2 K_s in the stereographic
+//! chart, the identity checked exactly inside. Tests against an independent method, the
+//! certified DKP solver: along short segments of the slice that avoid both curves the certified
+//! pose count of the joint image never changes (a path avoiding K_s and D_s maps to a path
+//! avoiding the DV), and across the curve K_s it changes at some crossings.
+
+use rps3::poly::MPoly;
+use rps3::robot::algebra::eval_f64;
+use rps3::robot::{dkp_system, Design, Om};
+use rps3::solve::{solve_with_system, SolveOptions, Status};
+use rps3::workspace::characteristic::characteristic_slice;
+use rug::Rational;
+
+fn pose(s: f64, t: f64, z: f64) -> [f64; 4] {
+    let m = s * s + t * t;
+    let (a, b, w) = (2.0 * s / (1.0 + m), 2.0 * t / (1.0 + m), (1.0 - m) / (1.0 + m));
+    [z, w, a, b] // OM2 unknowns (z, q1, q2, q3)
+}
+
+/// The certified pose count at the joint image of the slice point (s, t) (rho rounded to 1e-9).
+fn count(f: &[MPoly; 3], sys: &rps3::robot::DkpSystem, s: f64, t: f64) -> Option<usize> {
+    let x = pose(s, t, 3.0);
+    let (a, b, c) = (eval_f64(&f[0], &x), eval_f64(&f[1], &x), eval_f64(&f[2], &x));
+    let u = [a, b + 3f64.sqrt() * c, b - 3f64.sqrt() * c];
+    let rho: [Rational; 3] = std::array::from_fn(|i| Rational::from(((u[i].sqrt() * 1e9).round() as i64, 1_000_000_000i64)));
+    let out = solve_with_system(sys, &rho, &SolveOptions::default());
+    (out.status == Status::Certified).then_some(out.real_solutions / 2)
+}
+
+#[test]
+fn om2_characteristic_curve_is_exact_and_agrees_with_certified_counts() {
+    let c = characteristic_slice(&Design::unit(), Om::Two, &Rational::from(3)).unwrap();
+    // DV of degree 8: C_s of degree <= 64 = 2 * 18 + 28.
+    assert_eq!((c.dv_degree, c.singular.degree(), c.characteristic.degree()), (8, Some(18), Some(28)));
+    assert_eq!(c.identity_nodes, 65 * 65);
+    let sys = dkp_system(&Design::unit(), Om::Two);
+    // D_s is det A on the slice (times a positive factor): same sign at random chart points.
+    let mut rng = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..200 {
+        let (s, t) = (-0.95 + 1.9 * next(), -0.95 + 1.9 * next());
+        if s * s + t * t >= 0.95 {
+            continue;
+        }
+        let (dv, ds) = (eval_f64(&sys.jac_det, &pose(s, t, 3.0)), eval_f64(&c.singular, &[s, t]));
+        if dv.abs() > 1e-6 {
+            assert_eq!(dv.signum(), ds.signum(), "D_s at ({s}, {t})");
+        }
+    }
+    // Segments avoiding both curves keep the count; crossings of K_s (D_s != 0) change it at
+    // least once.
+    let (k, d) = (&c.characteristic, &c.singular);
+    let (mut same, mut jumps, mut crossings) = (0, 0, 0);
+    for row in 0..24 {
+        let t = -0.9 + 1.8 * (row as f64 + 0.5) / 24.0;
+        let n = 200;
+        let pts: Vec<f64> = (0..=n).map(|i| -1.0 + 2.0 * i as f64 / n as f64).filter(|s| s * s + t * t < 0.97).collect();
+        for w in pts.windows(2) {
+            let (s0, s1) = (w[0], w[1]);
+            let (k0, k1) = (eval_f64(k, &[s0, t]), eval_f64(k, &[s1, t]));
+            let (d0, d1) = (eval_f64(d, &[s0, t]), eval_f64(d, &[s1, t]));
+            if d0.signum() != d1.signum() || d0.abs() < 1e-3 || d1.abs() < 1e-3 {
+                continue;
+            }
+            if k0.signum() == k1.signum() {
+                // Check a few of the segments avoiding both curves (f64 samples along it agree).
+                let clean = (0..=8).all(|j| {
+                    let s = s0 + (s1 - s0) * j as f64 / 8.0;
+                    eval_f64(k, &[s, t]).signum() == k0.signum() && eval_f64(d, &[s, t]).signum() == d0.signum()
+                });
+                if clean && (row * 7 + (s0 * 100.0) as i64 as usize) % 23 == 0 {
+                    if let (Some(a), Some(b)) = (count(&sys.f, &sys, s0, t), count(&sys.f, &sys, s1, t)) {
+                        assert_eq!(a, b, "count changes between ({s0}, {t}) and ({s1}, {t}) though K_s and D_s keep their signs");
+                        same += 1;
+                    }
+                }
+            } else if crossings < 40 {
+                crossings += 1;
+                if let (Some(a), Some(b)) = (count(&sys.f, &sys, s0, t), count(&sys.f, &sys, s1, t)) {
+                    jumps += usize::from(a != b);
+                }
+            }
+        }
+    }
+    eprintln!("{same} clean segments with equal counts, {jumps} of {crossings} crossings of K_s with a count change");
+    assert!(same >= 10, "{same}");
+    assert!(jumps >= 3, "{jumps} of {crossings}");
+}
+
+/// OM1 (41 s in release: a DV of degree 12, so C_s of degree 96 and 97^2 identity nodes):
+/// K_s of degree 60. `cargo test --release --test workspace_characteristic -- --ignored`.
+#[test]
+#[ignore]
+fn om1_characteristic_curve_is_exact() {
+    let c = characteristic_slice(&Design::unit(), Om::One, &Rational::from(3)).unwrap();
+    assert_eq!((c.dv_degree, c.singular.degree(), c.characteristic.degree(), c.identity_nodes), (12, Some(18), Some(60), 97 * 97));
+}

@@ -101,3 +101,22 @@ fn om1_characteristic_curve_is_exact() {
     let c = characteristic_slice(&Design::unit(), Om::One, &Rational::from(3)).unwrap();
     assert_eq!((c.dv_degree, c.singular.degree(), c.characteristic.degree(), c.identity_nodes), (12, Some(18), Some(60), 97 * 97));
 }
+
+/// The characteristic surface of OM2 in 3D (z free; about 30 s): its slice z = 3 is the slice's
+/// characteristic curve up to a constant factor (two separate interpolations and identity
+/// checks), and the singular polynomial is det A on the chart (the same check as the slice's).
+#[test]
+fn om2_characteristic_surface_restricts_to_the_slice_curve() {
+    use rps3::workspace::characteristic::characteristic_surface;
+    let surf = characteristic_surface(&Design::unit(), Om::Two).unwrap();
+    assert_eq!(surf.dv_degree, 8);
+    assert_eq!(surf.identity_nodes, 17 * 65 * 65);
+    let slice = characteristic_slice(&Design::unit(), Om::Two, &Rational::from(3)).unwrap();
+    let at3 = surf.characteristic.eval_var(0, &Rational::from(3)).truncate_vars(3);
+    // drop the z variable: (0, i, j) -> (i, j)
+    let at3 = MPoly::from_terms(2, at3.terms().map(|(e, c)| (vec![e[1], e[2]], c.clone())));
+    assert_eq!(at3.primitive_part(), slice.characteristic.primitive_part(), "K(3, s, t) is the slice's K_s");
+    let d3 = surf.singular.eval_var(0, &Rational::from(3));
+    let d3 = MPoly::from_terms(2, d3.terms().map(|(e, c)| (vec![e[1], e[2]], c.clone())));
+    assert_eq!(d3, slice.singular);
+}

@@ -31,6 +31,10 @@ pub struct WorkspaceSliceArgs {
     /// polynomial per line, variables s, t).
     #[arg(long, value_name = "FILE")]
     pub characteristic: Option<PathBuf>,
+    /// With --characteristic: the surface in 3D (z free, variables z, s, t) instead of the
+    /// slice (OM2 about a minute, OM1 about a quarter of an hour).
+    #[arg(long)]
+    pub surface: bool,
 }
 
 #[derive(serde::Serialize)]
@@ -53,6 +57,27 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
         return Err(CliError::usage("--n must be in [8, 1000]"));
     }
     let design = a.design.design()?;
+    if let (Some(file), true) = (&a.characteristic, a.surface) {
+        let t0 = std::time::Instant::now();
+        let c = crate::workspace::characteristic::characteristic_surface(&design, om).map_err(CliError::invalid)?;
+        let names = ["z", "s", "t"];
+        let text = format!("{}\n{}\n", c.characteristic.to_string_with(&names), c.singular.to_string_with(&names));
+        std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
+        println!(
+            "OM{}: characteristic surface K(z, s, t) of degree {} ({} terms; degree {} in z), singular surface D of degree {} ({} terms); DV (degree {}) composed = D^2 K, checked exactly at {} nodes ({:.1} s); written to {}",
+            om.number(),
+            c.characteristic.degree().unwrap_or(0),
+            c.characteristic.num_terms(),
+            c.characteristic.degree_in(0).unwrap_or(0),
+            c.singular.degree().unwrap_or(0),
+            c.singular.num_terms(),
+            c.dv_degree,
+            c.identity_nodes,
+            t0.elapsed().as_secs_f64(),
+            file.display()
+        );
+        return Ok(super::exit::OK);
+    }
     if let Some(file) = &a.characteristic {
         let z0: rug::Rational = a.z.trim().parse().map_err(|_| CliError::usage("--z must be an exact rational (e.g. 3 or -5/2) with --characteristic"))?;
         let t0 = std::time::Instant::now();

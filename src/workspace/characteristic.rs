@@ -217,3 +217,136 @@ pub fn characteristic_slice(design: &Design, om: Om, z0: &Rational) -> Result<Ch
     let characteristic = kpoly.primitive_part();
     Ok(CharacteristicSlice { om, z0: z0.clone(), singular, characteristic, dv_degree: d, identity_nodes: xs.len() * xs.len() })
 }
+
+/// The characteristic surface of a mode in 3D (z free), exactly: K(z, s, t) with
+/// DV(rho^2(z, q(s, t))) (1 + m)^(4d) = D(z, s, t)^2 K(z, s, t), D = D(z, q(s, t)) (1 + m)^9.
+#[derive(Clone, Debug)]
+pub struct CharacteristicSurface {
+    pub om: Om,
+    /// D(z, s, t) (variables z, s, t).
+    pub singular: MPoly,
+    /// K(z, s, t), primitive with integer coefficients.
+    pub characteristic: MPoly,
+    pub dv_degree: u32,
+    /// Nodes of the exact identity check ((2d dz_F + 1) (8d + 1)^2).
+    pub identity_nodes: usize,
+}
+
+/// Tensor-product interpolation: `vals` on the grid xs[0] x xs[1] x ... (row-major, last axis
+/// fastest) to the coefficients of the polynomial of those per-variable degrees.
+fn interpolate_tensor(xs: &[Vec<Rational>], mut vals: Vec<Rational>) -> MPoly {
+    let dims: Vec<usize> = xs.iter().map(|x| x.len()).collect();
+    let n = dims.len();
+    let stride = |a: usize| dims[a + 1..].iter().product::<usize>();
+    for a in 0..n {
+        let (len, st) = (dims[a], stride(a));
+        let total: usize = dims.iter().product();
+        for start in 0..total {
+            // lines along axis a start where the axis-a index is 0
+            if (start / st) % len != 0 {
+                continue;
+            }
+            let line: Vec<Rational> = (0..len).map(|i| vals[start + i * st].clone()).collect();
+            for (i, c) in interpolate_1d(&xs[a], &line).into_iter().enumerate() {
+                vals[start + i * st] = c;
+            }
+        }
+    }
+    let mut out = MPoly::zero(n);
+    for (idx, c) in vals.into_iter().enumerate() {
+        if c != 0 {
+            let e: Vec<u32> = (0..n).map(|a| ((idx / stride(a)) % dims[a]) as u32).collect();
+            out.add_term(e, c);
+        }
+    }
+    out
+}
+
+/// The coefficients (low to high) of a polynomial in the last variable only.
+fn univariate(p: &MPoly, var: usize, deg: usize) -> Vec<Rational> {
+    let mut c = vec![Rational::new(); deg + 1];
+    for (e, v) in p.terms() {
+        c[e[var] as usize] += v;
+    }
+    c
+}
+
+fn horner(c: &[Rational], x: &Rational) -> Rational {
+    c.iter().rev().fold(Rational::new(), |acc, v| acc * x + v)
+}
+
+/// The characteristic surface of `om` for `design` (see [`CharacteristicSurface`]): K by tensor
+/// interpolation of C / D^2, the identity C = D^2 K checked exactly on a tensor grid of the
+/// degree bounds of C (which proves it). OM2 takes about a minute, OM1 about a quarter of an hour.
+pub fn characteristic_surface(design: &Design, om: Om) -> Result<CharacteristicSurface, String> {
+    use rayon::prelude::*;
+    let sys = dkp_system(design, om);
+    let dv = crate::cad::dvcache::proven_dv(design, om)?.dv.poly.clone();
+    let d = dv.degree().ok_or("the DV is zero")?;
+    let dq = sys.jac_det.terms().map(|(e, _)| e[1] + e[2] + e[3]).max().unwrap_or(0);
+    let dz_d = sys.jac_det.degree_in(0).unwrap_or(0) as usize;
+    let dz_f = sys.f.iter().map(|f| f.degree_in(0).unwrap_or(0)).max().unwrap_or(0) as usize;
+    let powm = |s: &Rational, t: &Rational, k: u32| {
+        let m = Rational::from(s * s) + Rational::from(t * t) + 1u32;
+        let mut p = Rational::from(1);
+        for _ in 0..k {
+            p *= &m;
+        }
+        p
+    };
+    let d_at = |z: &Rational, s: &Rational, t: &Rational| Rational::from(sys.jac_det.eval(&pose_at(om, z, s, t)) * powm(s, t, dq));
+    let c_at = |z: &Rational, s: &Rational, t: &Rational| -> Result<Rational, String> { Ok(dv_at(&dv, &sys.f, &pose_at(om, z, s, t))? * powm(s, t, 4 * d)) };
+    let (cz, cst) = (dz_f * d as usize, 8 * d as usize);
+    let (dz, dst) = (dz_d, 2 * dq as usize);
+    if cz < 2 * dz || cst < 2 * dst {
+        return Err("the DV's degree is too small for a characteristic factor".into());
+    }
+    let grid3 = |nz: usize, nst: usize, shift: &Rational| -> Vec<Vec<Rational>> {
+        vec![nodes(nz).into_iter().map(|x| x + shift).collect(), nodes(nst).into_iter().map(|x| x + shift).collect(), nodes(nst).into_iter().map(|x| x + shift).collect()]
+    };
+    let eval_grid = |xs: &[Vec<Rational>], f: &(dyn Fn(&Rational, &Rational, &Rational) -> Result<Rational, String> + Sync)| -> Result<Vec<Rational>, String> {
+        let pts: Vec<(usize, usize, usize)> = (0..xs[0].len()).flat_map(|i| (0..xs[1].len()).flat_map(move |j| (0..xs[2].len()).map(move |k| (i, j, k)))).collect();
+        pts.par_iter().map(|&(i, j, k)| f(&xs[0][i], &xs[1][j], &xs[2][k])).collect()
+    };
+    let zero = Rational::new();
+    let singular = interpolate_tensor(&grid3(dz, dst, &zero), eval_grid(&grid3(dz, dst, &zero), &|z, s, t| Ok(d_at(z, s, t)))?);
+    let (kz, kst) = (cz - 2 * dz, cst - 2 * dst);
+    let mut shift = Rational::from((1, 3));
+    let characteristic = loop {
+        let xs = grid3(kz, kst, &shift);
+        let dvals = eval_grid(&xs, &|z, s, t| Ok(d_at(z, s, t)))?;
+        if dvals.iter().all(|v| *v != 0) {
+            let mut vals = eval_grid(&xs, &|z, s, t| c_at(z, s, t))?;
+            for (v, dv) in vals.iter_mut().zip(&dvals) {
+                *v /= Rational::from(dv * dv);
+            }
+            break interpolate_tensor(&xs, vals);
+        }
+        shift += Rational::from((1, 7));
+        if shift > 3 {
+            return Err("no interpolation grid avoids D = 0".into());
+        }
+    };
+    // Identity on the degree grid of C: per z node, substitute z; per s node, s; Horner in t.
+    let xs = grid3(cz, cst, &zero);
+    let bad = xs[0].par_iter().find_map_any(|z| {
+        let (kz_, dz_) = (characteristic.eval_var(0, z), singular.eval_var(0, z));
+        for s in &xs[1] {
+            let (ku, du) = (univariate(&kz_.eval_var(1, s), 2, kst), univariate(&dz_.eval_var(1, s), 2, dst));
+            for t in &xs[2] {
+                let dv = horner(&du, t);
+                match c_at(z, s, t) {
+                    Ok(c) if c == Rational::from(&dv * &dv) * horner(&ku, t) => {}
+                    Ok(_) => return Some(format!("C != D^2 K at ({z}, {s}, {t})")),
+                    Err(e) => return Some(e),
+                }
+            }
+        }
+        None
+    });
+    if let Some(e) = bad {
+        return Err(e);
+    }
+    let n = xs.iter().map(|x| x.len()).product();
+    Ok(CharacteristicSurface { om, singular, characteristic: characteristic.primitive_part(), dv_degree: d, identity_nodes: n })
+}

@@ -120,3 +120,45 @@ fn om2_characteristic_surface_restricts_to_the_slice_curve() {
     let d3 = MPoly::from_terms(2, d3.terms().map(|(e, c)| (vec![e[1], e[2]], c.clone())));
     assert_eq!(d3, slice.singular);
 }
+
+/// Certified basic regions of OM2's slice z = 3 (issue 17 item 4): the paper's picture, three
+/// regions with 8 poses and det A > 0 joined by one with 4, comes out of the certified cells;
+/// and each region's count is the certified solver's at other cells of the region (the claim
+/// that the count is constant on a region, checked independently).
+#[test]
+fn om2_certified_regions_of_the_slice_show_three_eight_pose_regions() {
+    use rps3::workspace::slice::certified_regions;
+    let z0 = Rational::from(3);
+    let c = characteristic_slice(&Design::unit(), Om::Two, &z0).unwrap();
+    let sys = dkp_system(&Design::unit(), Om::Two);
+    let dv = rps3::cad::dvcache::proven_dv(&Design::unit(), Om::Two).unwrap().dv.poly.clone();
+    let n = 200;
+    let regions = certified_regions(&sys, &dv, &z0, &c.singular, &c.characteristic, n, 4);
+    let big = |sign: i8, count: usize| regions.iter().filter(|r| r.det_a_sign == sign && r.dkp_poses == Some(count) && r.cells >= 1000).count();
+    assert_eq!((big(1, 8), big(1, 4)), (3, 1), "det A > 0: three regions with 8 poses, one with 4");
+    // Other cells of each counted region: same certified count.
+    let h = 2.0 / n as f64;
+    let mut checked = 0;
+    for r in regions.iter().filter(|r| r.dkp_poses.is_some() && r.cells >= 100) {
+        let [s0, s1, t0, t1] = r.bbox_st;
+        for (fs, ft) in [(0.3, 0.5), (0.6, 0.4), (0.5, 0.7)] {
+            let (s, t) = (s0 + fs * (s1 - s0), t0 + ft * (t1 - t0));
+            // only points whose cell is certified with the region's signs (f64 check of both
+            // polynomials at the cell corners and centre, a sanity filter; the solver decides)
+            let (j, k) = (((s + 1.0) / h).floor(), ((t + 1.0) / h).floor());
+            let (cs, ct) = (-1.0 + h * (j + 0.5), -1.0 + h * (k + 0.5));
+            let ok = [(0.0, 0.0), (-0.5, -0.5), (0.5, 0.5), (-0.5, 0.5), (0.5, -0.5)].iter().all(|(dx, dy)| {
+                let p = [cs + dx * h, ct + dy * h];
+                eval_f64(&c.singular, &p).signum() as i8 == r.det_a_sign && eval_f64(&c.characteristic, &p).signum() as i8 == r.characteristic_sign
+            });
+            if !ok || cs * cs + ct * ct > 0.9 {
+                continue;
+            }
+            if let Some(k) = count(&sys.f, &sys, cs, ct) {
+                assert_eq!(Some(k), r.dkp_poses, "region {} at (s, t) = ({cs}, {ct})", r.id);
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 10, "{checked}");
+}

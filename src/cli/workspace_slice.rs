@@ -31,6 +31,11 @@ pub struct WorkspaceSliceArgs {
     /// polynomial per line, variables s, t).
     #[arg(long, value_name = "FILE")]
     pub characteristic: Option<PathBuf>,
+    /// Certified regions instead of grid regions: grid cells (boxes) with det A and DV(rho^2)
+    /// of one certified sign on the whole cell, joined through shared edges; each region's
+    /// count certified at one cell centre (see `workspace::slice::certified_regions`).
+    #[arg(long)]
+    pub certified: bool,
     /// With --characteristic: the surface in 3D (z free, variables z, s, t) instead of the
     /// slice (OM2 about a minute, OM1 about a quarter of an hour).
     #[arg(long)]
@@ -102,6 +107,34 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
     }
     let proven = super::design::proven_dv(&design, om)?;
     let sys = dkp_system(&design, om);
+    if a.certified {
+        let z0: rug::Rational = a.z.trim().parse().map_err(|_| CliError::usage("--z must be an exact rational (e.g. 3 or -5/2) with --certified"))?;
+        let ch = crate::workspace::characteristic::characteristic_slice(&design, om, &z0).map_err(CliError::invalid)?;
+        let regions = crate::workspace::slice::certified_regions(&sys, &proven.dv.poly, &z0, &ch.singular, &ch.characteristic, a.n, 4);
+        if a.json {
+            println!("{}", serde_json::json!({"om": om.number(), "g": design.g.to_string(), "h": design.h.to_string(), "z": z, "grid": a.n, "regions": regions, "certified": "each region: a connected union of grid cells of the stereographic chart (s, t) on each of which the exact D_s and K_s have a certified sign (so inside one basic region), with the certified DKP count at one cell centre (equal on the whole region); not claimed: that every basic region is found or that two regions are different basic regions"}));
+        } else {
+            let solved: Vec<_> = regions.iter().filter(|r| r.dkp_poses.is_some()).collect();
+            println!("OM{} slice z = {}: {} certified regions on a {}x{} grid of cells ({} with a certified count)", om.number(), z, regions.len(), a.n, a.n, solved.len());
+            for r in &solved {
+                println!(
+                    "  region {}: det A {} 0, {} poses, {} cells, s in [{:.3}, {:.3}], t in [{:.3}, {:.3}], sample (q2, q3) = ({:.4}, {:.4})",
+                    r.id,
+                    if r.det_a_sign > 0 { ">" } else { "<" },
+                    r.dkp_poses.unwrap_or(0),
+                    r.cells,
+                    r.bbox_st[0],
+                    r.bbox_st[1],
+                    r.bbox_st[2],
+                    r.bbox_st[3],
+                    r.sample[1],
+                    r.sample[2]
+                );
+            }
+            println!("certified: each region is connected, lies in one basic region (det A and DV of one sign on every cell) and has the printed count; not claimed: that every basic region is found (thin ones may hide in uncertified cells) or that two regions are different basic regions");
+        }
+        return Ok(super::exit::OK);
+    }
     let s = workspace_slice_with(&sys, &proven.dv.poly, z, a.n, (a.n * a.n) / 2000 + 3);
     if let Some(p) = &a.plot {
         crate::workspace::plot::plot_slice(&s, p).map_err(CliError::usage)?;

@@ -50,7 +50,7 @@ impl Q3 {
 }
 
 /// The unit quaternion part of the chart point (s, t) in the mode's unknown order.
-fn pose_at(om: Om, z0: &Rational, s: &Rational, t: &Rational) -> [Rational; 4] {
+pub fn pose_at(om: Om, z0: &Rational, s: &Rational, t: &Rational) -> [Rational; 4] {
     let m = Rational::from(s * s) + Rational::from(t * t);
     let den = Rational::from(&m + 1u32);
     let a = Rational::from(s * 2u32) / &den;
@@ -214,7 +214,7 @@ pub fn characteristic_slice(design: &Design, om: Om, z0: &Rational) -> Result<Ch
         }
     }
     // Integer primitive form.
-    let characteristic = kpoly.primitive_part();
+    let characteristic = positive_multiple(&kpoly);
     Ok(CharacteristicSlice { om, z0: z0.clone(), singular, characteristic, dv_degree: d, identity_nodes: xs.len() * xs.len() })
 }
 
@@ -348,5 +348,15 @@ pub fn characteristic_surface(design: &Design, om: Om) -> Result<CharacteristicS
         return Err(e);
     }
     let n = xs.iter().map(|x| x.len()).product();
-    Ok(CharacteristicSurface { om, singular, characteristic: characteristic.primitive_part(), dv_degree: d, identity_nodes: n })
+    Ok(CharacteristicSurface { om, singular, characteristic: positive_multiple(&characteristic), dv_degree: d, identity_nodes: n })
+}
+
+/// The primitive integer form of p as a *positive* multiple of p (so its sign is that of
+/// DV(rho^2) where D != 0; `primitive_part` follows the leading coefficient's sign instead).
+fn positive_multiple(p: &MPoly) -> MPoly {
+    let pp = p.primitive_part();
+    match p.terms().next() {
+        Some((e, c)) if (pp.coeff(e) > 0) != (*c > 0) => pp.scale(&Rational::from(-1)),
+        _ => pp,
+    }
 }

@@ -184,3 +184,141 @@ pub fn workspace_slice_with(sys: &DkpSystem, dv: &MPoly, z: f64, n: usize, min_p
     }
     WorkspaceSlice { om: om.number(), z, n, points: pts, regions, singular_edges, characteristic_edges }
 }
+
+/// A region of certified cells of the slice: a connected union of grid cells of the
+/// stereographic chart (s, t) (boxes inside the open unit disk) on each of which the exact
+/// singular polynomial D_s and characteristic polynomial K_s (`workspace::characteristic`) have
+/// one certified sign (interval enclosures on the whole box). So it lies in one basic region
+/// (uniqueness domain of one aspect): DV(rho^2) = D_s^2 K_s / (1 + m)^(4d) != 0 on it, its joint
+/// images avoid the DV, and the DKP count is the same at all its poses.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct CertifiedRegion {
+    pub id: usize,
+    pub det_a_sign: i8,
+    /// Sign of K_s, which is that of DV(rho^2) on the region.
+    pub characteristic_sign: i8,
+    pub cells: usize,
+    /// The sample pose: the exact rational chart point (s, t) of one cell centre, and its
+    /// (z, q2, q3).
+    pub sample_st: [String; 2],
+    pub sample: [f64; 3],
+    /// The exact rational rho' the solver certified (the binary value of the f64 square roots of
+    /// the sample's squared lengths).
+    pub rho: [f64; 3],
+    /// Certified pose count at rho', which equals the region's: DV has one sign on the box
+    /// spanned by the sample's squared lengths (exact, enclosed with sqrt3) and rho'^2 (proven by
+    /// intervals), so the segment between them avoids the DV. None: not certified.
+    pub dkp_poses: Option<usize>,
+    /// [s lo, s hi, t lo, t hi] of its cells.
+    pub bbox_st: [f64; 4],
+}
+
+/// Certified regions of the slice: an n x n grid of cells of [-1, 1]^2 in the chart (s, t)
+/// (cells wholly inside the open disk), `singular` = D_s and `characteristic` = K_s of the slice
+/// z0 (`workspace::characteristic::characteristic_slice`), `dv` the mode's DV; cells with
+/// certified signs of both on the whole cell, joined through shared edges; each region's count
+/// certified at one cell centre (regions of fewer than `min_cells` cells are not solved). Thin
+/// basic regions may be missed (their cells stay uncertified) and two regions may be one basic
+/// region joined through uncertified cells; what is proven is per region: connected, inside one
+/// basic region, with that count.
+pub fn certified_regions(sys: &DkpSystem, dv: &MPoly, z0: &Rational, singular: &MPoly, characteristic: &MPoly, n: usize, min_cells: usize) -> Vec<CertifiedRegion> {
+    use crate::interval::CompiledWithGradient;
+    use rayon::prelude::*;
+    let om = sys.om;
+    let dc = CompiledWithGradient::<F64I>::new(singular, &());
+    let kc = CompiledWithGradient::<F64I>::new(characteristic, &());
+    let dvc = CompiledWithGradient::<F64I>::new(dv, &());
+    let h = 2.0 / n as f64;
+    let edge = |j: usize| -1.0 + h * j as f64;
+    let sign = |v: F64I| if v.is_positive() { Some(1i8) } else if v.is_negative() { Some(-1) } else { None };
+    let cell = |j: usize, k: usize| -> Option<(i8, i8)> {
+        let (a0, a1, b0, b1) = (edge(j), edge(j + 1), edge(k), edge(k + 1));
+        if a0.abs().max(a1.abs()).powi(2) + b0.abs().max(b1.abs()).powi(2) >= 1.0 - 1e-9 {
+            return None;
+        }
+        let bx = [F64I::new(a0, a1), F64I::new(b0, b1)];
+        Some((sign(dc.eval_best(&bx))?, sign(kc.eval_best(&bx))?))
+    };
+    let cells: Vec<Option<(i8, i8)>> = (0..n * n).into_par_iter().map(|c| cell(c / n, c % n)).collect();
+    let mut region = vec![usize::MAX; n * n];
+    let mut out = Vec::new();
+    let mut best_cell = Vec::new();
+    for start in 0..n * n {
+        let Some((sd, sk)) = cells[start] else { continue };
+        if region[start] != usize::MAX {
+            continue;
+        }
+        let id = out.len();
+        region[start] = id;
+        let (mut stack, mut list) = (vec![start], Vec::new());
+        while let Some(c) = stack.pop() {
+            list.push(c);
+            let (j, k) = (c / n, c % n);
+            for m in [(j > 0).then(|| c - n), (j + 1 < n).then(|| c + n), (k > 0).then(|| c - 1), (k + 1 < n).then(|| c + 1)].into_iter().flatten() {
+                if region[m] == usize::MAX && cells[m] == Some((sd, sk)) {
+                    region[m] = id;
+                    stack.push(m);
+                }
+            }
+        }
+        let centre = |c: usize| (edge(c / n) + h / 2.0, edge(c % n) + h / 2.0);
+        let mut bb = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+        for &c in &list {
+            let (j, k) = (c / n, c % n);
+            bb = [bb[0].min(edge(j)), bb[1].max(edge(j + 1)), bb[2].min(edge(k)), bb[3].max(edge(k + 1))];
+        }
+        let (cx, cy) = list.iter().fold((0.0, 0.0), |(a, b), &c| (a + centre(c).0, b + centre(c).1));
+        let (cx, cy) = (cx / list.len() as f64, cy / list.len() as f64);
+        let d2 = |c: usize| (centre(c).0 - cx).powi(2) + (centre(c).1 - cy).powi(2);
+        let best = *list.iter().min_by(|&&a, &&b| d2(a).total_cmp(&d2(b))).unwrap_or(&start);
+        let (s, t) = centre(best);
+        let (sr, tr) = (Rational::from_f64(s).unwrap_or_default(), Rational::from_f64(t).unwrap_or_default());
+        let x = super::characteristic::pose_at(om, z0, &sr, &tr);
+        let xf = [x[0].to_f64(), x[1].to_f64(), x[2].to_f64(), x[3].to_f64()];
+        let proj = super::lift::project(om, &xf);
+        out.push(CertifiedRegion {
+            id,
+            det_a_sign: sd,
+            characteristic_sign: sk,
+            cells: list.len(),
+            sample_st: [sr.to_string(), tr.to_string()],
+            sample: proj,
+            rho: [0.0; 3],
+            dkp_poses: None,
+            bbox_st: bb,
+        });
+        best_cell.push(x);
+    }
+    let solved: Vec<(usize, [f64; 3], Option<usize>)> = out
+        .par_iter()
+        .zip(best_cell.par_iter())
+        .filter(|(r, _)| r.cells >= min_cells)
+        .filter_map(|(r, x)| {
+            // The sample's squared lengths, exactly in (a, b, c), enclosed with sqrt3.
+            let (a, b, c) = (sys.f[0].eval(x), sys.f[1].eval(x), sys.f[2].eval(x));
+            let s3 = F64I::point(3.0).sqrt()?;
+            let (ai, bi, ci) = (F64I::from_rational(&a), F64I::from_rational(&b), F64I::from_rational(&c));
+            let u = [ai, bi.add(s3.mul(ci)), bi.sub(s3.mul(ci))];
+            let mid = |v: F64I| 0.5 * (v.lo + v.hi);
+            let rho_f = [mid(u[0]).sqrt(), mid(u[1]).sqrt(), mid(u[2]).sqrt()];
+            let rho: Vec<Rational> = rho_f.iter().map(|&v| Rational::from_f64(v)).collect::<Option<_>>()?;
+            let rho = [rho[0].clone(), rho[1].clone(), rho[2].clone()];
+            // The box spanned by u and rho'^2: DV of the region's sign on it.
+            let span: Vec<F64I> = (0..3)
+                .map(|i| {
+                    let w = F64I::from_rational(&Rational::from(&rho[i] * &rho[i]));
+                    F64I::new(u[i].lo.min(w.lo), u[i].hi.max(w.hi))
+                })
+                .collect();
+            let bridged = sign(dvc.eval_best(&span)) == Some(r.characteristic_sign);
+            let res = solve_with_system(sys, &rho, &SolveOptions::default());
+            let count = (bridged && res.status == Status::Certified).then_some(res.real_solutions / 2);
+            Some((r.id, rho_f, count))
+        })
+        .collect();
+    for (id, rho, count) in solved {
+        out[id].rho = rho;
+        out[id].dkp_poses = count;
+    }
+    out
+}

@@ -147,5 +147,5 @@ fn committed_figures_are_current() {
         assert!(fresh == old, "docs/figures/{name} is stale: rerun the commands of docs/figures/README.md");
         compared += 1;
     }
-    assert_eq!(compared, 13, "every figure of docs/figures is compared");
+    assert_eq!(compared, 14, "every figure of docs/figures is compared");
 }

@@ -133,7 +133,7 @@ fn om2_certified_regions_of_the_slice_show_three_eight_pose_regions() {
     let sys = dkp_system(&Design::unit(), Om::Two);
     let dv = rps3::cad::dvcache::proven_dv(&Design::unit(), Om::Two).unwrap().dv.poly.clone();
     let n = 200;
-    let regions = certified_regions(&sys, &dv, &z0, &c.singular, &c.characteristic, n, 4);
+    let (regions, _) = certified_regions(&sys, &dv, &z0, &c.singular, &c.characteristic, n, 4);
     let big = |sign: i8, count: usize| regions.iter().filter(|r| r.det_a_sign == sign && r.dkp_poses == Some(count) && r.cells >= 1000).count();
     assert_eq!((big(1, 8), big(1, 4)), (3, 1), "det A > 0: three regions with 8 poses, one with 4");
     // Other cells of each counted region: same certified count.

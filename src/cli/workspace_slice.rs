@@ -110,7 +110,10 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
     if a.certified {
         let z0: rug::Rational = a.z.trim().parse().map_err(|_| CliError::usage("--z must be an exact rational (e.g. 3 or -5/2) with --certified"))?;
         let ch = crate::workspace::characteristic::characteristic_slice(&design, om, &z0).map_err(CliError::invalid)?;
-        let regions = crate::workspace::slice::certified_regions(&sys, &proven.dv.poly, &z0, &ch.singular, &ch.characteristic, a.n, 4);
+        let (regions, cell_region) = crate::workspace::slice::certified_regions(&sys, &proven.dv.poly, &z0, &ch.singular, &ch.characteristic, a.n, 4);
+        if let Some(p) = &a.plot {
+            crate::workspace::slice::plot_certified_regions(p, om, &z0, &regions, &cell_region, a.n).map_err(CliError::usage)?;
+        }
         if a.json {
             println!("{}", serde_json::json!({"om": om.number(), "g": design.g.to_string(), "h": design.h.to_string(), "z": z, "grid": a.n, "regions": regions, "certified": "each region: a connected union of grid cells of the stereographic chart (s, t) on each of which the exact D_s and K_s have a certified sign (so inside one basic region), with the certified DKP count at one cell centre (equal on the whole region); not claimed: that every basic region is found or that two regions are different basic regions"}));
         } else {

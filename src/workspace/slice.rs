@@ -221,7 +221,7 @@ pub struct CertifiedRegion {
 /// basic regions may be missed (their cells stay uncertified) and two regions may be one basic
 /// region joined through uncertified cells; what is proven is per region: connected, inside one
 /// basic region, with that count.
-pub fn certified_regions(sys: &DkpSystem, dv: &MPoly, z0: &Rational, singular: &MPoly, characteristic: &MPoly, n: usize, min_cells: usize) -> Vec<CertifiedRegion> {
+pub fn certified_regions(sys: &DkpSystem, dv: &MPoly, z0: &Rational, singular: &MPoly, characteristic: &MPoly, n: usize, min_cells: usize) -> (Vec<CertifiedRegion>, Vec<usize>) {
     use crate::interval::CompiledWithGradient;
     use rayon::prelude::*;
     let om = sys.om;
@@ -320,5 +320,56 @@ pub fn certified_regions(sys: &DkpSystem, dv: &MPoly, z0: &Rational, singular: &
         out[id].rho = rho;
         out[id].dkp_poses = count;
     }
-    out
+    (out, region)
+}
+
+/// Draws the certified regions (cells of the chart (s, t), `region` as returned by
+/// [`certified_regions`]): 8 poses red, 4 blue, 0 light grey, counted but other or uncounted
+/// regions yellow, uncertified cells (the curves D_s = 0, K_s = 0 and their neighbourhoods)
+/// dark grey; det A < 0 regions lighter.
+pub fn plot_certified_regions(file: &std::path::Path, om: Om, z0: &Rational, regions: &[CertifiedRegion], region: &[usize], n: usize) -> Result<(), String> {
+    use plotters::prelude::*;
+    let e = |x: &dyn std::fmt::Display| format!("plot {}: {x}", file.display());
+    let root = SVGBackend::new(file, (620, 660)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let (head, body) = root.split_vertically(40);
+    head.draw(&Text::new(format!("{om} slice z = {z0}: certified basic regions (red 8 poses, blue 4; light: det A < 0; dark grey: uncertified)"), (8, 12), ("sans-serif", 12))).map_err(|x| e(&x))?;
+    let mut chart = ChartBuilder::on(&body).margin(8).x_label_area_size(28).y_label_area_size(36).build_cartesian_2d(-1.0f64..1.0f64, -1.0f64..1.0f64).map_err(|x| e(&x))?;
+    chart.configure_mesh().disable_mesh().x_desc("s (stereographic)").y_desc("t").draw().map_err(|x| e(&x))?;
+    let h = 2.0 / n as f64;
+    let colour = |c: usize| -> Option<RGBColor> {
+        let (j, k) = (c / n, c % n);
+        let (s, t) = (-1.0 + h * (j as f64 + 0.5), -1.0 + h * (k as f64 + 0.5));
+        if s * s + t * t >= 1.0 {
+            return None;
+        }
+        let Some(r) = regions.get(region[c]) else { return Some(RGBColor(110, 110, 110)) };
+        let pos = r.det_a_sign > 0;
+        Some(match (r.dkp_poses, pos) {
+            (Some(8), true) => RGBColor(215, 40, 40),
+            (Some(8), false) => RGBColor(245, 160, 160),
+            (Some(4), true) => RGBColor(40, 90, 210),
+            (Some(4), false) => RGBColor(160, 185, 245),
+            (Some(0), _) => RGBColor(225, 225, 225),
+            _ => RGBColor(235, 200, 40),
+        })
+    };
+    let mut rects = Vec::new();
+    for j in 0..n {
+        let mut k = 0;
+        while k < n {
+            let c0 = colour(j * n + k);
+            let mut k1 = k + 1;
+            while k1 < n && colour(j * n + k1) == c0 {
+                k1 += 1;
+            }
+            if let Some(c) = c0 {
+                rects.push(Rectangle::new([(-1.0 + h * j as f64, -1.0 + h * k as f64), (-1.0 + h * (j + 1) as f64, -1.0 + h * k1 as f64)], c.filled()));
+            }
+            k = k1;
+        }
+    }
+    chart.draw_series(rects).map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    Ok(())
 }

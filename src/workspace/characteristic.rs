@@ -134,58 +134,28 @@ pub fn characteristic_slice(design: &Design, om: Om, z0: &Rational) -> Result<Ch
     };
     let d_s = |s: &Rational, t: &Rational| Rational::from(sys.jac_det.eval(&pose_at(om, z0, s, t)) * scale(s, t, dq));
     let c_s = |s: &Rational, t: &Rational| -> Result<Rational, String> { Ok(dv_at(&dv, &sys.f, &pose_at(om, z0, s, t))? * scale(s, t, 4 * d)) };
-    // D_s and K_s by interpolation (per-variable degrees 2 dq and 8d - 4 dq).
-    let interp2 = |deg: usize, val: &dyn Fn(&Rational, &Rational) -> Result<Rational, String>| -> Result<MPoly, String> {
-        let xs = nodes(deg);
-        // rows: for each s node, the polynomial in t
-        let mut rows: Vec<Vec<Rational>> = Vec::with_capacity(xs.len());
-        for s in &xs {
-            let ys: Vec<Rational> = xs.iter().map(|t| val(s, t)).collect::<Result<_, _>>()?;
-            rows.push(interpolate_1d(&xs, &ys));
-        }
-        let mut out = MPoly::zero(2);
-        for k in 0..=deg {
-            let col: Vec<Rational> = rows.iter().map(|r| r.get(k).cloned().unwrap_or_default()).collect();
-            for (i, c) in interpolate_1d(&xs, &col).into_iter().enumerate() {
-                if c != 0 {
-                    out.add_term(vec![i as u32, k as u32], c);
-                }
-            }
-        }
-        Ok(out)
+    // D_s and K_s by interpolation (per-variable degrees 2 dq and 8d - 4 dq) on square grids.
+    let grid_values = |xs: &[Rational], val: &dyn Fn(&Rational, &Rational) -> Result<Rational, String>| -> Result<Vec<Rational>, String> {
+        xs.iter().flat_map(|s| xs.iter().map(move |t| val(s, t))).collect()
     };
     let deg_d = 2 * dq as usize;
     let deg_c = 8 * d as usize;
     if deg_c < 2 * deg_d {
         return Err("the DV's degree is too small for a characteristic factor".into());
     }
-    let singular = interp2(deg_d, &|s, t| Ok(d_s(s, t)))?;
+    let xd = nodes(deg_d);
+    let singular = interpolate_tensor(&[xd.clone(), xd.clone()], grid_values(&xd, &|s, t| Ok(d_s(s, t)))?);
     // Nodes where D_s = 0 cannot give C_s / D_s^2: shift the grid until none vanishes.
     let deg_k = deg_c - 2 * deg_d;
     let mut shift = Rational::from((1, 3));
     let kpoly = loop {
         let xs: Vec<Rational> = nodes(deg_k).into_iter().map(|x| x + &shift).collect();
         if xs.iter().all(|s| xs.iter().all(|t| d_s(s, t) != 0)) {
-            let mut rows = Vec::with_capacity(xs.len());
-            for s in &xs {
-                let ys: Vec<Rational> = xs
-                    .iter()
-                    .map(|t| {
-                        let dv = d_s(s, t);
-                        Ok::<Rational, String>(c_s(s, t)? / Rational::from(&dv * &dv))
-                    })
-                    .collect::<Result<_, _>>()?;
-                rows.push(interpolate_1d(&xs, &ys));
-            }
-            let mut out = MPoly::zero(2);
-            for k in 0..=deg_k {
-                let col: Vec<Rational> = rows.iter().map(|r| r.get(k).cloned().unwrap_or_default()).collect();
-                for (i, c) in interpolate_1d(&xs, &col).into_iter().enumerate() {
-                    if c != 0 {
-                        out.add_term(vec![i as u32, k as u32], c);
-                    }
-                }
-            }
+            let vals = grid_values(&xs, &|s, t| {
+                let dv = d_s(s, t);
+                Ok(c_s(s, t)? / Rational::from(&dv * &dv))
+            })?;
+            let out = interpolate_tensor(&[xs.clone(), xs.clone()], vals);
             break out;
         }
         shift += Rational::from((1, 7));

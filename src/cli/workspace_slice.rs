@@ -65,45 +65,13 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
     if let (Some(file), true) = (&a.characteristic, a.surface) {
         let t0 = std::time::Instant::now();
         let c = crate::workspace::characteristic::characteristic_surface(&design, om).map_err(CliError::invalid)?;
-        let names = ["z", "s", "t"];
-        let text = format!("{}\n{}\n", c.characteristic.to_string_with(&names), c.singular.to_string_with(&names));
-        std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
-        println!(
-            "OM{}: characteristic surface K(z, s, t) of degree {} ({} terms; degree {} in z), singular surface D of degree {} ({} terms); DV (degree {}) composed = D^2 K, checked exactly at {} nodes ({:.1} s); written to {}",
-            om.number(),
-            c.characteristic.degree().unwrap_or(0),
-            c.characteristic.num_terms(),
-            c.characteristic.degree_in(0).unwrap_or(0),
-            c.singular.degree().unwrap_or(0),
-            c.singular.num_terms(),
-            c.dv_degree,
-            c.identity_nodes,
-            t0.elapsed().as_secs_f64(),
-            file.display()
-        );
-        return Ok(super::exit::OK);
+        return report_characteristic(file, &format!("OM{}, 3D", om.number()), &["z", "s", "t"], &c.characteristic, &c.singular, c.dv_degree, c.identity_nodes, t0);
     }
     if let Some(file) = &a.characteristic {
         let z0: rug::Rational = a.z.trim().parse().map_err(|_| CliError::usage("--z must be an exact rational (e.g. 3 or -5/2) with --characteristic"))?;
         let t0 = std::time::Instant::now();
         let c = crate::workspace::characteristic::characteristic_slice(&design, om, &z0).map_err(CliError::invalid)?;
-        let names = ["s", "t"];
-        let text = format!("{}\n{}\n", c.characteristic.to_string_with(&names), c.singular.to_string_with(&names));
-        std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
-        println!(
-            "OM{} slice z = {}: characteristic curve K_s of degree {} ({} terms), singular curve D_s of degree {} ({} terms); DV (degree {}) composed = D_s^2 K_s, checked exactly at {} nodes ({:.1} s); written to {}",
-            om.number(),
-            c.z0,
-            c.characteristic.degree().unwrap_or(0),
-            c.characteristic.num_terms(),
-            c.singular.degree().unwrap_or(0),
-            c.singular.num_terms(),
-            c.dv_degree,
-            c.identity_nodes,
-            t0.elapsed().as_secs_f64(),
-            file.display()
-        );
-        return Ok(super::exit::OK);
+        return report_characteristic(file, &format!("OM{} slice z = {}", om.number(), c.z0), &["s", "t"], &c.characteristic, &c.singular, c.dv_degree, c.identity_nodes, t0);
     }
     let proven = super::design::proven_dv(&design, om)?;
     let sys = dkp_system(&design, om);
@@ -182,5 +150,23 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
         }
         println!("certified: {certified}");
     }
+    Ok(super::exit::OK)
+}
+
+/// Writes K and D (one per line, variables `names`) to `file` and prints their degrees.
+#[allow(clippy::too_many_arguments)]
+fn report_characteristic(file: &std::path::Path, what: &str, names: &[&str], k: &crate::poly::MPoly, d: &crate::poly::MPoly, dv_degree: u32, nodes: usize, t0: std::time::Instant) -> CliResult {
+    let text = format!("{}\n{}\n", k.to_string_with(names), d.to_string_with(names));
+    std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))?;
+    let zdeg = if names.len() == 3 { format!("; degree {} in z", k.degree_in(0).unwrap_or(0)) } else { String::new() };
+    println!(
+        "{what}: characteristic polynomial K of degree {} ({} terms{zdeg}), singular polynomial D of degree {} ({} terms); DV (degree {dv_degree}) composed = D^2 K, checked exactly at {nodes} nodes ({:.1} s); written to {}",
+        k.degree().unwrap_or(0),
+        k.num_terms(),
+        d.degree().unwrap_or(0),
+        d.num_terms(),
+        t0.elapsed().as_secs_f64(),
+        file.display()
+    );
     Ok(super::exit::OK)
 }

@@ -406,7 +406,13 @@ fn basic_regions_section(design: &Design, out: &Path) -> Result<(String, String)
     let om = Om::Two;
     let z0 = rug::Rational::from(3);
     let sys = dkp_system(design, om);
-    let certified = crate::workspace::characteristic::characteristic_slice(design, om, &z0).and_then(|ch| {
+    let certified = if !design.is_unit() {
+        Err("the demo computes them for g = h = 1 only (other designs: `rps3 workspace-slice --om 2 --z 3 --certified --g G --h H`, up to a minute)".to_string())
+    } else {
+        Ok(())
+    }
+    .and_then(|_| crate::workspace::characteristic::characteristic_slice(design, om, &z0))
+    .and_then(|ch| {
         let dv = crate::cad::dvcache::proven_dv(design, om)?;
         let n = 200;
         let (regions, cells) = crate::workspace::slice::certified_regions(&sys, &dv.dv.poly, &z0, &ch.singular, &ch.characteristic, n, 4);

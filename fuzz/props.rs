@@ -172,6 +172,7 @@ pub enum Kind {
     Wall,
     Aspects,
     AspectWalls,
+    WorkspaceSlice,
 }
 
 /// Any bytes: if they are JSON, the checker of `kind` answers Ok or Err, never panics; and an
@@ -194,6 +195,7 @@ pub fn verify_kind_bytes(kind: Kind, data: &[u8]) {
         Kind::Wall => path::verify_separation(&v),
         Kind::Aspects => aspects::verify(&v),
         Kind::AspectWalls => aspect_walls::verify(&v),
+        Kind::WorkspaceSlice => workspace_slice::verify(&v),
     };
     if let Ok(summary) = r {
         let again = verify_value(&v).unwrap_or_else(|e| panic!("{kind:?} checker accepted what verify_value refuses: {e}"));

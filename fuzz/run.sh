@@ -10,7 +10,7 @@ set -u
 cd "$(dirname "$0")"
 SECS=${1:-60}
 shift || true
-TARGETS=${*:-verify_certificate verify_dkp verify_reach verify_dv verify_slice verify_cad3 verify_path verify_wall verify_aspects verify_aspect_walls poly_parse rho_parse interval_kernel}
+TARGETS=${*:-verify_certificate verify_dkp verify_reach verify_dv verify_slice verify_cad3 verify_path verify_wall verify_aspects verify_aspect_walls verify_workspace_slice poly_parse rho_parse interval_kernel}
 ASAN=${ASAN:-0}
 if [ "$ASAN" = 1 ]; then
   export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-/tmp/target-trust-fuzz-asan}

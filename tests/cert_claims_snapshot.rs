@@ -28,6 +28,7 @@ const KINDS: &[(&str, &[&str])] = &[
     ("aspects_2", &["certs/aspects_om1_chart.json", "certs/aspects_om2_chart.json"]),
     ("aspects_walls_1", &["certs/aspect_walls_om1.json"]),
     ("cad_3", &["certs/cad3_om1.json.gz", "certs/cad3_om2.json"]),
+    ("workspace_slice_1", &["certs/workspace_slice_z3_om1.json", "certs/workspace_slice_z3_om2.json"]),
 ];
 
 #[test]

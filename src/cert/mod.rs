@@ -14,6 +14,7 @@ pub mod dv;
 pub mod slice;
 pub mod cad3;
 pub mod reach;
+pub mod workspace_slice;
 
 pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 pub use dkp_reduced::{DkpCert, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V5};

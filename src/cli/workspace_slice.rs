@@ -33,9 +33,16 @@ pub struct WorkspaceSliceArgs {
     pub characteristic: Option<PathBuf>,
     /// Certified regions instead of grid regions: grid cells (boxes) with det A and DV(rho^2)
     /// of one certified sign on the whole cell, joined through shared edges; each region's
-    /// count certified at one cell centre (see `workspace::slice::certified_regions`).
+    /// count certified at one cell centre (see `workspace::slice::certified_regions`); a lower
+    /// bound on the distinct basic regions and the regions joined into aspects. --n must then be
+    /// a power of two (dyadic cells: 128, 256, 512).
     #[arg(long)]
     pub certified: bool,
+    /// With --certified: write the certificate (`rps3/workspace/slice/1`: the exact D_s and K_s,
+    /// the regions with their DKP certificates, the joins inside aspects) to FILE; `rps3 verify
+    /// FILE` re-checks it.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
     /// With --characteristic: the surface in 3D (z free, variables z, s, t) instead of the
     /// slice (OM2 about a minute, OM1 about a quarter of an hour).
     #[arg(long)]
@@ -73,39 +80,11 @@ pub fn run(a: &WorkspaceSliceArgs) -> CliResult {
         let c = crate::workspace::characteristic::characteristic_slice(&design, om, &z0).map_err(CliError::invalid)?;
         return report_characteristic(file, &format!("OM{} slice z = {}", om.number(), c.z0), &["s", "t"], &c.characteristic, &c.singular, c.dv_degree, c.identity_nodes, t0);
     }
+    if a.certified {
+        return run_certified(a, &design, om, z);
+    }
     let proven = super::design::proven_dv(&design, om)?;
     let sys = dkp_system(&design, om);
-    if a.certified {
-        let z0: rug::Rational = a.z.trim().parse().map_err(|_| CliError::usage("--z must be an exact rational (e.g. 3 or -5/2) with --certified"))?;
-        let ch = crate::workspace::characteristic::characteristic_slice(&design, om, &z0).map_err(CliError::invalid)?;
-        let (regions, cell_region) = crate::workspace::slice::certified_regions(&sys, &proven.dv.poly, &z0, &ch.singular, &ch.characteristic, a.n, 4);
-        if let Some(p) = &a.plot {
-            crate::workspace::slice::plot_certified_regions(p, om, &z0, &regions, &cell_region, a.n).map_err(CliError::usage)?;
-        }
-        if a.json {
-            println!("{}", serde_json::json!({"om": om.number(), "g": design.g.to_string(), "h": design.h.to_string(), "z": z, "grid": a.n, "regions": regions, "certified": "each region: a connected union of grid cells of the stereographic chart (s, t) on each of which the exact D_s and K_s have a certified sign (so inside one basic region), with the certified DKP count at one cell centre (equal on the whole region); not claimed: that every basic region is found or that two regions are different basic regions"}));
-        } else {
-            let solved: Vec<_> = regions.iter().filter(|r| r.dkp_poses.is_some()).collect();
-            println!("OM{} slice z = {}: {} certified regions on a {}x{} grid of cells ({} with a certified count)", om.number(), z, regions.len(), a.n, a.n, solved.len());
-            for r in &solved {
-                println!(
-                    "  region {}: det A {} 0, {} poses, {} cells, s in [{:.3}, {:.3}], t in [{:.3}, {:.3}], sample (q2, q3) = ({:.4}, {:.4})",
-                    r.id,
-                    if r.det_a_sign > 0 { ">" } else { "<" },
-                    r.dkp_poses.unwrap_or(0),
-                    r.cells,
-                    r.bbox_st[0],
-                    r.bbox_st[1],
-                    r.bbox_st[2],
-                    r.bbox_st[3],
-                    r.sample[1],
-                    r.sample[2]
-                );
-            }
-            println!("certified: each region is connected, lies in one basic region (det A and DV of one sign on every cell) and has the printed count; not claimed: that every basic region is found (thin ones may hide in uncertified cells) or that two regions are different basic regions");
-        }
-        return Ok(super::exit::OK);
-    }
     let s = workspace_slice_with(&sys, &proven.dv.poly, z, a.n, (a.n * a.n) / 2000 + 3);
     if let Some(p) = &a.plot {
         crate::workspace::plot::plot_slice(&s, p).map_err(CliError::usage)?;
@@ -168,5 +147,64 @@ fn report_characteristic(file: &std::path::Path, what: &str, names: &[&str], k: 
         t0.elapsed().as_secs_f64(),
         file.display()
     );
+    Ok(super::exit::OK)
+}
+
+/// `--certified`: the certificate of the slice (`workspace::slice_cert`), printed, drawn and
+/// written as asked.
+fn run_certified(a: &WorkspaceSliceArgs, design: &crate::robot::Design, om: Om, z: f64) -> CliResult {
+    let z0: rug::Rational = a.z.trim().parse().map_err(|_| CliError::usage("--z must be an exact rational (e.g. 3 or -5/2) with --certified"))?;
+    if !a.n.is_power_of_two() {
+        return Err(CliError::usage("--n must be a power of two with --certified (dyadic cells: 128, 256, 512)"));
+    }
+    super::design::proven_dv(design, om)?;
+    let (cert, regions, cell_region) = crate::workspace::slice_cert::slice_certificate(design, om, &z0, a.n, 4).map_err(CliError::invalid)?;
+    if let Some(p) = &a.plot {
+        crate::workspace::slice::plot_certified_regions(p, om, &z0, &regions, &cell_region, a.n).map_err(CliError::usage)?;
+    }
+    if let Some(p) = &a.out {
+        crate::cert::write_json_atomic(p, &cert).map_err(CliError::usage)?;
+    }
+    let counted: Vec<_> = regions.iter().filter(|r| r.proof.is_some()).collect();
+    let not_claimed = "not claimed: that every basic region is found (thin ones may hide in uncertified cells, near the curves) or that regions in one flood component are one basic region";
+    if a.json {
+        println!("{}", serde_json::json!({"om": om.number(), "g": design.g.to_string(), "h": design.h.to_string(), "z": z, "grid": a.n, "regions": counted, "claim": cert.claim, "certified": format!("each region: a connected union of grid cells of the stereographic chart (s, t) on each of which the exact D_s and K_s have a certified sign (so inside one basic region), with the certified DKP count at one cell centre (equal on the whole region); basic_regions_at_least: distinct basic regions they lie in; aspect_groups: regions joined inside one aspect by segments with det A of one sign; {not_claimed}")}));
+        return Ok(super::exit::OK);
+    }
+    let c = &cert.claim;
+    println!(
+        "OM{} slice z = {}: {} certified regions with a certified count on a {}x{} grid of cells ({} of {} disk cells in them, {} cells with certified signs), in at least {} distinct basic regions",
+        om.number(),
+        z0,
+        counted.len(),
+        a.n,
+        a.n,
+        c.region_cells,
+        c.disk_cells,
+        c.certified_cells,
+        c.basic_regions_at_least
+    );
+    for (i, r) in counted.iter().enumerate() {
+        println!(
+            "  region {i}: det A {} 0, {} poses, {} cells, s in [{:.3}, {:.3}], t in [{:.3}, {:.3}], sample (q2, q3) = ({:.4}, {:.4})",
+            if r.det_a_sign > 0 { ">" } else { "<" },
+            r.dkp_poses.unwrap_or(0),
+            r.cells,
+            r.bbox_st[0],
+            r.bbox_st[1],
+            r.bbox_st[2],
+            r.bbox_st[3],
+            r.sample[1],
+            r.sample[2]
+        );
+    }
+    for g in &c.aspect_groups {
+        let counts: Vec<usize> = g.iter().map(|&i| cert.regions[i].poses).collect();
+        println!("  one aspect: regions {g:?}, counts {counts:?}");
+    }
+    println!("certified: each region is connected, lies in one basic region and has the printed count; regions of other signs, counts or flood components are different basic regions; the groups are joined inside one aspect; {not_claimed}");
+    if let Some(p) = &a.out {
+        println!("certificate written to {} (rps3 verify re-checks it)", p.display());
+    }
     Ok(super::exit::OK)
 }

@@ -405,35 +405,68 @@ fn basic_regions_section(design: &Design, out: &Path) -> Result<(String, String)
     // stereographic chart with the exact D_s and K_s of one certified sign.
     let om = Om::Two;
     let z0 = rug::Rational::from(3);
-    let sys = dkp_system(design, om);
     let certified = if !design.is_unit() {
-        Err("the demo computes them for g = h = 1 only (other designs: `rps3 workspace-slice --om 2 --z 3 --certified --g G --h H`, up to a minute)".to_string())
+        Err("the demo computes them for g = h = 1 only (other designs: `rps3 workspace-slice --om 2 --z 3 --certified --n 256 --g G --h H`, up to a minute)".to_string())
     } else {
         Ok(())
     }
-    .and_then(|_| crate::workspace::characteristic::characteristic_slice(design, om, &z0))
-    .and_then(|ch| {
-        let dv = crate::cad::dvcache::proven_dv(design, om)?;
-        let n = 200;
-        let (regions, cells) = crate::workspace::slice::certified_regions(&sys, &dv.dv.poly, &z0, &ch.singular, &ch.characteristic, n, 4);
+    .and_then(|_| {
+        let n = 256;
+        let (cert, regions, cells) = crate::workspace::slice_cert::slice_certificate(design, om, &z0, n, 4)?;
         let file = "workspace_z3_om2_certified.svg";
         crate::workspace::slice::plot_certified_regions(&out.join(file), om, &z0, &regions, &cells, n)?;
-        Ok((ch, regions, file))
+        let cert_file = "workspace_slice_z3_om2.json";
+        crate::cert::write_json_atomic(&out.join(cert_file), &cert)?;
+        // the checker's word, from the file as written
+        let verdict = crate::verify::verify_file(&out.join(cert_file)).map_err(|e| format!("the slice certificate does not verify: {e}"))?;
+        Ok((cert, file, cert_file, verdict))
     });
     match certified {
-        Ok((ch, regions, file)) => {
+        Ok((cert, file, cert_file, verdict)) => {
             let mut by = std::collections::BTreeMap::new();
-            for r in regions.iter().filter(|r| r.dkp_poses.is_some()) {
-                *by.entry((r.det_a_sign, r.dkp_poses)).or_insert(0usize) += 1;
+            for r in &cert.regions {
+                *by.entry((r.det_a_sign, r.poses)).or_insert(0usize) += 1;
             }
-            let list = by.iter().map(|((sg, p), k)| format!("{k} with det A {} and {} poses", if *sg > 0 { "> 0" } else { "< 0" }, p.unwrap_or(0))).collect::<Vec<_>>().join(", ");
+            let list = by.iter().map(|((sg, p), k)| format!("{k} with det A {} and {p} poses", if *sg > 0 { "> 0" } else { "< 0" })).collect::<Vec<_>>().join(", ");
+            let groups = cert
+                .claim
+                .aspect_groups
+                .iter()
+                .map(|g| {
+                    let mut c: Vec<usize> = g.iter().map(|&i| cert.regions[i].poses).collect();
+                    c.sort_unstable_by(|a, b| b.cmp(a));
+                    format!("det A {} 0: {c:?}", if cert.regions[g[0]].det_a_sign > 0 { ">" } else { "<" })
+                })
+                .collect::<Vec<_>>()
+                .join("; ");
+            let sign = |x: i8| if x > 0 { "> 0" } else { "< 0" };
+            let stars = cert
+                .claim
+                .separating_stars
+                .iter()
+                .map(|st| format!("det A {}, K_s {}: the half-axis to ({}, {})", sign(st.class[0]), sign(st.class[1]), st.ray[0], st.ray[1]))
+                .collect::<Vec<_>>()
+                .join("; ");
+            // the paper's picture: one aspect of det A > 0 with three 8-pose regions and a 4-pose
+            // one, every listed region in a basic region of its own
+            let shown = cert.claim.basic_regions_at_least == cert.regions.len()
+                && cert.claim.aspect_groups.iter().any(|g| {
+                    let count = |p: usize| g.iter().filter(|&&i| cert.regions[i].poses == p && cert.regions[i].det_a_sign > 0).count();
+                    count(8) >= 3 && count(4) >= 1
+                });
+            let picture = if shown {
+                "So the paper's picture (three 8-pose basic regions joined by a 4-pose one, det A > 0) is proven."
+            } else {
+                "The paper's picture (three distinct 8-pose basic regions in one aspect with a 4-pose one) is not what these certified regions prove."
+            };
             md += &format!(
-                "**{om}, certified**: the characteristic curve of the slice exactly (`rps3 workspace-slice --om 2 --z 3 --characteristic FILE`: K_s of degree {} with DV(rho^2) (1 + m)^(4d) = D_s^2 K_s checked exactly), and the regions of a 200 x 200 grid of cells of the stereographic chart on which D_s and K_s have certified signs, each with its certified count (`--certified`): {list}. Each region is connected and inside one basic region; not claimed: that every basic region is found. The paper's picture (three 8-pose regions joined by a 4-pose one, det A > 0) comes out of these certified cells.\n\n![{om} certified regions of the slice z = 3]({file})\n\n",
-                ch.characteristic.degree().unwrap_or(0)
+                "**{om}, certified** ([{cert_file}]({cert_file}), `rps3 workspace-slice --om 2 --z 3 --certified --n 256 --out FILE`, checked by `rps3 verify`): the exact characteristic curve K_s of the slice (degree {}; DV(rho^2) (1 + m)^(4d) = c D_s^2 K_s checked exactly), the regions of a 256 x 256 grid of cells of the stereographic chart on which D_s and K_s have certified signs, each with its DKP certificate: {list}. They lie in **at least {} distinct basic regions** (regions of one class of signs are apart when their flood fills never meet or when they lie in different sectors of a star of three rays that the class cannot cross: D_s and K_s are invariant under the rotation by 120 degrees and no point of the half-axis has the class's signs; here {stars}), and joins with det A of one sign put them in these aspects: {groups}. {picture} Not claimed: that no thin basic region hides in the uncertified cells near the curves. The checker: {verdict}\n\n![{om} certified regions of the slice z = 3]({file})\n\n",
+                crate::poly::parse_poly(&cert.characteristic, &["s", "t"]).ok().and_then(|p| p.degree()).unwrap_or(0),
+                cert.claim.basic_regions_at_least
             );
-            let eight = by.iter().filter(|((sg, p), _)| *sg > 0 && *p == Some(8)).map(|(_, k)| k).sum::<usize>();
-            let four = by.iter().filter(|((sg, p), _)| *sg > 0 && *p == Some(4)).map(|(_, k)| k).sum::<usize>();
-            summary.push(format!("{om} certified: det A > 0 regions with 8 poses: {eight}, with 4: {four}"));
+            let eight = by.iter().filter(|((sg, p), _)| *sg > 0 && *p == 8).map(|(_, k)| k).sum::<usize>();
+            let four = by.iter().filter(|((sg, p), _)| *sg > 0 && *p == 4).map(|(_, k)| k).sum::<usize>();
+            summary.push(format!("{om} certified: det A > 0 regions with 8 poses: {eight}, with 4: {four}; at least {} distinct basic regions", cert.claim.basic_regions_at_least));
         }
         Err(e) => md += &format!("({om}: the certified regions were not computed: {e})\n\n"),
     }

@@ -293,6 +293,29 @@ pub(super) fn same_up_to_constant(p: &UPoly, q: &UPoly) -> bool {
     p.coeffs().iter().zip(q.coeffs()).all(|(a, b)| Integer::from(a * lq) == Integer::from(b * lp))
 }
 
+/// The DKP certificate `cert` is one at the joint position `joint` for `om` and `design`, the DKP
+/// checker accepts it, and it claims `poses` poses; Err says which of these fails.
+pub(super) fn check_dkp_at(cert: &Value, joint: &[Rational; 3], om: crate::robot::Om, design: &crate::robot::Design, poses: usize) -> Result<(), String> {
+    let cr: Option<Vec<Rational>> = cert.get("rho").and_then(|r| r.as_array()).and_then(|r| r.iter().map(|x| rat(x).ok()).collect());
+    let Some(cr) = cr else {
+        return Err("a DKP certificate without a readable rho".into());
+    };
+    if cr[..] != joint[..] {
+        return Err("the DKP certificate is not at the cell's sample".into());
+    }
+    if super::input::read_om(cert, "om").ok() != Some(om) {
+        return Err("the DKP certificate is for another OM".into());
+    }
+    if super::input::read_design(cert).ok().as_ref() != Some(design) {
+        return Err("the DKP certificate is for another design".into());
+    }
+    super::verify_dkp(cert).map_err(|e| e.to_string())?;
+    if cert.get("claim").and_then(|c| c.get("poses")).and_then(|p| p.as_u64()) != Some(poses as u64) {
+        return Err(format!("the count {poses} is not the DKP certificate's"));
+    }
+    Ok(())
+}
+
 /// Checks a slice certificate; Ok carries a one-line summary.
 pub fn verify(v: &serde_json::Value) -> Result<String, VerifyError> {
     let schema = get(v, "schema")?.as_str().unwrap_or("");
@@ -496,30 +519,10 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
             }
             let n = idx(count)?;
             let cert = get(cell, "certificate").map_err(|_| invalid(format!("cell {id}: a count without a DKP certificate")))?;
-            let cr: Vec<Rational> = cert
-                .get("rho")
-                .and_then(|r| r.as_array())
-                .ok_or_else(|| malformed(format!("cell {id}: certificate without rho")))?
-                .iter()
-                .map(rat)
-                .collect::<Result<_, _>>()?;
             let mut joint: [Rational; 3] = std::array::from_fn(|_| rho.clone());
             joint[free[0]] = rx.clone();
             joint[free[1]] = ry.clone();
-            if cr.len() != 3 || cr[..] != joint[..] {
-                return Err(invalid(format!("cell {id}: the DKP certificate is not at the cell's sample")));
-            }
-            if super::input::read_om(cert, "om").ok() != Some(om_mode) {
-                return Err(invalid(format!("cell {id}: the DKP certificate is for another OM")));
-            }
-            if super::input::read_design(cert).ok().as_ref() != Some(&design) {
-                return Err(invalid(format!("cell {id}: the DKP certificate is for another design")));
-            }
-            super::verify_dkp(cert).map_err(|e| invalid(format!("cell {id}: {e}")))?;
-            let poses = cert.get("claim").and_then(|c| c.get("poses")).and_then(|p| p.as_u64());
-            if poses != Some(n as u64) {
-                return Err(invalid(format!("cell {id}: the count {n} is not the DKP certificate's")));
-            }
+            check_dkp_at(cert, &joint, om_mode, &design, n).map_err(|e| invalid(format!("cell {id}: {e}")))?;
             counts[id] = Some(n);
             certified += 1;
         }

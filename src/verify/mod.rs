@@ -14,6 +14,7 @@ pub mod input;
 pub mod named_poses;
 pub mod path;
 pub mod range;
+pub mod workspace_slice;
 
 use std::path::Path;
 
@@ -54,6 +55,7 @@ pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
         cert::slice::SLICE_SCHEMA => cad::verify(v),
         range::SCHEMA => range::verify(v),
         cert::cad3::CAD3_SCHEMA => cad3::verify(v),
+        cert::workspace_slice::WORKSPACE_SLICE_SCHEMA => workspace_slice::verify(v),
         s if s.starts_with("rps3/cad/") => Err(VerifyError::Malformed(format!(
             "schema {s:?}: a description, not a certificate (rps3/cad/1 sweeps, rps3/cad/2 3D descriptions): write a checkable 3D decomposition with rps3 cad --out (rps3/cad/3)"
         ))),

@@ -27,4 +27,5 @@ pub mod slice;
 pub mod separation;
 pub mod aspect_walls;
 pub mod characteristic;
+pub mod slice_cert;
 pub mod separation_plot;

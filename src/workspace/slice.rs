@@ -211,6 +211,11 @@ pub struct CertifiedRegion {
     pub dkp_poses: Option<usize>,
     /// [s lo, s hi, t lo, t hi] of its cells.
     pub bbox_st: [f64; 4],
+    /// The sample cell (j along s, k along t).
+    pub sample_cell: [usize; 2],
+    /// The exact rho and the DKP certificate behind `dkp_poses` (for `workspace::slice_cert`).
+    #[serde(skip)]
+    pub proof: Option<([Rational; 3], crate::cert::DkpCert)>,
 }
 
 /// Certified regions of the slice: an n x n grid of cells of [-1, 1]^2 in the chart (s, t)
@@ -233,7 +238,8 @@ pub fn certified_regions(sys: &DkpSystem, dv: &MPoly, z0: &Rational, singular: &
     let sign = |v: F64I| if v.is_positive() { Some(1i8) } else if v.is_negative() { Some(-1) } else { None };
     let cell = |j: usize, k: usize| -> Option<(i8, i8)> {
         let (a0, a1, b0, b1) = (edge(j), edge(j + 1), edge(k), edge(k + 1));
-        if a0.abs().max(a1.abs()).powi(2) + b0.abs().max(b1.abs()).powi(2) >= 1.0 - 1e-9 {
+        // exact for dyadic edges (n a power of two): the checker's test
+        if a0.abs().max(a1.abs()).powi(2) + b0.abs().max(b1.abs()).powi(2) >= 1.0 {
             return None;
         }
         let bx = [F64I::new(a0, a1), F64I::new(b0, b1)];
@@ -286,10 +292,13 @@ pub fn certified_regions(sys: &DkpSystem, dv: &MPoly, z0: &Rational, singular: &
             rho: [0.0; 3],
             dkp_poses: None,
             bbox_st: bb,
+            sample_cell: [best / n, best % n],
+            proof: None,
         });
         best_cell.push(x);
     }
-    let solved: Vec<(usize, [f64; 3], Option<usize>)> = out
+    type Solved = (usize, [f64; 3], Option<usize>, Option<([Rational; 3], crate::cert::DkpCert)>);
+    let solved: Vec<Solved> = out
         .par_iter()
         .zip(best_cell.par_iter())
         .filter(|(r, _)| r.cells >= min_cells)
@@ -312,13 +321,16 @@ pub fn certified_regions(sys: &DkpSystem, dv: &MPoly, z0: &Rational, singular: &
                 .collect();
             let bridged = sign(dvc.eval_best(&span)) == Some(r.characteristic_sign);
             let res = solve_with_system(sys, &rho, &SolveOptions::default());
-            let count = (bridged && res.status == Status::Certified).then_some(res.real_solutions / 2);
-            Some((r.id, rho_f, count))
+            let checkable = res.certificate.as_ref().is_some_and(|c| !matches!(c, crate::cert::DkpCert::Search(s) if s.tree.len() > crate::verify::dkp::MAX_TREE_TOKENS));
+            let count = (bridged && res.status == Status::Certified && checkable).then_some(res.real_solutions / 2);
+            let proof = count.and(res.certificate).map(|c| (rho, c));
+            Some((r.id, rho_f, count, proof))
         })
         .collect();
-    for (id, rho, count) in solved {
+    for (id, rho, count, proof) in solved {
         out[id].rho = rho;
         out[id].dkp_poses = count;
+        out[id].proof = proof;
     }
     (out, region)
 }

@@ -10,8 +10,8 @@
 //!
 //! The default tests run every mutant except for the OM1 DV (half of them, by a fixed hash) and stay
 //! within about two minutes of CPU in release; `cargo test --release --test
-//! verify_mutation_kinds -- --ignored --nocapture` runs every OM1 DV mutant and the larger OM1
-//! slice. `MUTATION_REASONS=1` prints why each mutant was refused.
+//! verify_mutation_kinds -- --ignored --nocapture` runs every OM1 DV mutant, the larger OM1
+//! slice and every workspace slice mutant. `MUTATION_REASONS=1` prints why each mutant was refused.
 use rayon::prelude::*;
 use rps3::poly::{parse_poly, MPoly};
 use rps3::verify::verify_value;
@@ -1128,4 +1128,99 @@ fn walls_mutants(orig: &Value) -> Mutants {
 fn aspect_walls_mutants_are_rejected_or_prove_the_same_claim() {
     let orig = load("aspect_walls_om1.json");
     check(&run("aspect_walls_om1.json", &orig, walls_mutants(&orig), |a, b| cmp_by(walls_claim)(a, b)), 0.5);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Certified workspace slices (rps3/workspace/slice/1). Claim: (om, g, h, z, grid, the claim
+// object, and per region its signs, cells and count; not its sample cell, which any cell of the
+// region could be).
+
+fn workspace_slice_claim(v: &Value) -> Option<(i64, Rational, Rational, Rational, u64, Value, Vec<(i64, i64, u64, u64)>)> {
+    let regions = v["regions"].as_array()?.iter().map(|r| Some((r["det_a_sign"].as_i64()?, r["characteristic_sign"].as_i64()?, r["cells"].as_u64()?, r["poses"].as_u64()?))).collect::<Option<Vec<_>>>()?;
+    Some((v["om"].as_i64()?, rat(&v["g"])?, rat(&v["h"])?, rat(&v["z"])?, v["grid"].as_u64()?, v["claim"].clone(), regions))
+}
+
+/// The polynomial at `key` (variables s, t) with one term edited.
+fn slice_poly_mutant(m: &mut Mutants, orig: &Value, key: &'static str) {
+    let p = poly_at(orig, &format!("/{key}"), &["s", "t"]);
+    for k in spread(p.num_terms()) {
+        let plus = edit_term(&p, k, Some(coeff_plus_one)).to_string_with(&["s", "t"]);
+        m.set(format!("{key}: term {k} coefficient + 1"), &format!("/{key}"), json!(plus));
+        let dropped = edit_term(&p, k, None).to_string_with(&["s", "t"]);
+        m.set(format!("{key}: term {k} dropped"), &format!("/{key}"), json!(dropped));
+    }
+}
+
+fn workspace_slice_mutants(orig: &Value) -> Mutants {
+    let mut m = Mutants::default();
+    m.set("header: om 1", "/om", json!(1));
+    m.set("header: schema slice", "/schema", json!("rps3/slice/1"));
+    for f in ["/g", "/h", "/z"] {
+        m.numbers("header", orig, f);
+    }
+    m.set("grid: halved", "/grid", json!(orig["grid"].as_u64().unwrap() / 2));
+    m.set("grid: doubled", "/grid", json!(orig["grid"].as_u64().unwrap() * 2));
+    slice_poly_mutant(&mut m, orig, "singular");
+    slice_poly_mutant(&mut m, orig, "characteristic");
+    // a consistent change: K_s times 2 (the identity holds with c / 2): the same claim
+    let k2 = poly_at(orig, "/characteristic", &["s", "t"]).scale(&Rational::from(2)).to_string_with(&["s", "t"]);
+    m.set("characteristic (consistent): times 2", "/characteristic", json!(k2));
+    m.set("dv certificate: another polynomial", "/dv_certificate/poly", json!("u1 + u2 + u3"));
+    let regions = orig["regions"].as_array().unwrap();
+    for i in spread(regions.len()) {
+        let r = format!("/regions/{i}");
+        let j = regions[i]["sample_cell"][0].as_u64().unwrap();
+        m.set(format!("region sample: {i} moved by one cell"), &format!("{r}/sample_cell/0"), json!(j + 1));
+        m.set(format!("region sample: {i} moved to a corner"), &format!("{r}/sample_cell"), json!([0, 0]));
+        for s in ["det_a_sign", "characteristic_sign"] {
+            m.set(format!("region signs: {i} {s} flipped"), &format!("{r}/{s}"), json!(-regions[i][s].as_i64().unwrap()));
+        }
+        m.counts("region cells", orig, &format!("{r}/cells"));
+        let p = regions[i]["poses"].as_u64().unwrap();
+        m.set(format!("region count: {i} poses + 4"), &format!("{r}/poses"), json!(p + 4));
+        m.set(format!("region count: {i} poses - 4"), &format!("{r}/poses"), json!(p.saturating_sub(4)));
+        for c in 0..3 {
+            m.numbers("region rho", orig, &format!("{r}/rho/{c}"));
+        }
+        let other = (i + 1) % regions.len();
+        let cert = regions[other]["certificate"].clone();
+        m.set(format!("region certificate: {i} takes region {other}'s"), &format!("{r}/certificate"), cert);
+        m.set(format!("region certificate: {i} claims 8 poses"), &format!("{r}/certificate/claim/poses"), json!(if p == 8 { 4 } else { 8 }));
+        m.remove(format!("region list: {i} dropped"), "/regions", i);
+        m.duplicate(format!("region list: {i} doubled"), "/regions", i);
+        m.set(format!("region id: {i} renumbered"), &format!("{r}/id"), json!(i + 1));
+    }
+    let joins = orig["joins"].as_array().unwrap();
+    for k in spread(joins.len()) {
+        let jn = format!("/joins/{k}");
+        m.add(format!("join points: {k} detour through the centre"), {
+            let jn = jn.clone();
+            move |v: &mut Value| arr_mut(v, &format!("{jn}/points")).insert(1, json!(["0", "0"]))
+        });
+        m.numbers("join points", orig, &format!("{jn}/points/0/0"));
+        m.swap(format!("join ends: {k} regions swapped"), &format!("{jn}/regions"), 0, 1);
+        m.remove(format!("join list: {k} dropped"), "/joins", k);
+        m.set(format!("join ends: {k} to region 0"), &format!("{jn}/regions/1"), json!(0));
+    }
+    for c in ["disk_cells", "certified_cells", "region_cells", "basic_regions_at_least"] {
+        m.counts("claim", orig, &format!("/claim/{c}"));
+    }
+    m.set("claim: aspect groups merged", "/claim/aspect_groups", json!([(0..regions.len()).collect::<Vec<_>>()]));
+    m.set("claim: no separating stars", "/claim/separating_stars", json!([]));
+    m.add("claim: another star", |v: &mut Value| arr_mut(v, "/claim/separating_stars").push(json!({"class": [-1, -1], "ray": [1, 0]})));
+    m
+}
+
+/// About a quarter of the mutants (each verification re-derives K_s and the counts: ~3 s).
+#[test]
+fn workspace_slice_mutants_are_rejected_or_prove_the_same_claim() {
+    let orig = load("workspace_slice_z3_om2.json");
+    check(&run("workspace_slice_z3_om2.json", &orig, workspace_slice_mutants(&orig).every(4), |a, b| cmp_by(workspace_slice_claim)(a, b)), 0.8);
+}
+
+#[test]
+#[ignore = "every workspace slice mutant (125, about 200 s on 2 cores)"]
+fn workspace_slice_full_mutation_run() {
+    let orig = load("workspace_slice_z3_om2.json");
+    check(&run("workspace_slice_z3_om2.json", &orig, workspace_slice_mutants(&orig), |a, b| cmp_by(workspace_slice_claim)(a, b)), 0.9);
 }

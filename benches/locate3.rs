@@ -39,6 +39,12 @@ fn locate(c: &mut Criterion) {
                 black_box(loc.locate(black_box(&pts[i])).map(|l| l.proof.len()))
             })
         });
+        c.bench_function(&format!("locate3 {name} quiet (no proof text, as batch uses it)"), |b| {
+            b.iter(|| {
+                i = (i + 1) % pts.len();
+                black_box(loc.locate_quiet(black_box(&pts[i])).map(|l| l.proof.len()))
+            })
+        });
     }
 }
 

@@ -122,3 +122,27 @@ fn cli_locates_in_a_verified_3d_certificate_and_refuses_a_tampered_one() {
     assert_eq!(out.status.code(), Some(1));
     assert!(out.stdout.is_empty());
 }
+
+/// The interval fast path of `Locator3::locate` (outward f64 root counts) gives the exact path's
+/// location at 400 random rational points of each committed decomposition.
+#[test]
+fn interval_fast_path_agrees_with_the_exact_location() {
+    use rps3::cad::locate::Locator3;
+    use rps3::cert::cad3::Cad3Certificate;
+    for (file, n) in [("cad3_om2.json", 400), ("cad3_om1.json.gz", 400)] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("certs").join(file);
+        let cert: Cad3Certificate = serde_json::from_value(rps3::verify::input::read_certificate(&path).unwrap()).unwrap();
+        let loc = Locator3::new(&cert).unwrap();
+        let b: Vec<Rational> = cert.bbox.iter().map(|x| x.parse().unwrap()).collect();
+        let mut s = 0xfa57_u64 ^ n as u64;
+        let mut cells = 0;
+        for _ in 0..n {
+            let rho = [rnd(&mut s, &b[0], &b[1]), rnd(&mut s, &b[2], &b[3]), rnd(&mut s, &b[4], &b[5])];
+            let (fast, exact) = (loc.locate(&rho).unwrap(), loc.locate_exact(&rho).unwrap());
+            assert_eq!(fast.location, exact.location, "{file} at {rho:?}");
+            assert_eq!(loc.locate_quiet(&rho).unwrap().location, exact.location);
+            cells += usize::from(matches!(exact.location, Location3::Cell { .. }));
+        }
+        assert!(cells >= n * 9 / 10, "{file}: {cells} of {n} in open cells");
+    }
+}

@@ -79,7 +79,7 @@ pub type RowLocator<'a> = (Om, Design, String, crate::cad::locate::Locator3<'a>)
 fn located_count(locators: &[RowLocator], om: Om, design: &Design, rho: &[rug::Rational; 3]) -> Option<(usize, String)> {
     use crate::cad::locate::Location3;
     let (_, _, file, loc) = locators.iter().find(|(o, d, _, _)| *o == om && d == design)?;
-    match loc.locate(rho).ok()?.location {
+    match loc.locate_quiet(rho).ok()?.location {
         Location3::Cell { cell, count: Some(n), .. } => Some((n, format!("from the decomposition {file}, open cell {cell}"))),
         _ => None,
     }

@@ -11,6 +11,7 @@ use super::slice::{at_x, count_inside};
 use crate::poly::parse_poly;
 use crate::poly::upoly::UPoly;
 use crate::robot::parse_positive_rational;
+use crate::interval::{Interval, F64I};
 use rug::Rational;
 use serde_json::Value;
 use std::cmp::Ordering;
@@ -213,7 +214,102 @@ pub struct Locator3<'a> {
     /// Each level-2 polynomial as its coefficients in u2, each an integer polynomial in u1 (a
     /// common denominator cleared): evaluated at u1 = n/d by integer Horner.
     level2: Vec<Vec<UPoly>>,
+    /// Per sector, made on first use: a centre c near the sector's sample u1 and the level-2
+    /// and DV polynomials with their coefficients in u1 expanded around c, as outward f64
+    /// intervals (the fast path; around c the powers of u1 - c are small, so the cancellation
+    /// that makes enclosures at u1 itself useless is gone).
+    shifted: Vec<std::sync::OnceLock<Shifted>>,
     region_of: Vec<Option<usize>>,
+}
+
+/// The fast path's polynomials of one sector (see `Locator3::shifted`).
+struct Shifted {
+    centre: Rational,
+    level2: Vec<Vec<Vec<F64I>>>,
+    dv: Vec<Vec<Vec<F64I>>>,
+}
+
+/// The coefficients of p(c + x) (p an integer polynomial, c rational), as outward intervals:
+/// Horner with exact rational arithmetic, then one outward rounding per coefficient.
+fn shifted_interval_coeffs(p: &UPoly, c: &Rational) -> Vec<F64I> {
+    let mut acc: Vec<Rational> = Vec::new();
+    for a in p.coeffs().iter().rev() {
+        // acc = acc * (x + c) + a
+        let mut next = vec![Rational::new(); acc.len() + 1];
+        for (k, v) in acc.iter().enumerate() {
+            next[k + 1] += v;
+            next[k] += Rational::from(v * c);
+        }
+        next[0] += Rational::from(a);
+        acc = next;
+    }
+    acc.iter().map(F64I::from_rational).collect()
+}
+
+/// The interval coefficients in u2 of one level-2 polynomial at u1 (its coefficients in u2 are
+/// polynomials in u1).
+fn fibre_iv_rows(g: &[Vec<F64I>], u1: F64I) -> Vec<F64I> {
+    g.iter().map(|c| horner_iv(c, u1)).collect()
+}
+
+/// p(x) by Horner over outward intervals (p low to high).
+fn horner_iv(p: &[F64I], x: F64I) -> F64I {
+    p.iter().rev().fold(F64I::ZERO, |acc, c| acc.mul(x).add(*c))
+}
+
+/// The interval coefficients (in the last variable) of sum_j (sum_i a_ji(X1) X2^i) Y^j: rows of
+/// coefficient polynomials, each in the middle variable with coefficients in the first.
+fn fibre_iv(rows: &[Vec<Vec<F64I>>], x1: F64I, x2: F64I) -> Vec<F64I> {
+    rows.iter().map(|row| horner_iv(&fibre_iv_rows(row, x1), x2)).collect()
+}
+
+/// The number of real roots in the open (lo, hi) of the exact polynomial whose coefficients
+/// lie in the intervals `p`, with lo, hi given by enclosures; None when undecided (then the
+/// exact count decides). Sound for every polynomial of the family: p has no root in either
+/// end's enclosure (its value there excludes 0); the inside, from lo.hi to hi.lo, is bisected
+/// into pieces on which p excludes 0 (no root) or p' excludes 0 (monotone: one root exactly when
+/// the signs at the two ends, each certified, differ).
+fn count_roots_iv(p: &[F64I], lo: F64I, hi: F64I) -> Option<usize> {
+    /// Pieces looked at, at most, before the exact count takes over (the work stays bounded
+    /// where the enclosures are too wide to decide, e.g. after an overflow).
+    const MAX_PIECES: usize = 64;
+    let sign = |v: F64I| if v.is_positive() { Some(1i8) } else if v.is_negative() { Some(-1) } else { None };
+    let dp: Vec<F64I> = p.iter().enumerate().skip(1).map(|(k, c)| (*c).mul(F64I::point(k as f64))).collect();
+    let (a, b) = (lo.hi, hi.lo);
+    let (sa, sb) = (sign(horner_iv(p, lo))?, sign(horner_iv(p, hi))?);
+    if a >= b {
+        // the two ends' enclosures cover (lo, hi), and p has no root in either
+        return Some(0);
+    }
+    let mut count = 0;
+    let mut stack = vec![(a, sa, b, sb, 0u32)];
+    let mut pieces = 0usize;
+    while let Some((x, sx, y, sy, depth)) = stack.pop() {
+        pieces += 1;
+        if pieces > MAX_PIECES {
+            return None;
+        }
+        let piece = F64I::new(x, y);
+        // p on the piece: the natural form intersected with the centred form p(m) + p'(X)(X - m)
+        let m = 0.5 * (x + y);
+        let dpx = horner_iv(&dp, piece);
+        let centred = horner_iv(p, F64I::point(m)).add(dpx.mul(piece.sub(F64I::point(m))));
+        let value = horner_iv(p, piece).intersect(centred);
+        if value.is_none_or(|v| !v.contains_zero()) {
+            continue;
+        }
+        if !dpx.contains_zero() {
+            count += usize::from(sx != sy);
+            continue;
+        }
+        if depth >= 52 || !(x < m && m < y) {
+            return None;
+        }
+        let sm = sign(horner_iv(p, F64I::point(m)))?;
+        stack.push((x, sx, m, sm, depth + 1));
+        stack.push((m, sm, y, sy, depth + 1));
+    }
+    Some(count)
 }
 
 /// g(u1, u2) (rational coefficients) as the integer polynomials c_j(u1) of g = c * sum c_j u2^j.
@@ -341,7 +437,7 @@ impl<'a> Locator3<'a> {
                 Ok((parse(&c.lo)?, parse(&c.hi)?, c.basis))
             })
             .collect::<Result<_, _>>()?;
-        let level2 = cert
+        let level2: Vec<Vec<UPoly>> = cert
             .projection
             .level2
             .iter()
@@ -363,18 +459,48 @@ impl<'a> Locator3<'a> {
             }
         }
         let dv = coefficients_in_u3(&dv)?;
-        Ok(Locator3 { cert, ubox, dv, basis, critical, level2, region_of })
+        let shifted = (0..cert.sectors.len()).map(|_| std::sync::OnceLock::new()).collect();
+        Ok(Locator3 { cert, ubox, dv, basis, critical, level2, shifted, region_of })
+    }
+
+    /// The fast path's polynomials of `sector`, expanded around a dyadic centre (1/64) near its
+    /// sample's u1.
+    fn shift_sector(&self, sector: usize) -> Shifted {
+        let sample: Rational = self.cert.sectors[sector].sample_rho1.parse().unwrap_or_default();
+        let u1 = Rational::from(&sample * &sample);
+        let centre = Rational::from((Rational::from(&u1 * 64u32).round().numer().clone(), 64u32));
+        let shift = |p: &UPoly| shifted_interval_coeffs(p, &centre);
+        let level2 = self.level2.iter().map(|g| g.iter().map(shift).collect()).collect();
+        let dv = self.dv.0.iter().map(|row| row.iter().map(shift).collect()).collect();
+        Shifted { centre, level2, dv }
     }
 
     /// Where `rho` is, with the exact facts that prove it (see [`locate3`]).
     pub fn locate(&self, rho: &[Rational; 3]) -> Result<Located3, String> {
+        self.locate_with(rho, true, true)
+    }
+
+    /// The exact path alone (no interval fast path): the reference the fast path is tested
+    /// against.
+    pub fn locate_exact(&self, rho: &[Rational; 3]) -> Result<Located3, String> {
+        self.locate_with(rho, true, false)
+    }
+
+    /// [`Locator3::locate`] without writing the proof's text (`proof` is empty): the same exact
+    /// decisions, for batches, where formatting the exact squares costs more than the location.
+    pub fn locate_quiet(&self, rho: &[Rational; 3]) -> Result<Located3, String> {
+        self.locate_with(rho, false, true)
+    }
+
+    fn locate_with(&self, rho: &[Rational; 3], keep: bool, fast: bool) -> Result<Located3, String> {
         let cert = self.cert;
         let b = &self.ubox;
         let u: Vec<Rational> = rho.iter().map(|r| Rational::from(r * r)).collect();
         if (0..3).any(|k| !(b[2 * k] < u[k] && u[k] < b[2 * k + 1])) {
             return Ok(Located3 { location: Location3::OutsideBox, proof: vec!["the point is not in the open box".into()] });
         }
-        let mut proof = vec![format!("u = ({}, {}, {}) (exact squares of rho)", u[0], u[1], u[2])];
+        let mut proof = Notes { keep, lines: Vec::new() };
+        proof.add(|| format!("u = ({}, {}, {}) (exact squares of rho)", u[0], u[1], u[2]));
         let mut sector = 0usize;
         for (k, (lo, hi, j)) in self.critical.iter().enumerate() {
             let side = if u[0] < *lo {
@@ -386,19 +512,19 @@ impl<'a> Locator3<'a> {
             } else {
                 let basis = &self.basis[*j];
                 let (slo, s) = (basis.sign_at(lo), basis.sign_at(&u[0]));
-                proof.push(format!("critical value {k} in [{lo}, {hi}]: sign of basis {j} at lo {slo:?}, at u1 {s:?}"));
+                proof.add(|| format!("critical value {k} in [{lo}, {hi}]: sign of basis {j} at lo {slo:?}, at u1 {s:?}"));
                 side_by_sign(slo, s)
             };
             match side {
                 Ordering::Greater => sector = k + 1,
                 Ordering::Equal => {
-                    proof.push(format!("rho1^2 = {} is critical value {k}", u[0]));
-                    return Ok(Located3 { location: Location3::SectionPlane { critical: k }, proof });
+                    proof.add(|| format!("rho1^2 = {} is critical value {k}", u[0]));
+                    return Ok(Located3 { location: Location3::SectionPlane { critical: k }, proof: proof.lines });
                 }
                 Ordering::Less => break,
             }
         }
-        proof.push(format!("u1 is in open rho1-interval {sector} (exact comparisons with the {} critical values)", cert.critical.len()));
+        proof.add(|| format!("u1 is in open rho1-interval {sector} (exact comparisons with the {} critical values)", cert.critical.len()));
         let sec = cert.sectors.get(sector).ok_or("sector missing")?;
         let cols = &sec.slice.columns;
         // Column: the number of roots below u2 in the open u2-range of the level-2 polynomials
@@ -407,8 +533,19 @@ impl<'a> Locator3<'a> {
         // square-free and they are pairwise coprime (level 1 holds their discriminants and
         // resultants): the count, factor by factor, is the column.
         let (xl, yl) = (&b[2], &b[4]);
+        let iv = |r: &Rational| F64I::from_rational(r);
+        let sh = self.shifted[sector].get_or_init(|| self.shift_sector(sector));
+        let (u1i, u2i, u3i) = (iv(&Rational::from(&u[0] - &sh.centre)), iv(&u[1]), iv(&u[2]));
+        // fast path: every level-2 polynomial's roots below u2 counted over outward f64
+        // intervals (`count_roots_iv`); the exact count where that is undecided
+        // every level-2 polynomial's roots below u2: counted over outward f64 intervals
+        // (`count_roots_iv`) or, where that is undecided, exactly
         let mut col = 0usize;
-        for coeffs in &self.level2 {
+        for (k, coeffs) in self.level2.iter().enumerate() {
+            if let Some(c) = fast.then(|| count_roots_iv(&fibre_iv_rows(&sh.level2[k], u1i), iv(xl), u2i)).flatten() {
+                col += c;
+                continue;
+            }
             let gt = at_u1(coeffs, &u[0]);
             if gt.is_zero() {
                 return Err("a level-2 polynomial vanishes at the point's u1 (contradicts the certificate)".into());
@@ -417,28 +554,34 @@ impl<'a> Locator3<'a> {
                 continue;
             }
             if gt.sign_at(&u[1]) == Ordering::Equal {
-                proof.push(format!("u2 = {} is a root of level 2 at u1: on a critical line of the point's slice", u[1]));
-                return Ok(Located3 { location: Location3::CriticalLine, proof });
+                proof.add(|| format!("u2 = {} is a root of level 2 at u1: on a critical line of the point's slice", u[1]));
+                return Ok(Located3 { location: Location3::CriticalLine, proof: proof.lines });
             }
             col += count_open(&gt, xl, &u[1]);
         }
         if col >= cols.len() {
             return Err("level 2 at the point's u1 has more roots below u2 than the sample slice has critical values (contradicts the certificate)".into());
         }
-        // Index: the roots of the DV fibre P(u1, u2, y) in the open u3-range below u3.
-        let fibre = fibre_at(&self.dv, &u[0], &u[1]);
-        if fibre.is_zero() || fibre.sign_at(&u[2]) == Ordering::Equal {
-            proof.push(format!("P({}, {}, {}) = 0", u[0], u[1], u[2]));
-            return Ok(Located3 { location: Location3::OnDv, proof });
-        }
-        // off the critical lines (level 2 holds the DV factors' discriminants and resultants in
-        // u3), the fibre of the square-free DV is square-free
-        let idx = count_open(&fibre, yl, &u[2]);
+        // Index: the roots of the DV fibre P(u1, u2, y) in the open u3-range below u3 (off the
+        // critical lines, where level 2 holds the DV factors' discriminants and resultants in u3,
+        // the fibre of the square-free DV is square-free): fast path, then exact.
+        let quick = if fast { count_roots_iv(&fibre_iv(&sh.dv, u1i, u2i), iv(yl), u3i) } else { None };
+        let idx = match quick {
+            Some(i) => i,
+            None => {
+                let fibre = fibre_at(&self.dv, &u[0], &u[1]);
+                if fibre.is_zero() || fibre.sign_at(&u[2]) == Ordering::Equal {
+                    proof.add(|| format!("P({}, {}, {}) = 0", u[0], u[1], u[2]));
+                    return Ok(Located3 { location: Location3::OnDv, proof: proof.lines });
+                }
+                count_open(&fibre, yl, &u[2])
+            }
+        };
         if idx > cols[col].sections.len() {
             return Err("the DV fibre at the point has more roots below u3 than its column has sections (contradicts the certificate)".into());
         }
-        proof.push(format!("level 2 at u1 = {}: {col} roots in the u2-range below u2 (exact, factor by factor): column {col}", u[0]));
-        proof.push(format!("DV fibre over (u1, u2): {idx} roots in the u3-range below u3 (of the column's {}), P != 0 at the point (exact)", cols[col].sections.len()));
+        proof.add(|| format!("level 2 at u1 = {}: {col} roots in the u2-range below u2 (certified: outward intervals or exact, factor by factor): column {col}", u[0]));
+        proof.add(|| format!("DV fibre over (u1, u2): {idx} roots in the u3-range below u3 (of the column's {}), P != 0 at the point (certified)", cols[col].sections.len()));
         let slice_cell = *cols[col].cells.get(idx).ok_or("cell missing in the sample slice")?;
         let cell = sec.first_cell + slice_cell;
         let rec = cert.cells.get(cell).ok_or("3D cell missing")?;
@@ -446,8 +589,23 @@ impl<'a> Locator3<'a> {
             return Err(format!("3D cell {cell} is not listed as cell {cell} of sector {sector}"));
         }
         let region = self.region_of.get(cell).copied().flatten();
-        proof.push(format!("column {col}, index {idx} of the sample slice rho1 = {} is slice cell {slice_cell}: 3D cell {cell}", sec.sample_rho1));
-        Ok(Located3 { location: Location3::Cell { cell, sector, slice_cell, count: rec.count, region }, proof })
+        proof.add(|| format!("column {col}, index {idx} of the sample slice rho1 = {} is slice cell {slice_cell}: 3D cell {cell}", sec.sample_rho1));
+        Ok(Located3 { location: Location3::Cell { cell, sector, slice_cell, count: rec.count, region }, proof: proof.lines })
+    }
+}
+
+/// The proof's lines of a location, written only when kept (closures: nothing is formatted
+/// otherwise).
+struct Notes {
+    keep: bool,
+    lines: Vec<String>,
+}
+
+impl Notes {
+    fn add(&mut self, line: impl FnOnce() -> String) {
+        if self.keep {
+            self.lines.push(line());
+        }
     }
 }
 

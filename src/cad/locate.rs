@@ -273,7 +273,7 @@ fn count_roots_iv(p: &[F64I], lo: F64I, hi: F64I) -> Option<usize> {
     /// Pieces looked at, at most, before the exact count takes over (the work stays bounded
     /// where the enclosures are too wide to decide, e.g. after an overflow).
     const MAX_PIECES: usize = 64;
-    let sign = |v: F64I| if v.is_positive() { Some(1i8) } else if v.is_negative() { Some(-1) } else { None };
+    let sign = |v: F64I| v.certified_sign();
     let dp: Vec<F64I> = p.iter().enumerate().skip(1).map(|(k, c)| (*c).mul(F64I::point(k as f64))).collect();
     let (a, b) = (lo.hi, hi.lo);
     let (sa, sb) = (sign(horner_iv(p, lo))?, sign(horner_iv(p, hi))?);

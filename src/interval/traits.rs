@@ -67,6 +67,17 @@ pub trait Interval: Clone + PartialEq + std::fmt::Debug + Send + Sync {
     fn is_positive(&self) -> bool;
     /// hi < 0: every point is negative.
     fn is_negative(&self) -> bool;
+    /// +1 or -1 when the whole interval has that sign, None when it may contain 0 (the
+    /// checkers' and producers' one sign test).
+    fn certified_sign(&self) -> Option<i8> {
+        if self.is_positive() {
+            Some(1)
+        } else if self.is_negative() {
+            Some(-1)
+        } else {
+            None
+        }
+    }
     /// lo <= q <= hi, decided exactly.
     fn contains_rational(&self, q: &Rational) -> bool;
     /// The exact value of lo; None when lo = -inf.

@@ -55,7 +55,7 @@
 //! [`Poly3::range_at`], [`Poly3::value_at`]) or outward-rounded intervals ([`F64I`]).
 
 use super::VerifyError;
-use crate::interval::{CompiledPoly, CompiledWithGradient, F64I};
+use crate::interval::{CompiledPoly, CompiledWithGradient, Interval, F64I};
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design, Om};
 use rug::Rational;
@@ -300,13 +300,7 @@ fn ibox(lo: &[f64; 3], hi: &[f64; 3]) -> [F64I; 3] {
 }
 
 fn sign_of(v: F64I) -> Option<i8> {
-    if v.lo > 0.0 {
-        Some(1)
-    } else if v.hi < 0.0 {
-        Some(-1)
-    } else {
-        None
-    }
+    v.certified_sign()
 }
 
 /// Exact-centre Taylor enclosures of a 3-variate polynomial: p(c + h) is re-expanded at the box

@@ -249,14 +249,7 @@ fn box_in_open_disk(lo: &[Rational; 3], hi: &[Rational; 3]) -> bool {
 }
 
 fn sign_of(d: &MPoly, u: &[MpfrI; 4]) -> Option<i8> {
-    let v = eval_best(d, u, &CTX);
-    if v.is_positive() {
-        Some(1)
-    } else if v.is_negative() {
-        Some(-1)
-    } else {
-        None
-    }
+    eval_best(d, u, &CTX).certified_sign()
 }
 
 /// The DKP right-hand sides at rho: a = rho1^2, b = (rho2^2 + rho3^2) / 2,

@@ -260,13 +260,7 @@ impl ChartGrid {
 }
 
 fn sign_of(v: F64I) -> Option<i8> {
-    if v.is_positive() {
-        Some(1)
-    } else if v.is_negative() {
-        Some(-1)
-    } else {
-        None
-    }
+    v.certified_sign()
 }
 
 /// Certified signs of D_s and K_s on every closed cell (row-major, c = j n + k).

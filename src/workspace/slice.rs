@@ -235,7 +235,7 @@ pub fn certified_regions(sys: &DkpSystem, dv: &MPoly, z0: &Rational, singular: &
     let dvc = CompiledWithGradient::<F64I>::new(dv, &());
     let h = 2.0 / n as f64;
     let edge = |j: usize| -1.0 + h * j as f64;
-    let sign = |v: F64I| if v.is_positive() { Some(1i8) } else if v.is_negative() { Some(-1) } else { None };
+    let sign = |v: F64I| v.certified_sign();
     let cell = |j: usize, k: usize| -> Option<(i8, i8)> {
         let (a0, a1, b0, b1) = (edge(j), edge(j + 1), edge(k), edge(k + 1));
         // exact for dyadic edges (n a power of two): the checker's test

@@ -12,7 +12,7 @@
 //! Everything comes from the geometry: the system is `robot::dkp_system(design, om)`.
 
 use super::implicit::{implicitize, Implicit};
-use super::modp::{upoly_gcd, upoly_interpolate, upoly_resultant, upoly_roots, ModPoly, SplitMix, Zp};
+use crate::poly::modp::{upoly_gcd, upoly_interpolate, upoly_resultant, upoly_roots, ModPoly, SplitMix, Zp};
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design, DkpSystem, Om};
 use rug::Rational;

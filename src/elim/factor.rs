@@ -19,7 +19,7 @@
 //! If no certificate is found the polynomial is *not* claimed irreducible (error).
 
 pub use crate::cert::dv::{IrreducibilityWitness, ContentStep};
-use super::modp::{upoly_gcd, upoly_powmod, upoly_trim, SplitMix, Zp};
+use crate::poly::modp::{upoly_gcd, upoly_powmod, upoly_trim, SplitMix, Zp};
 use crate::poly::MPoly;
 use rug::{Integer, Rational};
 
@@ -173,7 +173,7 @@ fn small_primes(rng: &mut SplitMix) -> Vec<u64> {
     let mut out = Vec::new();
     while out.len() < 40 {
         let c = 100_001 + 2 * rng.below(450_000);
-        if super::modp::is_prime_u64(c) {
+        if crate::poly::modp::is_prime_u64(c) {
             out.push(c);
         }
     }

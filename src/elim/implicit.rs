@@ -8,7 +8,7 @@
 //! rational reconstruction stops when the lift is stable. The result is only *probably* right;
 //! `proof` checks it exactly (the lift being stable is not a proof).
 
-use super::modp::{crt_step, nullspace, rational_reconstruct, PrimeStream, SplitMix, Zp};
+use crate::poly::modp::{crt_step, nullspace, rational_reconstruct, PrimeStream, SplitMix, Zp};
 use crate::poly::MPoly;
 use rug::{Integer, Rational};
 

@@ -31,7 +31,7 @@
 //! vanishing on F(V).
 
 pub use crate::cert::dv::{RemainderBounds, DominantProof, PlaneProof, VerticalProof, SurfaceWitness};
-use super::modp::{is_prime_u64, Mont};
+use crate::poly::modp::{is_prime_u64, Mont};
 use crate::poly::MPoly;
 use crate::robot::DkpSystem;
 use rug::{Integer, Rational};
@@ -304,7 +304,7 @@ impl Field {
     /// Square root (Montgomery in and out); a must be a nonzero square.
     fn sqrt(&self, a: u64) -> u64 {
         let plain = self.mo.from_mont(a);
-        let r = super::modp::Zp::new(self.p).sqrt(plain).unwrap_or(0);
+        let r = crate::poly::modp::Zp::new(self.p).sqrt(plain).unwrap_or(0);
         self.mo.to_mont(r)
     }
 }

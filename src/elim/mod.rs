@@ -1,7 +1,6 @@
 //! Elimination: the discriminant variety (DV) of the 3-RPS direct kinematic problem, its slices
 //! and cusps, in the style of Moroz et al.
 //!
-//! - [`modp`]: word-size prime-field arithmetic (points, roots, null spaces, CRT) for speed;
 //! - [`implicit`]: modular implicitization of the image of a sampled variety;
 //! - [`dv`]: the DV of an operation mode as an exact polynomial in u_i = rho_i^2;
 //! - [`factor`]: certified irreducibility over Q by specialisation;
@@ -9,7 +8,6 @@
 //! - [`proof`]: exact checks that the DV vanishes on the critical variety.
 //! See `docs/dv.md` for what is proven and how.
 
-pub mod modp;
 pub mod implicit;
 pub mod factor;
 pub mod dv;

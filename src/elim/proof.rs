@@ -21,7 +21,7 @@ use super::dv::{CriticalSampler, Dv};
 use super::membership::{
     dominant_witness, grid_check_mod_p, plane_witness, prove_dominant, prove_vertical, u_to_abc,
 };
-use super::modp::{ModPoly, PrimeStream, SplitMix, Zp};
+use crate::poly::modp::{ModPoly, PrimeStream, SplitMix, Zp};
 use crate::poly::MPoly;
 use crate::robot::{dkp_system, Design, DkpSystem};
 use rug::Rational;

@@ -16,7 +16,7 @@
 //! If a step fails (no good prime, too many modular factors to recombine) the polynomial is
 //! returned as one factor and the caller's irreducibility certificate decides.
 
-use super::modp::{upoly_div_exact, upoly_gcd, upoly_mul, upoly_powmod, upoly_rem, upoly_trim, PrimeStream, SplitMix, Zp};
+use crate::poly::modp::{upoly_div_exact, upoly_gcd, upoly_mul, upoly_powmod, upoly_rem, upoly_trim, PrimeStream, SplitMix, Zp};
 use crate::poly::MPoly;
 use rug::{Integer, Rational};
 

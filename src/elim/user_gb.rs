@@ -13,7 +13,7 @@
 //! Nothing computed mod p here is trusted as a proof: the modular results feed a lift that is
 //! then checked exactly (`user_proof`).
 
-use super::modp::Zp;
+use crate::poly::modp::Zp;
 use rug::Rational;
 
 /// The operations the engine needs from a coefficient field.
@@ -519,7 +519,7 @@ mod tests {
     /// generator and every S-polynomial of pairs in it to zero (Buchberger's criterion).
     #[test]
     fn random_bases_satisfy_buchberger_criterion() {
-        use super::super::modp::SplitMix;
+        use crate::poly::modp::SplitMix;
         let fl = Fp(Zp::new(1_000_003));
         let r = Ring::new(3).unwrap();
         let mut rng = SplitMix(5);

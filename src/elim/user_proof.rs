@@ -33,7 +33,7 @@
 //! grow mod p, so this holds over Q too), no solution goes to infinity and the DV is complete.
 //! Otherwise the non-properness set is *not* computed, and the report says so.
 
-use super::modp::{nullspace, ModPoly, PrimeStream, SplitMix, Zp};
+use crate::poly::modp::{nullspace, ModPoly, PrimeStream, SplitMix, Zp};
 use super::user_gb::{from_terms, groebner, is_unit, is_zero_dimensional, normal_form, Budget, Fp, Poly, Qq, Ring};
 use super::user_sample::{points_of_w, CriticalSystem};
 use crate::poly::MPoly;

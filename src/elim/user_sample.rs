@@ -17,7 +17,7 @@
 //! checks are in `user_proof`.
 
 use super::implicit::weighted_monomials;
-use super::modp::{crt_step, nullspace, rational_reconstruct, upoly_gcd, upoly_roots, upoly_trim, ModPoly, PrimeStream, SplitMix, Zp};
+use crate::poly::modp::{crt_step, nullspace, rational_reconstruct, upoly_gcd, upoly_roots, upoly_trim, ModPoly, PrimeStream, SplitMix, Zp};
 use super::user_gb::{groebner, is_unit, is_zero_dimensional, min_poly_of_var, Budget, Fp, Poly, Ring};
 use crate::poly::MPoly;
 use rug::{Integer, Rational};
@@ -99,7 +99,7 @@ pub fn squarefree_mod_p(fl: &Zp, e: &[u64]) -> Vec<u64> {
         return monic_u(fl, e);
     }
     let g = upoly_gcd(fl, e, &de);
-    monic_u(fl, &super::modp::upoly_div_exact(fl, e, &g))
+    monic_u(fl, &crate::poly::modp::upoly_div_exact(fl, e, &g))
 }
 
 fn monic_u(fl: &Zp, e: &[u64]) -> Vec<u64> {
@@ -488,16 +488,16 @@ fn fibre_min_poly(fl: &Zp, eqs: &[ModPoly], n: usize, a: &[u64], r: &[u64], budg
 /// by the extended Euclidean algorithm on (prod (t - x_i), interpolant) stopped at half degree.
 fn rational_interpolate(fl: &Zp, xs: &[u64], ys: &[u64]) -> Option<(Vec<u64>, Vec<u64>)> {
     let n = xs.len();
-    let u = super::modp::upoly_interpolate(fl, xs, ys);
+    let u = crate::poly::modp::upoly_interpolate(fl, xs, ys);
     let mut m = vec![1u64];
     for &x in xs {
-        m = super::modp::upoly_mul(fl, &m, &[fl.neg(x), 1]);
+        m = crate::poly::modp::upoly_mul(fl, &m, &[fl.neg(x), 1]);
     }
     let (mut r0, mut r1) = (m, u);
     let (mut s0, mut s1): (Vec<u64>, Vec<u64>) = (Vec::new(), vec![1]);
     while !r1.is_empty() && 2 * (r1.len() - 1) >= n {
         let (q, r) = divrem_u(fl, &r0, &r1);
-        let qs = super::modp::upoly_mul(fl, &q, &s1);
+        let qs = crate::poly::modp::upoly_mul(fl, &q, &s1);
         let mut s2 = s0.clone();
         s2.resize(s2.len().max(qs.len()), 0);
         for (i, &x) in qs.iter().enumerate() {
@@ -513,7 +513,7 @@ fn rational_interpolate(fl: &Zp, xs: &[u64], ys: &[u64]) -> Option<(Vec<u64>, Ve
     let inv = fl.inv(*s1.last()?);
     let den: Vec<u64> = s1.iter().map(|&c| fl.mul(c, inv)).collect();
     let num: Vec<u64> = r1.iter().map(|&c| fl.mul(c, inv)).collect();
-    if xs.iter().any(|&x| super::modp::upoly_eval(fl, &den, x) == 0) {
+    if xs.iter().any(|&x| crate::poly::modp::upoly_eval(fl, &den, x) == 0) {
         return None;
     }
     Some((num, den))
@@ -589,14 +589,14 @@ pub fn escapes_on_line(fl: &Zp, eqs: &[ModPoly], n: usize, a0: &[u64], d: &[u64]
             match rational_interpolate(fl, &ts[..want], &vj[..want]) {
                 Some((num, den)) => {
                     for i in want..ts.len() {
-                        let (nv, dv) = (super::modp::upoly_eval(fl, &num, ts[i]), super::modp::upoly_eval(fl, &den, ts[i]));
+                        let (nv, dv) = (crate::poly::modp::upoly_eval(fl, &num, ts[i]), crate::poly::modp::upoly_eval(fl, &den, ts[i]));
                         if dv == 0 || fl.mul(nv, fl.inv(dv)) != vj[i] {
                             ok = false;
                         }
                     }
                     // lcm of denominators
                     let g = upoly_gcd(fl, &den_all, &den);
-                    den_all = super::modp::upoly_mul(fl, &den_all, &super::modp::upoly_div_exact(fl, &den, &g));
+                    den_all = crate::poly::modp::upoly_mul(fl, &den_all, &crate::poly::modp::upoly_div_exact(fl, &den, &g));
                 }
                 None => ok = false,
             }

@@ -20,6 +20,7 @@ pub mod matrix;
 pub mod upoly;
 pub mod modgcd;
 pub mod primes;
+pub mod modp;
 pub mod modres;
 
 pub use mpoly::{MPoly, Monomial};

@@ -40,28 +40,8 @@ use std::collections::BTreeMap;
 
 // F_p for primes below 2^62: `crate::poly::primes::Fp` (re-exported here for `poly::modres`).
 pub use super::primes::Fp;
-use super::primes::is_prime_u64;
+use super::primes::PrimeStream;
 
-
-/// Primes below 2^62, descending (deterministic Miller-Rabin, exact for 64-bit numbers).
-pub struct Primes {
-    next: u64,
-}
-
-impl Primes {
-    pub fn new() -> Self {
-        Primes { next: (1u64 << 62) - 1 }
-    }
-    pub fn next_prime(&mut self) -> u64 {
-        loop {
-            let n = self.next;
-            self.next -= 2;
-            if is_prime_u64(n) {
-                return n;
-            }
-        }
-    }
-}
 
 // ------------------------------------------------------------------------------------------
 // Sparse polynomials over F_p (exponent vectors of the full ring)
@@ -399,7 +379,7 @@ pub fn divide_exact_modular(a: &MPoly, h: &MPoly) -> Option<MPoly> {
     let h1: Integer = kh.iter().map(|t| Integer::from(t.1.abs_ref())).sum();
     let ainf: Integer = ka.iter().map(|t| Integer::from(t.1.abs_ref())).max().unwrap_or_default();
     let qlen = len - th;
-    let mut primes = Primes::new();
+    let mut primes = PrimeStream::new();
     let mut crt: Option<(Vec<Integer>, Integer)> = None;
     for _ in 0..4000 {
         let p = primes.next_prime();
@@ -550,7 +530,7 @@ fn gcd_primitive(pa: &MPoly, pb: &MPoly, x: usize) -> MPoly {
     let int_gcd = Integer::from(lca.content().numer().gcd_ref(lcb.content().numer()));
     let gamma = gcd_modular(&lca, &lcb).scale(&Rational::from(int_gcd));
     let (dxa, dxb) = (pa.degree_in(x), pb.degree_in(x));
-    let mut primes = Primes::new();
+    let mut primes = PrimeStream::new();
     if trace() {
         eprintln!("modgcd: gcd_primitive x = {x} of {} and {}, gamma {}", pa.to_string_with(&["a", "b", "c"][..n.min(3)]), pb.to_string_with(&["a", "b", "c"][..n.min(3)]), gamma.to_string_with(&["a", "b", "c"][..n.min(3)]));
     }
@@ -700,17 +680,6 @@ impl MPoly {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn primes_are_prime() {
-        let mut ps = Primes::new();
-        let p = ps.next_prime();
-        assert!(p < 1 << 62 && p > (1 << 62) - 1000);
-        // trial division up to 2^31 would be slow; check against small composites instead
-        assert!(!is_prime_u64(3_215_031_751)); // strong pseudoprime to bases 2, 3, 5, 7
-        assert!(is_prime_u64(1_000_000_007));
-        assert!(!is_prime_u64(1_000_000_007u64 * 998_244_353));
-    }
 
     #[test]
     fn interpolation_recovers_a_polynomial() {

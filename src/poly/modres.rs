@@ -17,7 +17,8 @@
 //! The same polynomial and sign conventions as `MPoly::resultant` / `MPoly::discriminant`
 //! (tests/cad_modgcd.rs compares them).
 
-use crate::poly::modgcd::{divide_exact_modular, eval_var, interpolate_with, newton_inverses, reduce, Fp, Pp, Primes};
+use crate::poly::modgcd::{divide_exact_modular, eval_var, interpolate_with, newton_inverses, reduce, Fp, Pp};
+use crate::poly::primes::PrimeStream;
 use crate::poly::MPoly;
 use rug::ops::Pow;
 use rug::{Integer, Rational};
@@ -158,7 +159,7 @@ pub fn resultant_modular(p: &MPoly, q: &MPoly, var: usize) -> MPoly {
         ys.iter().map(|&y| m * p.degree_in(y).unwrap_or(0) as usize + n * q.degree_in(y).unwrap_or(0) as usize).collect();
     let bound = Integer::from(norm1(p).pow(m as u32)) * Integer::from(norm1(q).pow(n as u32));
     let need = bound * 2u32;
-    let mut primes = Primes::new();
+    let mut primes = PrimeStream::new();
     let mut vals: std::collections::BTreeMap<Vec<u32>, Integer> = Default::default();
     let mut modulus = Integer::from(1);
     while modulus <= need {

@@ -287,3 +287,62 @@ impl Mont {
     }
 }
 
+/// The primes below 2^62, in decreasing order (an endless supply for CRT).
+pub struct PrimeStream {
+    next: u64,
+}
+
+impl PrimeStream {
+    pub fn new() -> Self {
+        PrimeStream { next: (1u64 << 62) - 1 }
+    }
+    /// The primes below `start` (odd start), decreasing: a supply disjoint from `new()`'s first
+    /// primes, for independent checks.
+    pub fn below(start: u64) -> Self {
+        PrimeStream { next: start | 1 }
+    }
+}
+
+impl PrimeStream {
+    /// The next prime of the supply; the supplies used are far larger than any computation's
+    /// need, so running out is a bug, not an input error.
+    pub fn next_prime(&mut self) -> u64 {
+        self.next().expect("ran out of primes")
+    }
+}
+
+impl Default for PrimeStream {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Iterator for PrimeStream {
+    type Item = u64;
+    fn next(&mut self) -> Option<u64> {
+        while self.next > 3 {
+            let c = self.next;
+            self.next -= 2;
+            if is_prime_u64(c) {
+                return Some(c);
+            }
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn primes_are_prime() {
+        let mut ps = PrimeStream::new();
+        let p = ps.next_prime();
+        assert!(p < 1 << 62 && p > (1 << 62) - 1000);
+        // trial division up to 2^31 would be slow; check against small composites instead
+        assert!(!is_prime_u64(3_215_031_751)); // strong pseudoprime to bases 2, 3, 5, 7
+        assert!(is_prime_u64(1_000_000_007));
+        assert!(!is_prime_u64(1_000_000_007u64 * 998_244_353));
+    }
+}

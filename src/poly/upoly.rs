@@ -602,20 +602,19 @@ fn gcd_modular_primitive(a: &UPoly, b: &UPoly) -> UPoly {
         return UPoly::one();
     }
     let lcg = Integer::from(a.coeffs[da].gcd_ref(&b.coeffs[db]));
-    let mut primes = modp::PrimeIter::new();
+    let mut primes = modp::primes_below_2_32();
     // Chinese-remainder state: image degree, modulus, coefficients in [0, M).
     let mut cur_deg: Option<usize> = None;
     let mut modulus = Integer::from(1);
     let mut h: Vec<Integer> = Vec::new();
     let mut last_sym: Option<Vec<Integer>> = None;
     loop {
-        let p = primes.next_prime();
+        let p = primes.next_prime() as u32;
         if lcg.mod_u(p) == 0 {
             continue;
         }
-        let ap = modp::reduce(a, p);
-        let bp = modp::reduce(b, p);
-        let g = modp::gcd(ap, bp, p);
+        let fp = modp::Zp::new(p as u64);
+        let g = modp::upoly_gcd(&fp, &modp::reduce(a, &fp), &modp::reduce(b, &fp));
         let dg = g.len() - 1;
         if dg == 0 {
             return UPoly::one();
@@ -634,7 +633,7 @@ fn gcd_modular_primitive(a: &UPoly, b: &UPoly) -> UPoly {
         let l = lcg.mod_u(p) as u64;
         let img: Vec<u64> = g.iter().map(|&c| c * l % p as u64).collect();
         // CRT: h <- h + M * ((img - h) * M^{-1} mod p)
-        let minv = modp::inv(modulus.mod_u(p) as u64, p as u64);
+        let minv = fp.inv(modulus.mod_u(p) as u64);
         for (hi, &gi) in h.iter_mut().zip(img.iter()) {
             let hm = hi.mod_u(p) as u64;
             let t = (gi + p as u64 - hm) % p as u64 * minv % p as u64;
@@ -659,90 +658,22 @@ fn gcd_modular_primitive(a: &UPoly, b: &UPoly) -> UPoly {
     }
 }
 
-/// Arithmetic in F_p[x] for 32-bit primes p (products fit in u64).
+/// Reduction of integer polynomials into F_p[x] for the modular gcd and the rational roots; the
+/// field and its polynomial arithmetic are `poly::primes` and `poly::modp` (one home).
 pub(crate) mod modp {
     use super::UPoly;
+    pub use crate::poly::modp::upoly_gcd;
+    pub use crate::poly::primes::{PrimeStream, Zp};
 
-    /// Primes below 2^32, descending (primality: `crate::poly::primes`).
-    pub struct PrimeIter {
-        next: u64,
+    /// The primes below 2^32, descending (so that residues and `Integer::mod_u` fit in 32 bits).
+    pub fn primes_below_2_32() -> PrimeStream {
+        PrimeStream::below((1u64 << 32) - 1)
     }
-    impl PrimeIter {
-        pub fn new() -> Self {
-            PrimeIter { next: (1u64 << 32) - 1 }
-        }
-        pub fn next_prime(&mut self) -> u32 {
-            loop {
-                let n = self.next;
-                self.next -= 2;
-                assert!(n > 1 << 20, "ran out of primes in the modular gcd");
-                if is_prime(n) {
-                    return n as u32;
-                }
-            }
-        }
-    }
-    pub use crate::poly::primes::is_prime_u64 as is_prime;
-    fn pow_mod(mut b: u64, mut e: u64, m: u64) -> u64 {
-        let mut r = 1u64;
-        b %= m;
-        while e > 0 {
-            if e & 1 == 1 {
-                r = r * b % m;
-            }
-            b = b * b % m;
-            e >>= 1;
-        }
-        r
-    }
-    pub fn inv(a: u64, p: u64) -> u64 {
-        pow_mod(a, p - 2, p)
-    }
-    fn trim(v: &mut Vec<u64>) {
-        while v.last() == Some(&0) {
-            v.pop();
-        }
-    }
-    pub fn reduce(f: &UPoly, p: u32) -> Vec<u64> {
-        let mut v: Vec<u64> = f.coeffs().iter().map(|c| c.mod_u(p) as u64).collect();
-        trim(&mut v);
+    /// f mod p, low to high, no trailing zeros.
+    pub fn reduce(f: &UPoly, fp: &Zp) -> Vec<u64> {
+        let mut v: Vec<u64> = f.coeffs().iter().map(|c| fp.from_integer(c)).collect();
+        crate::poly::modp::upoly_trim(&mut v);
         v
-    }
-    /// a mod b in place (b nonzero, normalized).
-    fn rem(a: &mut Vec<u64>, b: &[u64], p: u64) {
-        let n = b.len() - 1;
-        let binv = inv(b[n], p);
-        while a.len() > n {
-            let top = a.len() - 1;
-            let q = a[top] * binv % p;
-            if q != 0 {
-                let shift = top - n;
-                for (j, &bj) in b.iter().enumerate() {
-                    a[j + shift] = (a[j + shift] + p - q * bj % p) % p;
-                }
-            }
-            a.pop();
-            trim(a);
-        }
-    }
-    /// Monic gcd; both inputs nonzero.
-    pub fn gcd(mut a: Vec<u64>, mut b: Vec<u64>, p: u32) -> Vec<u64> {
-        let p = p as u64;
-        if a.is_empty() {
-            std::mem::swap(&mut a, &mut b);
-        }
-        while !b.is_empty() {
-            rem(&mut a, &b, p);
-            std::mem::swap(&mut a, &mut b);
-        }
-        if a.is_empty() {
-            return vec![1];
-        }
-        let li = inv(*a.last().unwrap(), p);
-        for c in a.iter_mut() {
-            *c = *c * li % p;
-        }
-        a
     }
 }
 

@@ -68,15 +68,16 @@ fn nonzero_rational_roots(g: &UPoly) -> Vec<Rational> {
         if lc.mod_u(ell) == 0 {
             continue;
         }
-        let gp = modp::reduce(g, ell);
-        let dp = modp::reduce(&dg, ell);
+        let fl = modp::Zp::new(ell as u64);
+        let gp = modp::reduce(g, &fl);
+        let dp = modp::reduce(&dg, &fl);
         if dp.is_empty() || gp.len() != n + 1 {
             continue;
         }
-        if modp::gcd(gp.clone(), dp, ell).len() != 1 {
+        if modp::upoly_gcd(&fl, &gp, &dp).len() != 1 {
             continue; // not square-free modulo ell
         }
-        let roots: Vec<u64> = (0..ell as u64).filter(|&x| eval_mod(&gp, x, ell as u64) == 0).collect();
+        let roots: Vec<u64> = (0..ell as u64).filter(|&x| crate::poly::modp::upoly_eval(&fl, &gp, x) == 0).collect();
         break (ell, roots);
     };
     if roots_mod.is_empty() {
@@ -120,13 +121,9 @@ fn nonzero_rational_roots(g: &UPoly) -> Vec<Rational> {
     out
 }
 
-fn eval_mod(c: &[u64], x: u64, p: u64) -> u64 {
-    c.iter().rev().fold(0u64, |acc, &a| (acc * x + a) % p)
-}
-
 fn next_prime_after(n: u32) -> u32 {
     let mut m = n + 1;
-    while !modp::is_prime(m as u64) {
+    while !crate::poly::primes::is_prime_u64(m as u64) {
         m += 1;
     }
     m

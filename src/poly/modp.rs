@@ -1,5 +1,7 @@
-//! Arithmetic over a word-size prime field Z/pZ (p < 2^62), specialised for modular
-//! implicitization.
+//! Polynomials over a word-size prime field Z/pZ (p < 2^62): dense univariate arithmetic
+//! (roots, gcds, resultants, interpolation), sparse multivariate evaluation, null spaces, and
+//! the CRT with rational reconstruction. Used by the modular implicitization of the DV
+//! (`elim::dv`), the user engine (`elim::user`) and the exact gcd of `poly::upoly`.
 //!
 //! Why our own and not `MPoly`: the discriminant variety is found by sampling thousands of points
 //! of the critical variety over F_p and solving a linear system for the coefficients of the
@@ -9,46 +11,9 @@
 //! exactly (see `proof`).
 
 use crate::poly::MPoly;
-/// The prime fields and the primality test live in `crate::poly::primes` (one home for the
-/// producers; the checker keeps its own on purpose).
-pub use crate::poly::primes::{is_prime_u64, Mont, Zp};
+/// The prime fields, the primality test and the prime supply live in `crate::poly::primes`.
+pub use crate::poly::primes::{is_prime_u64, Mont, PrimeStream, Zp};
 use rug::{Integer, Rational};
-
-/// The primes below 2^62, in decreasing order (an endless supply for CRT).
-pub struct PrimeStream {
-    next: u64,
-}
-
-impl PrimeStream {
-    pub fn new() -> Self {
-        PrimeStream { next: (1u64 << 62) - 1 }
-    }
-    /// The primes below `start` (odd start), decreasing: a supply disjoint from `new()`'s first
-    /// primes, for independent checks.
-    pub fn below(start: u64) -> Self {
-        PrimeStream { next: start | 1 }
-    }
-}
-
-impl Default for PrimeStream {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl Iterator for PrimeStream {
-    type Item = u64;
-    fn next(&mut self) -> Option<u64> {
-        while self.next > 3 {
-            let c = self.next;
-            self.next -= 2;
-            if is_prime_u64(c) {
-                return Some(c);
-            }
-        }
-        None
-    }
-}
 
 /// SplitMix64: a tiny deterministic generator (the crate has no `rand` dependency; sampling
 /// needs reproducibility, not cryptographic quality).

@@ -33,7 +33,7 @@ fn om1_projection_sizes_and_isolation_times() {
 }
 
 /// Measurement: the u3-discriminant of the OM1 DV, its square-free part and that part's
-/// irreducible factors over Q (`elim::user_factor`, product checked exactly), with times: the
+/// irreducible factors over Q (`elim::user::factor`, product checked exactly), with times: the
 /// lever for `disc_u2` (the costly step of level 1 when done on the unfactored part).
 #[test]
 #[ignore]
@@ -49,7 +49,7 @@ fn om1_level2_factors() {
     let g = squarefree_part_modular(&d).primitive_part();
     println!("square-free part: {} terms, degree {:?}, deg_u2 {:?}, {:.1} s", g.num_terms(), g.degree(), g.degree_in(1), t.elapsed().as_secs_f64());
     let t = Instant::now();
-    let (fs, how) = rps3::elim::user_factor::factor_squarefree(&g);
+    let (fs, how) = rps3::elim::user::factor::factor_squarefree(&g);
     println!("{how}: {:.1} s", t.elapsed().as_secs_f64());
     for f in &fs {
         println!("  factor: {} terms, degree {:?}, deg_u2 {:?}", f.num_terms(), f.degree(), f.degree_in(1));

@@ -1,6 +1,6 @@
 //! Cusps of the DV slice rho1 = 3 (the paper's joint-space figure: regions with 4 and 8 DKP
 //! solutions meeting at cusp points).
-use rps3::elim::cusps::{singular_points, SingularKind};
+use rps3::elim::slice::cusps::{singular_points, SingularKind};
 use rps3::elim::dv::discriminant_variety;
 use rps3::elim::slice::slice_rho1;
 use rps3::robot::Om;
@@ -60,7 +60,7 @@ fn slice_rho1_3_cusps_have_a_real_pose_above() {
     for om in Om::ALL {
         let dv = discriminant_variety(om).unwrap();
         let t = std::time::Instant::now();
-        let (cusps, all) = rps3::elim::cusps::slice_cusps(&dv, &Rational::from(3), 40);
+        let (cusps, all) = rps3::elim::slice::cusps::slice_cusps(&dv, &Rational::from(3), 40);
         eprintln!("{om}: {} cusps with a real pose ({} singular points) in {:?}", cusps.len(), all.len(), t.elapsed());
         for c in &cusps {
             eprintln!("  u = (9, {:.6}, {:.6}) pose {:?} residual {:.2e}", c.point.x_exact.to_f64(), c.point.y_exact.to_f64(), c.pose.x, c.pose.residual);

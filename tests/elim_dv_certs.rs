@@ -90,7 +90,7 @@ fn verifier_rejects_tampered_proofs() {
     }
     // ... and with every record made consistent by a forger using the producer's own tools
     // (irreducibility witness, bound, primes, surface witness): only the grid can catch it.
-    use rps3::elim::membership::{primes_exceeding, remainder_bounds, u_to_abc};
+    use rps3::elim::dv::membership::{primes_exceeding, remainder_bounds, u_to_abc};
     let (_, w) = rps3::elim::factor::certify_irreducible_witness(&g2).expect("perturbed factor irreducible");
     v["irreducibility_witnesses"][i] = serde_json::to_value(&w).unwrap();
     let sys = rps3::robot::dkp_system(&rps3::robot::Design::unit(), Om::Two);

@@ -6,7 +6,7 @@
 //!   (the proof takes integer coefficients) and carried back by the scaling law;
 //! - OM2 at h/g = 2: not computed; `rps3 dv` says undecided (exit 3) and writes nothing.
 
-use rps3::elim::{cert::dv_certificate, dv::discriminant_variety_for, proof::check_dv_for};
+use rps3::elim::dv::{cert::dv_certificate, discriminant_variety_for, proof::check_dv_for};
 use rps3::poly::MPoly;
 use rps3::robot::{Design, Om};
 use rps3::verify::verify_value;

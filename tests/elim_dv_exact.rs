@@ -53,7 +53,7 @@ fn dv_vanishes_exactly_on_algebraic_points_of_the_critical_variety() {
     for om in Om::ALL {
         let dv = discriminant_variety(om).unwrap();
         let t = std::time::Instant::now();
-        let rep = rps3::elim::proof::check_dv(&dv);
+        let rep = rps3::elim::dv::proof::check_dv(&dv);
         eprintln!("{om}: proof checks {:?}: {:?}", t.elapsed(), rep);
         assert!(rep.ok, "{:?}", rep.failures);
         assert!(rep.exact_points >= 24);
@@ -68,7 +68,7 @@ fn exact_check_rejects_a_wrong_polynomial() {
     // A perturbed DV must fail the exact check: the test can fail.
     let mut dv = discriminant_variety(Om::One).unwrap();
     dv.lift.poly = &dv.lift.poly + &MPoly::one(3);
-    let rep = rps3::elim::proof::check_dv(&dv);
+    let rep = rps3::elim::dv::proof::check_dv(&dv);
     assert!(!rep.ok);
 }
 
@@ -77,11 +77,11 @@ fn exact_check_rejects_a_wrong_polynomial() {
 /// compare with what the fast proof claims (R = 0 mod N; the coefficient bound is a bound).
 #[test]
 fn membership_proof_agrees_with_exact_remainder_computation() {
-    use rps3::elim::membership::{remainder_bounds, u_to_abc};
+    use rps3::elim::dv::membership::{remainder_bounds, u_to_abc};
     use rps3::robot::{dkp_system, Design};
     let sys = dkp_system(&Design::unit(), Om::Two);
     let dv = discriminant_variety(Om::Two).unwrap();
-    let rep = rps3::elim::proof::check_dv(&dv);
+    let rep = rps3::elim::dv::proof::check_dv(&dv);
     let m = rep.membership.as_ref().expect("membership proof built");
     let f = &dv.factors[m.dominant.factor];
     let e = m.dominant.bounds.lc_exponent;
@@ -137,29 +137,29 @@ fn membership_proof_rejects_a_wrong_factor_and_finds_the_vertical_plane() {
     use rps3::robot::{dkp_system, Design};
     let sys1 = dkp_system(&Design::unit(), Om::One);
     let sys2 = dkp_system(&Design::unit(), Om::Two);
-    assert!((1..4).all(|k| !rps3::elim::membership::is_vertical_plane(&sys1, k)));
-    let planes2: Vec<usize> = (1..4).filter(|&k| rps3::elim::membership::is_vertical_plane(&sys2, k)).collect();
+    assert!((1..4).all(|k| !rps3::elim::dv::membership::is_vertical_plane(&sys1, k)));
+    let planes2: Vec<usize> = (1..4).filter(|&k| rps3::elim::dv::membership::is_vertical_plane(&sys2, k)).collect();
     assert_eq!(planes2, vec![1], "OM2: the vertical component lies over q1 = 0");
     let dv = discriminant_variety(Om::One).unwrap();
     let wrong = vec![(&dv.factors[0] + &MPoly::var(3, 2)).primitive_part()];
-    assert!(rps3::elim::proof::prove_membership(&sys1, &wrong).is_err());
-    let ok = rps3::elim::proof::prove_membership(&sys1, &dv.factors).expect("OM1 proof");
+    assert!(rps3::elim::dv::proof::prove_membership(&sys1, &wrong).is_err());
+    let ok = rps3::elim::dv::proof::prove_membership(&sys1, &dv.factors).expect("OM1 proof");
     assert!(ok.vertical.planes.is_empty());
     assert!(ok.dominant.primes.len() >= 2);
 }
 
 /// The real triple points above the slice rho1 = 3 cusps, certified by the Krawczyk test on the
-/// cusp system (src/elim/cusp_cert.rs): a unique real solution in a small box whose image
+/// cusp system (src/elim/slice/cusp_cert.rs): a unique real solution in a small box whose image
 /// (u2, u3) lies in the cusp's exact isolating box.
 #[test]
 fn slice_cusp_triple_points_are_interval_certified() {
     for om in Om::ALL {
         let dv = discriminant_variety(om).unwrap();
-        let (cusps, _) = rps3::elim::cusps::slice_cusps(&dv, &rug::Rational::from(3), 40);
+        let (cusps, _) = rps3::elim::slice::cusps::slice_cusps(&dv, &rug::Rational::from(3), 40);
         let sys = rps3::robot::dkp_system(&rps3::robot::Design::unit(), om);
         for c in &cusps {
             let t = std::time::Instant::now();
-            let again = rps3::elim::cusp_cert::certify_cusp_pose(&sys, &rug::Rational::from(9), c.pose.x, (&c.point.x_exact, &c.point.y_exact));
+            let again = rps3::elim::slice::cusp_cert::certify_cusp_pose(&sys, &rug::Rational::from(9), c.pose.x, (&c.point.x_exact, &c.point.y_exact));
             assert_eq!(again.is_some(), c.certified.is_some());
             eprintln!("{om}: cusp u = (9, {:.6}, {:.6}): {:?} ({:?})", c.point.x_exact.to_f64(), c.point.y_exact.to_f64(), c.certified, t.elapsed());
         }

@@ -3,7 +3,7 @@
 //! elimination: ~1.2 s OM1, ~0.25 s OM2 on this machine, see scripts/xcheck/timings.md).
 //! Asserts only a generous bound, so that a large regression fails.
 use rps3::elim::dv::discriminant_variety;
-use rps3::elim::proof::{check_dv, prove_membership};
+use rps3::elim::dv::proof::{check_dv, prove_membership};
 use rps3::robot::{dkp_system, Design, Om};
 
 #[test]

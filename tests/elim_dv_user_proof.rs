@@ -1,10 +1,10 @@
-//! The exact checks of `elim::user_proof` reject wrong answers (so a "proven" can fail):
+//! The exact checks of `elim::user::proof` reject wrong answers (so a "proven" can fail):
 //! a perturbed DV fails vanishing, a superfluous factor fails minimality, and a polynomial only
 //! in the radical (not the ideal) is still proven by the Rabinowitsch test.
 use rps3::elim::user::parse_system;
-use rps3::elim::user_gb::Budget;
-use rps3::elim::user_proof::{prove_minimality, prove_vanishing, solve_linear_parameters};
-use rps3::elim::user_sample::CriticalSystem;
+use rps3::elim::user::gb::Budget;
+use rps3::elim::user::proof::{prove_minimality, prove_vanishing, solve_linear_parameters};
+use rps3::elim::user::sample::CriticalSystem;
 use rps3::poly::{det, parse_poly, MPoly};
 
 fn critical(text: &str) -> (Vec<MPoly>, MPoly, usize, usize) {

@@ -4,10 +4,10 @@
 //! the 3D projection's level-2 polynomials (the discriminant of the DV in u3 vanishes on the
 //! projection of its singular locus). Here, on each slice rho1 = r given:
 //!
-//! 1. the cusps of the DV slice (`elim::cusps::slice_cusps_of`: singular points isolated exactly,
+//! 1. the cusps of the DV slice (`elim::slice::cusps::slice_cusps_of`: singular points isolated exactly,
 //!    the kind decided by exact sign tests) with a real pose above: `krawczyk` when a Krawczyk
 //!    test proves a real triple point whose u2/u3 enclosure isolates the cusp
-//!    (`elim::cusp_cert`), `float` when only an f64 search found one;
+//!    (`elim::slice::cusp_cert`), `float` when only an f64 search found one;
 //! 2. each cusp's u2, an exact algebraic number, is assigned to the level-2 polynomial
 //!    f_k(u1, u2) that vanishes there, by an exact sign test of f_k(r^2, .) at it.
 //!
@@ -70,7 +70,7 @@ pub fn cusp_curves(design: &Design, om: Om, bbox: &[Rational; 6], rho1s: &[Ratio
     let per_slice: Vec<Vec<(Vec<usize>, SliceCuspPoint)>> = rho1s
         .par_iter()
         .map(|r| {
-            let (cusps, _) = crate::elim::cusps::slice_cusps_of(design, om, &proven.dv.poly, r, 40);
+            let (cusps, _) = crate::elim::slice::cusps::slice_cusps_of(design, om, &proven.dv.poly, r, 40);
             let a = Rational::from(r * r);
             cusps
                 .iter()

@@ -98,7 +98,7 @@ impl ProvenDv {
 }
 
 /// The proven DV of `om` for `design`: the committed certificate for g = h = 1; for any other
-/// design computed (`crate::elim::dv`), proven (`crate::elim::proof::check_dv_for`, about 1 s)
+/// design computed (`crate::elim::dv`), proven (`crate::elim::dv::proof::check_dv_for`, about 1 s)
 /// and kept for the rest of the process. An Err means nothing is proven for this design (the
 /// CLI reports it as undecided, exit 3).
 pub fn proven_dv(design: &crate::robot::Design, om: Om) -> Result<std::sync::Arc<ProvenDv>, String> {
@@ -124,7 +124,7 @@ fn compute_proven_dv(design: &crate::robot::Design, om: Om) -> Result<ProvenDv, 
     let proof_design = design.scaled(&lambda);
     let dv = crate::elim::dv::discriminant_variety_for(&proof_design, om)
         .map_err(|e| format!("the DV of {om} for g = {}, h = {} was not computed: {e}", proof_design.g, proof_design.h))?;
-    let rep = crate::elim::proof::check_dv_for(&proof_design, &dv);
+    let rep = crate::elim::dv::proof::check_dv_for(&proof_design, &dv);
     if !rep.ok {
         return Err(format!(
             "the DV of {om} for g = {}, h = {} was computed but its proof does not hold ({})",
@@ -133,7 +133,7 @@ fn compute_proven_dv(design: &crate::robot::Design, om: Om) -> Result<ProvenDv, 
             rep.failures.join("; ")
         ));
     }
-    let certificate = serde_json::to_value(crate::elim::cert::dv_certificate(&dv, &proof_design, &rep)).map_err(|e| e.to_string())?;
+    let certificate = serde_json::to_value(crate::elim::dv::cert::dv_certificate(&dv, &proof_design, &rep)).map_err(|e| e.to_string())?;
     let rescale = |p: &MPoly| if lambda == 1 { p.clone() } else { crate::robot::geometry::dv_of_submultiple(p, &lambda) };
     let poly = DvPoly { om, poly: rescale(&dv.poly), factors: dv.factors.iter().map(rescale).collect() };
     Ok(ProvenDv { dv: poly, certificate, certificate_design: proof_design })

@@ -136,7 +136,7 @@ pub fn plot_slice(cad: &SliceCad, path: &Path) -> Result<Frame, String> {
 
 /// The cusps of the slice curve in (rho_x, rho_y): centres of certified isolating boxes.
 pub fn certified_cusps(cad: &SliceCad) -> Vec<(f64, f64)> {
-    use crate::elim::cusps::{singular_points, sqrt_box, SingularKind};
+    use crate::elim::slice::cusps::{singular_points, sqrt_box, SingularKind};
     let mid = |b: (Rational, Rational)| (b.0.to_f64() + b.1.to_f64()) / 2.0;
     singular_points(&cad.poly, 40)
         .into_iter()

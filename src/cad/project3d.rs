@@ -149,8 +149,8 @@ pub fn project3d_logged(factors: &[MPoly], ubox: &[Rational; 6], budget: Duratio
         // zero set (disc(ab) = disc(a) disc(b) res(a, b)^2, res(ab, c) = res(a, c) res(b, c)), but
         // far cheaper: OM1's disc_u3 part (degree 39 in u2) took 155-244 s for its disc_u2, its
         // 11 factors (the largest of degree 20 in u2) a few seconds. The factorisation's product
-        // is checked exactly (`elim::user_factor`); the cad/3 checker checks it again.
-        let (fs, _) = b.step(format!("factors of {name}"), || crate::elim::user_factor::factor_squarefree(&sq))?;
+        // is checked exactly (`elim::user::factor`); the cad/3 checker checks it again.
+        let (fs, _) = b.step(format!("factors of {name}"), || crate::elim::user::factor::factor_squarefree(&sq))?;
         for f in fs {
             push_distinct_m(&mut level2, f.primitive_part());
         }

@@ -3,7 +3,7 @@
 //! curves in joint space (sample polylines are not built yet).
 use super::dv::{parse_om, parse_rho};
 use super::{CliError, CliResult};
-use crate::elim::cusps::{slice_cusps_of, sqrt_box, SingularKind};
+use crate::elim::slice::cusps::{slice_cusps_of, sqrt_box, SingularKind};
 
 #[derive(clap::Args, Debug)]
 pub struct CuspsArgs {
@@ -39,7 +39,7 @@ struct PointJson {
     real_pose_found: Option<bool>,
     /// For cusps: how the real triple pose above was established: "krawczyk" (a unique real
     /// triple point of the cusp system certified with MPFR intervals, its u2/u3 enclosure
-    /// isolating this cusp; see elim::cusp_cert) or "float" (an f64 search with a small
+    /// isolating this cusp; see elim::slice::cusp_cert) or "float" (an f64 search with a small
     /// residual only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pose_evidence: Option<&'static str>,

@@ -4,7 +4,7 @@
 use super::{CliError, CliResult};
 use rug::Rational;
 use crate::elim::dv::{discriminant_variety_for, U_NAMES};
-use crate::elim::proof::check_dv_for;
+use crate::elim::dv::proof::check_dv_for;
 use crate::elim::slice::slice;
 use crate::robot::{parse_positive_rational, Design, Om};
 
@@ -84,7 +84,7 @@ pub fn parse_rho(name: &str, text: &str) -> Result<rug::Rational, CliError> {
 
 /// `rps3 dv --system FILE`: input problems (unreadable file, syntax, unknown symbol, not
 /// square) are usage errors (exit 2); a computation that does not finish is undecided (exit 3).
-/// The status line says "proven" only when every check of `elim::user_proof` passed, else
+/// The status line says "proven" only when every check of `elim::user::proof` passed, else
 /// "probabilistic".
 fn run_system(path: &str, json: bool, quiet: bool) -> CliResult {
     use crate::elim::user::{parse_system, user_dv, validate_system};
@@ -151,7 +151,7 @@ pub fn run(a: &DvArgs) -> CliResult {
     let progress = super::progress::Progress::spinner(a.quiet);
     progress.step(format!("{om}: discriminant variety (modular implicitization)"));
     let design = super::solve::parse_design(&a.g, &a.h)?;
-    // The proof takes integer coefficients only (`elim::membership`): a design with fractions is
+    // The proof takes integer coefficients only (`elim::dv::membership`): a design with fractions is
     // proven through its integer multiple (lambda g, lambda h), lambda the lcm of the
     // denominators, by the scaling law (docs/math.md): DV_(g,h)(u) = DV_(lambda g, lambda h)(lambda^2 u).
     let lambda = Rational::from(rug::Integer::from(design.g.denom().lcm_ref(design.h.denom())));
@@ -192,7 +192,7 @@ pub fn run(a: &DvArgs) -> CliResult {
         if let Some(path) = &a.cert {
             // The certificate is the proof's: of the integer design when the given one has
             // fractions (its summary names that design).
-            let cert = crate::elim::cert::dv_certificate(&dv_proof, &proof_design, &rep);
+            let cert = crate::elim::dv::cert::dv_certificate(&dv_proof, &proof_design, &rep);
             crate::cert::write_json_atomic(std::path::Path::new(path), &cert).map_err(CliError::usage)?;
         }
     }

@@ -1,7 +1,7 @@
 //! The paper's last figure: the images in joint space of the certified non-singular trajectories,
 //! with the cusp curves they encircle (a 3D view and the (rho2, rho3) projection).
 //!
-//! The cusp curves are sampled by `crate::elim::cusps::cusp_curve_polylines` (cusps of the DV
+//! The cusp curves are sampled by `crate::elim::slice::cusps::cusp_curve_polylines` (cusps of the DV
 //! slices rho1 = r, exact H = 0 test, chained by nearest neighbour; the real pose above is not
 //! checked there). A trajectory P1 -> P2 -> P3 -> P1 meets the same joint position at every named
 //! pose (they are the solutions of one DKP), so its image splits into closed *loops*, one per leg.
@@ -11,7 +11,7 @@
 //! spans (as the sampled curves do) it is the same number. Computed in f64 on plot samples: a
 //! figure-level statement, not a certificate.
 
-use crate::elim::cusps::cusp_curve_polylines;
+use crate::elim::slice::cusps::cusp_curve_polylines;
 use crate::robot::Om;
 use crate::workspace::path::PathPlan;
 use rug::Rational;

@@ -225,7 +225,7 @@ fn singularity_section(design: &Design, out: &Path, t1: &[Table1Om]) -> Result<(
 /// f64 value of an integer polynomial at a point (for plots only).
 /// DV, its slice rho1 = 3, the cusps (elim) and the slice CAD with certified counts (cad).
 fn slice_section(design: &Design, out: &Path) -> Result<(String, String), String> {
-    use crate::elim::cusps::{singular_points, sqrt_box, SingularKind};
+    use crate::elim::slice::cusps::{singular_points, sqrt_box, SingularKind};
     let three = Rational::from(3);
     let mut md = String::new();
     let mut summary = Vec::new();
@@ -509,14 +509,14 @@ fn paths_section(out: &Path, certs: &mut Vec<CertCheck>, planned: &mut Vec<Plann
 const CUSP_SLICES_PER_UNIT: i64 = 8;
 
 /// The paper's last figure: each trajectory's joint-space loops with the cusp curves around
-/// them (`crate::elim::cusps::cusp_curve_polylines`, sampled over the rho1 range of the loops).
+/// them (`crate::elim::slice::cusps::cusp_curve_polylines`, sampled over the rho1 range of the loops).
 fn cusp_curves_section(out: &Path, planned: &[PlannedPath]) -> Result<(String, String), String> {
     use super::cusp_curves::{cusp_curves, encircled, joint_loops, plot_cusp_curves_svg, rho1_grid};
     if planned.is_empty() {
         return Err("no certified trajectory from section 7".into());
     }
     let mut md = format!(
-        "The image in joint space of each certified trajectory of section 7. All named poses of a cycle are solutions of the same DKP, so the image is made of closed **loops**, one per leg (P1 -> P2, P2 -> P3, ...). Cusp curves: the cusps of the DV slices rho1 = k/{CUSP_SLICES_PER_UNIT} over the loops' rho1 range (exact test on each slice's singular points, `crate::elim::cusps::cusp_curve_polylines`), chained into polylines; the real pose above a cusp is not checked here (see `rps3 cusps`). **Goes around**: the signed count of crossings of a cusp polyline with the cone from the loop's centroid over the loop (its linking number), computed in f64 on the plotted samples: a figure-level statement, not a certificate.\n\n"
+        "The image in joint space of each certified trajectory of section 7. All named poses of a cycle are solutions of the same DKP, so the image is made of closed **loops**, one per leg (P1 -> P2, P2 -> P3, ...). Cusp curves: the cusps of the DV slices rho1 = k/{CUSP_SLICES_PER_UNIT} over the loops' rho1 range (exact test on each slice's singular points, `crate::elim::slice::cusps::cusp_curve_polylines`), chained into polylines; the real pose above a cusp is not checked here (see `rps3 cusps`). **Goes around**: the signed count of crossings of a cusp polyline with the cone from the loop's centroid over the loop (its linking number), computed in f64 on the plotted samples: a figure-level statement, not a certificate.\n\n"
     );
     let mut summary = Vec::new();
     for (plan, samples) in planned {

@@ -8,7 +8,7 @@
 //!   by a DKP certificate at its sample): the largest certified count over those cells, a proven
 //!   lower bound on the largest count over the joint box;
 //! - the cusps of those DV slices with a real pose above: `certified` when a Krawczyk test proves
-//!   a real triple point isolating the cusp (`elim::cusp_cert`), `float` when only an f64 search
+//!   a real triple point isolating the cusp (`elim::slice::cusp_cert`), `float` when only an f64 search
 //!   found one. A cusp of the DV is the necessary condition for a non-singular change of
 //!   assembly mode (the paper's section 6).
 //!
@@ -151,9 +151,9 @@ fn slice_summary(design: &Design, om: Om, dv: &crate::cad::dvcache::DvPoly, rho1
     for r in &cad.regions {
         *regions_by_count.entry(r.count).or_insert(0usize) += 1;
     }
-    let (with_pose, all) = crate::elim::cusps::slice_cusps_of(design, om, &dv.poly, rho1, 40);
+    let (with_pose, all) = crate::elim::slice::cusps::slice_cusps_of(design, om, &dv.poly, rho1, 40);
     let certified = with_pose.iter().filter(|c| c.certified.as_ref().is_some_and(|k| k.inside_cusp_box)).count();
-    let cusp_candidates = all.iter().filter(|p| p.kind == crate::elim::cusps::SingularKind::Cusp).count();
+    let cusp_candidates = all.iter().filter(|p| p.kind == crate::elim::slice::cusps::SingularKind::Cusp).count();
     Ok(SliceSummary {
         rho1: rho1.to_string(),
         cells: cad.cells.len(),
@@ -214,7 +214,7 @@ pub fn design_scan(spec: &ScanSpec) -> Result<Scan, String> {
     claims.insert("dv", "proven: the DV polynomial and its factors, with the proof of rps3 dv (membership in (N, D), irreducibility, minimality) run in this scan; not proven: nothing is claimed for a mode whose DV was not computed");
     claims.insert("same_as", "exact identity of the primitive DV polynomials after u -> k u");
     claims.insert("max_poses", "the largest certified DKP count over the open cells of the slices rho1 = t (1 + h/g) g / 2 in the box [1/100, 3 (1 + h/g) g]^2 (each cell's count certified at its sample; the cell structure exact): a proven lower bound on the largest count over the joint box, not its maximum");
-    claims.insert("cusps_certified", "cusps of the DV slices with a real triple point proven by a Krawczyk test whose u2/u3 enclosure isolates the cusp (elim::cusp_cert); a cusp is the necessary condition for a non-singular assembly-mode change");
+    claims.insert("cusps_certified", "cusps of the DV slices with a real triple point proven by a Krawczyk test whose u2/u3 enclosure isolates the cusp (elim::slice::cusp_cert); a cusp is the necessary condition for a non-singular assembly-mode change");
     claims.insert("cusps_float", "cusps with a real pose found by an f64 search only (evidence, not proof); cusps_without_pose: none found (not proven absent)");
     Ok(Scan {
         schema: "rps3/design-scan/1",

@@ -11,6 +11,10 @@
 //!
 //! Everything comes from the geometry: the system is `robot::dkp_system(design, om)`.
 
+pub mod proof;
+pub mod membership;
+pub mod cert;
+
 use super::implicit::{implicitize, Implicit};
 use crate::poly::modp::{upoly_gcd, upoly_interpolate, upoly_resultant, upoly_roots, ModPoly, SplitMix, Zp};
 use crate::poly::MPoly;

@@ -215,10 +215,10 @@ mod tests {
 pub struct SliceCusp {
     pub point: SingularPoint,
     /// A real point (z, q) of V with F(z, q) at the cusp (f64 search, residual reported).
-    pub pose: crate::elim::preimage::Preimage,
+    pub pose: crate::elim::slice::preimage::Preimage,
     /// The triple point certified by a Krawczyk test on the cusp system (`cusp_cert`), when it
     /// succeeds; see there for exactly what it proves.
-    pub certified: Option<crate::elim::cusp_cert::CertifiedCuspPose>,
+    pub certified: Option<crate::elim::slice::cusp_cert::CertifiedCuspPose>,
 }
 
 /// Relative residual below which the f64 search counts as having found a real pose.
@@ -243,13 +243,13 @@ pub fn slice_cusps_of(design: &crate::robot::Design, om: crate::robot::Om, dv_po
         }
         let (u2, u3) = (p.x_exact.to_f64(), p.y_exact.to_f64());
         let target = [a, (u2 + u3) / 2.0, (u2 - u3) / (2.0 * 3f64.sqrt())];
-        if let Some(pose) = crate::elim::preimage::real_preimage_any(&sys, target) {
+        if let Some(pose) = crate::elim::slice::preimage::real_preimage_any(&sys, target) {
             if std::env::var("RPS3_DEBUG_CUSPS").is_ok() {
                 eprintln!("cusp candidate u = ({a}, {u2}, {u3}): best real point of V residual {:.3e}", pose.residual);
             }
             if pose.residual < POSE_RESIDUAL {
                 let a_exact = Rational::from(r * r);
-                let certified = crate::elim::cusp_cert::certify_cusp_pose(&sys, &a_exact, pose.x, (&p.x_exact, &p.y_exact));
+                let certified = crate::elim::slice::cusp_cert::certify_cusp_pose(&sys, &a_exact, pose.x, (&p.x_exact, &p.y_exact));
                 cusps.push(SliceCusp { point: p.clone(), pose, certified });
             }
         }

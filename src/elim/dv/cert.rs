@@ -1,7 +1,7 @@
 //! The DV certificate (certs/dv_om*.json): the polynomial, its factors, and what was checked.
 pub use crate::cert::dv::{DvCertificate, LiftJson};
-use super::dv::{Dv, ABC_NAMES, U_NAMES};
-use super::factor::certify_irreducible_witness;
+use super::{Dv, ABC_NAMES, U_NAMES};
+use crate::elim::factor::certify_irreducible_witness;
 use super::proof::ProofReport;
 
 pub use crate::cert::dv::DV_SCHEMA;

@@ -4,6 +4,10 @@
 //! bivariate polynomial in the two remaining squared lengths (u_j, u_k), j < k, made primitive.
 //! Curves in (rho_j, rho_k) are obtained by u = rho^2 (see [`Slice::in_rho`]).
 
+pub mod cusps;
+pub mod cusp_cert;
+pub mod preimage;
+
 use super::dv::{Dv, U_NAMES};
 use crate::poly::MPoly;
 use rug::Rational;

@@ -17,7 +17,7 @@
 //!    factor. This is the proof; 1 and 2 are kept as cheap independent cross-checks.
 
 pub use crate::cert::dv::{ProofReport, MembershipProof};
-use super::dv::{CriticalSampler, Dv};
+use super::{CriticalSampler, Dv};
 use super::membership::{
     dominant_witness, grid_check_mod_p, plane_witness, prove_dominant, prove_vertical, u_to_abc,
 };

@@ -34,8 +34,8 @@
 //! Otherwise the non-properness set is *not* computed, and the report says so.
 
 use crate::poly::modp::{nullspace, ModPoly, PrimeStream, SplitMix, Zp};
-use super::user_gb::{from_terms, groebner, is_unit, is_zero_dimensional, normal_form, Budget, Fp, Poly, Qq, Ring};
-use super::user_sample::{points_of_w, CriticalSystem};
+use super::gb::{from_terms, groebner, is_unit, is_zero_dimensional, normal_form, Budget, Fp, Poly, Qq, Ring};
+use super::sample::{points_of_w, CriticalSystem};
 use crate::poly::MPoly;
 use rug::Rational;
 use serde::Serialize;

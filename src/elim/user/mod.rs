@@ -25,10 +25,15 @@
 //!
 //! See docs/dv.md ("A user's own system").
 
+pub mod gb;
+pub mod sample;
+pub mod proof;
+pub mod factor;
+
 use super::factor::certify_irreducible;
-use super::user_gb::Budget;
-use super::user_proof::{leading_forms_proper, prove_minimality, prove_vanishing, Check};
-use super::user_sample::{lift_by_lines, nonproperness_set, CriticalSystem};
+use self::gb::Budget;
+use self::proof::{leading_forms_proper, prove_minimality, prove_vanishing, Check};
+use self::sample::{lift_by_lines, nonproperness_set, CriticalSystem};
 use crate::poly::{parse_poly, MPoly};
 
 /// A parsed parametric system: unknowns first, then parameters, in one ring.
@@ -151,8 +156,8 @@ pub fn validate_system(sys: &UserSystem) -> Result<(), String> {
     if k == 0 {
         return Err("no parameters: the DV of a system without parameters is not defined".into());
     }
-    if n + 1 > super::user_gb::MAX_VARS {
-        return Err(format!("at most {} unknowns are supported (the Groebner engine packs monomials in 8 variables)", super::user_gb::MAX_VARS - 1));
+    if n + 1 > self::gb::MAX_VARS {
+        return Err(format!("at most {} unknowns are supported (the Groebner engine packs monomials in 8 variables)", self::gb::MAX_VARS - 1));
     }
     if n == 1 && sys.equations[0].degree_in(0).unwrap_or(0) < 2 {
         return Err("the equation must have degree >= 2 in the unknown".into());
@@ -183,7 +188,7 @@ fn factor_checks(poly: &MPoly) -> (Vec<MPoly>, bool, String) {
     if poly.is_constant() {
         return (Vec::new(), true, "irreducibility: no factors".into());
     }
-    let (factors, how) = super::user_factor::factor_squarefree(poly);
+    let (factors, how) = self::factor::factor_squarefree(poly);
     let mut all = true;
     let mut lines = Vec::new();
     for f in &factors {
@@ -285,7 +290,7 @@ fn several_unknowns(sys: &UserSystem, opts: &UserDvOptions) -> Result<UserDv, St
                 Ok(l) => {
                     let names: Vec<&str> = sys.parameters.iter().map(|s| s.as_str()).collect();
                     let text = l.poly.to_string_with(&names);
-                    infinity_factors = super::user_factor::factor_squarefree(&l.poly).0;
+                    infinity_factors = self::factor::factor_squarefree(&l.poly).0;
                     infinity = Some(l.poly);
                     (false, format!("{why}; solutions go to infinity over {text} = 0 (probabilistic, found on random lines; NOT included in the DV polynomial: the full DV is the product)"))
                 }

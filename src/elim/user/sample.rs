@@ -16,9 +16,9 @@
 //! What this gives is only *probably* right (random lines and primes, a stable lift); the exact
 //! checks are in `user_proof`.
 
-use super::implicit::weighted_monomials;
+use crate::elim::implicit::weighted_monomials;
 use crate::poly::modp::{crt_step, nullspace, rational_reconstruct, upoly_gcd, upoly_roots, upoly_trim, ModPoly, PrimeStream, SplitMix, Zp};
-use super::user_gb::{groebner, is_unit, is_zero_dimensional, min_poly_of_var, Budget, Fp, Poly, Ring};
+use super::gb::{groebner, is_unit, is_zero_dimensional, min_poly_of_var, Budget, Fp, Poly, Ring};
 use crate::poly::MPoly;
 use rug::{Integer, Rational};
 
@@ -64,7 +64,7 @@ pub fn line_system(fl: &Zp, sys: &[ModPoly], n: usize, k: usize, a0: &[u64], d: 
                 }
             }
         }
-        out.push(super::user_gb::from_terms(&Fp(*fl), terms));
+        out.push(super::gb::from_terms(&Fp(*fl), terms));
     }
     Ok(out)
 }
@@ -449,7 +449,7 @@ pub fn fibre_system(fl: &Zp, eqs: &[ModPoly], n: usize, a: &[u64]) -> Result<Vec
                     terms.push((ring.encode(&e[..n]).ok_or("degree above 255")?, v));
                 }
             }
-            Ok(super::user_gb::from_terms(&Fp(*fl), terms))
+            Ok(super::gb::from_terms(&Fp(*fl), terms))
         })
         .collect()
 }
@@ -469,14 +469,14 @@ fn fibre_min_poly(fl: &Zp, eqs: &[ModPoly], n: usize, a: &[u64], r: &[u64], budg
                 Ok((ring.encode(&e).ok_or("degree above 255")?, *c))
             })
             .collect::<Result<Vec<_>, String>>()
-            .map(|t| super::user_gb::from_terms(&Fp(*fl), t))
+            .map(|t| super::gb::from_terms(&Fp(*fl), t))
     };
     let mut gens: Vec<Poly<u64>> = base.iter().map(lift).collect::<Result<_, _>>()?;
     let mut lin: Vec<(u64, u64)> = vec![(ring.var(n), 1)];
     for (i, &ri) in r.iter().enumerate() {
         lin.push((ring.var(i), fl.neg(ri)));
     }
-    gens.push(super::user_gb::from_terms(&Fp(*fl), lin));
+    gens.push(super::gb::from_terms(&Fp(*fl), lin));
     let gb = groebner(&ring, &Fp(*fl), &gens, budget)?;
     if is_unit(&gb) || !is_zero_dimensional(&ring, &gb) {
         return Ok(None);

@@ -513,7 +513,7 @@ fn inverse_mod_p(fl: &Zp, a: &[u64], m: &[u64]) -> Option<Vec<u64>> {
 
 /// Quotient of a by b (b nonzero).
 fn upoly_div_quot(fl: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
-    super::user_sample::divrem_u(fl, a, b).0
+    super::sample::divrem_u(fl, a, b).0
 }
 
 /// Monic irreducible factors mod p of a square-free polynomial (distinct-degree, then

@@ -3,7 +3,7 @@
 //! real work on ordinary joint positions; the result must be the same certified count as the
 //! default solve, in a certificate the independent checker accepts.
 use rps3::robot::{dkp_system, parse_positive_rational, Design, Om};
-use rps3::solve::bnb::{search, SearchLimits};
+use rps3::solve::four::{search, SearchLimits};
 use rps3::solve::{search_system, solve_with_system, SolveOptions, Status};
 use rug::Rational;
 

@@ -3,7 +3,7 @@
 //! Claim: as for `rps3/dkp/3`, the system F1 = a, F2 = b, F3 = c, N = 0 has exactly
 //! `claim.real_solutions` real solutions (`claim.poses` = half).
 //!
-//! Proof: `roles` names the quaternion unknowns u, v, w (see `crate::solve::reduced_form` and
+//! Proof: `roles` names the quaternion unknowns u, v, w (see `crate::solve::reduced::form` and
 //! docs/certificates.md); the checker derives from the geometry, exactly, the two plane quartics
 //! C1(W, U), C3(W, U) with W = w^2, U = u^2 and checks the structure that makes every common zero
 //! in the open region {W, U > 0, V = 1 - U - W > 0, Zsq(U) > 0} the image of exactly 4 real

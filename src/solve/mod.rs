@@ -1,26 +1,34 @@
 //! The certified direct kinematic problem: a complete interval search over a domain that holds
 //! every real solution, with exclusion boxes and Krawczyk boxes that a certificate records.
 //!
-//! Entry point: [`solve_om`] for one operation mode at one joint position.
+//! Entry point: [`solve_om`] for one operation mode at one joint position. Two searches, each
+//! in its own folder with its certificate writer:
+//! - [`reduced`]: two unknowns (W, U) over [0, 1]^2, lifted back to poses ([`reduced::lift`],
+//!   schema `rps3/dkp/5`); used whenever it decides;
+//! - [`four`]: the four unknowns (z, q) with its MPFR stage ([`four::highprec`]) and writer
+//!   (schema `rps3/dkp/3`); the fallback, and the only one for rho2 = rho3.
+//!
+//! Shared by both: the search system ([`system`], [`unit_system`]), compiled evaluation
+//! ([`compiled`]), Krawczyk tests, narrowing, the lengths out of range ([`range`]) and the
+//! exact text of f64 values ([`exact`]).
 
-pub mod bnb;
 pub mod compiled;
-pub mod highprec;
-pub mod krawczyk;
-pub mod lift;
-pub mod linalg;
-pub mod narrow;
+pub mod four;
+mod exact_text;
+pub(crate) mod krawczyk;
+pub(crate) mod linalg;
+pub(crate) mod narrow;
 pub mod range;
 pub mod reduced;
-pub mod reduced_form;
 pub mod system;
 pub mod unit_system;
 mod unit_tables;
 
-use crate::cert::{DkpCert, DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
+use crate::cert::DkpCert;
 use crate::interval::F64I;
 use crate::robot::{chart_orientation, z_abs_bound, Design, DkpSystem, Om};
-use bnb::{Node, SearchLimits, SearchResult, SearchStats, SolutionBox};
+pub use exact_text::{exact, exact_into};
+use four::{SearchLimits, SearchResult, SearchStats};
 use compiled::{Box4, CompiledPoly, PowerTable};
 use rug::Rational;
 use system::{ParamEnclosure, SearchSystem, SystemSpec};
@@ -111,7 +119,7 @@ fn beyond_range(sys: &DkpSystem, rho: &[Rational; 3], why: String) -> OmOutcome 
 /// or a design without the structure) or does not decide (then the four-unknown search runs).
 fn solve_reduced(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> Option<OmOutcome> {
     let d = Rational::from(&rho[1] * &rho[1]) - Rational::from(&rho[2] * &rho[2]);
-    let form = reduced_form::form_for(sys)?;
+    let form = reduced::form::form_for(sys)?;
     let p = ParamEnclosure::from_rho(rho);
     let c2 = Rational::from(&d * &d) / 12u32;
     let c = F64I::from_rational(&p.c_lo).hull(F64I::from_rational(&p.c_hi));
@@ -125,9 +133,9 @@ fn solve_reduced(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> O
     if line.as_ref().is_some_and(|l| l.unresolved > 0) {
         return None;
     }
-    let real = lift::real_count(&res, line.as_ref())?;
-    let poses = lift::poses(sys, &form, &rs, &res, line.as_ref());
-    let certificate = if opts.skip_certificate { None } else { Some(DkpCert::Reduced(lift::certificate(sys, &form, rho, &res, line.as_ref()))) };
+    let real = reduced::lift::real_count(&res, line.as_ref())?;
+    let poses = reduced::lift::poses(sys, &form, &rs, &res, line.as_ref());
+    let certificate = if opts.skip_certificate { None } else { Some(DkpCert::Reduced(reduced::lift::certificate(sys, &form, rho, &res, line.as_ref()))) };
     let stats = SearchStats { boxes: res.boxes + line.as_ref().map(|l| l.boxes).unwrap_or(0), ..SearchStats::default() };
     Some(OmOutcome { om: sys.om, status: Status::Certified, real_solutions: real, poses, certificate, reach: None, unresolved: Vec::new(), stats })
 }
@@ -136,7 +144,7 @@ fn solve_reduced(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> O
 pub fn solve_four_unknowns(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOptions) -> OmOutcome {
     let ss = search_system(sys, rho);
     let p = ParamEnclosure::from_rho(rho);
-    let spec = highprec::HpSpec {
+    let spec = four::highprec::HpSpec {
         f: [&sys.f[0], &sys.f[1], &sys.f[2]],
         n: &sys.n,
         g: [&ss.g_polys[0], &ss.g_polys[1], &ss.g_polys[2]],
@@ -146,7 +154,7 @@ pub fn solve_four_unknowns(sys: &DkpSystem, rho: &[Rational; 3], opts: &SolveOpt
         c_lo: &p.c_lo,
         c_hi: &p.c_hi,
     };
-    let res = bnb::search_with_highprec(&ss, &opts.limits, Some(&spec));
+    let res = four::search_with_highprec(&ss, &opts.limits, Some(&spec));
     outcome(sys, rho, &res, opts)
 }
 
@@ -162,7 +170,7 @@ pub fn solve_om(design: &Design, om: Om, rho: &[Rational; 3], opts: &SolveOption
 fn undecided_reason(sys: &DkpSystem, res: &SearchResult, lim: &SearchLimits) -> String {
     let hp = format!(
         "; the MPFR stage (up to {} bits, at most {} boxes, given up after 2 failures) did not resolve them",
-        highprec::MAX_PREC_BITS,
+        four::highprec::MAX_PREC_BITS,
         lim.max_highprec_boxes
     );
     let n = res.unresolved.len();
@@ -215,7 +223,7 @@ fn outcome(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult, opts: &Solv
             stats: res.stats.clone(),
         };
     }
-    let cert = certificate(sys, rho, res);
+    let cert = four::cert::certificate(sys, rho, res);
     // The MPFR stage is young: whenever it contributed, the independent checker must accept the
     // certificate before the count is called certified (otherwise: undecided, never a guess).
     if !res.highprec.is_empty() {
@@ -276,299 +284,3 @@ fn report_poses(sys: &DkpSystem, res: &SearchResult) -> Vec<PoseSolution> {
     out
 }
 
-/// The exact rational value of an f64, as a string "p" or "p/q" in lowest terms.
-/// A hand-written fast path for the dyadic values of moderate exponent that fill certificates
-/// (formatting through rug took half of a solve); rug for the rest.
-pub fn exact(x: f64) -> String {
-    let mut s = String::new();
-    exact_into(&mut s, x);
-    s
-}
-
-/// Appends the decimal digits of `v`.
-fn push_u128(out: &mut String, v: u128) {
-    // u128 division is a library call per digit: most values fit in 64 bits
-    if let Ok(v) = u64::try_from(v) {
-        return push_u64(out, v);
-    }
-    push_u128_slow(out, v)
-}
-
-/// Appends the decimal digits of `v`.
-fn push_u64(out: &mut String, mut v: u64) {
-    let mut buf = [0u8; 20];
-    let mut i = buf.len();
-    loop {
-        i -= 1;
-        buf[i] = b'0' + (v % 10) as u8;
-        v /= 10;
-        if v == 0 {
-            break;
-        }
-    }
-    out.extend(buf[i..].iter().map(|&d| d as char));
-}
-
-/// Above 64 bits: the high part, then the low 19 digits zero-padded (10^19 < 2^64).
-fn push_u128_slow(out: &mut String, v: u128) {
-    const TEN19: u128 = 10_000_000_000_000_000_000;
-    let (hi, lo) = (v / TEN19, (v % TEN19) as u64);
-    push_u128(out, hi);
-    let start = out.len();
-    push_u64(out, lo);
-    let pad = 19 - (out.len() - start);
-    out.insert_str(start, &"0".repeat(pad));
-}
-
-/// Appends `exact(x)` to `out`.
-pub fn exact_into(out: &mut String, x: f64) {
-    if x == 0.0 {
-        out.push('0');
-        return;
-    }
-    if x.is_finite() {
-        let bits = x.abs().to_bits();
-        let exp = ((bits >> 52) & 0x7ff) as i32;
-        if exp != 0 {
-            let mut m: u64 = (bits & ((1u64 << 52) - 1)) | (1u64 << 52);
-            let mut e = exp - 1075; // x = m * 2^e
-            let tz = m.trailing_zeros().min(if e < 0 { (-e) as u32 } else { 0 });
-            m >>= tz;
-            e += tz as i32;
-            if (0..=60).contains(&e) || (-127..0).contains(&e) {
-                if x < 0.0 {
-                    out.push('-');
-                }
-                if e >= 0 {
-                    push_u128(out, (m as u128) << e);
-                } else {
-                    push_u128(out, m as u128);
-                    out.push('/');
-                    push_u128(out, 1u128 << (-e));
-                }
-                return;
-            }
-        }
-    }
-    out.push_str(&Rational::from_f64(x).map(|r| r.to_string()).unwrap_or_else(|| "nan".into()));
-}
-
-fn exact_pair(i: F64I) -> [String; 2] {
-    [exact(i.lo), exact(i.hi)]
-}
-
-fn certificate(sys: &DkpSystem, rho: &[Rational; 3], res: &SearchResult) -> DkpCertificate {
-    let mut tree = Vec::with_capacity(2 * res.upper_tree.len() + 1);
-    tree.push(TreeToken::Split(compiled::NV - 1, "0".into()).encode());
-    let ends = subtree_ends(&res.upper_tree);
-    if !res.upper_tree.is_empty() {
-        let hp: Vec<(usize, &[highprec::HpNode], Vec<usize>)> =
-            res.highprec.iter().map(|(first, r)| (*first, r.tree.as_slice(), hp_subtree_ends(&r.tree))).collect();
-        let ctx = EncodeCtx { nodes: &res.upper_tree, ends: &ends, sols: &res.solutions, hp: &hp };
-        encode_tree(&ctx, 0, true, &mut tree);
-        encode_tree(&ctx, 0, false, &mut tree);
-    }
-    let solutions = res
-        .solutions
-        .iter()
-        .map(|s| match &s.exact {
-            Some(h) => DkpSolutionBox {
-                bx: std::array::from_fn(|i| [h.bx[i].0.to_string(), h.bx[i].1.to_string()]),
-                center: std::array::from_fn(|i| h.center[i].to_string()),
-                precond: std::array::from_fn(|i| std::array::from_fn(|j| h.precond[i][j].to_string())),
-                mirror: s.mirror,
-            },
-            None => DkpSolutionBox {
-                bx: std::array::from_fn(|i| exact_pair(s.bx[i])),
-                center: std::array::from_fn(|i| exact(s.data.center[i])),
-                precond: std::array::from_fn(|i| std::array::from_fn(|j| exact(s.data.precond[i][j]))),
-                mirror: s.mirror,
-            },
-        })
-        .collect();
-    DkpCertificate {
-        schema: DKP_SCHEMA.to_string(),
-        g: sys.design.g.to_string(),
-        h: sys.design.h.to_string(),
-        rho: std::array::from_fn(|i| rho[i].to_string()),
-        om: sys.om.number(),
-        unknowns: std::array::from_fn(|i| sys.om.unknowns()[i].to_string()),
-        domain: std::array::from_fn(|i| exact_pair(res.domain[i])),
-        equations: crate::cert::dkp::DKP_EQUATIONS.iter().map(|s| s.to_string()).collect(),
-        solutions,
-        tree,
-        claim: DkpClaim { real_solutions: res.solutions.len(), poses: res.solutions.len() / 2 },
-    }
-}
-
-/// For a preorder binary tree of `len` nodes (`is_split(i)`: node i has two subtrees following
-/// it), the index just past the subtree that starts at each node.
-fn preorder_subtree_ends(len: usize, is_split: &dyn Fn(usize) -> bool) -> Vec<usize> {
-    fn fill(i: usize, is_split: &dyn Fn(usize) -> bool, ends: &mut [usize]) -> usize {
-        let e = if is_split(i) {
-            let m = fill(i + 1, is_split, ends);
-            fill(m, is_split, ends)
-        } else {
-            i + 1
-        };
-        ends[i] = e;
-        e
-    }
-    let mut ends = vec![0; len + 1];
-    if len > 0 {
-        fill(0, is_split, &mut ends);
-    }
-    ends
-}
-
-fn subtree_ends(nodes: &[Node]) -> Vec<usize> {
-    preorder_subtree_ends(nodes.len(), &|i| matches!(nodes[i], Node::Split { .. }))
-}
-
-/// Preorder tokens of the subtree at `nodes[i]`, or of its mirror image under q -> -q when `mirrored`: quaternion
-/// splits change sign and swap sides, covered leaves point to the mirror box, Krawczyk
-/// preconditioners become S Y with S = diag(1, -1, -1, -1) (J(z, -q) = J(z, q) S).
-struct EncodeCtx<'a> {
-    nodes: &'a [Node],
-    ends: &'a [usize],
-    sols: &'a [SolutionBox],
-    hp: &'a [(usize, &'a [highprec::HpNode], Vec<usize>)],
-}
-
-/// `subtree_ends` for a high-precision subtree.
-fn hp_subtree_ends(nodes: &[highprec::HpNode]) -> Vec<usize> {
-    preorder_subtree_ends(nodes.len(), &|i| matches!(nodes[i], highprec::HpNode::Split { .. }))
-}
-
-/// Tokens of a high-precision subtree (or its mirror image), as in `encode_tree`.
-fn encode_hp(ctx: &EncodeCtx, k: usize, i: usize, mirrored: bool, out: &mut Vec<String>) {
-    use highprec::HpNode;
-    let (nodes, ends) = (ctx.hp[k].1, &ctx.hp[k].2);
-    let neg = |q: &Rational| Rational::from(-q);
-    match &nodes[i] {
-        HpNode::Split { dim, at } => {
-            let (lo, hi) = (i + 1, ends[i + 1]);
-            if mirrored && *dim != 0 {
-                out.push(format!("s{dim}:{}", neg(at)));
-                encode_hp(ctx, k, hi, mirrored, out);
-                encode_hp(ctx, k, lo, mirrored, out);
-            } else {
-                out.push(format!("s{dim}:{at}"));
-                encode_hp(ctx, k, lo, mirrored, out);
-                encode_hp(ctx, k, hi, mirrored, out);
-            }
-        }
-        HpNode::NarrowEmpty => out.push("me".into()),
-        HpNode::NarrowExcluded(e) => out.push(format!("m{e}")),
-        HpNode::NarrowCovered(j) => {
-            let g = *j as usize;
-            let g = if mirrored { ctx.sols[g].mirror } else { g };
-            out.push(format!("l{g}"))
-        }
-        HpNode::NarrowKrawczyk { row, center, y } => {
-            let c: Vec<String> = center.iter().enumerate().map(|(d, v)| if mirrored && d > 0 { neg(v).to_string() } else { v.to_string() }).collect();
-            let r: Vec<String> = y.iter().map(|v| if mirrored && *row > 0 { neg(v).to_string() } else { v.to_string() }).collect();
-            out.push(format!("p{row}:{},{}", c.join(","), r.join(",")))
-        }
-    }
-}
-
-fn encode_tree(ctx: &EncodeCtx, i: usize, mirrored: bool, out: &mut Vec<String>) {
-    let (nodes, ends, sols) = (ctx.nodes, ctx.ends, ctx.sols);
-    match &nodes[i] {
-        Node::Split { dim, at } => {
-            let (lo, hi) = (i + 1, ends[i + 1]);
-            let mut t = String::with_capacity(24);
-            t.push('s');
-            push_u128(&mut t, *dim as u128);
-            t.push(':');
-            if mirrored && *dim != 0 {
-                exact_into(&mut t, -*at);
-                out.push(t);
-                encode_tree(ctx, hi, mirrored, out);
-                encode_tree(ctx, lo, mirrored, out);
-            } else {
-                exact_into(&mut t, *at);
-                out.push(t);
-                encode_tree(ctx, lo, mirrored, out);
-                encode_tree(ctx, hi, mirrored, out);
-            }
-        }
-        Node::Excluded(e) => out.push(TreeToken::Excluded(*e as usize).encode()),
-        Node::ExcludedCentred(e) => out.push(TreeToken::ExcludedCentred(*e as usize).encode()),
-        Node::Covered(j) => {
-            let j = if mirrored { sols[*j as usize].mirror } else { *j as usize };
-            out.push(TreeToken::Covered(j).encode())
-        }
-        Node::ExcludedKrawczyk(y) => {
-            // written straight into one string: the `n:<16 rationals>` token of TreeToken
-            let mut t = String::with_capacity(160);
-            t.push_str("n:");
-            for (i, row) in y.iter().enumerate() {
-                for (j, v) in row.iter().enumerate() {
-                    if i + j > 0 {
-                        t.push(',');
-                    }
-                    exact_into(&mut t, if mirrored && i > 0 { -*v } else { *v });
-                }
-            }
-            out.push(t)
-        }
-        Node::NarrowEmpty => out.push("me".into()),
-        Node::NarrowExcluded(e) => out.push(TreeToken::NarrowExcluded(*e as usize).encode()),
-        Node::NarrowCovered(j) => {
-            let j = if mirrored { sols[*j as usize].mirror } else { *j as usize };
-            out.push(TreeToken::NarrowCovered(j).encode())
-        }
-        Node::NarrowKrawczyk { row, center, y } => {
-            // mirror: center S y, row s_i Y_i with S = diag(1, -1, -1, -1) (see above)
-            let mut t = String::with_capacity(96);
-            t.push('p');
-            push_u128(&mut t, *row as u128);
-            t.push(':');
-            let row_sign = if mirrored && *row > 0 { -1.0 } else { 1.0 };
-            for (d, v) in center.iter().enumerate() {
-                if d > 0 {
-                    t.push(',');
-                }
-                exact_into(&mut t, if mirrored && d > 0 { -*v } else { *v });
-            }
-            for v in y.iter() {
-                t.push(',');
-                exact_into(&mut t, row_sign * *v);
-            }
-            out.push(t)
-        }
-        Node::NarrowCentred { eq, center } => {
-            // mirror: the center's quaternion coordinates change sign (the G_k are even in q)
-            let mut t = String::with_capacity(64);
-            t.push('q');
-            push_u128(&mut t, *eq as u128);
-            t.push(':');
-            for (d, v) in center.iter().enumerate() {
-                if d > 0 {
-                    t.push(',');
-                }
-                exact_into(&mut t, if mirrored && d > 0 { -*v } else { *v });
-            }
-            out.push(t)
-        }
-        Node::Unresolved => out.push("u".into()),
-        Node::HighPrec(k) => encode_hp(ctx, *k as usize, 0, mirrored, out),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::exact;
-    use rug::Rational;
-    #[test]
-    fn exact_formatting_agrees_with_rug() {
-        let xs = [1.0, -1.0, 0.5, -0.375, 3.011376889728769, 1e-30, 5e-324, 1e300, 17.0 / 4.0, -0.055115910282295344, 2f64.powi(60), 2f64.powi(61), 3.0 * 2f64.powi(-100), -2f64.powi(-126), 2f64.powi(60) * 11.0, 0.1 * 2f64.powi(-70)];
-        for &x in &xs {
-            let r: Rational = exact(x).parse().unwrap();
-            assert_eq!(r, Rational::from_f64(x).unwrap(), "{x}");
-            assert_eq!(exact(x), Rational::from_f64(x).unwrap().to_string(), "{x}");
-        }
-    }
-}

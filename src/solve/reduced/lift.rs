@@ -1,10 +1,10 @@
 //! From the reduced search (`reduced`) to the answer: poses lifted back to (z, q), with x, y and
 //! a certified det A sign, and the schema-5 certificate.
 
-use super::compiled::{Box4, CompiledPoly, PowerTable};
-use super::reduced::{krawczyk_proves_bits, Box2, line_krawczyk, LineResult, Node1, Node2, Reduced2Result, ReducedSystem, Sol1, Sol2};
-use super::reduced_form::ReducedForm;
-use super::{exact, exact_into, PoseSolution};
+use crate::solve::compiled::{Box4, CompiledPoly, PowerTable};
+use super::{krawczyk_proves_bits, Box2, line_krawczyk, LineResult, Node1, Node2, Reduced2Result, ReducedSystem, Sol1, Sol2};
+use super::form::ReducedForm;
+use crate::solve::{exact, exact_into, PoseSolution};
 use crate::cert::{DkpClaim, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V5};
 use crate::interval::F64I;
 use crate::robot::DkpSystem;
@@ -22,7 +22,7 @@ fn div(x: F64I, y: F64I) -> Option<F64I> {
 /// The chart-representative lift (u > 0) with z of sign `zs` of the points of a (W, U) box:
 /// Some(box of (z, q)) when every step is defined.
 fn lift_box(rs: &ReducedSystem, form: &ReducedForm, b: &[F64I; 2], zs: f64, ws: f64) -> Option<Box4> {
-    let pw = super::reduced::Powers::new(b);
+    let pw = super::Powers::new(b);
     let u = b[1].sqrt()?;
     let zabs = rs.zsq.eval(&pw).sqrt()?;
     let z = if zs > 0.0 { zabs } else { zabs.neg() };
@@ -122,7 +122,7 @@ fn line_report_interval(rs: &ReducedSystem, s: &Sol1) -> F64I {
         if !(s.iv.lo <= t.lo && t.hi <= s.iv.hi) {
             continue;
         }
-        let d = rs.line_d.eval(&super::reduced::Powers::new(&[F64I::ZERO, t])).mid();
+        let d = rs.line_d.eval(&super::Powers::new(&[F64I::ZERO, t])).mid();
         if d != 0.0 && line_krawczyk(rs, t, s.approx, 1.0 / d).interior_of(t) {
             return t;
         }

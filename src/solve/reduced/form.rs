@@ -133,7 +133,7 @@ pub fn form_for(sys: &DkpSystem) -> Option<std::sync::Arc<ReducedForm>> {
             return f.clone();
         }
     }
-    let f = super::unit_system::unit_form(sys).or_else(|| derive(sys)).map(std::sync::Arc::new);
+    let f = crate::solve::unit_system::unit_form(sys).or_else(|| derive(sys)).map(std::sync::Arc::new);
     if let Ok(mut list) = FORMS.lock() {
         if list.len() >= 8 {
             list.remove(0);

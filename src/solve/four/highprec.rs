@@ -9,7 +9,7 @@
 //! The preconditioner is a Gauss-Jordan inverse at the working precision: near a fold the
 //! Jacobian's condition number exceeds what an f64 inverse can precondition.
 
-use super::compiled::{Box4, NV};
+use crate::solve::compiled::{Box4, NV};
 use crate::interval::eval::CompiledPoly;
 use crate::interval::{MpfrI, Prec};
 use crate::poly::MPoly;
@@ -143,12 +143,12 @@ fn signed_sqrt_cut(x: &MpfrI, t: &MpfrI) -> Option<(MpfrI, bool)> {
     Some((r, s.is_positive()))
 }
 
-/// The narrowing of `super::narrow`, at high precision (same fixed procedure).
+/// The narrowing of `crate::solve::narrow`, at high precision (same fixed procedure).
 fn narrow(sys: &HpSystem, b: &HBox) -> Option<(HBox, [bool; NV])> {
     let mut b = b.clone();
     let mut gap = [false; NV];
     let three = MpfrI::from_rational(&Rational::from(3), sys.prec);
-    for _ in 0..super::narrow::NARROW_PASSES {
+    for _ in 0..crate::solve::narrow::NARROW_PASSES {
         let t = sys.sum_rest.eval(&b).neg().div(&three)?;
         let (z, g) = signed_sqrt_cut(&b[0], &t)?;
         b[0] = z;
@@ -289,11 +289,11 @@ impl<'a> Search<'a> {
             return self.split(bx, d, at);
         }
         if !self.sys.g3.eval(&nb).contains_zero() {
-            self.tree.push(HpNode::NarrowExcluded(super::system::EQ_G3 as u8));
+            self.tree.push(HpNode::NarrowExcluded(crate::solve::system::EQ_G3 as u8));
             return Ok(());
         }
         if !self.sys.g1.eval(&nb).contains_zero() {
-            self.tree.push(HpNode::NarrowExcluded(super::system::EQ_G1 as u8));
+            self.tree.push(HpNode::NarrowExcluded(crate::solve::system::EQ_G1 as u8));
             return Ok(());
         }
         let y: [Float; NV] = std::array::from_fn(|d| nb[d].mid());

@@ -7,8 +7,11 @@
 //! in the open region W, U, V, Zsq > 0. Every test is an outward-rounded f64 interval evaluation
 //! of the expanded polynomials; the verifier redoes each with exact coefficients (tighter).
 
-use super::reduced_form::{BiTerms, ReducedForm};
-use super::narrow::short_point_inside;
+pub mod form;
+pub mod lift;
+
+use self::form::{BiTerms, ReducedForm};
+use crate::solve::narrow::short_point_inside;
 use crate::interval::F64I;
 use rug::Rational;
 
@@ -876,7 +879,7 @@ mod tests {
         let mut checked = 0;
         for om in [Om::One, Om::Two] {
             let sys = dkp_system(&Design::unit(), om);
-            let form = crate::solve::reduced_form::form_for(&sys).expect("unit design");
+            let form = crate::solve::reduced::form::form_for(&sys).expect("unit design");
             for rho in [["37/10", "31/10", "7/2"], ["39/10", "81/25", "81/25"], ["3", "27/10", "13/5"]] {
                 let rho: [Rational; 3] = std::array::from_fn(|i| rho[i].parse().unwrap());
                 let p = ParamEnclosure::from_rho(&rho);

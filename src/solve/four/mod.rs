@@ -6,10 +6,13 @@
 //! same equations) halves the work: the half {q_last >= 0} is searched and the other half is its
 //! mirror image, leaf for leaf.
 
-use super::compiled::{Box4, PowerTable, NV};
-use super::krawczyk::{self, interval_jacobian, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
-use super::narrow::{narrow, short_point_inside};
-use super::system::{SearchSystem, EQ_G1, EQ_G3};
+pub mod highprec;
+pub(crate) mod cert;
+
+use crate::solve::compiled::{Box4, PowerTable, NV};
+use crate::solve::krawczyk::{self, interval_jacobian, krawczyk_test, newton, KrawczykData, KrawczykVerdict};
+use crate::solve::narrow::{narrow, short_point_inside};
+use crate::solve::system::{SearchSystem, EQ_G1, EQ_G3};
 use crate::interval::F64I;
 use rug::Rational;
 
@@ -24,10 +27,10 @@ pub enum Node {
     /// The centred form of equation `eq` at the box's exact midpoint misses 0.
     ExcludedCentred(u8),
     /// The Krawczyk operator at the box midpoint with this preconditioner misses the box.
-    ExcludedKrawczyk(Box<super::linalg::Mat4>),
+    ExcludedKrawczyk(Box<crate::solve::linalg::Mat4>),
     /// The box lies inside solution box number `sol`.
     Covered(u32),
-    /// The narrowing by N and E (`super::narrow`) leaves nothing of the box.
+    /// The narrowing by N and E (`crate::solve::narrow`) leaves nothing of the box.
     NarrowEmpty,
     /// Equation `eq`'s natural extension over the narrowed box misses 0.
     NarrowExcluded(u8),
@@ -54,7 +57,7 @@ pub struct SolutionBox {
     pub mirror: usize,
     /// The exact box, center and preconditioner of a solution found at high precision (what
     /// its certificate records).
-    pub exact: Option<Box<super::highprec::HpSolution>>,
+    pub exact: Option<Box<self::highprec::HpSolution>>,
     /// A Newton-refined point of the box (plain f64, for reports: the certified object is the
     /// box; the Krawczyk center is a short dyadic and can be far from the solution).
     pub approx: [f64; NV],
@@ -128,7 +131,7 @@ pub struct SearchResult {
     pub stats: SearchStats,
     /// High-precision subtrees (see `Node::HighPrec`), with the index of their first solution in
     /// `solutions`.
-    pub highprec: Vec<(usize, super::highprec::HpResult)>,
+    pub highprec: Vec<(usize, self::highprec::HpResult)>,
 }
 
 /// Image of a box under q -> -q (z is kept).
@@ -153,8 +156,8 @@ struct Search<'a> {
     unresolved: Vec<Box4>,
     stats: SearchStats,
     tree: Vec<Node>,
-    hp: Option<&'a super::highprec::HpSpec<'a>>,
-    highprec: Vec<(usize, super::highprec::HpResult)>,
+    hp: Option<&'a self::highprec::HpSpec<'a>>,
+    highprec: Vec<(usize, self::highprec::HpResult)>,
     /// Boxes handed to the MPFR stage, and how many of them it could not decide.
     hp_attempts: usize,
     hp_failures: usize,
@@ -289,16 +292,16 @@ impl<'a> Search<'a> {
             return false;
         }
         self.hp_attempts += 1;
-        let known: Vec<super::highprec::KnownBox> = self
+        let known: Vec<self::highprec::KnownBox> = self
             .sols
             .iter()
             .map(|b| match &b.exact {
-                Some(h) => super::highprec::KnownBox::Exact(&h.bx),
-                None => super::highprec::KnownBox::F64(&b.bx),
+                Some(h) => self::highprec::KnownBox::Exact(&h.bx),
+                None => self::highprec::KnownBox::F64(&b.bx),
             })
             .collect();
         let first = self.sols.len();
-        let Some(r) = super::highprec::resolve(spec, bx, self.lim.highprec_box_budget, &known) else {
+        let Some(r) = self::highprec::resolve(spec, bx, self.lim.highprec_box_budget, &known) else {
             self.hp_failures += 1;
             return false;
         };
@@ -413,8 +416,8 @@ pub fn search(sys: &SearchSystem, lim: &SearchLimits) -> SearchResult {
 }
 
 /// Searches the whole domain of `sys`; with `hp`, boxes f64 leaves unresolved are searched again
-/// at increasing MPFR precision (`super::highprec`).
-pub fn search_with_highprec(sys: &SearchSystem, lim: &SearchLimits, hp: Option<&super::highprec::HpSpec>) -> SearchResult {
+/// at increasing MPFR precision (`self::highprec`).
+pub fn search_with_highprec(sys: &SearchSystem, lim: &SearchLimits, hp: Option<&self::highprec::HpSpec>) -> SearchResult {
     let mut s = Search { sys, lim, sols: Vec::new(), unresolved: Vec::new(), stats: SearchStats::default(), tree: Vec::new(), hp, highprec: Vec::new(), hp_attempts: 0, hp_failures: 0 };
     let mut upper = sys.domain;
     upper[NV - 1] = F64I::new(0.0, sys.domain[NV - 1].hi);

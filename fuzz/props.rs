@@ -1,5 +1,5 @@
 //! The properties the fuzz targets check, in one file so that the cargo-fuzz targets
-//! (`fuzz/fuzz_targets/*.rs`) and the proptest runs in CI (`tests/verify_fuzz_props.rs`)
+//! (`fuzz/fuzz_targets/*.rs`) and the proptest runs in CI (`tests/verify/fuzz_props.rs`)
 //! exercise exactly the same code. Each function panics when its
 //! property fails and returns normally otherwise; it must never panic inside rps3 itself.
 #![allow(dead_code)]
@@ -39,7 +39,7 @@ pub fn poly_roundtrip(text: &str) {
 
 /// Like [`poly_roundtrip`], but skips texts with a power of a bracket above 40: the parser
 /// expands `(a + b + c)^672` before it looks further (known defect, see
-/// tests/verify_fuzz_props.rs::short_power_of_a_sum_is_bounded), which would stop the fuzzer
+/// tests/verify/fuzz_props.rs::short_power_of_a_sum_is_bounded), which would stop the fuzzer
 /// at that one slow input instead of letting it look for others.
 pub fn poly_roundtrip_skipping_big_powers(text: &str) {
     let b = text.as_bytes();

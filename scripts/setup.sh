@@ -9,7 +9,7 @@
 # libmpfr-dev. Otherwise prints one line naming the command to run and exits 1.
 # It never builds anything. Safe to run again.
 #
-# Test hooks (tests/ci_setup_script.rs): RPS3_SETUP_CC overrides the compiler used for the probe,
+# Test hooks (tests/cli/ci_setup_script.rs): RPS3_SETUP_CC overrides the compiler used for the probe,
 # RPS3_SETUP_NO_APT=1 behaves as if apt-get were unavailable.
 set -uo pipefail
 

@@ -3,7 +3,7 @@
 rps3): the equations of the design are derived from the geometry (msolve_designs.py), D is their
 Jacobian determinant (sympy), and msolve -e 4 eliminates the four unknowns from
 (F1 - a, F2 - b, F3 - c, N, D). The result, in u = rho^2 (to_u of dv_msolve.py), is written to
-tests/data/dv_design_<g>_<h>_om<k>_u.txt; tests/elim_dv_designs.rs compares rps3's DV with it.
+tests/data/dv_design_<g>_<h>_om<k>_u.txt; tests/elim/dv_designs.rs compares rps3's DV with it.
 Usage: python3 scripts/xcheck/dv_designs_msolve.py G H OM [OM ...]
 """
 import os, subprocess, sys, tempfile, time

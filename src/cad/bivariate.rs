@@ -6,7 +6,7 @@
 //! of the 3D projection) are dominated by these resultants, and the sparse `MPoly` version
 //! spends most of its time in map insertions and rational normalisation. The results are the
 //! same polynomials as `MPoly::resultant` / `MPoly::discriminant` (same sign conventions);
-//! `tests/cad_bivariate.rs` checks that on the DV slices and on random inputs.
+//! `tests/cad/bivariate.rs` checks that on the DV slices and on random inputs.
 
 use crate::poly::upoly::UPoly;
 use crate::poly::MPoly;

@@ -4,7 +4,7 @@
 //! `crate::elim::discriminant_variety` takes about 1 s for OM1 (modular implicitization and an
 //! irreducibility proof), several times the CAD itself. Its output is committed as the DV
 //! certificates `certs/dv_om{1,2}.json` (checked by `rps3 verify`, see docs/dv.md); those are
-//! embedded at compile time and parsed here. `tests/cad_dvcache.rs` asserts that the embedded
+//! embedded at compile time and parsed here. `tests/cad/dvcache.rs` asserts that the embedded
 //! polynomials and factors are exactly what `crate::elim` computes now, so a stale file fails
 //! the tests instead of silently changing the decompositions. The slice checker treats `dv` as
 //! the claim of the DV certificate either way.

@@ -8,7 +8,7 @@
 //! of the slice polynomial, as in the decomposition) bound the cells of the cylinder, and the
 //! k-th gap is filled with the count of the column's k-th cell. A fibre whose number of sections
 //! differs from the column's is skipped (it cannot happen inside a sector, by delineability).
-//! `tests/cad_slice_figure.rs` parses the SVG and checks every filled polygon against the cell that
+//! `tests/cad/slice_figure.rs` parses the SVG and checks every filled polygon against the cell that
 //! contains it. Drawn in lengths rho (not squared).
 
 use super::slice::{at_x, roots_inside, SliceCad};

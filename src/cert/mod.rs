@@ -3,7 +3,7 @@
 //! One file per certificate kind: its serde types (unknown fields refused), its schema string
 //! and its claim. The format is documented in docs/certificates.md; docs/schema/ holds one JSON
 //! Schema per kind (dkp-3 and dkp-5 by hand, the others generated from these types:
-//! tests/cert_schemas.rs).
+//! tests/cert/schemas.rs).
 
 pub mod dkp;
 pub mod dkp_reduced;

@@ -2,8 +2,9 @@
 //! projection (z, q2, q3), chart fixed), by a certified cover; prints what is proven and what is
 //! not (see `workspace::aspects`).
 use super::{CliError, CliResult};
-use crate::robot::{Design, Om};
-use crate::workspace::aspect_count::aspect_count;
+use crate::robot::Om;
+use crate::verify::VerifyError;
+use crate::workspace::aspect_count::{aspect_count, checked_upper_bound};
 use crate::workspace::aspects::AspectGrid;
 
 #[derive(clap::Args, Debug)]
@@ -127,9 +128,9 @@ fn report_undecided(om: Om, undecided: &[(usize, [f64; 3], [f64; 3])], depth: us
     super::exit::UNDECIDED
 }
 
+/// Certificates are written atomically (a killed run leaves no half-written file).
 fn write_certificate(file: &std::path::Path, cert: &serde_json::Value) -> Result<(), CliError> {
-    let text = serde_json::to_string(cert).map_err(|e| CliError::invalid(e.to_string()))?;
-    std::fs::write(file, text).map_err(|e| CliError::usage(format!("cannot write {}: {e}", file.display())))
+    crate::cert::write_json_atomic(file, cert).map_err(CliError::usage)
 }
 
 /// `--space chart`: the cube-chart certificate (schema rps3/aspects/2).
@@ -162,32 +163,6 @@ fn run_certify_cube(a: &AspectsArgs, om: Om, file: &std::path::Path) -> CliResul
     Ok(super::exit::OK)
 }
 
-/// The upper bound of an `rps3/aspects/2` certificate, paired with the lower bound of `design`
-/// and `om` only when the file is about exactly that design and mode (read strictly; the
-/// checker then rebuilds the model from the same g, h and om): its summary and bound.
-fn checked_upper_bound(path: &std::path::Path, design: &Design, om: Om) -> Result<(String, usize), CliError> {
-    use crate::verify::{input, VerifyError};
-    let err = |e: VerifyError| match e {
-        VerifyError::Malformed(m) => CliError::usage(format!("{}: {m}", path.display())),
-        VerifyError::Invalid(m) => CliError::invalid(format!("{}: invalid: {m}", path.display())),
-    };
-    let v = input::read_certificate(path).map_err(err)?;
-    let file_om = input::read_om(&v, "om").map_err(err)?;
-    let file_design = input::read_design(&v).map_err(err)?;
-    if file_om != om || file_design != *design {
-        return Err(CliError::usage(format!(
-            "{} is a certificate of OM{} with {}, not of OM{} with {} (the lower bound it would be paired with)",
-            path.display(),
-            file_om.number(),
-            input::design_text(&file_design),
-            om.number(),
-            input::design_text(design)
-        )));
-    }
-    let (summary, rep) = crate::verify::aspects::verify_cube_report(&v).map_err(err)?;
-    Ok((summary, rep.classes.len()))
-}
-
 pub fn run(a: &AspectsArgs) -> CliResult {
     let om = Om::from_number(a.om).ok_or_else(|| CliError::usage("--om must be 1 or 2"))?;
     if let Some(file) = &a.certify {
@@ -212,7 +187,10 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     let design = a.design.design()?;
     let upper = match &a.upper_bound {
         None => None,
-        Some(path) => Some(checked_upper_bound(path, &design, om)?),
+        Some(path) => Some(checked_upper_bound(path, &design, om).map_err(|e| match e {
+            VerifyError::Malformed(m) => CliError::usage(m),
+            VerifyError::Invalid(m) => CliError::invalid(m),
+        })?),
     };
     if let Some(file) = &a.plot_classes {
         let Some(path) = &a.upper_bound else { return Err(CliError::usage("--plot-classes needs --upper-bound FILE (the chart certificate whose classes are drawn)")) };
@@ -220,47 +198,10 @@ pub fn run(a: &AspectsArgs) -> CliResult {
     }
     let grid = AspectGrid { z_max: a.rho_max + design.h.to_f64(), nz: a.nz, nq: a.nq, depth: a.depth };
     let out = aspect_count(&design, om, &grid, a.rho_max, a.join, upper, pose_space);
-    let (neg, pos) = (out.proof.certified_classes_negative, out.proof.certified_classes_positive);
     if a.json {
         println!("{}", serde_json::to_string_pretty(&out).unwrap_or_default());
     } else {
-        println!("OM{}: {} certified class(es) of det A != 0 ({neg} with det A < 0, {pos} with det A > 0)", out.om, out.aspects.len());
-        if !design.is_unit() {
-            println!("design g = {}, h = {}: the walls (lower bound 4) are proven for g = h = 1 only; here the lower bound is the signs seen", design.g, design.h);
-        }
-        let big = out.aspects.first().map_or(0, |a| a.certified_cells) / 50;
-        let small = out.aspects.iter().filter(|s| s.certified_cells < big).count();
-        for s in out.aspects.iter().filter(|s| s.certified_cells >= big) {
-            println!(
-                "  aspect {}: det A {} , {} certified cells, z in [{:.2}, {:.2}], sample z = {:.3}, q = ({:.3}, {:.3}, {:.3})",
-                s.id,
-                if s.det_a_sign > 0 { "> 0" } else { "< 0" },
-                s.certified_cells,
-                s.z_range[0],
-                s.z_range[1],
-                s.sample.z,
-                s.sample.q[0],
-                s.sample.q[1],
-                s.sample.q[2]
-            );
-        }
-        if small > 0 {
-            println!("  ... and {small} smaller certified classes (under 2% of the largest; --json lists all)");
-        }
-        for n in &out.named_poses {
-            println!("  {} (printed Table 1 values) lies in {}", n.name, n.aspect.map_or("an undecided cell".to_string(), |k| format!("certified class {k}")));
-        }
-        println!("domain: {}", out.proof.domain);
-        println!("undecided: {} of {} chart cells ({:.2}%)", out.proof.cells_undecided, out.proof.cells_in_chart, 100.0 * out.proof.undecided_fraction);
-        if let Some(sep) = &out.proof.separation {
-            println!("wall: {sep}");
-        }
-        if let Some(up) = &out.proof.upper_bound {
-            println!("upper bound: {up}");
-        }
-        println!("proven: {}", out.proof.proven);
-        println!("{}", out.proof.spaces);
-        println!("not proven: {}", out.proof.not_proven);
+        print!("{}", out.text_report(&design));
     }
     Ok(super::exit::OK)
 }

@@ -30,7 +30,7 @@ pub struct BenchArgs {
 }
 
 /// The fixed bench points: the two Table 1 positions, then a fixed LCG in [2.5, 4.5]^3 with two
-/// decimals (the same generator as tests/batch_cli.rs).
+/// decimals (the same generator as tests/batch/cli.rs).
 pub fn bench_points(n: usize) -> Vec<[Rational; 3]> {
     let mut out: Vec<[String; 3]> = vec![
         ["3.90".into(), "3.24".into(), "3.24".into()],

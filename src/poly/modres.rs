@@ -15,7 +15,7 @@
 //! permutations of products of one entry per row, each row's entries summing to ||p||_1 or
 //! ||q||_1 in 1-norm). Then the symmetric residues are the coefficients: no probability.
 //! The same polynomial and sign conventions as `MPoly::resultant` / `MPoly::discriminant`
-//! (tests/cad_modgcd.rs compares them).
+//! (tests/cad/modgcd.rs compares them).
 
 use crate::poly::modgcd::{divide_exact_modular, eval_var, interpolate_with, newton_inverses, reduce, Fp, Pp};
 use crate::poly::primes::PrimeStream;

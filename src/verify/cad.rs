@@ -428,7 +428,7 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
     let coeffs = f.coeffs_in(1);
     let lc = UPoly::from_mpoly(coeffs.last().ok_or_else(|| invalid("zero slice"))?, 0).map_err(|e| invalid(e.to_string()))?;
     // modular (exact by its a-priori bound; the same polynomial as MPoly::discriminant, tested in
-    // tests/cad_modgcd.rs): the subresultant version was most of a 3D sample slice's check
+    // tests/cad/modgcd.rs): the subresultant version was most of a 3D sample slice's check
     let disc = UPoly::from_mpoly(&crate::poly::modres::discriminant_modular(&f, 1), 0).map_err(|e| invalid(e.to_string()))?;
     if disc.is_zero() {
         return Err(invalid("the slice polynomial is not square-free in y"));

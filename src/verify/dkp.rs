@@ -40,14 +40,14 @@ const KRAW: [usize; NV] = [5, 4, 7, 3];
 /// rho1 = 3 slice).
 pub const MAX_TREE_DEPTH: usize = 512;
 /// Most tree tokens. Measured: 4,807 (certs/), 9,223 (the 402 points), 14,500 (next to the OM1
-/// DV, tests/solve_highprec.rs).
+/// DV, tests/solve/highprec.rs).
 pub const MAX_TREE_TOKENS: usize = 200_000;
 /// Most solution boxes (the checks pair them: quadratic). At most 16 real solutions exist in a
 /// mode (Table 1 has 16).
 pub const MAX_SOLUTIONS: usize = 64;
 /// Most tests that f64 does not decide and MPFR must: up to 2.2 ms each for a leaf at the
 /// 8,192-bit cap, 8 ms for a solution box with 1,500-digit free data. The solver's certificate
-/// next to the OM1 DV needs 378 (tests/solve_highprec.rs); f64 decides every test of the
+/// next to the OM1 DV needs 378 (tests/solve/highprec.rs); f64 decides every test of the
 /// committed ones and of the 804 written for tests/data/dkp_points.csv.
 pub const MAX_MPFR_TESTS: usize = 1_000;
 /// Most tests that neither f64 nor MPFR decides and the exact arithmetic must: 45 ms for a leaf

@@ -23,7 +23,7 @@ pub const MAX_TEXT_BYTES: u64 = 256 << 20;
 pub const MAX_DIGITS: usize = 400;
 /// Longest digit run in a DKP solution box's `center` and `precond`: free data (any value is
 /// sound, they only decide whether the Krawczyk test passes), which the high-precision stage
-/// writes exactly from MPFR (up to 1,107 digits near the OM1 DV, tests/solve_highprec.rs). The
+/// writes exactly from MPFR (up to 1,107 digits near the OM1 DV, tests/solve/highprec.rs). The
 /// DKP checkers' exact-test budgets bound the work they cause.
 pub const MAX_DIGITS_FREE: usize = 1_500;
 /// Longest digit run in a coefficient of a 3D decomposition's `critical_basis` (the level-1

@@ -12,7 +12,7 @@
 //! mirrored in q2), so the rounding alone cannot name P4 and P6 and the tolerance is 1/20
 //! (`workspace::named::resolve` picks the same poses with the same tolerance). Every other
 //! solution is proven either of det A < 0 or farther than 1/20 from the row, so the name is
-//! unambiguous (tests/verify_adversarial_path.rs checks the distances).
+//! unambiguous (tests/verify/adversarial_path.rs checks the distances).
 //!
 //! # How the checker establishes Table 1 (once per process and mode)
 //! It embeds the committed schema-3 DKP certificates `certs/dkp_table1_om{1,2}.json` (compiled

@@ -6,6 +6,7 @@
 use super::aspects::{aspect_cover, AspectGrid};
 use super::lift::lift_f64;
 use crate::robot::{dkp_system, Design, Om};
+use crate::verify::VerifyError;
 
 #[derive(serde::Serialize)]
 pub struct Sample {
@@ -292,4 +293,78 @@ pub fn aspect_count(design: &Design, om: Om, grid: &AspectGrid, rho_max: f64, jo
         })
         .collect();
     AspectsJson { om: om.number(), g: design.g.to_string(), h: design.h.to_string(), aspects, named_poses, proof }
+}
+
+/// The upper bound of an `rps3/aspects/2` certificate, paired with the lower bound of `design`
+/// and `om` only when the file is about exactly that design and mode (read strictly; the
+/// checker then rebuilds the model from the same g, h and om): its summary and bound.
+pub fn checked_upper_bound(path: &std::path::Path, design: &Design, om: Om) -> Result<(String, usize), VerifyError> {
+    use crate::verify::input;
+    let err = |e: VerifyError| match e {
+        VerifyError::Malformed(m) => VerifyError::Malformed(format!("{}: {m}", path.display())),
+        VerifyError::Invalid(m) => VerifyError::Invalid(format!("{}: invalid: {m}", path.display())),
+    };
+    let v = input::read_certificate(path).map_err(err)?;
+    let file_om = input::read_om(&v, "om").map_err(err)?;
+    let file_design = input::read_design(&v).map_err(err)?;
+    if file_om != om || file_design != *design {
+        return Err(VerifyError::Malformed(format!(
+            "{} is a certificate of OM{} with {}, not of OM{} with {} (the lower bound it would be paired with)",
+            path.display(),
+            file_om.number(),
+            input::design_text(&file_design),
+            om.number(),
+            input::design_text(design)
+        )));
+    }
+    let (summary, rep) = crate::verify::aspects::verify_cube_report(&v).map_err(err)?;
+    Ok((summary, rep.classes.len()))
+}
+
+impl AspectsJson {
+    /// The text `rps3 aspects` prints: the classes, the named poses, and what is proven and not.
+    pub fn text_report(&self, design: &Design) -> String {
+        use std::fmt::Write;
+        let mut out = String::new();
+        let (neg, pos) = (self.proof.certified_classes_negative, self.proof.certified_classes_positive);
+        let _ = writeln!(out, "OM{}: {} certified class(es) of det A != 0 ({neg} with det A < 0, {pos} with det A > 0)", self.om, self.aspects.len());
+        if !design.is_unit() {
+            let _ = writeln!(out, "design g = {}, h = {}: the walls (lower bound 4) are proven for g = h = 1 only; here the lower bound is the signs seen", design.g, design.h);
+        }
+        let big = self.aspects.first().map_or(0, |a| a.certified_cells) / 50;
+        let small = self.aspects.iter().filter(|s| s.certified_cells < big).count();
+        for s in self.aspects.iter().filter(|s| s.certified_cells >= big) {
+            let _ = writeln!(
+                out,
+                "  aspect {}: det A {} , {} certified cells, z in [{:.2}, {:.2}], sample z = {:.3}, q = ({:.3}, {:.3}, {:.3})",
+                s.id,
+                if s.det_a_sign > 0 { "> 0" } else { "< 0" },
+                s.certified_cells,
+                s.z_range[0],
+                s.z_range[1],
+                s.sample.z,
+                s.sample.q[0],
+                s.sample.q[1],
+                s.sample.q[2]
+            );
+        }
+        if small > 0 {
+            let _ = writeln!(out, "  ... and {small} smaller certified classes (under 2% of the largest; --json lists all)");
+        }
+        for n in &self.named_poses {
+            let _ = writeln!(out, "  {} (printed Table 1 values) lies in {}", n.name, n.aspect.map_or("an undecided cell".to_string(), |k| format!("certified class {k}")));
+        }
+        let _ = writeln!(out, "domain: {}", self.proof.domain);
+        let _ = writeln!(out, "undecided: {} of {} chart cells ({:.2}%)", self.proof.cells_undecided, self.proof.cells_in_chart, 100.0 * self.proof.undecided_fraction);
+        if let Some(sep) = &self.proof.separation {
+            let _ = writeln!(out, "wall: {sep}");
+        }
+        if let Some(up) = &self.proof.upper_bound {
+            let _ = writeln!(out, "upper bound: {up}");
+        }
+        let _ = writeln!(out, "proven: {}", self.proof.proven);
+        let _ = writeln!(out, "{}", self.proof.spaces);
+        let _ = writeln!(out, "not proven: {}", self.proof.not_proven);
+        out
+    }
 }

@@ -11,7 +11,7 @@
 //! so thin regions narrower than the grid step may be missed or merged.
 //!
 //! The DV polynomial is the stored exact reference `tests/data/dv_om*_u.txt` (the msolve
-//! elimination, equal to `elim::discriminant_variety`'s result; tests/elim_dv_exact.rs checks that).
+//! elimination, equal to `elim::discriminant_variety`'s result; tests/elim/dv_exact.rs checks that).
 
 use super::lift::lift_f64;
 use super::segment::DetA;

@@ -151,6 +151,30 @@ impl F64I {
         }
         F64I { lo: down(a.min(b)), hi: up(a.max(b)) }
     }
+    /// 1 / self, None when self may vanish (each endpoint one correctly rounded division, then
+    /// one ulp outward).
+    #[inline]
+    pub fn recip(self) -> Option<F64I> {
+        if self.contains_zero() {
+            return None;
+        }
+        Some(F64I::new((1.0 / self.hi).next_down(), (1.0 / self.lo).next_up()))
+    }
+    /// self / other from the four endpoint quotients, one ulp outward; the whole line when
+    /// `other` may vanish or a quotient is NaN.
+    #[inline]
+    pub fn div_or_entire(self, other: F64I) -> F64I {
+        if other.contains_zero() {
+            return F64I::ENTIRE;
+        }
+        let qs = [self.lo / other.lo, self.lo / other.hi, self.hi / other.lo, self.hi / other.hi];
+        let lo = qs.iter().cloned().fold(f64::INFINITY, f64::min);
+        let hi = qs.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        if lo.is_nan() || hi.is_nan() {
+            return F64I::ENTIRE;
+        }
+        F64I::new(lo.next_down(), hi.next_up())
+    }
     /// Quotient by an exactly known positive f64 (division is correctly rounded in IEEE 754).
     #[inline(always)]
     pub fn div_pos(self, k: f64) -> F64I {

@@ -1,4 +1,5 @@
-//! Outward-rounded interval arithmetic: the only place where rounding directions are chosen.
+//! Outward-rounded interval arithmetic and the f64 rounding-error models: the only place where
+//! rounding directions are chosen or rounding errors bounded a priori.
 //!
 //! - `f64iv`: a fast f64 interval; every operation rounds to nearest and then moves one ulp
 //!   outward (`next_down` / `next_up`), which encloses the exact result (see the file's notes).
@@ -10,6 +11,12 @@
 //! - `eval`: polynomials over boxes: the natural extension in the canonical monomial form (the
 //!   verifier uses the same form; the exact recipe is in `eval`'s module docs), a compiled form
 //!   that returns the same intervals faster, gradients, the centred form.
+//! - `poly3`: dense trivariate f64 polynomials with a priori error bounds (round to nearest,
+//!   gamma_K models), for the aspects checker's Taylor expansions.
+//!
+//! Two producers' fast paths also bound f64 rounding a priori, near the code they speed up and
+//! never in the checker: `solve::compiled` (a relative 2^-44 per evaluation) and
+//! `cad::locate`'s outward f64 root counts (one ulp outward per operation, as `f64iv`).
 //!
 //! # Guarantees and assumptions
 //! Guarantee: every arithmetic operation returns an interval that contains the exact real result
@@ -33,6 +40,7 @@ pub mod mpfr;
 pub mod traits;
 pub mod eval;
 pub mod boxes;
+pub mod poly3;
 
 pub use eval::{
     certified_sign, derivative_terms, eval_at_rational_point, eval_best, eval_centered, eval_centered_at, eval_natural, eval_partial_natural,

@@ -12,11 +12,7 @@ use rug::Rational;
 
 /// x / y for intervals, None when y may vanish.
 fn div(x: F64I, y: F64I) -> Option<F64I> {
-    if y.contains_zero() {
-        return None;
-    }
-    let r = F64I::new((1.0 / y.hi).next_down(), (1.0 / y.lo).next_up());
-    Some(x.mul(r))
+    Some(x.mul(y.recip()?))
 }
 
 /// The chart-representative lift (u > 0) with z of sign `zs` of the points of a (W, U) box:

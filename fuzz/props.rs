@@ -189,7 +189,7 @@ pub fn verify_kind_bytes(kind: Kind, data: &[u8]) {
         Kind::Dkp => verify_dkp(&v),
         Kind::Reach => range::verify(&v),
         Kind::Dv => dv::verify(&v),
-        Kind::Slice => cad::verify(&v),
+        Kind::Slice => slice::verify(&v),
         Kind::Cad3 => cad3::verify(&v),
         Kind::Path => path::verify(&v),
         Kind::Wall => path::verify_separation(&v),

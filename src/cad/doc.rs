@@ -1,5 +1,5 @@
 //! The slice decomposition as a JSON document, schema `rps3/slice/1`: what `rps3 slice --out`
-//! writes, what `rps3 locate` reads and what `rps3 verify` checks (src/verify/cad.rs).
+//! writes, what `rps3 locate` reads and what `rps3 verify` checks (src/verify/slice.rs).
 //!
 //! All numbers that carry proof are exact rationals written as strings; the `rho2`/`rho3`
 //! ranges of a cell are decimal approximations for people and plots (they prove nothing).

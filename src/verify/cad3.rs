@@ -35,7 +35,7 @@
 //! count of its certificate; the regions are connected. Not claimed: the planes' own cells,
 //! maximality of regions.
 
-use super::cad::{check_slice, same_up_to_constant, sqfree_upoly, CheckedSlice, Sturm};
+use super::slice::{check_slice, same_up_to_constant, sqfree_upoly, CheckedSlice, Sturm};
 use super::VerifyError;
 use crate::cert::cad3::{Adjacency3, Cad3Certificate, CAD3_SCHEMA};
 use crate::poly::modgcd::squarefree_part_modular;
@@ -160,8 +160,8 @@ fn root_free_open(p: &UPoly, a: &Rational, b: &Rational, depth: u32, budget: &mu
 fn verified_dv_factors(v: &Value, cert: &Cad3Certificate) -> Result<(MPoly, Vec<MPoly>), VerifyError> {
     let om = super::input::read_om(v, "om")?;
     let design = super::input::read_design(v)?;
-    let dv = super::cad::verified_dv(v, om, &design)?;
-    let lambda = v.get("dv_certificate").map(|c| super::cad::dv_scale(c, &design)).transpose()?.unwrap_or_else(|| Rational::from(1));
+    let dv = super::slice::verified_dv(v, om, &design)?;
+    let lambda = v.get("dv_certificate").map(|c| super::slice::dv_scale(c, &design)).transpose()?.unwrap_or_else(|| Rational::from(1));
     let mut factors = Vec::new();
     for (i, f) in cert.dv_certificate.factors.iter().enumerate() {
         let f = super::input::parse_poly_bounded(f, &U, &format!("dv_certificate.factors[{i}]"))?;

@@ -4,7 +4,7 @@
 
 pub mod aspect_walls;
 pub mod aspects;
-pub mod cad;
+pub mod slice;
 pub mod cad3;
 pub mod dkp;
 pub mod dkp_reduced;
@@ -52,7 +52,7 @@ pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
         cert::path::PATH_SCHEMA => path::verify(v),
         cert::path::SEPARATION_SCHEMA => path::verify_separation(v),
         cert::dv::DV_SCHEMA => dv::verify(v),
-        cert::slice::SLICE_SCHEMA => cad::verify(v),
+        cert::slice::SLICE_SCHEMA => slice::verify(v),
         range::SCHEMA => range::verify(v),
         cert::cad3::CAD3_SCHEMA => cad3::verify(v),
         cert::workspace_slice::WORKSPACE_SLICE_SCHEMA => workspace_slice::verify(v),

@@ -425,8 +425,8 @@ pub fn ray_excludes(ds: &MPoly, ks: &MPoly, ray: [i8; 2], a: i8, b: i8) -> bool 
     if d.is_zero() || k.is_zero() {
         return true; // every point of the ray is on D_s = 0 or K_s = 0
     }
-    let p = super::cad::sqfree_upoly(&(&d * &k));
-    let sturm = super::cad::Sturm::new(&p);
+    let p = super::slice::sqfree_upoly(&(&d * &k));
+    let sturm = super::slice::Sturm::new(&p);
     let sign = |q: &UPoly, x: &Rational| match q.sign_at(x) {
         Ordering::Greater => 1i8,
         Ordering::Less => -1,
@@ -555,7 +555,7 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
     let ds = super::input::parse_poly_bounded(&c.singular, &["s", "t"], "singular")?;
     let ks = super::input::parse_poly_bounded(&c.characteristic, &["s", "t"], "characteristic")?;
     // 1, 2: the polynomials
-    let dv = super::cad::verified_dv(v, om, &design)?;
+    let dv = super::slice::verified_dv(v, om, &design)?;
     let sys = dkp_system(&design, om);
     let singular_nodes = check_singular(&sys.jac_det, om, &z, &ds)?;
     let characteristic_nodes = check_characteristic(&dv, &sys.f, om, &z, &ds, &ks)?;
@@ -606,7 +606,7 @@ pub fn verify(v: &Value) -> Result<String, VerifyError> {
             return Err(inv(format!("{what}: the DV's sign is not proven on the box between the sample pose's squared lengths and rho^2")));
         }
         let joint = [rho[0].clone(), rho[1].clone(), rho[2].clone()];
-        super::cad::check_dkp_at(&r.certificate, &joint, om, &design, r.poses).map_err(|e| inv(format!("{what}: {e}")))?;
+        super::slice::check_dkp_at(&r.certificate, &joint, om, &design, r.poses).map_err(|e| inv(format!("{what}: {e}")))?;
     }
     // 6: distinct basic regions
     let keys: Vec<RegionKey> = c.regions.iter().map(|r| RegionKey { sample_cell: r.sample_cell, det_a_sign: r.det_a_sign, characteristic_sign: r.characteristic_sign, poses: r.poses }).collect();

@@ -24,7 +24,7 @@ fn every_kind_checker_refuses_a_mangled_schema() {
         ("dkp_table1_om1_reduced.json", verify::verify_dkp),
         ("dkp_table1_om2.json", verify::verify_dkp),
         ("dv_om2.json", verify::dv::verify),
-        ("slice_rho1_3_om2.json", verify::cad::verify),
+        ("slice_rho1_3_om2.json", verify::slice::verify),
         ("path_om2.json", verify::path::verify),
         ("path_om2_p5p8.json", verify::path::verify_separation),
         ("path_om1_p1p4.json", verify::path::verify_separation),

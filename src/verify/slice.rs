@@ -372,15 +372,44 @@ impl CheckedSlice {
     }
 }
 
-/// Every check of a slice certificate (steps 2 to 6 of the module doc) with `dv` the verified
-/// DV polynomial of its mode and design.
-pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSlice, VerifyError> {
+/// What the header of a slice certificate fixes: the mode, design, fixed leg and its length,
+/// and the open box in the squared free lengths.
+struct SliceFrame {
+    om: crate::robot::Om,
+    design: crate::robot::Design,
+    fixed: usize,
+    fixed_name: &'static str,
+    rho: Rational,
+    free: [usize; 2],
+    /// xl, xh, yl, yh: the box in u = rho^2 of the two free legs.
+    ubox: [Rational; 4],
+}
+
+/// The recomputed projection Q with its Sturm sequence and its isolated critical values.
+struct Projection {
+    q: UPoly,
+    qst: Sturm,
+    crit: Vec<Root>,
+}
+
+impl Projection {
+    /// The sector of a rational x (None on a critical value or outside the open x-range).
+    fn sector_of(&self, fr: &SliceFrame, x: &Rational) -> Option<usize> {
+        sector_among(&self.crit, &self.q, &self.qst, &fr.ubox[0], &fr.ubox[1], x)
+    }
+}
+
+fn sq(r: &Rational) -> Rational {
+    Rational::from(r * r)
+}
+
+/// Step 0: the header (schema, mode, design, fixed leg, box) and the typed shape of the rest.
+fn read_frame(v: &Value) -> Result<SliceFrame, VerifyError> {
     let schema = get(v, "schema")?.as_str().unwrap_or("");
     if schema != crate::cert::slice::SLICE_SCHEMA {
         return Err(malformed(format!("schema {schema:?} is not rps3/slice/1")));
     }
-    let om_mode = super::input::read_om(v, "om")?;
-    let om = om_mode.number() as u64;
+    let om = super::input::read_om(v, "om")?;
     let fixed_name = get(v, "fixed")?.as_str().ok_or_else(|| malformed("bad fixed"))?;
     let fixed = RHO.iter().position(|n| *n == fixed_name).ok_or_else(|| malformed("bad fixed"))?;
     let rho = rat(get(v, fixed_name)?)?;
@@ -397,8 +426,6 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
     if bx.len() != 4 || bx.iter().any(|b| *b <= 0) || bx[0] >= bx[1] || bx[2] >= bx[3] {
         return Err(invalid("the box must be four positive bounds lo < hi, lo < hi"));
     }
-    let sq = |r: &Rational| Rational::from(r * r);
-    let (xl, xh, yl, yh) = (sq(&bx[0]), sq(&bx[1]), sq(&bx[2]), sq(&bx[3]));
 
     // The shape of the rest (every field, no unknown one) is the typed certificate's (`cert::slice`):
     // the proof steps below read the values.
@@ -407,8 +434,15 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
     if typed.vars != [vars[0].to_string(), vars[1].to_string()] {
         return Err(invalid(format!("vars must be [{:?}, {:?}] for the fixed {fixed_name}", vars[0], vars[1])));
     }
+    Ok(SliceFrame { om, design, fixed, fixed_name: RHO[fixed], rho, free: [free[0], free[1]], ubox: [sq(&bx[0]), sq(&bx[1]), sq(&bx[2]), sq(&bx[3])] })
+}
+
+/// Step 1: the slice polynomial is the square-free primitive part of the verified DV restricted
+/// to the fixed length.
+fn check_slice_polynomial(v: &Value, dv: &MPoly, fr: &SliceFrame) -> Result<MPoly, VerifyError> {
+    let vars = [U[fr.free[0]], U[fr.free[1]]];
     let f = super::input::parse_poly_bounded(get(v, "slice_poly")?.as_str().ok_or_else(|| malformed("bad slice_poly"))?, &vars, "slice_poly")?;
-    let r = restrict(dv, fixed, &sq(&rho));
+    let r = restrict(dv, fr.fixed, &sq(&fr.rho));
     if r.is_zero() {
         return Err(invalid("the DV vanishes identically on the slice"));
     }
@@ -417,24 +451,24 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         return Err(invalid("slice_poly is not the square-free part of the DV restricted to the slice"));
     }
 
-    let timed = std::env::var_os("RPS3_VERIFY_STEPS").is_some();
-    let clock = std::time::Instant::now();
-    let step = |name: &str| {
-        if timed {
-            eprintln!("    [{:8.3} s] slice: {name}", clock.elapsed().as_secs_f64());
-        }
-    };
-    // 2. projection and critical values
+    Ok(f)
+}
+
+/// Step 2: the projection Q = sqfree(lc_y f disc_y f f(x, ylo) f(x, yhi)) is recomputed (the
+/// file's text must be it up to a constant) and the critical values are all its roots in the
+/// open x-range, each isolated.
+fn check_projection(v: &Value, f: &MPoly, fr: &SliceFrame) -> Result<Projection, VerifyError> {
+    let [xl, xh, yl, yh] = &fr.ubox;
     let coeffs = f.coeffs_in(1);
     let lc = UPoly::from_mpoly(coeffs.last().ok_or_else(|| invalid("zero slice"))?, 0).map_err(|e| invalid(e.to_string()))?;
     // modular (exact by its a-priori bound; the same polynomial as MPoly::discriminant, tested in
     // tests/cad/modgcd.rs): the subresultant version was most of a 3D sample slice's check
-    let disc = UPoly::from_mpoly(&crate::poly::modres::discriminant_modular(&f, 1), 0).map_err(|e| invalid(e.to_string()))?;
+    let disc = UPoly::from_mpoly(&crate::poly::modres::discriminant_modular(f, 1), 0).map_err(|e| invalid(e.to_string()))?;
     if disc.is_zero() {
         return Err(invalid("the slice polynomial is not square-free in y"));
     }
     let mut q = UPoly::one();
-    for p in [lc, disc, at_y(&f, &yl), at_y(&f, &yh)] {
+    for p in [lc, disc, at_y(f, yl), at_y(f, yh)] {
         if !p.is_zero() && !p.is_constant() {
             q = &q * &p.square_free_part();
         }
@@ -447,14 +481,17 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         return Err(invalid("projection is not the recomputed projection polynomial (up to a constant)"));
     }
     let qst = Sturm::new(&q);
-    let crit = check_roots(&q, &qst, arr(v, "critical")?, &xl, &xh, "critical value")?;
-    // sector index of a rational x (None on a critical value or outside)
-    let sector_of = |x: &Rational| -> Option<usize> { sector_among(&crit, &q, &qst, &xl, &xh, x) };
+    let crit = check_roots(&q, &qst, arr(v, "critical")?, xl, xh, "critical value")?;
+    Ok(Projection { q, qst, crit })
+}
 
-    step("projection and critical values");
-    // 3. columns
+/// Step 3: one column per sector, its sample strictly inside the sector, its sections all the
+/// roots of the fibre in the open y-range (isolated), and sections + 1 cells, each cell in
+/// exactly one column. Returns the cell ids of each column, from below.
+fn check_columns(v: &Value, f: &MPoly, fr: &SliceFrame, pr: &Projection) -> Result<Vec<Vec<usize>>, VerifyError> {
+    let [_, _, yl, yh] = &fr.ubox;
     let cols = arr(v, "columns")?;
-    if cols.len() != crit.len() + 1 {
+    if cols.len() != pr.crit.len() + 1 {
         return Err(invalid("there must be one column per sector"));
     }
     let cells = arr(v, "cells")?;
@@ -463,16 +500,16 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
     for (c, col) in cols.iter().enumerate() {
         let rx = rat(get(col, "sample_rho")?)?;
         let ux = sq(&rx);
-        if sector_of(&ux) != Some(c) {
+        if pr.sector_of(fr, &ux) != Some(c) {
             return Err(invalid(format!("column {c}: the sample is not in sector {c}")));
         }
-        let g = sqfree_upoly(&at_x(&f, &ux));
+        let g = sqfree_upoly(&at_x(f, &ux));
         if g.is_zero() {
             return Err(invalid(format!("column {c}: the fibre polynomial is zero")));
         }
         let secs = arr(col, "sections")?;
         if !g.is_constant() {
-            check_roots(&g, &Sturm::new(&g), secs, &yl, &yh, &format!("column {c} section"))?;
+            check_roots(&g, &Sturm::new(&g), secs, yl, yh, &format!("column {c} section"))?;
         } else if !secs.is_empty() {
             return Err(invalid(format!("column {c}: sections listed for a root-free fibre")));
         }
@@ -492,13 +529,20 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         return Err(invalid("a cell belongs to no column"));
     }
 
-    step("columns");
-    // 4. cells and their DKP certificates
+    Ok(col_cells)
+}
+
+/// Step 4: every cell's sample lies in its cell, and its count is the claim of an embedded DKP
+/// certificate at exactly that joint position (re-verified). Returns the counts by cell id and
+/// how many are certified.
+fn check_cell_counts(v: &Value, f: &MPoly, fr: &SliceFrame, col_cells: &[Vec<usize>]) -> Result<(Vec<Option<usize>>, usize), VerifyError> {
+    let [_, _, yl, yh] = &fr.ubox;
+    let (cols, cells) = (arr(v, "columns")?, arr(v, "cells")?);
     let mut counts: Vec<Option<usize>> = vec![None; cells.len()];
     let mut certified = 0usize;
     for (c, ids) in col_cells.iter().enumerate() {
         let rx = rat(get(&cols[c], "sample_rho")?)?;
-        let g = at_x(&f, &sq(&rx));
+        let g = at_x(f, &sq(&rx));
         for (k, &id) in ids.iter().enumerate() {
             let cell = &cells[id];
             if idx(get(cell, "id")?)? != id {
@@ -510,7 +554,7 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
             }
             let ry = rat(&s[1])?;
             let uy = sq(&ry);
-            if !(yl < uy && uy < yh) || cell_index(&g, &yl, &uy) != Some(k) {
+            if !(*yl < uy && uy < *yh) || cell_index(&g, yl, &uy) != Some(k) {
                 return Err(invalid(format!("cell {id}: the sample is not in the cell")));
             }
             let count = get(cell, "count")?;
@@ -519,17 +563,24 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
             }
             let n = idx(count)?;
             let cert = get(cell, "certificate").map_err(|_| invalid(format!("cell {id}: a count without a DKP certificate")))?;
-            let mut joint: [Rational; 3] = std::array::from_fn(|_| rho.clone());
-            joint[free[0]] = rx.clone();
-            joint[free[1]] = ry.clone();
-            check_dkp_at(cert, &joint, om_mode, &design, n).map_err(|e| invalid(format!("cell {id}: {e}")))?;
+            let mut joint: [Rational; 3] = std::array::from_fn(|_| fr.rho.clone());
+            joint[fr.free[0]] = rx.clone();
+            joint[fr.free[1]] = ry.clone();
+            check_dkp_at(cert, &joint, fr.om, &fr.design, n).map_err(|e| invalid(format!("cell {id}: {e}")))?;
             counts[id] = Some(n);
             certified += 1;
         }
     }
 
-    step("cells and DKP certificates");
-    // 5. adjacencies
+    Ok((counts, certified))
+}
+
+/// Step 5: section adjacencies join consecutive cells of one column; path adjacencies are
+/// segments y = y0 across one critical value, free of the curve (Descartes or Sturm), with
+/// their end cells found by root counts. Returns the edges and, per edge, whether it is DV-free.
+fn check_adjacencies(v: &Value, f: &MPoly, fr: &SliceFrame, pr: &Projection, col_cells: &[Vec<usize>]) -> Result<(Vec<(usize, usize)>, Vec<bool>), VerifyError> {
+    let [_, _, yl, yh] = &fr.ubox;
+    let cells = arr(v, "cells")?;
     let adjs = arr(v, "adjacencies")?;
     if adjs.len() > MAX_ADJACENCIES_PER_CELL * cells.len().max(1) {
         return Err(malformed(format!("{} adjacencies: above the limit of {MAX_ADJACENCIES_PER_CELL} per cell", adjs.len())));
@@ -559,10 +610,10 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
                 }
                 let (x0, x1) = (rat(&xs[0])?, rat(&xs[1])?);
                 let y0 = rat(get(a, "y")?)?;
-                if sector_of(&x0) != Some(i) || sector_of(&x1) != Some(i + 1) || !(yl < y0 && y0 < yh) {
+                if pr.sector_of(fr, &x0) != Some(i) || pr.sector_of(fr, &x1) != Some(i + 1) || !(*yl < y0 && y0 < *yh) {
                     return Err(invalid(format!("adjacency {k}: the segment ends are not in sectors {i} and {}", i + 1)));
                 }
-                let h = sqfree_upoly(&at_y(&f, &y0));
+                let h = sqfree_upoly(&at_y(f, &y0));
                 // Descartes' bound 0 on (x0, x1) proves it at once; Sturm decides otherwise
                 let free_of_roots = !h.is_zero()
                     && (h.is_constant()
@@ -572,8 +623,8 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
                 if !free_of_roots {
                     return Err(invalid(format!("adjacency {k}: the segment meets the curve")));
                 }
-                let ka = cell_index(&at_x(&f, &x0), &yl, &y0);
-                let kb = cell_index(&at_x(&f, &x1), &yl, &y0);
+                let ka = cell_index(&at_x(f, &x0), yl, &y0);
+                let kb = cell_index(&at_x(f, &x1), yl, &y0);
                 let (Some(ka), Some(kb)) = (ka, kb) else {
                     return Err(invalid(format!("adjacency {k}: segment end on the curve")));
                 };
@@ -587,8 +638,14 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         dv_free.push(a.get("kind").and_then(|k| k.as_str()) == Some("path"));
     }
 
-    step("adjacencies");
-    // 6. regions
+    Ok((edges, dv_free))
+}
+
+/// Step 6: regions have one count each, all their cells certified with it, are connected by
+/// checked adjacencies, and every certified cell is in exactly one region; the convenience list
+/// of cells with poses is the proven one. Returns the number of regions per count.
+fn check_regions(v: &Value, counts: &[Option<usize>], edges: &[(usize, usize)]) -> Result<std::collections::BTreeMap<usize, usize>, VerifyError> {
+    let cells = arr(v, "cells")?;
     let regions = arr(v, "regions")?;
     let mut region_of = vec![usize::MAX; cells.len()];
     let mut summary = std::collections::BTreeMap::new();
@@ -612,7 +669,7 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
         let mut changed = true;
         while changed {
             changed = false;
-            for &(a, b) in &edges {
+            for &(a, b) in edges {
                 if region_of[a] == r && region_of[b] == r {
                     let (ha, hb) = (reached.contains(&a), reached.contains(&b));
                     if ha != hb {
@@ -638,10 +695,37 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
             return Err(invalid("cells_with_solutions is not the list of cells with a certified positive count"));
         }
     }
+    Ok(summary)
+}
+
+/// Every check of a slice certificate (steps 1 to 6 of the module doc; the DV itself is step 0
+/// of the caller) with `dv` the verified DV polynomial of its mode and design.
+pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSlice, VerifyError> {
+    let fr = read_frame(v)?;
+    let f = check_slice_polynomial(v, dv, &fr)?;
+    let timed = std::env::var_os("RPS3_VERIFY_STEPS").is_some();
+    let clock = std::time::Instant::now();
+    let step = |name: &str| {
+        if timed {
+            eprintln!("    [{:8.3} s] slice: {name}", clock.elapsed().as_secs_f64());
+        }
+    };
+    let pr = check_projection(v, &f, &fr)?;
+    step("projection and critical values");
+    let col_cells = check_columns(v, &f, &fr, &pr)?;
+    step("columns");
+    let (counts, certified) = check_cell_counts(v, &f, &fr, &col_cells)?;
+    step("cells and DKP certificates");
+    let (edges, dv_free) = check_adjacencies(v, &f, &fr, &pr, &col_cells)?;
+    step("adjacencies");
+    let summary = check_regions(v, &counts, &edges)?;
+    let (cells, adjs, regions) = (arr(v, "cells")?, arr(v, "adjacencies")?, arr(v, "regions")?);
+    let (fixed_name, rho, om, design) = (fr.fixed_name, &fr.rho, fr.om.number(), &fr.design);
+    let crit = &pr.crit;
     let by: Vec<String> = summary.iter().map(|(n, k)| format!("{k} with {n} poses")).collect();
     let summary = format!(
         "slice {fixed_name} = {rho} of OM{om} ({}; DV from its verified certificate): {} critical values, {} cells ({certified} certified), {} adjacencies, {} regions ({})",
-        super::input::design_text(&design),
+        super::input::design_text(design),
         crit.len(),
         cells.len(),
         adjs.len(),
@@ -655,5 +739,6 @@ pub(super) fn check_slice(v: &serde_json::Value, dv: &MPoly) -> Result<CheckedSl
             Ok([rat(&s[0])?, rat(&s[1])?])
         })
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(CheckedSlice { f, q, qst, crit, ubox: [xl, xh, yl, yh], col_cells, counts, edges, dv_free, samples, summary })
+    let Projection { q, qst, crit } = pr;
+    Ok(CheckedSlice { f, q, qst, crit, ubox: fr.ubox, col_cells, counts, edges, dv_free, samples, summary })
 }

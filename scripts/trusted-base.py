@@ -71,11 +71,7 @@ def refs(f):
     here = mod if f.endswith("mod.rs") else mod[:-1]
     for m in re.finditer(r"\bsuper::((?:\w+::)*\w+)", s):
         found |= resolve(here[:-1] + m.group(1).split("::") if f.endswith("mod.rs") else mod[:-1][:len(mod) - 1] + m.group(1).split("::"))
-    # submodules declared here
-    for m in re.finditer(r"^\s*(?:pub(?:\(crate\))? )?mod (\w+);", s, re.M):
-        g = module_file((mod if f.endswith("mod.rs") or f in ("src/lib.rs",) else mod) + [m.group(1)])
-        if g:
-            found.add(g)
+    # (a `mod x;` declaration alone is not a use: what is used is reached by its path)
     return found
 
 def split_lines(s):
@@ -111,6 +107,30 @@ while todo:
         continue
     seen.add(f)
     todo.extend(g for g in refs(f) if g not in seen)
+
+# impl blocks elsewhere (std::ops, methods in other files) are used without a path: a file that
+# implements anything for a type defined in the base joins it (to a fixed point)
+def types_of(f):
+    return set(re.findall(r"^\s*pub(?:\(crate\))? (?:struct|enum|trait|type) (\w+)", text(f), re.M))
+changed = True
+while changed:
+    changed = False
+    names = set().union(*(types_of(f) for f in seen))
+    for g in ALL - seen:
+        if g.startswith(("src/cli/", "src/solve/", "src/elim/", "src/cad/", "src/workspace/", "src/batch/", "src/report/")):
+            continue  # producer code: the checker never links it (no path, and its impls are on producer types)
+        for m in re.finditer(r"^\s*impl(?:<[^>]*>)?\s+([^{]*)\{", text(g), re.M):
+            if any(re.search(r"\b%s\b" % n, m.group(1)) for n in names):
+                seen.add(g)
+                todo = [g]
+                while todo:
+                    h = todo.pop()
+                    for k in refs(h):
+                        if k not in seen:
+                            seen.add(k)
+                            todo.append(k)
+                changed = True
+                break
 
 rows = {}
 for f in sorted(seen):

@@ -12,7 +12,7 @@
 
 use crate::poly::MPoly;
 /// The prime fields, the primality test and the prime supply live in `crate::poly::primes`.
-pub use crate::poly::primes::{is_prime_u64, Mont, PrimeStream, Zp};
+pub use crate::poly::primes::{is_prime_u64, upoly_eval, upoly_gcd, upoly_rem, upoly_trim, Mont, PrimeStream, Zp};
 use rug::{Integer, Rational};
 
 /// SplitMix64: a tiny deterministic generator (the crate has no `rand` dependency; sampling
@@ -106,29 +106,7 @@ impl ModPoly {
 // ---------------------------------------------------------------------------------------------
 // Dense univariate polynomials mod p (coefficients low to high, no trailing zeros).
 
-pub fn upoly_trim(a: &mut Vec<u64>) {
-    while a.last() == Some(&0) {
-        a.pop();
-    }
-}
 
-/// Remainder of a modulo b (b nonzero).
-pub fn upoly_rem(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
-    let mut r = a.to_vec();
-    upoly_trim(&mut r);
-    let db = b.len() - 1;
-    let inv = if b[db] == 1 { 1 } else { f.inv(b[db]) };
-    while r.len() > db {
-        let k = r.len() - 1;
-        let q = f.mul(r[k], inv);
-        let shift = k - db;
-        for i in 0..=db {
-            r[shift + i] = f.sub(r[shift + i], f.mul(q, b[i]));
-        }
-        upoly_trim(&mut r);
-    }
-    r
-}
 
 pub fn upoly_mul(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     if a.is_empty() || b.is_empty() {
@@ -147,24 +125,6 @@ pub fn upoly_mul(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     out
 }
 
-pub fn upoly_gcd(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
-    let mut x = a.to_vec();
-    let mut y = b.to_vec();
-    upoly_trim(&mut x);
-    upoly_trim(&mut y);
-    while !y.is_empty() {
-        let r = upoly_rem(f, &x, &y);
-        x = y;
-        y = r;
-    }
-    if let Some(&l) = x.last() {
-        let inv = f.inv(l);
-        for c in x.iter_mut() {
-            *c = f.mul(*c, inv);
-        }
-    }
-    x
-}
 
 /// base^e modulo m.
 pub fn upoly_powmod(f: &Zp, base: &[u64], mut e: u64, m: &[u64]) -> Vec<u64> {
@@ -501,7 +461,3 @@ pub fn upoly_interpolate(f: &Zp, xs: &[u64], ys: &[u64]) -> Vec<u64> {
     out
 }
 
-/// Evaluates a dense univariate polynomial.
-pub fn upoly_eval(f: &Zp, a: &[u64], x: u64) -> u64 {
-    a.iter().rev().fold(0u64, |acc, &c| f.add(f.mul(acc, x), c))
-}

@@ -331,6 +331,58 @@ impl Iterator for PrimeStream {
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// The dense F_p[x] operations the exact side needs too (gcds and evaluations of `poly::upoly`
+// and `roots::rational`); the rest of F_p[x] is `poly::modp`.
+
+pub fn upoly_trim(a: &mut Vec<u64>) {
+    while a.last() == Some(&0) {
+        a.pop();
+    }
+}
+
+/// Remainder of a modulo b (b nonzero).
+pub fn upoly_rem(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    let mut r = a.to_vec();
+    upoly_trim(&mut r);
+    let db = b.len() - 1;
+    let inv = if b[db] == 1 { 1 } else { f.inv(b[db]) };
+    while r.len() > db {
+        let k = r.len() - 1;
+        let q = f.mul(r[k], inv);
+        let shift = k - db;
+        for i in 0..=db {
+            r[shift + i] = f.sub(r[shift + i], f.mul(q, b[i]));
+        }
+        upoly_trim(&mut r);
+    }
+    r
+}
+
+pub fn upoly_gcd(f: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    let mut x = a.to_vec();
+    let mut y = b.to_vec();
+    upoly_trim(&mut x);
+    upoly_trim(&mut y);
+    while !y.is_empty() {
+        let r = upoly_rem(f, &x, &y);
+        x = y;
+        y = r;
+    }
+    if let Some(&l) = x.last() {
+        let inv = f.inv(l);
+        for c in x.iter_mut() {
+            *c = f.mul(*c, inv);
+        }
+    }
+    x
+}
+
+/// Evaluates a dense univariate polynomial.
+pub fn upoly_eval(f: &Zp, a: &[u64], x: u64) -> u64 {
+    a.iter().rev().fold(0u64, |acc, &c| f.add(f.mul(acc, x), c))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -662,8 +662,7 @@ fn gcd_modular_primitive(a: &UPoly, b: &UPoly) -> UPoly {
 /// field and its polynomial arithmetic are `poly::primes` and `poly::modp` (one home).
 pub(crate) mod modp {
     use super::UPoly;
-    pub use crate::poly::modp::upoly_gcd;
-    pub use crate::poly::primes::{PrimeStream, Zp};
+    pub use crate::poly::primes::{upoly_gcd, PrimeStream, Zp};
 
     /// The primes below 2^32, descending (so that residues and `Integer::mod_u` fit in 32 bits).
     pub fn primes_below_2_32() -> PrimeStream {
@@ -672,7 +671,7 @@ pub(crate) mod modp {
     /// f mod p, low to high, no trailing zeros.
     pub fn reduce(f: &UPoly, fp: &Zp) -> Vec<u64> {
         let mut v: Vec<u64> = f.coeffs().iter().map(|c| fp.from_integer(c)).collect();
-        crate::poly::modp::upoly_trim(&mut v);
+        crate::poly::primes::upoly_trim(&mut v);
         v
     }
 }

@@ -77,7 +77,7 @@ fn nonzero_rational_roots(g: &UPoly) -> Vec<Rational> {
         if modp::upoly_gcd(&fl, &gp, &dp).len() != 1 {
             continue; // not square-free modulo ell
         }
-        let roots: Vec<u64> = (0..ell as u64).filter(|&x| crate::poly::modp::upoly_eval(&fl, &gp, x) == 0).collect();
+        let roots: Vec<u64> = (0..ell as u64).filter(|&x| crate::poly::primes::upoly_eval(&fl, &gp, x) == 0).collect();
         break (ell, roots);
     };
     if roots_mod.is_empty() {

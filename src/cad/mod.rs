@@ -22,6 +22,7 @@ pub mod dvcache;
 pub mod plot;
 pub mod overlay;
 pub mod cusp_curves;
+pub mod cusp_tubes;
 
 use crate::poly::MPoly;
 use crate::robot::dkp_system;

@@ -15,6 +15,7 @@ pub mod slice;
 pub mod cad3;
 pub mod reach;
 pub mod workspace_slice;
+pub mod cusp_tubes;
 
 pub use dkp::{DkpCertificate, DkpClaim, DkpSolutionBox, TreeToken, DKP_SCHEMA};
 pub use dkp_reduced::{DkpCert, LineSolution, ReducedDkpCertificate, ReducedSolutionBox, TreeTokens, DKP_SCHEMA_V5};

@@ -19,6 +19,13 @@ pub struct CuspsArgs {
     /// cusps on the slices rho1 = k/4 (long: about a minute).
     #[arg(long)]
     pub curve: bool,
+    /// Certified cusp tubes: follow the cusp curves from the certified cusps of the slices rho1 = k/D by interval
+    /// continuation, check the certificate (`rps3/cusp-tubes/1`) and write it to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub tubes: Option<std::path::PathBuf>,
+    /// With --tubes: the slices rho1 = k/D (1 <= k/D <= 5) whose certified cusps start the tubes.
+    #[arg(long, default_value_t = 4)]
+    pub tube_slices: i64,
     /// Also list nodes and isolated points.
     #[arg(long)]
     pub all: bool,
@@ -66,6 +73,9 @@ pub fn run(a: &CuspsArgs) -> CliResult {
     let design = a.design.design()?;
     let proven = super::design::proven_dv(&design, om)?;
     let dv = &proven.dv.poly;
+    if let Some(file) = &a.tubes {
+        return tubes(a, om, &design, file);
+    }
     if a.curve {
         return curves(a, om, &design);
     }
@@ -152,4 +162,28 @@ fn curves(a: &CuspsArgs, om: crate::robot::Om, design: &crate::robot::Design) ->
     }
     let all_certified = c.unassigned.is_empty() && c.curves.iter().all(|k| k.cusps.iter().all(|p| p.real_pose == "krawczyk"));
     Ok(if all_certified { super::exit::OK } else { super::exit::UNDECIDED })
+}
+
+/// `--tubes FILE`: certified tubes along the cusp curves in the default box (rho1 in [1, 5],
+/// rho2, rho3 in [1/100, 6]), checked by the independent checker before they are written.
+fn tubes(a: &CuspsArgs, om: crate::robot::Om, design: &crate::robot::Design, file: &std::path::Path) -> CliResult {
+    if !(1..=64).contains(&a.tube_slices) {
+        return Err(CliError::usage("--tube-slices must be in 1..=64"));
+    }
+    let t0 = std::time::Instant::now();
+    let d = a.tube_slices;
+    let rho1s: Vec<rug::Rational> = (d..=5 * d).map(|k| rug::Rational::from((k, d))).collect();
+    let starts = crate::cad::cusp_tubes::starts(design, om, &rho1s).map_err(CliError::undecided)?;
+    let ubox = [1.0, 25.0, 1e-4, 36.0, 1e-4, 36.0];
+    let cert = crate::cad::cusp_tubes::cusp_tubes(design, om, &starts, &ubox);
+    let json = serde_json::to_value(&cert).map_err(|e| CliError::invalid(e.to_string()))?;
+    let summary = crate::verify::cusp_tubes::verify(&json).map_err(|e| CliError::invalid(format!("the cusp tube certificate does not verify: {e}")))?;
+    crate::cert::write_json_atomic(file, &cert).map_err(CliError::usage)?;
+    if a.json {
+        println!("{}", serde_json::to_string(&cert.claim).map_err(|e| CliError::invalid(e.to_string()))?);
+    } else {
+        println!("{summary}");
+        println!("{} certified slice cusps started the tubes; {:.1} s; written to {}", starts.len(), t0.elapsed().as_secs_f64(), file.display());
+    }
+    Ok(super::exit::OK)
 }

@@ -15,6 +15,7 @@ pub mod named_poses;
 pub mod path;
 pub mod range;
 pub mod workspace_slice;
+pub mod cusp_tubes;
 
 use std::path::Path;
 
@@ -56,6 +57,7 @@ pub fn verify_value(v: &serde_json::Value) -> Result<String, VerifyError> {
         range::SCHEMA => range::verify(v),
         cert::cad3::CAD3_SCHEMA => cad3::verify(v),
         cert::workspace_slice::WORKSPACE_SLICE_SCHEMA => workspace_slice::verify(v),
+        cert::cusp_tubes::CUSP_TUBES_SCHEMA => cusp_tubes::verify(v),
         s if s.starts_with("rps3/cad/") => Err(VerifyError::Malformed(format!(
             "schema {s:?}: a description, not a certificate (rps3/cad/1 sweeps, rps3/cad/2 3D descriptions): write a checkable 3D decomposition with rps3 cad --out (rps3/cad/3)"
         ))),

@@ -3,6 +3,7 @@
 
 mod bivariate;
 mod cusp_curves;
+mod cusp_tubes;
 mod decomposition_3d;
 mod decomposition_3d_cert;
 mod dvcache;

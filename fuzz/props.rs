@@ -173,6 +173,7 @@ pub enum Kind {
     Aspects,
     AspectWalls,
     WorkspaceSlice,
+    CuspTubes,
 }
 
 /// Any bytes: if they are JSON, the checker of `kind` answers Ok or Err, never panics; and an
@@ -196,6 +197,7 @@ pub fn verify_kind_bytes(kind: Kind, data: &[u8]) {
         Kind::Aspects => aspects::verify(&v),
         Kind::AspectWalls => aspect_walls::verify(&v),
         Kind::WorkspaceSlice => workspace_slice::verify(&v),
+        Kind::CuspTubes => cusp_tubes::verify(&v),
     };
     if let Ok(summary) = r {
         let again = verify_value(&v).unwrap_or_else(|e| panic!("{kind:?} checker accepted what verify_value refuses: {e}"));

@@ -44,6 +44,31 @@ pub fn cusp_curves(om: Om, rho1s: &[Rational]) -> Result<CuspCurves, String> {
     Ok(CuspCurves { om, rho1s: rho1s.to_vec(), polylines: cusp_polylines_in_runs(&dv, rho1s, rayon::current_num_threads()) })
 }
 
+/// The committed cusp tube certificates (`rps3 cusps --tubes`), embedded so that the demo needs
+/// no file: OM1 gzip-compressed.
+const TUBES_OM1_GZ: &[u8] = include_bytes!("../../certs/cusp_tubes_om1.json.gz");
+const TUBES_OM2: &str = include_str!("../../certs/cusp_tubes_om2.json");
+
+/// The cusp curves of `om` from its committed tube certificate, verified here by the
+/// independent checker: the centre lines of the certified boxes (one point per box), each
+/// carrying a real cusp pose above every point. Returns the curves and the checker's summary.
+pub fn certified_cusp_curves(om: Om) -> Result<(CuspCurves, String), String> {
+    use std::io::Read;
+    let text = match om {
+        Om::One => {
+            let mut s = String::new();
+            flate2::read::GzDecoder::new(TUBES_OM1_GZ).read_to_string(&mut s).map_err(|e| format!("the embedded OM1 cusp tubes: {e}"))?;
+            s
+        }
+        Om::Two => TUBES_OM2.to_string(),
+    };
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("the embedded cusp tubes: {e}"))?;
+    let summary = crate::verify::verify_value(&v).map_err(|e| format!("the embedded {om} cusp tubes do not verify: {e}"))?;
+    let cert: crate::cert::cusp_tubes::CuspTubesCertificate = serde_json::from_value(v).map_err(|e| e.to_string())?;
+    let polylines = crate::cad::cusp_tubes::centre_lines(&cert, &crate::robot::Design::unit(), om);
+    Ok((CuspCurves { om, rho1s: Vec::new(), polylines }, summary))
+}
+
 /// `cusp_curve_polylines` over `rho1s` cut into at most `runs` runs computed in parallel.
 fn cusp_polylines_in_runs(dv: &crate::elim::dv::Dv, rho1s: &[Rational], runs: usize) -> Vec<Vec<[f64; 3]>> {
     use rayon::prelude::*;

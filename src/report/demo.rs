@@ -505,19 +505,14 @@ fn paths_section(out: &Path, certs: &mut Vec<CertCheck>, planned: &mut Vec<Plann
     Ok((md, summary.join("; ")))
 }
 
-/// Slices per unit of rho1 for the cusp curves of section 8.
-const CUSP_SLICES_PER_UNIT: i64 = 8;
-
 /// The paper's last figure: each trajectory's joint-space loops with the cusp curves around
-/// them (`crate::elim::slice::cusps::cusp_curve_polylines`, sampled over the rho1 range of the loops).
+/// them (the certified cusp tubes, `report::cusp_curves::certified_cusp_curves`).
 fn cusp_curves_section(out: &Path, planned: &[PlannedPath]) -> Result<(String, String), String> {
-    use super::cusp_curves::{cusp_curves, encircled, joint_loops, plot_cusp_curves_svg, rho1_grid};
+    use super::cusp_curves::{certified_cusp_curves, encircled, joint_loops, plot_cusp_curves_svg};
     if planned.is_empty() {
         return Err("no certified trajectory from section 7".into());
     }
-    let mut md = format!(
-        "The image in joint space of each certified trajectory of section 7. All named poses of a cycle are solutions of the same DKP, so the image is made of closed **loops**, one per leg (P1 -> P2, P2 -> P3, ...). Cusp curves: the cusps of the DV slices rho1 = k/{CUSP_SLICES_PER_UNIT} over the loops' rho1 range (exact test on each slice's singular points, `crate::elim::slice::cusps::cusp_curve_polylines`), chained into polylines; the real pose above a cusp is not checked here (see `rps3 cusps`). **Goes around**: the signed count of crossings of a cusp polyline with the cone from the loop's centroid over the loop (its linking number), computed in f64 on the plotted samples: a figure-level statement, not a certificate.\n\n"
-    );
+    let mut md = "The image in joint space of each certified trajectory of section 7. All named poses of a cycle are solutions of the same DKP, so the image is made of closed **loops**, one per leg (P1 -> P2, P2 -> P3, ...). Cusp curves: the **certified cusp tubes** of `certs/cusp_tubes_om{1,2}.json*` (`rps3 cusps --tubes`, schema `rps3/cusp-tubes/1`, verified by the independent checker as the report is built: its summary opens each mode below): chains of boxes in which a Krawczyk test with rho1^2 as an interval parameter proves, for every rho1 of the box, a real pose with det A = 0 whose fibre has a solution of multiplicity >= 3, continuous along the chain; drawn through the boxes' centres. **Goes around**: the signed count of crossings of a curve with the cone from the loop's centroid over the loop (its linking number), computed in f64 on the plotted samples: a figure-level statement, not a certificate.\n\n".to_string();
     let mut summary = Vec::new();
     for (plan, samples) in planned {
         let om = plan.om;
@@ -526,8 +521,7 @@ fn cusp_curves_section(out: &Path, planned: &[PlannedPath]) -> Result<(String, S
         if !lo.is_finite() {
             return Err(format!("{om}: the trajectory has no joint-space samples"));
         }
-        let grid = rho1_grid(lo - 0.2, hi + 0.2, CUSP_SLICES_PER_UNIT);
-        let curves = cusp_curves(om, &grid)?;
+        let (curves, tube_summary) = certified_cusp_curves(om)?;
         let hits = encircled(&loops, &curves);
         let file = format!("cusp_curves_om{}.svg", om.number());
         plot_cusp_curves_svg(&out.join(&file), om, &loops, &curves, 0.5)?;
@@ -535,11 +529,7 @@ fn cusp_curves_section(out: &Path, planned: &[PlannedPath]) -> Result<(String, S
         all.sort_unstable();
         all.dedup();
         md += &format!(
-            "**{om}**: {} slices rho1 in [{}, {}], {} cusp polylines; the cycle goes around **{} distinct cusp curve(s)**.\n\n| loop | rho1 range | closure gap | cusp curves it goes around (polyline: count) |\n|---|---|---|---|\n",
-            grid.len(),
-            grid.first().map(|r| r.to_string()).unwrap_or_default(),
-            grid.last().map(|r| r.to_string()).unwrap_or_default(),
-            curves.polylines.len(),
+            "**{om}**: {tube_summary}; the cycle (rho1 in [{lo:.3}, {hi:.3}]) goes around **{} distinct cusp curve(s)**.\n\n| loop | rho1 range | closure gap | cusp curves it goes around (tube: count) |\n|---|---|---|---|\n",
             all.len()
         );
         let rho1_range = |pts: &[[f64; 3]]| pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[0]), b.max(p[0])));

@@ -29,6 +29,7 @@ const KINDS: &[(&str, &[&str])] = &[
     ("aspects_walls_1", &["certs/aspect_walls_om1.json"]),
     ("cad_3", &["certs/cad3_om1.json.gz", "certs/cad3_om2.json"]),
     ("workspace_slice_1", &["certs/workspace_slice_z3_om1.json", "certs/workspace_slice_z3_om2.json"]),
+    ("cusp_tubes_1", &["certs/cusp_tubes_om1.json.gz", "certs/cusp_tubes_om2.json"]),
 ];
 
 #[test]

@@ -7,7 +7,7 @@
 //!   type (and hence the schema) describes every field of it;
 //! - a field the type does not know, or a missing one, is refused by `rps3 verify` (exit 2).
 
-use rps3::cert::{aspect_walls, aspects, cad3, dv, path, reach, slice, workspace_slice};
+use rps3::cert::{aspect_walls, aspects, cad3, cusp_tubes, dv, path, reach, slice, workspace_slice};
 use schemars::schema::RootSchema;
 use serde::{de::DeserializeOwned, Serialize};
 use serde_json::Value;
@@ -34,6 +34,8 @@ fn kinds() -> Vec<(&'static str, RootSchema, Vec<&'static str>)> {
         ("reach-1", schemars::schema_for!(reach::ReachCertificate), vec![]),
         ("cad-3", schemars::schema_for!(cad3::Cad3Certificate), vec!["certs/cad3_om2.json"]),
         ("workspace-slice-1", schemars::schema_for!(workspace_slice::WorkspaceSliceCertificate), vec!["certs/workspace_slice_z3_om1.json", "certs/workspace_slice_z3_om2.json"]),
+        // (the OM1 tubes are committed gzip-compressed: tests/cad/cusp_tubes.rs reads them)
+        ("cusp-tubes-1", schemars::schema_for!(cusp_tubes::CuspTubesCertificate), vec!["certs/cusp_tubes_om2.json"]),
     ]
 }
 
@@ -73,12 +75,13 @@ fn committed_certificates_read_into_their_types_and_back() {
                 "aspects-walls-1" => round_trip::<aspect_walls::AspectWallsCertificate>(f),
                 "cad-3" => round_trip::<cad3::Cad3Certificate>(f),
                 "workspace-slice-1" => round_trip::<workspace_slice::WorkspaceSliceCertificate>(f),
+                "cusp-tubes-1" => round_trip::<cusp_tubes::CuspTubesCertificate>(f),
                 other => panic!("no committed certificate expected for {other}"),
             }
             n += 1;
         }
     }
-    assert_eq!(n, 14);
+    assert_eq!(n, 15);
     // The slice certificate embeds a DV certificate of its kind, and each of its cells a DKP
     // certificate (typed by the DKP checker).
     let s: slice::SliceCertificate = serde_json::from_value(read("certs/slice_rho1_3_om1.json")).unwrap();
@@ -96,6 +99,7 @@ fn unknown_and_missing_fields_are_refused_by_the_checker() {
         ("certs/path_om2_p5p8.json", vec!["wall"]),
         ("certs/aspects_om2_chart.json", vec!["claim"]),
         ("certs/workspace_slice_z3_om2.json", vec!["regions", "0"]),
+        ("certs/cusp_tubes_om2.json", vec!["tubes", "0", "boxes", "0"]),
     ] {
         let base = read(file);
         // An unknown field, at the top and nested.
@@ -111,7 +115,7 @@ fn unknown_and_missing_fields_are_refused_by_the_checker() {
         }
         // A required field removed (the first one of the type that is not optional).
         let mut v = base.clone();
-        let key = ["schema_version_missing_test", "slice_poly", "segments", "inside", "trees", "poly", "characteristic"].iter().find(|k| v.get(**k).is_some()).unwrap().to_string();
+        let key = ["schema_version_missing_test", "slice_poly", "segments", "inside", "trees", "poly", "characteristic", "tubes"].iter().find(|k| v.get(**k).is_some()).unwrap().to_string();
         v.as_object_mut().unwrap().remove(&key);
         assert!(matches!(verify_value(&v), Err(VerifyError::Malformed(_))), "{file} without {key}");
     }

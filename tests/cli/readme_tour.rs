@@ -4,7 +4,7 @@
 //! - each command line of those ```sh blocks runs (`sh -c`, the built binary first on PATH) in
 //!   one temporary folder per document, in order, so later lines see the files earlier ones
 //!   wrote; the inputs they need are created there first (`pts.csv`, `points.csv`,
-//!   `points.jsonl`, a copy of the chart certificates `certs/aspects_om*_chart.json` and of
+//!   `points.jsonl`, a copy of the chart certificates `certs/aspects_om*_chart.json` and the OM2 cusp tubes and of
 //!   `docs/report`, and the shard folders a `merge` line joins when no earlier line made them);
 //! - each must exit 0, or the code its comment documents (`# exit 1: ...`);
 //! - commands whose comment says `long` (aspects, the exact 3D decomposition, the cusp curves,
@@ -101,7 +101,7 @@ fn make_inputs(dir: &Path) {
     std::fs::write(dir.join("points.jsonl"), jsonl).unwrap();
     let certs = dir.join("certs");
     std::fs::create_dir_all(&certs).unwrap();
-    for f in ["aspects_om1_chart.json", "aspects_om2_chart.json"] {
+    for f in ["aspects_om1_chart.json", "aspects_om2_chart.json", "cusp_tubes_om2.json"] {
         std::fs::copy(repo().join("certs").join(f), certs.join(f)).unwrap();
     }
     copy_dir(&repo().join("docs/report"), &dir.join("docs/report"), &|_| true);

@@ -20,7 +20,7 @@ fn mangled(mut v: Value) -> Value {
 #[test]
 fn every_kind_checker_refuses_a_mangled_schema() {
     type Checker = fn(&Value) -> Result<String, VerifyError>;
-    let cases: [(&str, Checker); 10] = [
+    let cases: [(&str, Checker); 11] = [
         ("dkp_table1_om1_reduced.json", verify::verify_dkp),
         ("dkp_table1_om2.json", verify::verify_dkp),
         ("dv_om2.json", verify::dv::verify),
@@ -31,6 +31,7 @@ fn every_kind_checker_refuses_a_mangled_schema() {
         ("aspects_om2_chart.json", verify::aspects::verify),
         ("aspect_walls_om1.json", verify::aspect_walls::verify),
         ("workspace_slice_z3_om2.json", verify::workspace_slice::verify),
+        ("cusp_tubes_om2.json", verify::cusp_tubes::verify),
     ];
     for (name, check) in cases {
         let v = mangled(committed(name));

@@ -1224,3 +1224,86 @@ fn workspace_slice_full_mutation_run() {
     let orig = load("workspace_slice_z3_om2.json");
     check(&run("workspace_slice_z3_om2.json", &orig, workspace_slice_mutants(&orig), |a, b| cmp_by(workspace_slice_claim)(a, b)), 0.9);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Cusp tubes (`rps3/cusp-tubes/1`).
+
+/// The committed OM2 tubes cut to their first 12 boxes each (still a valid certificate: the
+/// claimed u1 ranges follow, the claimed u2, u3 hulls of the whole tubes still contain these).
+fn cusp_tubes_orig() -> Value {
+    let mut v = load("cusp_tubes_om2.json");
+    let tubes = v["tubes"].as_array().unwrap().len();
+    for t in 0..tubes {
+        arr_mut(&mut v, &format!("/tubes/{t}/boxes")).truncate(12);
+        let hi = v["tubes"][t]["boxes"][11]["u1"][1].clone();
+        v["claim"]["tubes"][t]["u1"][1] = hi;
+        v["claim"]["tubes"][t]["boxes"] = json!(12);
+    }
+    v
+}
+
+/// Same claim (mode, design, claim), or weaker: the same u1 ranges and box counts with hulls
+/// that contain the original's (a wider u2 or u3 range proves less).
+fn cusp_tubes_cmp(a: &Value, b: &Value) -> Cmp {
+    let head = |v: &Value| (v["om"].clone(), rat(&v["g"]), rat(&v["h"]));
+    if head(a) != head(b) {
+        return Cmp::Different;
+    }
+    if a["claim"] == b["claim"] {
+        return Cmp::Same;
+    }
+    let (ta, tb) = (a["claim"]["tubes"].as_array(), b["claim"]["tubes"].as_array());
+    let (Some(ta), Some(tb)) = (ta, tb) else { return Cmp::Different };
+    let wider = |x: &Value, y: &Value, k: &str| match (rat(&x[k][0]), rat(&x[k][1]), rat(&y[k][0]), rat(&y[k][1])) {
+        (Some(a0), Some(a1), Some(b0), Some(b1)) => b0 <= a0 && a1 <= b1,
+        _ => false,
+    };
+    let weaker = ta.len() == tb.len() && ta.iter().zip(tb).all(|(x, y)| x["u1"] == y["u1"] && x["boxes"] == y["boxes"] && wider(x, y, "u2") && wider(x, y, "u3"));
+    if weaker {
+        Cmp::Weaker("a wider claimed u2 or u3 range")
+    } else {
+        Cmp::Different
+    }
+}
+
+fn cusp_tubes_mutants(orig: &Value) -> Mutants {
+    let mut m = Mutants::default();
+    m.set("header: om 1", "/om", json!(1));
+    m.set("header: schema dv", "/schema", json!("rps3/dv/1"));
+    m.numbers("header", orig, "/g");
+    m.numbers("header", orig, "/h");
+    let tubes = orig["tubes"].as_array().unwrap().len();
+    for t in 0..tubes {
+        let tp = format!("/tubes/{t}");
+        m.set(format!("kernel column: tube {t} -> 4"), &format!("{tp}/kernel_column"), json!(4));
+        for k in [0usize, 5, 11] {
+            let b = format!("{tp}/boxes/{k}");
+            for ptr in ["u1/0", "u1/1", "x/0/0", "x/1/1", "x/2/0", "x/3/1", "centre/0", "centre/3"] {
+                m.numbers("box numbers", orig, &format!("{b}/{ptr}"));
+            }
+            if k > 0 {
+                m.numbers("box link", orig, &format!("{b}/link/1"));
+                m.set(format!("box link: tube {t} box {k} dropped"), &format!("{b}/link"), Value::Null);
+            } else {
+                m.set(format!("box link: tube {t} first box gets one"), &format!("{b}/link"), orig.pointer(&format!("{tp}/boxes/1/link")).unwrap().clone());
+            }
+            m.remove(format!("box list: tube {t} box {k} dropped"), &format!("{tp}/boxes"), k);
+            m.duplicate(format!("box list: tube {t} box {k} doubled"), &format!("{tp}/boxes"), k);
+        }
+        m.swap(format!("box list: tube {t} boxes 3 and 4 swapped"), &format!("{tp}/boxes"), 3, 4);
+        let c = format!("/claim/tubes/{t}");
+        for ptr in ["u1/0", "u1/1", "u2/0", "u2/1", "u3/0", "u3/1"] {
+            m.numbers("claim", orig, &format!("{c}/{ptr}"));
+        }
+        m.counts("claim", orig, &format!("{c}/boxes"));
+    }
+    m.remove("tube list: tube 0 dropped", "/tubes", 0);
+    m.swap("claim list: tubes 0 and 2 swapped", "/claim/tubes", 0, 2);
+    m
+}
+
+#[test]
+fn cusp_tube_mutants_are_rejected_or_prove_the_same_claim() {
+    let orig = cusp_tubes_orig();
+    check(&run("cusp_tubes_om2.json (12 boxes per tube)", &orig, cusp_tubes_mutants(&orig), cusp_tubes_cmp), 0.9);
+}

@@ -51,26 +51,32 @@ fn det3(m: &[[MPoly; 3]; 3]) -> MPoly {
     &(&c0 - &c1) + &c2
 }
 
+/// Column `column` of adj(J), J the Jacobian of (F1, F2, F3, N): entry i is
+/// (-1)^(i + column) det(J without row `column` and column i). On D = 0 it spans ker J where J
+/// has rank 3.
+pub fn kernel_column(sys: &crate::robot::DkpSystem, column: usize) -> Vec<MPoly> {
+    let rows = [&sys.f[0], &sys.f[1], &sys.f[2], &sys.n];
+    let jac: Vec<Vec<MPoly>> = rows.iter().map(|p| (0..4).map(|v| p.derivative(v)).collect()).collect();
+    (0..4)
+        .map(|i| {
+            let rs: Vec<usize> = (0..4).filter(|&r| r != column).collect();
+            let cs: Vec<usize> = (0..4).filter(|&c| c != i).collect();
+            let m: [[MPoly; 3]; 3] = std::array::from_fn(|a| std::array::from_fn(|b| jac[rs[a]][cs[b]].clone()));
+            let d = det3(&m);
+            if (i + column) % 2 == 1 {
+                -d
+            } else {
+                d
+            }
+        })
+        .collect()
+}
+
 impl CuspSystem {
-    /// G for the design and mode, with k = column `column` of adj(J): entry i is
-    /// (-1)^(i + column) det(J without row `column` and column i).
+    /// G for the design and mode, with k = column `column` of adj(J) ([`kernel_column`]).
     pub fn new(design: &Design, om: Om, column: usize) -> CuspSystem {
         let sys = dkp_system(design, om);
-        let rows = [&sys.f[0], &sys.f[1], &sys.f[2], &sys.n];
-        let jac: Vec<Vec<MPoly>> = rows.iter().map(|p| (0..4).map(|v| p.derivative(v)).collect()).collect();
-        let k: Vec<MPoly> = (0..4)
-            .map(|i| {
-                let rs: Vec<usize> = (0..4).filter(|&r| r != column).collect();
-                let cs: Vec<usize> = (0..4).filter(|&c| c != i).collect();
-                let m: [[MPoly; 3]; 3] = std::array::from_fn(|a| std::array::from_fn(|b| jac[rs[a]][cs[b]].clone()));
-                let d = det3(&m);
-                if (i + column) % 2 == 1 {
-                    -d
-                } else {
-                    d
-                }
-            })
-            .collect();
+        let k = kernel_column(&sys, column);
         let kappa = (0..4).fold(MPoly::zero(4), |acc, v| &acc + &(&sys.jac_det.derivative(v) * &k[v]));
         let g = [sys.f[0].clone(), sys.n.clone(), sys.jac_det.clone(), kappa];
         let jac_g: Vec<Vec<MPoly>> = g.iter().map(|p| (0..4).map(|v| p.derivative(v)).collect()).collect();

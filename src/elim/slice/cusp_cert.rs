@@ -30,6 +30,7 @@ use crate::interval::Interval;
 use crate::poly::MPoly;
 use crate::robot::DkpSystem;
 use crate::roots::algebraic::{real_roots_in, AlgebraicReal};
+use crate::verify::cusp_tubes::invert as invert4;
 use rug::Rational;
 use std::cmp::Ordering;
 
@@ -57,32 +58,8 @@ pub struct CertifiedCuspPose {
 
 const CTX: Prec = Prec(128);
 
-fn det3(m: &[[MPoly; 3]; 3]) -> MPoly {
-    let t = |a: &MPoly, b: &MPoly, c: &MPoly, d: &MPoly| &(a * b) - &(c * d);
-    let c0 = &m[0][0] * &t(&m[1][1], &m[2][2], &m[1][2], &m[2][1]);
-    let c1 = &m[0][1] * &t(&m[1][0], &m[2][2], &m[1][2], &m[2][0]);
-    let c2 = &m[0][2] * &t(&m[1][0], &m[2][1], &m[1][1], &m[2][0]);
-    &(&c0 - &c1) + &c2
-}
-
-/// Column j of adj(J): entries (-1)^(i+j) det(J without row j and column i).
-pub fn kernel_column(sys: &DkpSystem, j: usize) -> Vec<MPoly> {
-    let rows = [&sys.f[0], &sys.f[1], &sys.f[2], &sys.n];
-    let jac: Vec<Vec<MPoly>> = rows.iter().map(|p| (0..4).map(|v| p.derivative(v)).collect()).collect();
-    (0..4)
-        .map(|i| {
-            let rs: Vec<usize> = (0..4).filter(|&r| r != j).collect();
-            let cs: Vec<usize> = (0..4).filter(|&c| c != i).collect();
-            let m: [[MPoly; 3]; 3] = std::array::from_fn(|a| std::array::from_fn(|b| jac[rs[a]][cs[b]].clone()));
-            let d = det3(&m);
-            if (i + j) % 2 == 1 {
-                -d
-            } else {
-                d
-            }
-        })
-        .collect()
-}
+/// Column j of adj(J), the kernel vector on D = 0 (the checker's construction, shared).
+pub use crate::verify::cusp_tubes::kernel_column;
 
 fn eval_f64(p: &MPoly, x: &[f64; 4]) -> f64 {
     p.terms().map(|(e, c)| c.to_f64() * e.iter().zip(x).map(|(&k, &v)| v.powi(k as i32)).product::<f64>()).sum()
@@ -93,35 +70,6 @@ fn solve4(a: [[f64; 4]; 4], b: [f64; 4]) -> Option<[f64; 4]> {
     Some(std::array::from_fn(|i| (0..4).map(|j| inv[i][j] * b[j]).sum()))
 }
 
-fn invert4(mut a: [[f64; 4]; 4]) -> Option<[[f64; 4]; 4]> {
-    let mut inv = [[0.0; 4]; 4];
-    for (i, row) in inv.iter_mut().enumerate() {
-        row[i] = 1.0;
-    }
-    for c in 0..4 {
-        let p = (c..4).max_by(|&i, &k| a[i][c].abs().total_cmp(&a[k][c].abs()))?;
-        if a[p][c].abs() < 1e-300 {
-            return None;
-        }
-        a.swap(c, p);
-        inv.swap(c, p);
-        let d = a[c][c];
-        for k in 0..4 {
-            a[c][k] /= d;
-            inv[c][k] /= d;
-        }
-        for r in 0..4 {
-            if r != c {
-                let f = a[r][c];
-                for k in 0..4 {
-                    a[r][k] -= f * a[c][k];
-                    inv[r][k] -= f * inv[c][k];
-                }
-            }
-        }
-    }
-    Some(inv)
-}
 
 /// Certifies the triple point near `start` (a real point of V above the cusp, e.g. from
 /// `preimage`), for rho1^2 = `a`; `cusp_box` is the cusp's isolating box in (u2, u3).

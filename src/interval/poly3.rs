@@ -130,7 +130,7 @@ impl Poly3 {
     /// - Rounding: on any path from an input coefficient to an output one, an elementary term
     ///   is rounded at most twice per pass (the product that moves it, the sum at the position
     ///   it sits in; each pass writes a position once), so at most K = 2 (n0 + n1 + n2 - 3)
-    ///   times; K <= 2 MAX_POLY3_LEN_SUM (checked by [`CubePolys::new`]) keeps gamma_K below
+    ///   times; K <= 2 MAX_POLY3_LEN_SUM (checked by `verify::aspects::CubePolys::new`) keeps gamma_K below
     ///   1e-13 = REL. With normal results the computed coefficient is sum_t t (1 + theta_t), |theta_t|
     ///   <= gamma_K, so its error is at most REL L(|a0|), a0 the input values. A product that
     ///   underflows has instead an absolute error <= 2^-1075 (a sum that underflows is exact).
@@ -189,7 +189,7 @@ impl Poly3 {
         work
     }
 
-    /// The range of the polynomial over the box c + [-r, r] (c, r as from [`exact_centre`]),
+    /// The range of the polynomial over the box c + [-r, r] (c, r as from `exact_centre` (in `verify::aspects::cube`)),
     /// as `self.shift(c).range(r, [0, 0, 0])` bounds it but at half the cost: only the values
     /// are shifted, and their error is bounded at once over the box instead of per coefficient.
     ///

@@ -270,10 +270,10 @@ fn fibre_iv(rows: &[Vec<Vec<F64I>>], x1: F64I, x2: F64I) -> Vec<F64I> {
 /// into pieces on which p excludes 0 (no root) or p' excludes 0 (monotone: one root exactly when
 /// the signs at the two ends, each certified, differ).
 fn count_roots_iv(p: &[F64I], lo: F64I, hi: F64I) -> Option<usize> {
-    /// Pieces looked at, at most, before the exact count takes over (the work stays bounded
-    /// where the enclosures are too wide to decide, e.g. after an overflow). Low degrees get
-    /// more: their exact count costs more than 512 pieces, while the high-degree factors the
-    /// fast path cannot decide fall back sooner (measured with `cargo bench --bench locate3`).
+    // Pieces looked at, at most, before the exact count takes over (the work stays bounded
+    // where the enclosures are too wide to decide, e.g. after an overflow). Low degrees get
+    // more: their exact count costs more than 512 pieces, while the high-degree factors the
+    // fast path cannot decide fall back sooner (measured with `cargo bench --bench locate3`).
     let max_pieces: usize = if p.len() <= 13 { 512 } else { 64 };
     let sign = |v: F64I| v.certified_sign();
     let dp: Vec<F64I> = p.iter().enumerate().skip(1).map(|(k, c)| (*c).mul(F64I::point(k as f64))).collect();

@@ -39,9 +39,6 @@ pub struct Projection3d {
     pub level2: Vec<MPoly>,
     /// Univariate polynomials in u1: square-free, primitive, nonconstant, distinct.
     pub level1: Vec<UPoly>,
-    /// The square-free product of `level1`: its real roots in the open u1-range are the
-    /// critical values.
-    pub combined: UPoly,
     /// What was computed, with wall-clock seconds, in order.
     pub steps: Vec<(String, f64)>,
 }
@@ -179,14 +176,10 @@ pub fn project3d_logged(factors: &[MPoly], ubox: &[Rational; 6], budget: Duratio
             }
         }
     }
-    let combined = b.step("square-free product of level 1", || {
-        let mut q = UPoly::one();
-        for p in &level1 {
-            q = &q * p;
-        }
-        q.square_free_part().primitive_part()
-    })?;
-    Ok(Projection3d { level2, level1, combined, steps: b.steps })
+    // The square-free product of level 1 is not formed: the critical values are isolated
+    // through a coprime basis of level 1 (below), whose product it is. For both modes' DVs
+    // together (`cad::overlay3`) its square-free part alone did not finish in 12 minutes.
+    Ok(Projection3d { level2, level1, steps: b.steps })
 }
 
 /// Pairwise coprime, square-free, primitive, nonconstant polynomials whose product has the same
@@ -227,11 +220,11 @@ pub fn coprime_basis(ps: &[UPoly]) -> Vec<UPoly> {
 impl Projection3d {
     /// The critical u1 values in the open range (l1, h1), sorted, refined to `bits` relative bits.
     ///
-    /// The roots of `combined` are isolated through a coprime basis of `level1`, one basis
+    /// The roots of the product of `level1` are isolated through a coprime basis of `level1`, one basis
     /// polynomial at a time (for OM1 the product has degree 1558 and does not isolate in 24
     /// min; its factors take ~25 s): basis elements have no common root, so the enclosures
     /// are refined until pairwise disjoint, after which each holds exactly one root of
-    /// `combined` (what `cad::locate` relies on) and their order is the order of the roots.
+    /// that product (what `cad::locate` relies on) and their order is the order of the roots.
     pub fn critical(&self, l1: &Rational, h1: &Rational, bits: u32) -> Vec<AlgebraicReal> {
         self.critical_with_basis(l1, h1, bits).values
     }

@@ -119,7 +119,7 @@ pub fn run(a: &CadArgs) -> CliResult {
             "projection: {} level-2 polynomials, {} level-1 polynomials, critical-value polynomial of degree {}",
             cad.projection.level2.len(),
             cad.projection.level1.len(),
-            cad.projection.combined.degree().unwrap_or(0)
+            cad.critical_basis.iter().map(|b| b.degree().unwrap_or(0)).sum::<usize>()
         );
         let crit: Vec<String> = cad.critical.iter().map(|c| format!("{:.6}", c.to_f64().sqrt())).collect();
         println!("critical rho1 values ({}): {}", crit.len(), crit.join(", "));

@@ -209,7 +209,7 @@ fn critical_values_through_a_coprime_basis() {
         prod = &prod * p;
     }
     let combined = prod.square_free_part().primitive_part();
-    let proj = Projection3d { level2: vec![], level1: l1, combined: combined.clone(), steps: vec![] };
+    let proj = Projection3d { level2: vec![], level1: l1, steps: vec![] };
     let (lo, hi) = (Rational::from(-1), Rational::from(4));
     let got = proj.critical(&lo, &hi, 30);
     let want = roots_inside(&combined, &lo, &hi);

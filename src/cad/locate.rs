@@ -219,7 +219,170 @@ pub struct Locator3<'a> {
     /// intervals (the fast path; around c the powers of u1 - c are small, so the cancellation
     /// that makes enclosures at u1 itself useless is gone).
     shifted: Vec<std::sync::OnceLock<Shifted>>,
+    /// Root tubes of one level-2 polynomial over a short u1-piece of a sector, made on first
+    /// use (see [`Piece`]), keyed by (sector, polynomial, level, floor(u1 * TUBE_GRID 2^level));
+    /// None where they were not proven.
+    pieces: std::sync::RwLock<std::collections::HashMap<(usize, usize, u32, i64), std::sync::Arc<Option<Piece>>>>,
     region_of: Vec<Option<usize>>,
+}
+
+/// Pieces per unit of u1 for the root tubes at level 0; each further level halves them, up to
+/// TUBE_LEVELS levels, where a polynomial's tubes fail (close complex roots: OM1's degree-8
+/// level-2 factor needs pieces of 1/256).
+const TUBE_GRID: i64 = 32;
+const TUBE_LEVELS: u32 = 4;
+/// Level-2 polynomials of at most this degree in u2 are counted without tubes.
+const TUBE_MIN_DEGREE: usize = 6;
+
+/// The real roots in the open u2-range of one level-2 polynomial g, for every u1 of a piece U,
+/// each enclosed in its own tube [lo_j, hi_j]: g(U, lo_j) and g(U, hi_j) have certified
+/// opposite signs and dg/du2 excludes 0 on U x [lo_j, hi_j] (outward f64 intervals), so for each
+/// u1 in U each tube holds exactly one root; the tubes are disjoint, inside the open u2-range,
+/// and as many as g(u1, .) has roots there (the count is constant over the sector, which the
+/// certificate's checker proves, and is taken exactly at one u1 of the piece). So at u1 in U the
+/// roots below u2 are the tubes below u2, plus the tube holding u2 when g(u1, u2) has the sign
+/// opposite to g(u1, lo_j): one interval evaluation instead of a root count (OM1's level-2
+/// factor of degree 20 in u2 fell back to the exact count at 72 % of the points).
+struct Tubes {
+    /// g's coefficients in u2 as outward coefficients in (u1 - the piece's middle).
+    rows: Vec<Vec<F64I>>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    /// The certified sign of g(U, lo_j).
+    sign_lo: Vec<i8>,
+}
+
+/// One u1-piece of a sector: [lo, hi] (rational, inside the open interval between the
+/// sector's critical enclosures), its middle, and one level-2 polynomial's tubes over it.
+struct Piece {
+    lo: Rational,
+    hi: Rational,
+    mid: Rational,
+    tubes: Tubes,
+}
+
+impl Tubes {
+    /// The roots of g(u1, .) below u2 (u1 in the piece, `v` an enclosure of u1 minus the
+    /// piece's middle), or None when u2's enclosure meets a tube's end or the sign is uncertain.
+    fn count_below(&self, v: F64I, u2: F64I) -> Option<usize> {
+        let j = self.hi.partition_point(|&h| h < u2.lo);
+        if j == self.lo.len() || u2.hi < self.lo[j] {
+            // every tube before j is entirely below u2, tube j (if any) entirely above
+            return (j == self.lo.len() || u2.hi < self.lo[j]).then_some(j);
+        }
+        if !(self.lo[j] <= u2.lo && u2.hi <= self.hi[j]) {
+            return None;
+        }
+        // g is monotone on the tube: the root is below u2 exactly when g(u1, u2) has the sign
+        // opposite to g(u1, lo_j)
+        let s = horner_iv(&fibre_iv_rows(&self.rows, v), u2).certified_sign()?;
+        if s == 0 {
+            return None;
+        }
+        Some(j + usize::from(s != self.sign_lo[j]))
+    }
+}
+
+/// The coefficients of p(x + r) over outward intervals (Ruffini-Horner, O(deg^2)).
+fn taylor_shift_iv(p: &[F64I], r: F64I) -> Vec<F64I> {
+    let mut a = p.to_vec();
+    let n = a.len();
+    for i in 0..n.saturating_sub(1) {
+        for j in (i..n - 1).rev() {
+            a[j] = a[j].add(r.mul(a[j + 1]));
+        }
+    }
+    a
+}
+
+/// p(x) in plain f64 (guidance only: where to try a tube).
+fn horner_f64(p: &[f64], x: f64) -> f64 {
+    p.iter().rev().fold(0.0, |acc, c| acc * x + c)
+}
+
+/// The tubes of one level-2 polynomial over the piece u1 in [a, b] (see [`Tubes`]), with
+/// middle `mid`. `exact`: g's coefficients in u2 as integer polynomials in u1; (xl, xh) the
+/// open u2-range. g is expanded (exactly, then rounded outward) about the piece's middle: about
+/// a far centre, the interval forms over the piece lost a factor 10-20 to cancellation.
+fn build_tubes(exact: &[UPoly], a: &Rational, b: &Rational, mid: &Rational, xl: &Rational, xh: &Rational) -> Option<Tubes> {
+    let at_mid = at_u1(exact, mid);
+    let rows: Vec<Vec<F64I>> = exact.iter().map(|c| shifted_interval_coeffs(c, mid)).collect();
+    let rows = &rows[..];
+    if at_mid.is_constant() {
+        return (!at_mid.is_zero()).then(|| Tubes { rows: Vec::new(), lo: Vec::new(), hi: Vec::new(), sign_lo: Vec::new() });
+    }
+    let roots = crate::roots::descartes::isolate_descartes_in(&at_mid, xl, xh);
+    let m = F64I::ZERO;
+    let piece = F64I::from_rational(&Rational::from(a - mid)).hull(F64I::from_rational(&Rational::from(b - mid)));
+    let g_mid: Vec<f64> = fibre_iv_rows(rows, m).iter().map(|c| c.mid()).collect();
+    let dg_mid: Vec<f64> = g_mid.iter().enumerate().skip(1).map(|(k, c)| c * k as f64).collect();
+    // dg/du1 at the mid u1, as a polynomial in u2
+    let du1: Vec<f64> = rows.iter().map(|row| {
+        let d: Vec<f64> = row.iter().enumerate().skip(1).map(|(k, c)| c.mid() * k as f64).collect();
+        horner_f64(&d, m.mid())
+    }).collect();
+    // about a root r (u2 = r + z): g as rows in z of polynomials in w = u1 - mid, so that the
+    // natural forms over the small (w, z) box are tight (about u2 = 0, a root near u2 = 35 of the
+    // degree-20 factor lost a factor 150 to cancellation)
+    let about = |r: F64I| -> Vec<Vec<F64I>> {
+        let width = rows.iter().map(|row| row.len()).max().unwrap_or(0);
+        let mut out = vec![vec![F64I::ZERO; width]; rows.len()];
+        for k in 0..width {
+            let p_k: Vec<F64I> = rows.iter().map(|row| row.get(k).copied().unwrap_or(F64I::ZERO)).collect();
+            for (i, c) in taylor_shift_iv(&p_k, r).into_iter().enumerate() {
+                out[i][k] = c;
+            }
+        }
+        out
+    };
+    let (xl, xh) = (F64I::from_rational(xl).hi, F64I::from_rational(xh).lo);
+    let half = 0.5 * piece.width();
+    let mut t = Tubes { rows: rows.to_vec(), lo: Vec::new(), hi: Vec::new(), sign_lo: Vec::new() };
+    for r in &roots {
+        // the root at the mid u1, by plain f64 bisection in its isolating interval (guidance)
+        let (mut lo, mut hi) = (r.lo().to_f64(), r.hi().to_f64());
+        let s_lo = horner_f64(&g_mid, lo).signum();
+        for _ in 0..60 {
+            let c = 0.5 * (lo + hi);
+            if !(lo < c && c < hi) {
+                break;
+            }
+            if horner_f64(&g_mid, c).signum() == s_lo { lo = c } else { hi = c }
+        }
+        let root = 0.5 * (lo + hi);
+        // how far the root moves over the piece: |dg/du1 / dg/du2| * half the piece's width
+        let slope = (horner_f64(&du1, root) / horner_f64(&dg_mid, root)).abs();
+        let mut delta = 2.0 * slope * half + 1e-9 * (1.0 + root.abs());
+        let rp = F64I::point(root);
+        let z_rows = about(rp);
+        let dz_rows: Vec<Vec<F64I>> = z_rows.iter().enumerate().skip(1).map(|(i, r)| r.iter().map(|c| (*c).mul(F64I::point(i as f64))).collect()).collect();
+        let g_over = fibre_iv_rows(&z_rows, piece);
+        let dg_over = fibre_iv_rows(&dz_rows, piece);
+        let mut ok = None;
+        for _ in 0..4 {
+            let (tl, th) = (root - delta, root + delta);
+            let prev = t.hi.last().copied().unwrap_or(xl);
+            if !(tl.is_finite() && th.is_finite()) || tl <= prev || th >= xh {
+                break;
+            }
+            let (zl, zh) = (F64I::point(tl).sub(rp), F64I::point(th).sub(rp));
+            let sl = horner_iv(&g_over, zl).certified_sign();
+            let sh = horner_iv(&g_over, zh).certified_sign();
+            let monotone = !horner_iv(&dg_over, zl.hull(zh)).contains_zero();
+            if let (Some(sl), Some(sh)) = (sl, sh) {
+                if sl != 0 && sh == -sl && monotone {
+                    ok = Some((tl, th, sl));
+                    break;
+                }
+            }
+            delta *= 3.0;
+        }
+        let (tl, th, sl) = ok?;
+        t.lo.push(tl);
+        t.hi.push(th);
+        t.sign_lo.push(sl);
+    }
+    Some(t)
 }
 
 /// The fast path's polynomials of one sector (see `Locator3::shifted`).
@@ -462,7 +625,7 @@ impl<'a> Locator3<'a> {
         }
         let dv = coefficients_in_u3(&dv)?;
         let shifted = (0..cert.sectors.len()).map(|_| std::sync::OnceLock::new()).collect();
-        Ok(Locator3 { cert, ubox, dv, basis, critical, level2, shifted, region_of })
+        Ok(Locator3 { cert, ubox, dv, basis, critical, level2, shifted, pieces: Default::default(), region_of })
     }
 
     /// The fast path's polynomials of `sector`, expanded around a dyadic centre (1/64) near its
@@ -475,6 +638,48 @@ impl<'a> Locator3<'a> {
         let level2 = self.level2.iter().map(|g| g.iter().map(shift).collect()).collect();
         let dv = self.dv.0.iter().map(|row| row.iter().map(shift).collect()).collect();
         Shifted { centre, level2, dv }
+    }
+
+    /// The roots of level-2 polynomial `k` below u2 at u1 by its root tubes (see [`Tubes`]),
+    /// trying finer pieces where coarser ones failed; None when no piece decides (u1 in a
+    /// critical value's enclosure, tubes not proven, u2 at a tube's end).
+    fn tube_count(&self, sector: usize, k: usize, u1: &Rational, u2: F64I) -> Option<usize> {
+        for level in 0..TUBE_LEVELS {
+            let grid = TUBE_GRID << level;
+            let cell = Rational::from(u1 * grid).floor().numer().to_i64()?;
+            let key = (sector, k, level, cell);
+            let found = self.pieces.read().ok()?.get(&key).cloned();
+            let piece = match found {
+                Some(p) => p,
+                None => {
+                    let p = std::sync::Arc::new(self.build_piece(sector, k, grid, cell));
+                    self.pieces.write().ok()?.insert(key, p.clone());
+                    p
+                }
+            };
+            if let Some(p) = piece.as_ref() {
+                if !(p.lo <= *u1 && *u1 <= p.hi) {
+                    return None;
+                }
+                return p.tubes.count_below(F64I::from_rational(&Rational::from(u1 - &p.mid)), u2);
+            }
+        }
+        None
+    }
+
+    /// The piece [cell/grid, (cell+1)/grid] of `sector` (clipped to the open interval between
+    /// its critical enclosures) with level-2 polynomial k's tubes, or None.
+    fn build_piece(&self, sector: usize, k: usize, grid: i64, cell: i64) -> Option<Piece> {
+        let sep_lo = if sector == 0 { self.ubox[0].clone() } else { self.critical[sector - 1].1.clone() };
+        let sep_hi = self.critical.get(sector).map_or_else(|| self.ubox[1].clone(), |c| c.0.clone());
+        let lo = Rational::from((cell, grid)).max(sep_lo);
+        let hi = Rational::from((cell + 1, grid)).min(sep_hi);
+        if lo >= hi {
+            return None;
+        }
+        let mid = Rational::from(&lo + &hi) / 2u32;
+        let tubes = build_tubes(&self.level2[k], &lo, &hi, &mid, &self.ubox[2], &self.ubox[3])?;
+        Some(Piece { lo, hi, mid, tubes })
     }
 
     /// Where `rho` is, with the exact facts that prove it (see [`locate3`]).
@@ -544,6 +749,11 @@ impl<'a> Locator3<'a> {
         // (`count_roots_iv`) or, where that is undecided, exactly
         let mut col = 0usize;
         for (k, coeffs) in self.level2.iter().enumerate() {
+            // tubes for the high degrees only: below, the bisection decides as fast as a lookup
+            if let Some(c) = (fast && coeffs.len() > TUBE_MIN_DEGREE).then(|| self.tube_count(sector, k, &u[0], u2i)).flatten() {
+                col += c;
+                continue;
+            }
             if let Some(c) = fast.then(|| count_roots_iv(&fibre_iv_rows(&sh.level2[k], u1i), iv(xl), u2i)).flatten() {
                 col += c;
                 continue;
@@ -619,4 +829,32 @@ pub fn parse_rho3(s: &str) -> Result<[Rational; 3], String> {
     }
     let v: Vec<Rational> = parts.iter().map(|p| parse_positive_rational(p)).collect::<Result<_, _>>()?;
     Ok([v[0].clone(), v[1].clone(), v[2].clone()])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The outward Taylor shift encloses the exact coefficients of p(x + r):
+    /// (x + 3/2)^3 - 2 (x + 3/2) + 1 = x^3 + 9/2 x^2 + 19/4 x + 11/8.
+    #[test]
+    fn taylor_shift_iv_encloses_the_exact_shift() {
+        let p: Vec<F64I> = [1.0, -2.0, 0.0, 1.0].iter().map(|&c| F64I::point(c)).collect();
+        let q = taylor_shift_iv(&p, F64I::point(1.5));
+        for (c, want) in q.iter().zip([1.375, 4.75, 4.5, 1.0]) {
+            assert!(c.lo <= want && want <= c.hi, "{c:?} does not hold {want}");
+        }
+        // a root tube of (u2 - u1)(u2 - 3) over u1 in [1, 1 + 1/32]: one root per tube
+        let exact = vec![UPoly::from_coeffs(vec![0.into(), 3.into()]), UPoly::from_coeffs(vec![(-3).into(), (-1).into()]), UPoly::from_coeffs(vec![1.into()])];
+        let (a, b) = (Rational::from(1), Rational::from((33, 32)));
+        let mid = Rational::from(&a + &b) / 2u32;
+        let t = build_tubes(&exact, &a, &b, &mid, &Rational::from((1, 2)), &Rational::from(5)).expect("tubes");
+        assert_eq!(t.lo.len(), 2);
+        assert!(t.lo[0] <= 1.0 && 33.0 / 32.0 <= t.hi[0] && t.lo[1] < 3.0 && 3.0 < t.hi[1]);
+        // at u1 = 1 + 1/64: one root below u2 = 2, two below 4, none below 1/2 + tiny
+        let v = F64I::from_rational(&Rational::from(Rational::from((65, 64)) - &mid));
+        assert_eq!(t.count_below(v, F64I::point(2.0)), Some(1));
+        assert_eq!(t.count_below(v, F64I::point(4.0)), Some(2));
+        assert_eq!(t.count_below(v, F64I::point(0.6)), Some(0));
+    }
 }

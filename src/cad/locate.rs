@@ -477,6 +477,101 @@ fn count_roots_iv(p: &[F64I], lo: F64I, hi: F64I) -> Option<usize> {
     Some(count)
 }
 
+/// Sample points per search for sign changes in [`count_by_brackets`].
+const BRACKET_GRID: usize = 96;
+
+/// The number of real roots below x in the open (lo, hi) of every polynomial whose
+/// coefficients lie in the intervals `p`, when it is known to have exactly `n` real roots in
+/// (lo, hi) (a fibre of the DV over a 2D cell with n sections: the certificate's delineability):
+/// n disjoint brackets [a_j, b_j] inside (lo, hi) with certified opposite signs at their ends
+/// hold one root each, hence all of them, and x is placed among them by the sign of p(x). The
+/// brackets are searched in plain f64 (sign changes on a grid, then bisection): guidance only,
+/// every decision is a certified sign. None when fewer than n are found (close roots) or a sign
+/// is uncertain: the caller counts otherwise. Needs no monotonicity, unlike
+/// [`count_roots_iv`], whose bisection ran out of pieces on OM1's DV fibres (degree 8, roots up
+/// to u3 = 36, where p(x) is small against its terms).
+fn count_by_brackets(p: &[F64I], n: usize, lo: F64I, hi: F64I, x: F64I) -> Option<usize> {
+    if n == 0 {
+        // no root in (lo, hi) at all
+        return Some(0);
+    }
+    let (a, b) = (lo.hi, hi.lo);
+    if !(a < b) {
+        return None;
+    }
+    // a finer grid where the first misses close roots
+    let brackets = [BRACKET_GRID, 8 * BRACKET_GRID].into_iter().find_map(|grid| {
+        let found = sign_change_brackets(p, a, b, grid, n)?;
+        (found.len() == n).then_some(found)
+    })?;
+    // brackets entirely below x, then the one x may meet, decided by the sign of p(x)
+    let j = brackets.iter().take_while(|q| q.1 < x.lo).count();
+    let Some(&(l, _, s_l)) = brackets.get(j) else { return Some(j) };
+    if x.hi < l {
+        return Some(j);
+    }
+    if brackets.get(j + 1).is_some_and(|q| q.0 <= x.hi) {
+        return None;
+    }
+    let s = horner_iv(p, x).certified_sign()?;
+    Some(j + usize::from(s != s_l))
+}
+
+/// Disjoint brackets [l, h] inside (a, b), at most `n`, each with certified opposite signs of p
+/// at its ends (and the sign at l): the sign changes of p's midpoints on a grid of `grid` cells,
+/// each narrowed by plain f64 bisection, then widened until both signs are certified. None when
+/// more than n are found or a bracket cannot be certified.
+fn sign_change_brackets(p: &[F64I], a: f64, b: f64, grid: usize, n: usize) -> Option<Vec<(f64, f64, i8)>> {
+    let mid: Vec<f64> = p.iter().map(|c| c.mid()).collect();
+    let at = |t: f64| horner_f64(&mid, t);
+    let sign = |t: f64| horner_iv(p, F64I::point(t)).certified_sign();
+    let step = (b - a) / grid as f64;
+    let mut brackets: Vec<(f64, f64, i8)> = Vec::with_capacity(n);
+    let mut prev = (a, at(a));
+    for i in 1..=grid {
+        let t = if i == grid { b } else { a + step * i as f64 };
+        let v = at(t);
+        if prev.1 != 0.0 && v != 0.0 && (prev.1 < 0.0) != (v < 0.0) {
+            let (cell_lo, cell_hi) = (prev.0, t);
+            let (mut l, mut h, neg) = (cell_lo, cell_hi, prev.1 < 0.0);
+            for _ in 0..60 {
+                let m = 0.5 * (l + h);
+                if !(l < m && m < h) {
+                    break;
+                }
+                let vm = at(m);
+                if vm == 0.0 {
+                    break;
+                }
+                if (vm < 0.0) == neg { l = m } else { h = m }
+            }
+            // widen (inside the grid cell and (a, b)) until both signs are certified
+            let mut w = 1e-14 * (1.0 + l.abs());
+            let mut certified = None;
+            for _ in 0..24 {
+                let (bl, bh) = ((l - w).max(cell_lo), (h + w).min(cell_hi));
+                if let (Some(sl), Some(sh)) = (sign(bl), sign(bh)) {
+                    if sl != sh {
+                        certified = Some((bl, bh, sl));
+                    }
+                    break;
+                }
+                w *= 4.0;
+            }
+            let (bl, bh, sl) = certified?;
+            if bl <= a || bh >= b || brackets.last().is_some_and(|q| q.1 >= bl) {
+                return None;
+            }
+            brackets.push((bl, bh, sl));
+            if brackets.len() > n {
+                return None;
+            }
+        }
+        prev = (t, v);
+    }
+    Some(brackets)
+}
+
 /// g(u1, u2) (rational coefficients) as the integer polynomials c_j(u1) of g = c * sum c_j u2^j.
 fn coefficients_in_u2(g: &crate::poly::MPoly) -> Result<Vec<UPoly>, String> {
     let den = g.terms().fold(rug::Integer::from(1), |l, (_, q)| l.lcm(q.denom()));
@@ -777,7 +872,12 @@ impl<'a> Locator3<'a> {
         // Index: the roots of the DV fibre P(u1, u2, y) in the open u3-range below u3 (off the
         // critical lines, where level 2 holds the DV factors' discriminants and resultants in u3,
         // the fibre of the square-free DV is square-free): fast path, then exact.
-        let quick = if fast { count_roots_iv(&fibre_iv(&sh.dv, u1i, u2i), iv(yl), u3i) } else { None };
+        let quick = if fast {
+            let fibre = fibre_iv(&sh.dv, u1i, u2i);
+            count_by_brackets(&fibre, cols[col].sections.len(), iv(yl), iv(&b[5]), u3i).or_else(|| count_roots_iv(&fibre, iv(yl), u3i))
+        } else {
+            None
+        };
         let idx = match quick {
             Some(i) => i,
             None => {

@@ -1,7 +1,7 @@
 //! Measurement (ignored by default; `--ignored --nocapture`): the exact 3D projection of the OM1
 //! DV over the default box, with the size of every level-1 polynomial and the time to isolate
-//! its real roots in the u1-range separately (the product of all of them is what
-//! `Projection3d::critical` isolates).
+//! its real roots in the u1-range separately (`Projection3d::critical` isolates them
+//! through their coprime basis).
 use rps3::cad::cad3d::ubox;
 use rps3::cad::dvcache::dv_poly;
 use rps3::cad::project3d::project3d_logged;
@@ -18,7 +18,8 @@ fn om1_projection_sizes_and_isolation_times() {
     let u = ubox(&b);
     let t = Instant::now();
     let proj = project3d_logged(&dv.factors, &u, Duration::from_secs(3000), true).expect("projection");
-    println!("projection: {:.1} s wall; {} level-2, {} level-1; combined degree {:?}, {} bits", t.elapsed().as_secs_f64(), proj.level2.len(), proj.level1.len(), proj.combined.degree(), proj.combined.max_coeff_bits());
+    let degree: usize = proj.level1.iter().map(|p| p.degree().unwrap_or(0)).sum();
+    println!("projection: {:.1} s wall; {} level-2, {} level-1 of total degree {degree}", t.elapsed().as_secs_f64(), proj.level2.len(), proj.level1.len());
     for (k, g) in proj.level2.iter().enumerate() {
         println!("level2 g{k}: {} terms, degree {:?}, deg_u2 {:?}", g.num_terms(), g.degree(), g.degree_in(1));
     }

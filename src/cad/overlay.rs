@@ -10,7 +10,7 @@
 //! from two verified certificates.
 
 use super::dvcache::{proven_dv, slice_poly};
-use super::slice::{decompose, regions_by_count, SliceCad, SliceSpec};
+use super::slice::{decompose_product, regions_by_count, SliceCad, SliceSpec};
 use crate::robot::{dkp_system, Design, Om};
 use crate::solve::SolveOptions;
 use rug::Rational;
@@ -48,9 +48,9 @@ impl OverlaySlice {
 /// free lengths, for `design`.
 pub fn overlay_slice(design: &Design, fixed: usize, rho: &Rational, bbox: [Rational; 4], tries: usize) -> Result<OverlaySlice, String> {
     let curve = |om| proven_dv(design, om).map(|p| slice_poly(&p.dv, fixed, rho));
-    let product = &curve(Om::One)? * &curve(Om::Two)?;
+    let curves = [curve(Om::One)?, curve(Om::Two)?];
     let spec = SliceSpec { om: Om::One, design: design.clone(), fixed, rho: rho.clone(), bbox };
-    let mut one = decompose(&spec, &product)?;
+    let mut one = decompose_product(&spec, &curves)?;
     let mut two = one.clone();
     two.spec.om = Om::Two;
     let opts = SolveOptions::default();

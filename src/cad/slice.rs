@@ -322,6 +322,54 @@ pub struct SliceCad {
 /// Builds the CAD (no DKP counts yet: see [`SliceCad::count`]). `poly` is the DV slice in
 /// (u_x, u_y).
 pub fn decompose(spec: &SliceSpec, poly: &MPoly) -> Result<SliceCad, String> {
+    decompose_with(spec, poly, None)
+}
+
+/// [`decompose`] for a product of pairwise coprime polynomials (both modes' DV slices,
+/// `cad::overlay`), projected factor by factor: disc(f1 f2) = disc(f1) disc(f2) res(f1, f2)^2
+/// has the zero set of the product's discriminant at a fraction of the cost (rho1 = 5/2: 0.03 s
+/// against 2.1 s for the discriminant of the product).
+pub fn decompose_product(spec: &SliceSpec, factors: &[MPoly]) -> Result<SliceCad, String> {
+    let mut product = MPoly::one(2);
+    for f in factors {
+        product = &product * f;
+    }
+    decompose_with(spec, &product, Some(factors))
+}
+
+/// The projection of a product of square-free, pairwise coprime polynomials from its factors;
+/// None when two factors share a root curve (their resultant vanishes) or a factor is not
+/// square-free: then the product is projected as one.
+fn project_factors(factors: &[MPoly], ylo: &Rational, yhi: &Rational) -> Option<Projection> {
+    let parts: Vec<Projection> = factors.iter().map(|f| project(f, ylo, yhi).ok()).collect::<Option<_>>()?;
+    let mut lc = UPoly::one();
+    let mut disc = UPoly::one();
+    let (mut edge_lo, mut edge_hi) = (UPoly::one(), UPoly::one());
+    let mut combined = UPoly::one();
+    for (i, p) in parts.iter().enumerate() {
+        lc = &lc * &p.lc;
+        disc = &disc * &p.disc;
+        edge_lo = &edge_lo * &p.edge_lo;
+        edge_hi = &edge_hi * &p.edge_hi;
+        if !p.combined.is_constant() {
+            combined = &combined * &p.combined;
+        }
+        for q in factors.iter().skip(i + 1) {
+            let r = super::bivariate::resultant(&factors[i], q, 1);
+            if r.is_zero() {
+                return None;
+            }
+            disc = &disc * &(&r * &r);
+            if !r.is_constant() {
+                combined = &combined * &r.square_free_part();
+            }
+        }
+    }
+    let combined = combined.square_free_part();
+    Some(Projection { lc, disc, edge_lo, edge_hi, combined })
+}
+
+fn decompose_with(spec: &SliceSpec, poly: &MPoly, factors: Option<&[MPoly]>) -> Result<SliceCad, String> {
     for (i, b) in spec.bbox.iter().enumerate() {
         if *b <= 0 {
             return Err(format!("box bound {i} must be positive, got {b}"));
@@ -338,7 +386,14 @@ pub fn decompose(spec: &SliceSpec, poly: &MPoly) -> Result<SliceCad, String> {
         return Err("the slice polynomial must be bivariate".into());
     }
     let [xl, xh, yl, yh] = spec.ubox();
-    let projection = project(&f, &yl, &yh)?;
+    let factored = factors.and_then(|fs| {
+        let fs: Vec<MPoly> = fs.iter().map(|g| g.squarefree_part()).collect();
+        project_factors(&fs, &yl, &yh)
+    });
+    let projection = match factored {
+        Some(p) => p,
+        None => project(&f, &yl, &yh)?,
+    };
     let mut critical = roots_inside(&projection.combined, &xl, &xh);
     let xw = Rational::from(&xh - &xl);
     let tiny_x = Rational::from(&xw >> 30u32);

@@ -75,3 +75,25 @@ fn locate_both_adds_two_verified_decompositions() {
     let o = rps3(&["slice", "--om", "both", "--rho1", "3", "--out", &f("x")]);
     assert_eq!(o.status.code(), Some(2), "--out is per mode");
 }
+
+/// The product's projection taken factor by factor (`decompose_product`: disc(f1 f2) =
+/// disc(f1) disc(f2) res(f1, f2)^2) is the projection of the product taken as one polynomial,
+/// and gives the same decomposition (the slice rho1 = 5/2, both modes' DV curves).
+#[test]
+fn the_factored_projection_of_both_curves_is_the_projection_of_their_product() {
+    use rps3::cad::dvcache::{dv_poly, slice_poly};
+    use rps3::cad::slice::{decompose, decompose_product, SliceSpec};
+    use rps3::robot::{Design, Om};
+    let r = |s: &str| s.parse::<Rational>().unwrap();
+    let rho = r("5/2");
+    let curves = [slice_poly(dv_poly(Om::One).unwrap(), 0, &rho), slice_poly(dv_poly(Om::Two).unwrap(), 0, &rho)];
+    let spec = SliceSpec { om: Om::One, design: Design::unit(), fixed: 0, rho, bbox: [r("1/100"), r("6"), r("1/100"), r("6")] };
+    let whole = decompose(&spec, &(&curves[0] * &curves[1])).unwrap();
+    let factored = decompose_product(&spec, &curves).unwrap();
+    let (a, b) = (whole.projection.combined.primitive_part(), factored.projection.combined.primitive_part());
+    assert!(a == b || a == -b.clone(), "the two projections differ");
+    assert!(a.degree().unwrap() > 100, "the product's projection has the cross resultant");
+    assert_eq!(whole.critical.len(), factored.critical.len());
+    assert_eq!(whole.cells.len(), factored.cells.len());
+    assert!(whole.cells.iter().zip(&factored.cells).all(|(x, y)| x.sample == y.sample));
+}
